@@ -21,7 +21,7 @@ find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 
 # Debian's SUNDIALS config exports *_shared targets; give them the plain names.
-foreach(comp cvode nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
+foreach(comp cvodes nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
   if(NOT TARGET SUNDIALS::${comp})
     add_library(SUNDIALS::${comp} ALIAS SUNDIALS::${comp}_shared)
   endif()
@@ -39,18 +39,18 @@ add_library(cutdrive_core_obj OBJECT ${CORE_SOURCES})
 target_include_directories(cutdrive_core_obj PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_options(cutdrive_core_obj PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive_core_obj PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cutdrive_core_obj PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+target_link_libraries(cutdrive_core_obj PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
 
 add_library(cutdrive_core STATIC $<TARGET_OBJECTS:cutdrive_core_obj>)
 target_include_directories(cutdrive_core PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(cutdrive_core PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+target_link_libraries(cutdrive_core PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
 
 # The same core as a shared library for other programs (Python ctypes, Julia, test harnesses).
 add_library(cutdrive_shared SHARED $<TARGET_OBJECTS:cutdrive_core_obj>)
 set_target_properties(cutdrive_shared PROPERTIES OUTPUT_NAME cutdrive)
-target_link_libraries(cutdrive_shared PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+target_link_libraries(cutdrive_shared PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
 
 # ---- optim: NLopt drivers

@@ -184,10 +184,9 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Instants where the run must stop exactly: the end of the frequency ramp (the inputs kink,
- * so the integrator restarts there) and the start of cutting. */
+/* The run's output grid. */
 typedef struct run_plan {
-    double t_ramp_end, t_cut, t_end;
+    double t_cut, t_end;
     long n_samples;
 } run_plan;
 
@@ -195,61 +194,48 @@ static run_plan plan_run(const cd_case *c)
 {
     run_plan pl;
     pl.t_end = c->duration_s;
-    pl.t_ramp_end = c->machine.inv.t_ramp_end;
     pl.t_cut = c->machine.load.start_s;
     pl.n_samples = lround(floor(pl.t_end / c->sample_dt + 1e-9)) + 1;
     return pl;
 }
 
-static double next_breakpoint(const run_plan *pl, double t, int cut_started)
-{
-    double b = pl->t_end;
-    if (pl->t_ramp_end > t && pl->t_ramp_end < b)
-        b = pl->t_ramp_end;
-    if (!cut_started && pl->t_cut > t && pl->t_cut < b)
-        b = pl->t_cut;
-    return b;
-}
-
-/* Advances the solver to t_next, stopping at the breakpoints inside (t_now, t_next]. */
-static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double t_now, double t_next,
-                      double *y, int *cut_started, char *err, size_t errlen)
+/* Once cutting runs, no step may be longer than a fraction of the shortest pick ramp. */
+static void limit_step_for_cutting(cd_case *c, cd_solver *s, double t, const double *y)
 {
     cd_machine_a *m = &c->machine;
-    double t = t_now;
-    while (t < t_next) {
-        double stop = t_next;
-        int at_ramp = 0, at_cut = 0;
-        if (pl->t_ramp_end > t && pl->t_ramp_end <= stop) {
-            stop = pl->t_ramp_end;
-            at_ramp = 1;
-        }
-        if (!*cut_started && pl->t_cut > t && pl->t_cut <= stop) {
-            if (pl->t_cut < stop)
-                at_ramp = 0;
-            at_cut = 1;
-            stop = pl->t_cut;
-        }
-        /* the solver may step past a sample time and interpolate, but never past a
-         * breakpoint or the end of the run */
-        if (stop > t && cd_solver_advance(s, stop, next_breakpoint(pl, t, *cut_started), y, err, errlen) != 0)
+    double w_head, ramp_time;
+    cd_machine_a_signals(m, t, y, c->sig);
+    w_head = c->sig[CD_SIG_HEAD_SPEED];
+    if (w_head > 0.0 && isfinite(m->load.min_ramp_rad)) {
+        ramp_time = m->load.min_ramp_rad / w_head;
+        if (c->solver.hmax <= 0.0 || ramp_time / c->ramp_steps < c->solver.hmax)
+            cd_solver_set_hmax(s, ramp_time / c->ramp_steps);
+    }
+}
+
+#define SNAP_S 1e-12 /* an event this close to an output time is taken at it */
+
+/* Advances the solver from *t to t_next. It stops exactly at every input event on the way
+ * (ramp end, cut start, load step, switching edges), never stepping across one, and restarts
+ * the integrator where the machine says the inputs jump or kink. */
+static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, double t_next,
+                      double *y, char *err, size_t errlen)
+{
+    cd_machine_a *m = &c->machine;
+    while (*t < t_next) {
+        double ev = cd_machine_a_next_event(m, *t), stop = ev <= t_next + SNAP_S ? ev : t_next;
+        double tstop = fmin(ev, pl->t_end);
+        int flags;
+        if (stop - *t > SNAP_S && cd_solver_advance(s, stop, tstop, y, err, errlen) != 0)
             return -1;
-        t = stop;
-        if (at_ramp && cd_solver_reinit(s, t, y, err, errlen) != 0)
+        *t = stop;
+        if (stop != ev)
+            continue;
+        flags = cd_machine_a_event(m, stop, y);
+        if ((flags & CD_EVENT_RESTART) && cd_solver_reinit(s, stop, y, err, errlen) != 0)
             return -1;
-        if (at_cut || (!*cut_started && pl->t_cut <= t)) {
-            double w_head = 0.0, ramp_time;
-            cd_machine_a_start_cutting(m, y);
-            *cut_started = 1;
-            /* no step may be longer than a fraction of the shortest pick ramp */
-            cd_machine_a_signals(m, t, y, c->sig);
-            w_head = c->sig[CD_SIG_HEAD_SPEED];
-            if (w_head > 0.0 && isfinite(m->load.min_ramp_rad)) {
-                ramp_time = m->load.min_ramp_rad / w_head;
-                if (c->solver.hmax <= 0.0 || ramp_time / c->ramp_steps < c->solver.hmax)
-                    cd_solver_set_hmax(s, ramp_time / c->ramp_steps);
-            }
-        }
+        if (flags & CD_EVENT_CUT_STARTED)
+            limit_step_for_cutting(c, s, stop, y);
     }
     return 0;
 }
@@ -273,12 +259,11 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     cd_machine_a *m = &c->machine;
     static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
     run_plan pl = plan_run(c);
-    cd_ode ode = {m->n_states, cd_machine_a_rhs, cd_machine_a_jac, m};
+    cd_ode ode = {m->n_states, cd_machine_a_rhs, cd_machine_a_jac, CD_N_EXACT_POWERS, cd_machine_a_exact_powers, m};
     cd_solver *s = NULL;
     cd_trace *tr = NULL;
-    double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, f_min, w_set;
+    double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[CD_N_EXACT_POWERS];
     cd_status status = CD_OK;
-    int cut_started = 0;
     long k;
 
     if (!opt)
@@ -286,14 +271,11 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     memset(out, 0, sizeof *out);
     if (errlen)
         err[0] = '\0';
-    for (int h = 0; h < m->load.n_heads; h++)
-        m->theta_cut[h] = NAN;
     window_from = pl.t_cut < pl.t_end ? pl.t_cut : 0.0;
-    f_min = fmin(m->inv.f_start, m->inv.f_ref);
     w_set = CD_TWO_PI * m->inv.f_ref / m->motor.pole_pairs * (1.0 - c->startup_tol);
     cd_metrics_free(&c->metrics);
     if (cd_metrics_init(&c->metrics, m->n_signals, c->sample_dt, window_from, pl.t_cut, w_set,
-                                      f_min, opt->probes, opt->n_probes) != 0) {
+                                      m->inv.f_min, opt->probes, opt->n_probes) != 0) {
         snprintf(err, errlen, "out of memory");
         status = CD_ERR_MEMORY;
         goto done;
@@ -307,23 +289,23 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
         }
     }
     cd_machine_a_initial_state(m, y);
+    cd_machine_a_begin_run(m, y);
     s = cd_solver_create(&ode, &c->solver, c->atol, 0.0, y, err, errlen);
     if (!s) {
         status = CD_ERR_SOLVER;
         goto done;
     }
     for (k = 0; k < pl.n_samples; k++) {
-        double t = (double)k * c->sample_dt, t_prev = k ? (double)(k - 1) * c->sample_dt : 0.0;
-        if (k > 0 && advance_to(c, s, &pl, t_prev, t, y, &cut_started, err, errlen) != 0) {
+        double t = (double)k * c->sample_dt;
+        if (k == 0 && m->cutting)
+            limit_step_for_cutting(c, s, t, y);
+        if (k > 0 && advance_to(c, s, &pl, &t_now, t, y, err, errlen) != 0) {
             status = strstr(err, "budget") ? CD_ERR_BUDGET : CD_ERR_SOLVER;
             break;
         }
-        if (k == 0 && pl.t_cut <= 0.0) {
-            cd_machine_a_start_cutting(m, y);
-            cut_started = 1;
-        }
         cd_machine_a_signals(m, t, y, sig);
-        cd_metrics_add(&c->metrics, t, sig);
+        cd_solver_get_quad(s, energy);
+        cd_metrics_add(&c->metrics, t, sig, energy);
         if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
             status = CD_ERR_IO;
             break;

@@ -85,8 +85,9 @@ typedef struct cd_summary {
     double mean_head_load_torque_Nm, mean_inverter_frequency_Hz;
     double efficiency, specific_energy_kWh_m3, output_m3_h;
     double startup_time_s, startup_peak_motor_torque_Nm, startup_peak_phase_current_A;
-    /* energy bookkeeping over the whole run, J */
-    double energy_electrical_J, energy_copper_J, energy_airgap_J, energy_heads_J, energy_damping_J;
+    /* energy bookkeeping over the whole run, J (exact integrals of the power flows; electrical
+     * at the motor terminals, inverter at the inverter output) */
+    double energy_electrical_J, energy_inverter_J, energy_copper_J, energy_airgap_J, energy_heads_J, energy_damping_J;
     double delta_kinetic_J, delta_spring_J, delta_magnetic_J;
     /* per-signal statistics over the metrics window; arrays of cd_case_n_signals() owned by
      * the case, valid until its next run */

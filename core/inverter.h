@@ -1,10 +1,15 @@
-/* inverter: the averaged voltage-source inverter with scalar U/f control (MODELS.md A3).
+/* inverter: the voltage-source inverter with scalar U/f control (MODELS.md A3).
  *
- * The averaged inverter applies the reference voltage vector continuously. The output frequency
- * starts at f_start and ramps at a constant rate to f_ref (or starts at f_ref when that is lower);
- * the voltage amplitude follows U/f = const up to the rated frequency and stays at the rated
- * voltage above it (field weakening). The motor model runs in the frame of the voltage vector,
- * so u_d = U(t), u_q = 0, and the phase voltages follow from the vector's angle theta(t).
+ * [inverter] mode = averaged | svpwm chooses how the voltage is made:
+ *  - averaged: the reference vector is applied continuously (what makes optimisation fast);
+ *  - svpwm: a two-level inverter on a DC link of u_dc_V switches the eight states of svpwm.h;
+ *    the reference is sampled once per carrier period (pwm_frequency_Hz) and the run
+ *    integrates between the switching edges.
+ * Both see the same U/f law: the frequency ramp starts at f_start and rises at ramp_rate_Hz_s
+ * to f_ref (or starts at f_ref when that is lower); the voltage amplitude follows U/f = const
+ * (plus an optional low-frequency boost) up to the rated frequency and stays at the rated
+ * voltage above it (field weakening). The control (drive_control.h) may move the realised
+ * frequency away from the ramp, within [f_min_Hz, f_max_Hz].
  */
 #ifndef CUTDRIVE_INVERTER_H
 #define CUTDRIVE_INVERTER_H
@@ -13,21 +18,28 @@
 
 #include "params.h"
 
+typedef enum { CD_INVERTER_AVERAGED, CD_INVERTER_SVPWM } cd_inverter_mode;
+
 typedef struct cd_inverter {
+    cd_inverter_mode mode;
     double f_ref;      /* Hz, set output frequency */
     double f_start;    /* Hz, frequency at switch-on */
     double ramp_rate;  /* Hz/s */
+    double f_min, f_max; /* Hz, range of the realised output frequency */
     double f_rated;    /* Hz, end of the constant-U/f range */
     double u_rated;    /* V, phase-voltage peak at f_rated */
     double u_boost;    /* V, low-frequency voltage boost added at 0 Hz, fading to 0 at f_rated */
+    double u_dc;       /* V, DC-link voltage */
+    double f_pwm;      /* Hz, carrier (modulation) frequency */
+    double min_pulse;  /* s, shortest pulse the modulator emits */
     double t_ramp_end; /* s, derived */
 } cd_inverter;
 
 /* Reads [inverter]; u_rated and f_rated default to the motor rating passed in. */
 int cd_inverter_load(cd_inverter *inv, cd_params *p, double motor_u_rated, double motor_f_rated,
                      char *err, size_t errlen);
-double cd_inverter_frequency(const cd_inverter *inv, double t);   /* Hz */
-double cd_inverter_angle(const cd_inverter *inv, double t);       /* rad, unwrapped */
-double cd_inverter_voltage(const cd_inverter *inv, double f_hz);  /* V, phase peak */
+const char *cd_inverter_mode_name(cd_inverter_mode m);
+double cd_inverter_ramp_frequency(const cd_inverter *inv, double t); /* Hz, the U/f ramp */
+double cd_inverter_voltage(const cd_inverter *inv, double f_hz);     /* V, phase peak */
 
 #endif

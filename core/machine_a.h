@@ -1,30 +1,42 @@
 /* machine_a: the R-130 inverter-fed cutting drive assembled from its parts (MODELS.md A1-A5):
- * drivetrain network, double-cage motor on the input DOF, averaged U/f inverter, pick-by-pick
- * head load. Owns the state layout, the right-hand side, its Jacobian and the output signals.
+ * drivetrain network, double-cage motor on the input DOF, inverter (averaged or switching
+ * SVPWM) with its output filter and control, pick-by-pick head load, optional load step.
+ * Owns the state layout, the right-hand side, its Jacobian, the input events and the signals.
  *
- * State vector: [drivetrain block (2 n_dof) | motor fluxes (6) | feed speeds of the heads].
+ * State vector: [drivetrain (2 n_dof) | motor fluxes (6) | feed speeds of the heads |
+ *                voltage-vector angle | output filter (0, 2 or 4) | control (0, 2 or 4)].
+ * The motor runs in the frame of the inverter's reference voltage vector (angle theta, a state,
+ * theta' = 2 pi f): in the averaged mode its voltage is (U, 0) there; in the switching mode the
+ * inverter's space vector is turned into that frame, so the fluxes stay slowly varying.
+ *
+ * Input events (cd_machine_a_next_event / cd_machine_a_event): the end of the frequency ramp,
+ * the start of cutting, the load step, and in the switching mode every switching edge and
+ * carrier period start. The run integrates up to each one exactly and never steps across it.
  */
 #ifndef CUTDRIVE_MACHINE_A_H
 #define CUTDRIVE_MACHINE_A_H
 
 #include "cutting_load.h"
+#include "drive_control.h"
 #include "drivetrain.h"
 #include "inverter.h"
 #include "motor_dq.h"
+#include "output_filter.h"
 #include "params.h"
+#include "svpwm.h"
 
 /* Output signals, in this order; then one torque per drivetrain element. */
 typedef enum {
-    CD_SIG_FREQUENCY,        /* inverter output frequency, Hz */
+    CD_SIG_FREQUENCY,        /* realised inverter output frequency, Hz */
     CD_SIG_MOTOR_TORQUE,     /* torque in the motor shaft element (MK), N m */
     CD_SIG_EM_TORQUE,        /* electromagnetic torque Me, N m */
     CD_SIG_ROTOR_SPEED,      /* rad/s */
     CD_SIG_HEAD_SPEED,       /* mean of the heads, rad/s */
     CD_SIG_HEAD_LOAD,        /* sum of the head load torques, N m */
-    CD_SIG_UA, CD_SIG_UB, CD_SIG_UC, /* phase voltages, V */
+    CD_SIG_UA, CD_SIG_UB, CD_SIG_UC, /* phase voltages at the motor terminals, V */
     CD_SIG_IA, CD_SIG_IB, CD_SIG_IC, /* phase currents, A */
     CD_SIG_CURRENT_AMPLITUDE, /* stator current space-vector magnitude = phase current envelope, A */
-    CD_SIG_ELECTRICAL_POWER, /* sum u i, W */
+    CD_SIG_ELECTRICAL_POWER, /* sum u i at the motor terminals, W */
     CD_SIG_MECHANICAL_POWER, /* motor shaft torque x rotor speed, W */
     CD_SIG_AIRGAP_POWER,     /* Me x rotor speed, W */
     CD_SIG_HEAD_POWER,       /* work rate on the heads, W */
@@ -34,32 +46,85 @@ typedef enum {
     CD_SIG_SPRING_ENERGY,    /* J */
     CD_SIG_MAGNETIC_ENERGY,  /* J */
     CD_SIG_ENGAGED_PICKS,
+    CD_SIG_INV_UA, CD_SIG_INV_UB, CD_SIG_INV_UC, /* inverter output phase voltages (before the filter), V */
+    CD_SIG_INVERTER_POWER,   /* sum u i at the inverter output, W */
+    CD_SIG_HEAD_SPEED_SET,   /* the speed loop's set value, rad/s */
+    CD_SIG_PID_CORRECTION,   /* Hz added by the speed loop */
+    CD_SIG_LIMIT_REDUCTION,  /* Hz taken off by the current limit */
+    CD_SIG_LIMIT_CURRENT,    /* filtered RMS current the limit watches (unfiltered |i|/sqrt2 when off), A */
     CD_SIG_N_FIXED
 } cd_signal_id;
+
+/* Power flows of the energy bookkeeping. The first CD_N_EXACT_POWERS are integrated exactly
+ * during a run (cd_machine_a_exact_powers is the solver's quadrature): in the switching mode
+ * they are pulse trains that no output grid can sample. The others are smooth and integrated
+ * on the output grid. */
+enum {
+    CD_POWER_ELECTRICAL, /* motor terminals, sum u i */
+    CD_POWER_INVERTER,   /* inverter output */
+    CD_N_EXACT_POWERS,
+    CD_POWER_COPPER = CD_N_EXACT_POWERS, CD_POWER_AIRGAP, CD_POWER_HEADS, CD_POWER_DAMPING,
+    CD_N_POWERS
+};
+
+/* Switching-mode state of the modulator during a run. */
+typedef struct cd_pwm_state {
+    long period;            /* current carrier period */
+    cd_svpwm_period plan;   /* its switching sequence */
+    int seg;                /* current segment of plan */
+    double seg_t0, seg_t1;  /* s, segment start and end */
+    double v_ab[2];         /* inverter space vector of the segment, V */
+    double uf0_ab[2];       /* first-order filter output at seg_t0 (stationary frame), V */
+} cd_pwm_state;
+
+/* A step of extra head load torque (for controller and shock studies). */
+typedef struct cd_load_step {
+    double torque_Nm, start_s, end_s; /* total over the heads, shared equally */
+} cd_load_step;
 
 typedef struct cd_machine_a {
     cd_drivetrain dt;
     cd_motor_params motor;
     cd_inverter inv;
+    cd_output_filter filter;
+    cd_drive_control control;
     cd_cutting_load load;
+    cd_load_step step;
     int shaft_element;            /* element whose torque is "motor shaft torque" */
     int head_dof[CD_MAX_HEADS];
-    int n_states, off_motor, off_feed, n_signals;
+    int n_states, off_motor, off_feed, off_angle, off_filter, off_control, n_signals;
+    int switching;                /* inv.mode == svpwm */
+    int analytic_filter;          /* switching first-order filter: exact exponential, no states */
+    int restart_on_edge;          /* the right-hand side jumps at a switching edge */
+    cd_pwm_state pwm;
+    int cutting;                  /* cutting has started */
     double theta_cut[CD_MAX_HEADS]; /* head angles when cutting began; NaN before */
     char (*state_name)[48];
     const char **state_unit;
     char (*signal_name)[48];
     const char **signal_unit;
     double *delta, *rate; /* workspace: element deflections and rates (signals) */
+    double *work;         /* workspace: 3 n_states (difference-quotient columns) */
 } cd_machine_a;
 
 int cd_machine_a_build(cd_machine_a *m, cd_params *p, char *err, size_t errlen);
 void cd_machine_a_free(cd_machine_a *m);
 void cd_machine_a_initial_state(const cd_machine_a *m, double *y);
-/* Absolute tolerances per state from [solver] atol_* keys (angle, twist, speed, flux). */
+/* Absolute tolerances per state from [solver] atol_* keys (angle, twist, speed, flux, ...). */
 int cd_machine_a_atol(const cd_machine_a *m, cd_params *p, double *atol, char *err, size_t errlen);
 int cd_machine_a_rhs(double t, const double *y, double *ydot, void *self);
 int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac, int ld, void *self);
+
+/* The exactly integrated power flows p[CD_N_EXACT_POWERS] at (t, y), W (cd_ode.quad). */
+int cd_machine_a_exact_powers(double t, const double *y, double *p, void *self);
+
+/* Run bookkeeping: begin_run at t = 0 with the initial state; next_event gives the next input
+ * event after t (INFINITY when none); event handles every event at t (within 1e-12 s) and
+ * returns CD_EVENT_* flags. */
+enum { CD_EVENT_RESTART = 1, CD_EVENT_CUT_STARTED = 2 };
+void cd_machine_a_begin_run(cd_machine_a *m, const double *y0);
+double cd_machine_a_next_event(const cd_machine_a *m, double t);
+int cd_machine_a_event(cd_machine_a *m, double t, const double *y);
 /* Marks the start of cutting at state y (records the head angles). */
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y);
 /* All signals at (t, y) into sig[n_signals]. */

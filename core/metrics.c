@@ -7,9 +7,6 @@
 
 #include "machine_a.h"
 
-enum { E_ELEC, E_COPPER, E_AIRGAP, E_HEADS, E_DAMP, N_POWERS };
-static const int power_signal[N_POWERS] = {CD_SIG_ELECTRICAL_POWER, CD_SIG_COPPER_LOSSES,
-                                           CD_SIG_AIRGAP_POWER, CD_SIG_HEAD_POWER, CD_SIG_DAMPING_POWER};
 static const int energy_signal[3] = {CD_SIG_KINETIC_ENERGY, CD_SIG_SPRING_ENERGY, CD_SIG_MAGNETIC_ENERGY};
 
 int cd_metrics_init(cd_metrics *m, int n_sig, double dt, double window_from, double t_cut,
@@ -109,12 +106,16 @@ static void add_probe(cd_metrics *m, int i, double t, const double *sig, double 
     }
 }
 
-void cd_metrics_add(cd_metrics *m, double t, const double *sig)
+void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy)
 {
     double rms = rms_current(m, sig);
     double phase = fmax(fabs(sig[CD_SIG_IA]), fmax(fabs(sig[CD_SIG_IB]), fabs(sig[CD_SIG_IC])));
-    for (int e = 0; e < N_POWERS; e++) {
-        double p = sig[power_signal[e]];
+    static const int smooth_power[CD_N_POWERS] = {[CD_POWER_COPPER] = CD_SIG_COPPER_LOSSES,
+        [CD_POWER_AIRGAP] = CD_SIG_AIRGAP_POWER, [CD_POWER_HEADS] = CD_SIG_HEAD_POWER,
+        [CD_POWER_DAMPING] = CD_SIG_DAMPING_POWER};
+    memcpy(m->energy, energy, CD_N_EXACT_POWERS * sizeof(double));
+    for (int e = CD_N_EXACT_POWERS; e < CD_N_POWERS; e++) { /* trapezoidal on the output grid */
+        double p = sig[smooth_power[e]];
         if (m->n_samples > 0)
             m->energy[e] += 0.5 * (m->prev[e] + p) * m->dt;
         m->prev[e] = p;
@@ -135,6 +136,11 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig)
         add_probe(m, i, t, sig, rms);
     if (t < m->window_from - 1e-12)
         return;
+    if (m->n_window == 0) {
+        m->t_window_first = t;
+        m->window_electrical_J = energy[CD_POWER_ELECTRICAL];
+    }
+    m->t_window_last = t;
     m->n_window++;
     for (int i = 0; i < m->n_sig; i++) {
         m->sum[i] += sig[i];
@@ -167,7 +173,10 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->mean_rms_current_A = m->rms_count ? m->rms_sum / (double)m->rms_count : NAN;
     s->peak_rms_current_A = m->rms_count ? m->rms_max : NAN;
     s->peak_phase_current_A = m->n_window ? m->peak_phase : NAN;
-    s->mean_electrical_power_W = MEAN(CD_SIG_ELECTRICAL_POWER);
+    /* from the exact energy integral: in the switching mode the sampled power is a pulse train */
+    s->mean_electrical_power_W = m->n_window > 1 ? (m->energy[CD_POWER_ELECTRICAL] - m->window_electrical_J) /
+                                                       (m->t_window_last - m->t_window_first)
+                                                 : MEAN(CD_SIG_ELECTRICAL_POWER);
     s->peak_electrical_power_W = MAXV(CD_SIG_ELECTRICAL_POWER);
     s->mean_mechanical_power_W = MEAN(CD_SIG_MECHANICAL_POWER);
     s->peak_mechanical_power_W = MAXV(CD_SIG_MECHANICAL_POWER);
@@ -180,11 +189,12 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->startup_time_s = m->startup_time;
     s->startup_peak_motor_torque_Nm = m->t_cut > 0.0 ? m->startup_peak_torque : NAN;
     s->startup_peak_phase_current_A = m->t_cut > 0.0 ? m->startup_peak_phase : NAN;
-    s->energy_electrical_J = m->energy[E_ELEC];
-    s->energy_copper_J = m->energy[E_COPPER];
-    s->energy_airgap_J = m->energy[E_AIRGAP];
-    s->energy_heads_J = m->energy[E_HEADS];
-    s->energy_damping_J = m->energy[E_DAMP];
+    s->energy_electrical_J = m->energy[CD_POWER_ELECTRICAL];
+    s->energy_inverter_J = m->energy[CD_POWER_INVERTER];
+    s->energy_copper_J = m->energy[CD_POWER_COPPER];
+    s->energy_airgap_J = m->energy[CD_POWER_AIRGAP];
+    s->energy_heads_J = m->energy[CD_POWER_HEADS];
+    s->energy_damping_J = m->energy[CD_POWER_DAMPING];
     s->delta_kinetic_J = m->last_energy[0] - m->first_energy[0];
     s->delta_spring_J = m->last_energy[1] - m->first_energy[1];
     s->delta_magnetic_J = m->last_energy[2] - m->first_energy[2];

@@ -4,6 +4,7 @@
 #define CUTDRIVE_METRICS_H
 
 #include "cutdrive.h"
+#include "machine_a.h"
 
 typedef struct cd_metrics {
     int n_sig;
@@ -18,8 +19,9 @@ typedef struct cd_metrics {
     long rms_count;
     double peak_phase, startup_peak_torque, startup_peak_phase;
     double startup_speed, startup_time;
-    /* trapezoidal energy integrals */
-    double prev[6], energy[6];
+    /* energy integrals: exact ones from the run's quadratures, the others trapezoidal */
+    double energy[CD_N_POWERS], prev[CD_N_POWERS];
+    double t_window_first, t_window_last, window_electrical_J;
     double first_energy[3], last_energy[3];
     long n_samples;
     cd_probe *probes;
@@ -33,7 +35,8 @@ typedef struct cd_metrics {
 int cd_metrics_init(cd_metrics *m, int n_sig, double dt, double window_from, double t_cut,
                     double startup_speed, double f_min, cd_probe *probes, int n_probes);
 void cd_metrics_free(cd_metrics *m);
-void cd_metrics_add(cd_metrics *m, double t, const double *sig);
+/* sig: the signals at t; energy[CD_N_EXACT_POWERS]: those power flows integrated from 0 to t. */
+void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy);
 /* Fills the metric fields of s (not the solver fields). */
 void cd_metrics_finish(const cd_metrics *m, cd_summary *s);
 

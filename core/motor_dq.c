@@ -127,6 +127,12 @@ void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_fr
     dtorque[1] -= kp * id[0];
 }
 
+void cd_motor_stator_current(const cd_motor_params *mp, const double *psi, double *i_s)
+{
+    i_s[0] = mp->l_inv[0][0] * psi[0] + mp->l_inv[0][1] * psi[2] + mp->l_inv[0][2] * psi[4];
+    i_s[1] = mp->l_inv[0][0] * psi[1] + mp->l_inv[0][1] * psi[3] + mp->l_inv[0][2] * psi[5];
+}
+
 double cd_motor_copper_losses(const cd_motor_params *mp, const double *psi)
 {
     const double r[3] = {mp->rs, mp->rw1, mp->rw2};

@@ -42,6 +42,8 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
  * d(dpsi)/d(w_rotor) into dw[6], and dMe/dpsi into dtorque[6]. */
 void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_frame,
                        double w_rotor, double *jpsi, int ld, double *dw, double *dtorque);
+/* Stator current (i_sd, i_sq), A, at state psi: the first row of L^-1 per axis. */
+void cd_motor_stator_current(const cd_motor_params *mp, const double *psi, double *i_s);
 /* Resistive (copper) losses at state psi, W. */
 double cd_motor_copper_losses(const cd_motor_params *mp, const double *psi);
 /* Magnetic energy stored in the winding inductances, J (3/2 factor of the amplitude-invariant

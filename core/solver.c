@@ -7,7 +7,7 @@
 #include <string.h>
 #include <time.h>
 
-#include <cvode/cvode.h>
+#include <cvodes/cvodes.h> /* CVODE plus quadratures (the run integrates its energy flows) */
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_band.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -21,7 +21,7 @@ struct cd_solver {
     cd_solver_settings set;
     SUNContext ctx;
     void *cvode;
-    N_Vector y, atol;
+    N_Vector y, atol, q;
     SUNMatrix A;
     SUNLinearSolver LS;
     double *jac_work; /* dense n x n buffer for the band solver's Jacobian */
@@ -125,6 +125,12 @@ static int rhs_adapter(realtype t, N_Vector y, N_Vector ydot, void *user)
     return s->ode.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), s->ode.user);
 }
 
+static int quad_adapter(realtype t, N_Vector y, N_Vector qdot, void *user)
+{
+    cd_solver *s = user;
+    return s->ode.quad(t, N_VGetArrayPointer(y), N_VGetArrayPointer(qdot), s->ode.user);
+}
+
 static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
                        N_Vector t2, N_Vector t3)
 {
@@ -171,6 +177,8 @@ void cd_solver_destroy(cd_solver *s)
         N_VDestroy(s->y);
     if (s->atol)
         N_VDestroy(s->atol);
+    if (s->q)
+        N_VDestroy(s->q);
     if (s->ctx)
         SUNContext_Free(&s->ctx);
     free(s->jac_work);
@@ -261,6 +269,18 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
     }
     if (setup_linear_solver(s, err, errlen) != 0)
         goto fail;
+    if (ode->n_quad > 0) {
+        s->q = N_VNew_Serial(ode->n_quad, s->ctx);
+        if (!s->q) {
+            snprintf(err, errlen, "out of memory");
+            goto fail;
+        }
+        N_VConst(0.0, s->q);
+        if (CVodeQuadInit(s->cvode, quad_adapter, s->q) != CV_SUCCESS) {
+            snprintf(err, errlen, "CVodeQuadInit failed: %s", s->msg);
+            goto fail;
+        }
+    }
     return s;
 fail:
     cd_solver_destroy(s);
@@ -287,7 +307,11 @@ int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t 
     s->before_reinit.nonlin_fails += now.nonlin_fails;
     s->before_reinit.err_fails += now.err_fails;
     memcpy(N_VGetArrayPointer(s->y), y, (size_t)s->ode.n * sizeof(double));
-    if (CVodeReInit(s->cvode, t, s->y) != CV_SUCCESS) {
+    if (s->q) {
+        double t_q;
+        CVodeGetQuad(s->cvode, &t_q, s->q); /* the integrals so far carry over */
+    }
+    if (CVodeReInit(s->cvode, t, s->y) != CV_SUCCESS || (s->q && CVodeQuadReInit(s->cvode, s->q) != CV_SUCCESS)) {
         snprintf(err, errlen, "CVodeReInit failed at t = %g s: %s", t, s->msg);
         return -1;
     }
@@ -331,6 +355,16 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
         return -1;
     }
     return 0;
+}
+
+void cd_solver_get_quad(cd_solver *s, double *q)
+{
+    double t_q;
+    if (!s->q)
+        return;
+    if (CVodeGetQuad(s->cvode, &t_q, s->q) != CV_SUCCESS) /* before the first step: still 0 */
+        N_VConst(0.0, s->q);
+    memcpy(q, N_VGetArrayPointer(s->q), (size_t)s->ode.n_quad * sizeof(double));
 }
 
 static void cvode_counters(const cd_solver *s, cd_solver_stats *st)

@@ -18,6 +18,11 @@ typedef struct cd_ode {
     /* Dense Jacobian d(ydot)/dy, column-major with leading dimension ld, zeroed on entry.
      * NULL: CVODE's difference quotients. */
     int (*jac)(double t, const double *y, const double *ydot, double *jac, int ld, void *user);
+    /* Optional quadratures q' = quad(t, y) (n_quad of them, from 0 at t0): integrals such as
+     * energies, integrated with the steps of y but outside the Newton system and the error
+     * test. n_quad = 0 for none. */
+    int n_quad;
+    int (*quad)(double t, const double *y, double *qdot, void *user);
     void *user; /* borrowed */
 } cd_ode;
 
@@ -64,6 +69,8 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
 /* Restarts at (t, y): for a known kink of the inputs. */
 int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t errlen);
 int cd_solver_set_hmax(cd_solver *s, double hmax);
+/* The quadratures at the time the last cd_solver_advance returned (q[n_quad]). */
+void cd_solver_get_quad(cd_solver *s, double *q);
 void cd_solver_get_stats(const cd_solver *s, cd_solver_stats *st);
 
 #endif

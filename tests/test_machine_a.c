@@ -30,12 +30,16 @@ static int run(cd_case *c, cd_summary *s)
     return st == CD_OK;
 }
 
-static void test_jacobian(void)
+/* The analytic Jacobian against central differences, for one inverter / filter / control
+ * configuration (overrides as for --set). */
+static void test_jacobian(const char *what, int n_over, const char *const *over)
 {
     char err[CD_ERR_LEN];
     cd_params *p = cd_params_create();
     cd_machine_a m;
     TK_CHECK(cd_params_load_file(p, "data/r130/cutting.ini", err, sizeof err) == 0, "%s", err);
+    for (int i = 0; i < n_over; i++)
+        TK_CHECK(cd_params_set_override(p, over[i], err, sizeof err) == 0, "%s", err);
     TK_CHECK(cd_machine_a_build(&m, p, err, sizeof err) == 0, "%s", err);
     {
         int n = m.n_states;
@@ -50,6 +54,10 @@ static void test_jacobian(void)
             y[m.dt.n_dof + k] = 150.0 / m.dt.ratio[k];
         for (int i = 0; i < 6; i++)
             y[m.off_motor + i] = 0.5 + 0.1 * i;
+        y[m.off_angle] = 0.7; /* the voltage vector off the alpha axis */
+        for (int i = m.off_angle + 1; i < n; i++)
+            y[i] = 10.0 * (double)(i % 3 + 1); /* filter voltages/currents and control states */
+        cd_machine_a_begin_run(&m, y); /* the switching mode's first period */
         cd_machine_a_jac(1.0, y, NULL, jac, n, &m);
         for (int j = 0; j < n; j++) {
             double h = 1e-7 * fmax(1.0, fabs(y[j])), keep = y[j];
@@ -66,7 +74,7 @@ static void test_jacobian(void)
                 }
             }
         }
-        TK_CHECK(bad == 0, "analytic Jacobian of machine A equals difference quotients (%d entries differ)", bad);
+        TK_CHECK(bad == 0, "%s: analytic Jacobian of machine A equals difference quotients (%d entries differ)", what, bad);
         free(y);
         free(jac);
         free(fp);
@@ -113,8 +121,9 @@ static void test_referred_vs_physical(void)
     cd_case *a = load("data/r130/cutting.ini", 1, over_p), *b = load("data/r130/cutting.ini", 2, over_r);
     cd_summary sa, sb;
     if (a && b && run(a, &sa) && run(b, &sb)) {
-        TK_CLOSE(sb.mean_rotor_speed_rad_s, sa.mean_rotor_speed_rad_s, 1e-5, 0, "referred: mean rotor speed");
-        TK_CLOSE(sb.mean_head_speed_rad_s, sa.mean_head_speed_rad_s, 1e-5, 0, "referred: mean head speed");
+        /* each form is integrated to rtol 1e-5: they agree to a few times that */
+        TK_CLOSE(sb.mean_rotor_speed_rad_s, sa.mean_rotor_speed_rad_s, 3e-5, 0, "referred: mean rotor speed");
+        TK_CLOSE(sb.mean_head_speed_rad_s, sa.mean_head_speed_rad_s, 3e-5, 0, "referred: mean head speed");
         TK_CLOSE(sb.mean_motor_torque_Nm, sa.mean_motor_torque_Nm, 2e-3, 0, "referred: mean motor torque");
         TK_CLOSE(sb.peak_motor_torque_Nm, sa.peak_motor_torque_Nm, 5e-3, 0, "referred: peak motor torque");
         TK_CLOSE(sb.amplitude_rotor_speed_rad_s, sa.amplitude_rotor_speed_rad_s, 5e-3, 0, "referred: rotor speed amplitude");
@@ -236,7 +245,21 @@ int main(void)
 {
     test_kinematics();
     test_strength_scatter();
-    test_jacobian();
+    {
+        static const char *const svpwm[] = {"inverter.mode=svpwm"};
+        static const char *const svpwm_none[] = {"inverter.mode=svpwm", "output filter.kind=none"};
+        static const char *const svpwm_lc[] = {"inverter.mode=svpwm", "output filter.kind=lc"};
+        static const char *const averaged_lc[] = {"output filter.kind=lc"};
+        static const char *const pid[] = {"speed control.mode=pid", "speed control.kd_Hz_s_per_rad=0.05"};
+        static const char *const bare[] = {"current limit.enabled=off", "output filter.kind=none"};
+        test_jacobian("averaged, first-order filter, current limit", 0, NULL);
+        test_jacobian("svpwm, first-order filter", 1, svpwm);
+        test_jacobian("svpwm, no filter", 2, svpwm_none);
+        test_jacobian("svpwm, LC filter", 2, svpwm_lc);
+        test_jacobian("averaged, LC filter", 1, averaged_lc);
+        test_jacobian("PID speed loop", 2, pid);
+        test_jacobian("no filter, no limit", 2, bare);
+    }
     test_referred_vs_physical();
     test_energy_balance();
     test_determinism();
