@@ -73,21 +73,24 @@ static double smoothstep(double x)
     return x * x * (3.0 - 2.0 * x);
 }
 
-void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w_feed,
-                             const double *theta_cut, double *torque, int *engaged)
+void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w,
+                             const double *w_feed, const double *theta_cut, double *torque, int *engaged)
 {
     int n_engaged = 0;
-    double feed_mm[CD_MAX_HEADS];
+    double feed_mm[CD_MAX_HEADS], moving[CD_MAX_HEADS];
     for (int h = 0; h < cl->n_heads; h++) {
         double n_rev = w_feed[h] / CD_TWO_PI;
         torque[h] = 0.0;
+        /* picks cut only while the head turns into the rock: a stalled head is held, not
+         * driven backwards (C1 fade over stall_speed) */
+        moving[h] = smoothstep(w[h] / cl->stall_speed_rad_s);
         /* feed per revolution and line, before dividing by m; a head that has (nearly)
-         * stopped takes no new chip rather than an infinite one */
-        feed_mm[h] = n_rev > 1e-3 ? 1000.0 * cl->slew_speed_m_s / n_rev : 0.0;
+         * stopped meets the rock with the whole reach of its picks, not an infinite chip */
+        feed_mm[h] = n_rev * 1e5 > cl->slew_speed_m_s ? 1000.0 * cl->slew_speed_m_s / n_rev : 1e8;
     }
     for (int i = 0; i < cl->n_picks; i++) {
         const cd_pick *pk = &cl->picks[i];
-        double pos, phi, w, h_mm;
+        double pos, phi, weight, h_mm;
         int64_t pass;
         if (!pk->in_layer || !isfinite(theta_cut[pk->head]))
             continue;
@@ -99,15 +102,15 @@ void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, con
         /* the face this pass meets was only there if the pass began after cutting started */
         if (CD_TWO_PI * (double)pass - pk->angle < theta_cut[pk->head])
             continue;
-        w = smoothstep(phi / pk->ramp_in) * smoothstep((pk->arc - phi) / pk->ramp_out);
-        if (w <= 0.0)
+        weight = moving[pk->head] * smoothstep(phi / pk->ramp_in) * smoothstep((pk->arc - phi) / pk->ramp_out);
+        if (weight <= 0.0)
             continue;
-        h_mm = feed_mm[pk->head] / (double)pk->per_line * sin(phi);
+        h_mm = fmin(feed_mm[pk->head] / (double)pk->per_line * sin(phi), cl->max_chip_mm);
         if (cl->cached_pass[i] != pass) {
             cl->cached_pass[i] = pass;
             cl->cached_factor[i] = cd_strength_factor(cl, i, pass);
         }
-        torque[pk->head] += w * cd_pick_force(cl, pk, h_mm, cl->cached_factor[i]) * pk->radius;
+        torque[pk->head] += weight * cd_pick_force(cl, pk, h_mm, cl->cached_factor[i]) * pk->radius;
         n_engaged++;
     }
     if (engaged)
@@ -217,6 +220,8 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
     memset(cl, 0, sizeof *cl);
     cl->k_type = cl->k_geometry = cl->k_angle = 1.0;
     cl->feed_filter_s = 0.2;
+    cl->max_chip_mm = 80.0;
+    cl->stall_speed_rad_s = 0.2;
     if (read_heads(cl, p, err, errlen) != 0 ||
         cd_params_get_double_req(p, "rock", "rc", CD_PARAM_POSITIVE, &cl->rc_MPa, err, errlen) != 0 ||
         cd_params_get_double_req(p, "cutting", "contact_strength_per_rc", CD_PARAM_POSITIVE, &cl->contact_strength_per_rc, err, errlen) != 0 ||
@@ -230,6 +235,8 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
         cd_params_get_double_req(p, "cutting", "slew_speed_m_s", CD_PARAM_NONNEGATIVE, &cl->slew_speed_m_s, err, errlen) != 0 ||
         cd_params_get_double_req(p, "cutting", "start_s", CD_PARAM_NONNEGATIVE, &cl->start_s, err, errlen) != 0 ||
         cd_params_get_double(p, "cutting", "feed_filter_s", CD_PARAM_POSITIVE, &cl->feed_filter_s, err, errlen) < 0 ||
+        cd_params_get_double(p, "cutting", "max_chip_mm", CD_PARAM_POSITIVE, &cl->max_chip_mm, err, errlen) < 0 ||
+        cd_params_get_double(p, "cutting", "stall_speed_rad_s", CD_PARAM_POSITIVE, &cl->stall_speed_rad_s, err, errlen) < 0 ||
         cd_params_get_double(p, "cutting", "strength_cv", CD_PARAM_NONNEGATIVE, &cl->strength_cv, err, errlen) < 0 ||
         cd_params_get_double(p, "cutting", "seed", CD_PARAM_NONNEGATIVE, &seed, err, errlen) < 0 ||
         cd_params_get_double(p, "cutting", "entry_ramp_deg", CD_PARAM_POSITIVE, &ramp_in_deg, err, errlen) < 0 ||

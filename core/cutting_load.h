@@ -13,6 +13,10 @@
  * - The feed per pick uses the head speed low-pass filtered over feed_filter_s, since the chip
  *   a pick takes was left by the previous pick on its line, not by the instantaneous speed
  *   (the instantaneous speed would feed back as unphysical negative damping).
+ * - The chip is capped at max_chip_mm, the reach of a pick out of its holder: a head slowed
+ *   to a near stall under a boom that keeps slewing would otherwise meet an unbounded chip.
+ *   Below stall_speed_rad_s the forces fade out (C1): a stalled head is held by the rock, the
+ *   rock does not drive it backwards.
  * The rock strength of each pass of each pick is scattered by a log-normal factor drawn from
  * a counter-based generator keyed by (seed, pick, pass): reproducible whatever the order in
  * which the solver evaluates the load.
@@ -51,6 +55,8 @@ typedef struct cd_cutting_load {
     double web_m, layer_height_m, layer_start_mm, slew_speed_m_s;
     double start_s;        /* cutting starts */
     double feed_filter_s;  /* time constant of the head speed seen by the feed */
+    double max_chip_mm;    /* a pick cannot cut deeper than it reaches out of its holder */
+    double stall_speed_rad_s; /* below this head speed the pick forces fade out (stall) */
     double strength_cv;    /* coefficient of variation of the per-pass strength */
     double strength_sigma; /* log-normal sigma from strength_cv */
     uint64_t seed;
@@ -74,10 +80,10 @@ double cd_pick_force(const cd_cutting_load *cl, const cd_pick *pk, double h_mm, 
 double cd_strength_factor(const cd_cutting_load *cl, int pick, int64_t pass);
 
 /* Head load torques M_c (N m, opposing rotation) for head angles theta[] (rad, unwrapped),
- * feed speeds w_feed[] (rad/s) and the head angles at which cutting began theta_cut[]
+ * head speeds w[] and feed speeds w_feed[] (rad/s) and the head angles at which cutting began theta_cut[]
  * (a pass only cuts when it enters the arc after that). engaged (may be NULL) receives the
  * number of cutting picks. */
-void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w_feed,
-                             const double *theta_cut, double *torque, int *engaged);
+void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w,
+                             const double *w_feed, const double *theta_cut, double *torque, int *engaged);
 
 #endif

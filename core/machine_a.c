@@ -261,7 +261,7 @@ static void head_loads(const cd_machine_a *m, double t, const double *y, double 
         head_motion(m, y, h, &theta[h], &w[h]);
         w_feed[h] = y[m->off_feed + h];
     }
-    cd_cutting_load_torques(&m->load, theta, w_feed, m->theta_cut, torque, engaged);
+    cd_cutting_load_torques(&m->load, theta, w, w_feed, m->theta_cut, torque, engaged);
     if (t >= m->step.start_s && t < m->step.end_s)
         for (int h = 0; h < m->load.n_heads; h++)
             torque[h] += m->step.torque_Nm / m->load.n_heads;
