@@ -9,16 +9,18 @@ static int load_pid(cd_drive_control *c, cd_params *p, double f_ref, double f_ra
 {
     static const char *const sec = "speed control";
     static const char *const modes[] = {"open_loop", "pid", NULL};
+    static const char *const feedbacks[] = {"head", "motor", NULL};
     double w_rated = head_speed_default_at_rated;
-    int mode = 0;
-    c->kp = 2.0;           /* Hz per rad/s: a 1 % (0.09 rad/s) head-speed error asks 0.2 Hz */
-    c->ki = 10.0;          /* integral time kp / ki = 0.2 s, slower than the drivetrain modes */
+    int mode = 0, feedback = 1;
+    c->kp = 5.0;           /* Hz per rad/s: a 1 % (0.09 rad/s) head-speed error asks 0.46 Hz */
+    c->ki = 25.0;          /* integral time kp / ki = 0.2 s, slower than the drivetrain modes */
     c->kd = 0.0;
     c->t_derivative = 0.02;
     c->out_min = -5.0;
     c->out_max = 5.0;
     c->t_track = -1.0;
     if (cd_params_get_choice(p, sec, "mode", modes, &mode, err, errlen) < 0 ||
+        cd_params_get_choice(p, sec, "feedback", feedbacks, &feedback, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "kp_Hz_per_rad_s", CD_PARAM_NONNEGATIVE, &c->kp, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "ki_Hz_per_rad", CD_PARAM_NONNEGATIVE, &c->ki, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "kd_Hz_s_per_rad", CD_PARAM_NONNEGATIVE, &c->kd, err, errlen) < 0 ||
@@ -29,6 +31,7 @@ static int load_pid(cd_drive_control *c, cd_params *p, double f_ref, double f_ra
         cd_params_get_double(p, sec, "head_speed_at_rated_frequency_rad_s", CD_PARAM_POSITIVE, &w_rated, err, errlen) < 0)
         return -1;
     c->pid_on = mode == 1;
+    c->motor_feedback = feedback == 1;
     c->head_speed_set = w_rated * f_ref / f_rated;
     if (!(c->out_min < 0.0 && c->out_max > 0.0)) {
         cd_params_error(p, sec, c->out_min < 0.0 ? "output_max_Hz" : "output_min_Hz", err, errlen,
@@ -45,7 +48,7 @@ static int load_pid(cd_drive_control *c, cd_params *p, double f_ref, double f_ra
         cd_params_error(p, sec, "kp_Hz_per_rad_s", err, errlen, "mode = pid needs kp or ki above zero (both are 0)");
         return -1;
     }
-    if (c->pid_on && (c->kp > 1e3 || c->ki > 1e5 || c->kd > 1e2)) {
+    if (c->kp > 1e3 || c->ki > 1e5 || c->kd > 1e2) {
         cd_params_error(p, sec, c->kp > 1e3 ? "kp_Hz_per_rad_s" : c->ki > 1e5 ? "ki_Hz_per_rad" : "kd_Hz_s_per_rad", err, errlen,
                         "gain beyond any stable speed loop (kp <= 1e3, ki <= 1e5, kd <= 1e2): check the units "
                         "(Hz of inverter frequency per rad/s of head speed)");

@@ -3,7 +3,10 @@
  * Output frequency f = clamp(f_ramp(t) + df_pid - df_limit, f_min, f_max), where
  *  - df_pid is the PID speed controller's correction ([speed control] mode = pid; open loop,
  *    df_pid = 0, is the default). Error e = w_set(t) - w_head, with w_set following the ramp:
- *    w_set(t) = head_speed_set * f_ramp(t) / f_ref. df = kp e + ki x_i + kd (e - x_d) / t_d,
+ *    w_set(t) = head_speed_set * f_ramp(t) / f_ref. feedback = motor (default) measures the
+ *    motor's speed scaled by the gear ratio, as a drive's encoder does: collocated with the
+ *    torque the loop sets, so the drivetrain's torsional modes do not enter the loop;
+ *    feedback = head measures the heads' mean speed. df = kp e + ki x_i + kd (e - x_d) / t_d,
  *    saturated to [output_min_Hz, output_max_Hz]; x_d' = (e - x_d) / t_d is the filtered error
  *    (derivative on a first-order lag), x_i' = e + (df_sat - df) / (ki t_track) is the integral
  *    with back-calculation anti-windup: while the output is saturated the integral is pulled
@@ -24,6 +27,7 @@
 
 typedef struct cd_drive_control {
     int pid_on;
+    int motor_feedback;        /* 1: the loop measures the motor speed (scaled to the head), 0: the head's */
     double kp, ki, kd;         /* Hz per rad/s of head speed (ki per rad, kd per rad/s^2) */
     double t_derivative;       /* s */
     double out_min, out_max;   /* Hz */

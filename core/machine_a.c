@@ -114,13 +114,11 @@ static int load_step(cd_load_step *st, cd_params *p, char *err, size_t errlen)
     return 0;
 }
 
-/* Head speed at the motor's rated speed: the speed loop's default set value at f_rated. */
-static double rated_head_speed(const cd_machine_a *m)
+/* Rigid-body head speed per input state speed (physical ratio n, or referred to_physical 1/n). */
+static double head_per_input(const cd_machine_a *m)
 {
     int in = m->dt.input_dof, k = m->head_dof[0];
-    /* rigid-body w_head / w_rotor, in physical (ratio n) or referred (to_physical 1/n) form */
-    double ratio = (m->dt.to_physical[k] / m->dt.ratio[k]) / (m->dt.to_physical[in] / m->dt.ratio[in]);
-    return m->motor.rated_speed_rad_s * ratio;
+    return (m->dt.to_physical[k] / m->dt.ratio[k]) / (m->dt.to_physical[in] / m->dt.ratio[in]) * m->dt.to_physical[in];
 }
 
 static int build_parts(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
@@ -160,7 +158,10 @@ static int build_parts(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
         }
         m->theta_cut[h] = NAN;
     }
-    return cd_drive_control_load(&m->control, p, m->inv.f_ref, m->inv.f_rated, rated_head_speed(m),
+    m->head_per_rotor = head_per_input(m);
+    /* default set head speed at f_rated: the head at the motor's rated speed */
+    return cd_drive_control_load(&m->control, p, m->inv.f_ref, m->inv.f_rated,
+                                 m->motor.rated_speed_rad_s * m->head_per_rotor / m->dt.to_physical[m->dt.input_dof],
                                  m->motor.rated_current_A, m->inv.ramp_rate, err, errlen);
 }
 
@@ -279,7 +280,9 @@ static void drive_frequency(const cd_machine_a *m, double t, const double *y, ma
     pt->w_head = w;
     pt->f_ramp = cd_inverter_ramp_frequency(&m->inv, t);
     pt->w_set = m->control.head_speed_set * pt->f_ramp / m->inv.f_ref;
-    pt->e = pt->w_set - w;
+    /* the loop sees the head speed, or the motor's speed scaled by the gear ratio (what a
+     * drive's encoder measures: collocated with the torque it sets) */
+    pt->e = pt->w_set - (m->control.motor_feedback ? m->head_per_rotor * y[m->dt.n_dof + m->dt.input_dof] : w);
     pt->f_unlimited = pt->f_ramp + cd_drive_control_pid(&m->control, xc, pt->e);
     pt->f = fmin(m->inv.f_max, fmax(m->inv.f_min, pt->f_unlimited - cd_drive_control_reduction(&m->control, xc)));
     pt->u = cd_inverter_voltage(&m->inv, pt->f);
@@ -435,6 +438,8 @@ static int control_columns(const cd_machine_a *m, double t, const double *y, con
     for (int j = m->off_control; j < m->off_control + m->control.n_states; j++)
         if (difference_column(m, t, y, ydot, j, jac, ld) != 0)
             return 1;
+    if (m->control.pid_on && m->control.motor_feedback)
+        return difference_column(m, t, y, ydot, m->dt.n_dof + m->dt.input_dof, jac, ld);
     for (int h = 0; m->control.pid_on && h < m->load.n_heads; h++)
         if (difference_column(m, t, y, ydot, m->dt.n_dof + m->head_dof[h], jac, ld) != 0)
             return 1;
@@ -586,20 +591,19 @@ static void to_phases(const machine_point *pt, const double *dq, double *abc)
     abc[2] = -0.5 * a - 0.5 * sqrt(3.0) * b;
 }
 
-static void exact_powers(const machine_point *pt, double *p)
+static void exact_powers(const cd_machine_a *m, const double *y, const machine_point *pt, double *p)
 {
+    int n = m->dt.n_dof, in = m->dt.input_dof;
     p[CD_POWER_ELECTRICAL] = pt->mo.power;
     p[CD_POWER_INVERTER] = 1.5 * (pt->u_inv[0] * pt->i_inv[0] + pt->u_inv[1] * pt->i_inv[1]);
+    p[CD_POWER_COPPER] = cd_motor_copper_losses(&m->motor, y + m->off_motor);
+    p[CD_POWER_AIRGAP] = pt->mo.torque * m->dt.to_physical[in] * y[n + in];
 }
 
 /* Power flows at an evaluated point, and the spring energy. */
 static void point_powers(cd_machine_a *m, const double *y, const machine_point *pt, double *p, double *spring)
 {
-    int n = m->dt.n_dof, in = m->dt.input_dof;
-    double w_rotor = m->dt.to_physical[in] * y[n + in];
-    exact_powers(pt, p);
-    p[CD_POWER_COPPER] = cd_motor_copper_losses(&m->motor, y + m->off_motor);
-    p[CD_POWER_AIRGAP] = pt->mo.torque * w_rotor;
+    exact_powers(m, y, pt, p);
     p[CD_POWER_HEADS] = 0.0;
     for (int h = 0; h < m->load.n_heads; h++) {
         double th, w;
@@ -616,7 +620,7 @@ int cd_machine_a_exact_powers(double t, const double *y, double *p, void *self)
     const cd_machine_a *m = self;
     machine_point pt;
     evaluate(m, t, y, NULL, &pt, 0);
-    exact_powers(&pt, p);
+    exact_powers(m, y, &pt, p);
     return 0;
 }
 

@@ -55,15 +55,18 @@ typedef enum {
     CD_SIG_N_FIXED
 } cd_signal_id;
 
-/* Power flows of the energy bookkeeping. The first CD_N_EXACT_POWERS are integrated exactly
- * during a run (cd_machine_a_exact_powers is the solver's quadrature): in the switching mode
- * they are pulse trains that no output grid can sample. The others are smooth and integrated
- * on the output grid. */
+/* Power flows of the energy bookkeeping. The electrical ones, CD_N_EXACT_POWERS of them, are
+ * integrated exactly during a run (cd_machine_a_exact_powers is the solver's quadrature): in the
+ * switching mode they carry the carrier's ripple, which no output grid can sample. The
+ * mechanical ones are smooth (the rotor's inertia filters the ripple) and are integrated on the
+ * output grid. */
 enum {
     CD_POWER_ELECTRICAL, /* motor terminals, sum u i */
     CD_POWER_INVERTER,   /* inverter output */
+    CD_POWER_COPPER,     /* motor resistive losses */
+    CD_POWER_AIRGAP,     /* Me x rotor speed */
     CD_N_EXACT_POWERS,
-    CD_POWER_COPPER = CD_N_EXACT_POWERS, CD_POWER_AIRGAP, CD_POWER_HEADS, CD_POWER_DAMPING,
+    CD_POWER_HEADS = CD_N_EXACT_POWERS, CD_POWER_DAMPING,
     CD_N_POWERS
 };
 
@@ -93,6 +96,7 @@ typedef struct cd_machine_a {
     int shaft_element;            /* element whose torque is "motor shaft torque" */
     int head_dof[CD_MAX_HEADS];
     int n_states, off_motor, off_feed, off_angle, off_filter, off_control, n_signals;
+    double head_per_rotor;        /* rigid-body head speed per input speed state */
     int switching;                /* inv.mode == svpwm */
     int analytic_filter;          /* switching first-order filter: exact exponential, no states */
     int restart_on_edge;          /* the right-hand side jumps at a switching edge */

@@ -110,9 +110,8 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
 {
     double rms = rms_current(m, sig);
     double phase = fmax(fabs(sig[CD_SIG_IA]), fmax(fabs(sig[CD_SIG_IB]), fabs(sig[CD_SIG_IC])));
-    static const int smooth_power[CD_N_POWERS] = {[CD_POWER_COPPER] = CD_SIG_COPPER_LOSSES,
-        [CD_POWER_AIRGAP] = CD_SIG_AIRGAP_POWER, [CD_POWER_HEADS] = CD_SIG_HEAD_POWER,
-        [CD_POWER_DAMPING] = CD_SIG_DAMPING_POWER};
+    static const int smooth_power[CD_N_POWERS] = {[CD_POWER_HEADS] = CD_SIG_HEAD_POWER,
+                                                  [CD_POWER_DAMPING] = CD_SIG_DAMPING_POWER};
     memcpy(m->energy, energy, CD_N_EXACT_POWERS * sizeof(double));
     for (int e = CD_N_EXACT_POWERS; e < CD_N_POWERS; e++) { /* trapezoidal on the output grid */
         double p = sig[smooth_power[e]];

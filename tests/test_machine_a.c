@@ -14,22 +14,6 @@
 #include "params.h"
 #include "testkit.h"
 
-static cd_case *load(const char *path, int n, const char *const *over)
-{
-    char err[1024];
-    cd_case *c = cd_case_load(path, n, over, err, sizeof err);
-    TK_CHECK(c != NULL, "load %s: %s", path, err);
-    return c;
-}
-
-static int run(cd_case *c, cd_summary *s)
-{
-    char err[1024];
-    cd_status st = cd_case_run(c, NULL, s, err, sizeof err);
-    TK_CHECK(st == CD_OK, "run: %s", err);
-    return st == CD_OK;
-}
-
 /* The analytic Jacobian against central differences, for one inverter / filter / control
  * configuration (overrides as for --set). */
 static void test_jacobian(const char *what, int n_over, const char *const *over)
@@ -118,9 +102,9 @@ static void test_referred_vs_physical(void)
 {
     const char *over_p[] = {"run.duration_s=3.5"};
     const char *over_r[] = {"run.duration_s=3.5", "drivetrain.coordinates=referred"};
-    cd_case *a = load("data/r130/cutting.ini", 1, over_p), *b = load("data/r130/cutting.ini", 2, over_r);
+    cd_case *a = tk_load_case("data/r130/cutting.ini", 1, over_p), *b = tk_load_case("data/r130/cutting.ini", 2, over_r);
     cd_summary sa, sb;
-    if (a && b && run(a, &sa) && run(b, &sb)) {
+    if (a && b && tk_run_case(a, NULL, &sa) && tk_run_case(b, NULL, &sb)) {
         /* each form is integrated to rtol 1e-5: they agree to a few times that */
         TK_CLOSE(sb.mean_rotor_speed_rad_s, sa.mean_rotor_speed_rad_s, 3e-5, 0, "referred: mean rotor speed");
         TK_CLOSE(sb.mean_head_speed_rad_s, sa.mean_head_speed_rad_s, 3e-5, 0, "referred: mean head speed");
@@ -137,9 +121,9 @@ static void test_energy_balance(void)
 {
     const char *over[] = {"run.duration_s=3.5", "run.sample_interval_s=2e-5", "solver.rtol=1e-7",
                           "solver.atol_twist=1e-9", "solver.atol_flux=1e-8", "solver.atol_speed=1e-8"};
-    cd_case *c = load("data/r130/cutting.ini", 6, over);
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 6, over);
     cd_summary s;
-    if (c && run(c, &s)) {
+    if (c && tk_run_case(c, NULL, &s)) {
         double el_out = s.energy_copper_J + s.delta_magnetic_J + s.energy_airgap_J;
         double mech_out = s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J;
         printf("  electrical in %.1f J = copper %.1f + magnetic %.1f + air gap %.1f\n", s.energy_electrical_J,
@@ -156,9 +140,9 @@ static void test_energy_balance(void)
 static void test_determinism(void)
 {
     const char *over[] = {"run.duration_s=3.0"};
-    cd_case *c = load("data/r130/cutting.ini", 1, over);
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 1, over);
     cd_summary s1, s2;
-    if (c && run(c, &s1) && run(c, &s2)) {
+    if (c && tk_run_case(c, NULL, &s1) && tk_run_case(c, NULL, &s2)) {
         TK_CHECK(memcmp(&s1.mean_motor_torque_Nm, &s2.mean_motor_torque_Nm,
                         (size_t)((char *)&s1.energy_electrical_J - (char *)&s1.mean_motor_torque_Nm)) == 0,
                  "a case run twice gives bit-identical figures");
@@ -175,8 +159,8 @@ static void test_thread_determinism(void)
     const char *over[] = {"run.duration_s=3.0"};
     cd_summary serial, par[N_CASES];
     int ok[N_CASES];
-    cd_case *c = load("data/r130/cutting.ini", 1, over);
-    if (!c || !run(c, &serial)) {
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 1, over);
+    if (!c || !tk_run_case(c, NULL, &serial)) {
         cd_case_destroy(c);
         return;
     }
@@ -203,12 +187,12 @@ static void test_thread_determinism(void)
  * the averaged inverter does not have). */
 static void test_targets(void)
 {
-    cd_case *c = load("data/r130/cutting.ini", 0, NULL), *st = load("data/r130/startup.ini", 0, NULL);
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 0, NULL), *st = tk_load_case("data/r130/startup.ini", 0, NULL);
     cd_summary s, u;
     cd_probe probes[2] = {{CD_SIG_MOTOR_TORQUE, CD_STAT_MAX, 0.0, 0.3, 0.0}, {CD_SIG_MOTOR_TORQUE, CD_STAT_MEAN, 0.75, 0.85, 0.0}};
     cd_run_options opt = {NULL, NULL, 1, probes, 2};
     char err[1024];
-    if (c && run(c, &s)) {
+    if (c && tk_run_case(c, NULL, &s)) {
         TK_CLOSE(s.mean_head_speed_rad_s, 9.24, 0.10, 0, "head speed (rad/s)");
         TK_CLOSE(s.mean_motor_torque_Nm, 468, 0.10, 0, "mean motor torque (N m)");
         TK_CLOSE(s.peak_motor_torque_Nm, 1635, 0.20, 0, "peak motor torque (N m)");

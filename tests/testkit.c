@@ -1,6 +1,8 @@
 /* testkit: shared assertion helpers (see testkit.h). */
 #include "testkit.h"
 
+#include "cutdrive.h"
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -66,4 +68,20 @@ int tk_run(const char *cmd, char *buf, size_t buflen)
     if (status == -1)
         return -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+cd_case *tk_load_case(const char *path, int n_overrides, const char *const *overrides)
+{
+    char err[1024];
+    cd_case *c = cd_case_load(path, n_overrides, overrides, err, sizeof err);
+    TK_CHECK(c != NULL, "load %s: %s", path, err);
+    return c;
+}
+
+int tk_run_case(cd_case *c, const cd_run_options *opt, cd_summary *s)
+{
+    char err[1024];
+    cd_status st = cd_case_run(c, opt, s, err, sizeof err);
+    TK_CHECK(st == CD_OK, "run: %s", err);
+    return st == CD_OK;
 }

@@ -14,6 +14,14 @@ int tk_finish(void);
 /* Runs a shell command, captures stdout+stderr into buf (truncated), returns exit status. */
 int tk_run(const char *cmd, char *buf, size_t buflen);
 
+/* A case loaded through the public API (a failed load is a failed check; NULL returned). */
+struct cd_case;
+struct cd_case *tk_load_case(const char *path, int n_overrides, const char *const *overrides);
+/* Runs c with options opt (may be NULL) into *s; 1 when it ran ok (else a failed check). */
+struct cd_summary;
+struct cd_run_options;
+int tk_run_case(struct cd_case *c, const struct cd_run_options *opt, struct cd_summary *s);
+
 #define TK_CHECK(cond, ...) tk_check((cond) ? 1 : 0, __FILE__, __LINE__, __VA_ARGS__)
 #define TK_CLOSE(act, exp, rel, abs_, what) tk_close((act), (exp), (rel), (abs_), (what), __FILE__, __LINE__)
 

@@ -1,0 +1,253 @@
+/* test_inverter: machine A's inverter and its control through the public API — the averaged and
+ * switching (SVPWM) modes agree on cycle means, the switching traces show pulses and ripple,
+ * the PID loop restores the head speed after a load step, the current limit lowers the
+ * frequency and lets it recover, any f_ref in range runs (25 Hz, 60 Hz with field weakening),
+ * and bad inverter or controller inputs are refused with the key named. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cutdrive.h"
+#include "machine_a.h"
+#include "testkit.h"
+
+/* Runs path with overrides and the given probes; 1 when it ran. */
+static int run_probed(const char *path, int n, const char *const *over, cd_probe *probes, int n_probes,
+                      const char *trace, cd_summary *s)
+{
+    cd_case *c = tk_load_case(path, n, over);
+    cd_run_options opt = {trace, trace ? "inverter_ua,ua,ia,current_amplitude" : NULL, 1, probes, n_probes};
+    int ok = c && tk_run_case(c, &opt, s);
+    cd_case_destroy(c);
+    return ok;
+}
+
+static double relative_difference(double a, double b) { return fabs(a - b) / fabs(b); }
+
+/* The two inverter modes over 2 s of [A]'s reference cut: the same cycle means within 2 %. */
+static void test_modes_agree(void)
+{
+    static const char *const averaged[] = {"run.duration_s=4.5"};
+    static const char *const svpwm[] = {"run.duration_s=4.5", "inverter.mode=svpwm"};
+    cd_summary a, s;
+    if (!run_probed("data/r130/cutting.ini", 1, averaged, NULL, 0, NULL, &a) ||
+        !run_probed("data/r130/cutting.ini", 2, svpwm, NULL, 0, NULL, &s))
+        return;
+    printf("  averaged: torque %.2f N m, RMS current %.2f A, electrical power %.0f W; svpwm: %.2f, %.2f, %.0f\n",
+           a.mean_motor_torque_Nm, a.mean_rms_current_A, a.mean_electrical_power_W, s.mean_motor_torque_Nm,
+           s.mean_rms_current_A, s.mean_electrical_power_W);
+    TK_CHECK(relative_difference(s.mean_motor_torque_Nm, a.mean_motor_torque_Nm) <= 0.02,
+             "mean motor torque: svpwm %.2f vs averaged %.2f N m (<= 2 %%)", s.mean_motor_torque_Nm, a.mean_motor_torque_Nm);
+    TK_CHECK(relative_difference(s.mean_rms_current_A, a.mean_rms_current_A) <= 0.02,
+             "mean RMS current: svpwm %.2f vs averaged %.2f A (<= 2 %%)", s.mean_rms_current_A, a.mean_rms_current_A);
+    TK_CHECK(relative_difference(s.mean_electrical_power_W, a.mean_electrical_power_W) <= 0.02,
+             "mean electrical power: svpwm %.0f vs averaged %.0f W (<= 2 %%)", s.mean_electrical_power_W, a.mean_electrical_power_W);
+    /* the switching model carries the pulse losses: a little more power, never less */
+    TK_CHECK(s.mean_electrical_power_W > a.mean_electrical_power_W, "PWM ripple adds losses");
+    /* electrical energy: terminal = copper + air gap + stored, whatever the inverter */
+    TK_CLOSE(s.energy_electrical_J, s.energy_copper_J + s.energy_airgap_J + s.delta_magnetic_J, 5e-4, 0,
+             "svpwm: electrical energy balance (J)");
+    TK_CLOSE(s.energy_airgap_J, s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J, 2e-3, 0,
+             "svpwm: mechanical energy balance (J)");
+}
+
+/* Idle at 50 Hz: the inverter's phase voltage only takes the five levels of a two-level
+ * inverter on a star load, and the switching current ripples where the averaged one is flat. */
+static void test_switching_waveforms(void)
+{
+    static const char *const svpwm[] = {"inverter.mode=svpwm", "run.duration_s=2.3"};
+    static const char *const averaged[] = {"run.duration_s=2.3"};
+    const char *path = "build_test_svpwm_trace.csv";
+    cd_probe ps[1] = {{CD_SIG_CURRENT_AMPLITUDE, CD_STAT_AMPLITUDE, 2.1, 2.3, 0.0}};
+    cd_probe pa[1] = {{CD_SIG_CURRENT_AMPLITUDE, CD_STAT_AMPLITUDE, 2.1, 2.3, 0.0}};
+    cd_summary s, a;
+    if (!run_probed("data/r130/startup.ini", 2, svpwm, ps, 1, path, &s) ||
+        !run_probed("data/r130/startup.ini", 1, averaged, pa, 1, NULL, &a))
+        return;
+    printf("  idle current envelope ripple: svpwm %.2f A, averaged %.4f A\n", ps[0].value, pa[0].value);
+    TK_CHECK(ps[0].value > 5.0 && pa[0].value < 0.5, "current ripple shows in the switching trace only");
+    {
+        FILE *f = fopen(path, "r");
+        char line[512];
+        long rows = 0, off_level = 0, smoothed = 0;
+        double udc = 710.0;
+        TK_CHECK(f != NULL, "trace written");
+        if (!f)
+            return;
+        if (!fgets(line, sizeof line, f)) /* header */
+            line[0] = '\0';
+        while (fgets(line, sizeof line, f)) {
+            double t, u_inv, u_motor, ia, amp;
+            if (sscanf(line, "%lf,%lf,%lf,%lf,%lf", &t, &u_inv, &u_motor, &ia, &amp) != 5)
+                continue;
+            rows++;
+            {
+                double level = u_inv / (udc / 3.0); /* -2 .. 2 */
+                if (fabs(level - lround(level)) > 1e-6 || fabs(level) > 2.0 + 1e-6) /* the trace's 9 digits */
+                    off_level++;
+            }
+            if (fabs(u_motor - u_inv) > 1.0)
+                smoothed++;
+        }
+        fclose(f);
+        remove(path);
+        TK_CHECK(rows > 20000 && off_level == 0, "inverter phase voltage in {0, +-Udc/3, +-2Udc/3} (%ld of %ld samples off)", off_level, rows);
+        TK_CHECK(smoothed > rows / 2, "the output filter smooths the voltage the motor sees (%ld of %ld samples differ)", smoothed, rows);
+    }
+}
+
+/* A head-load step at 3 s: the PID loop brings the head back to its set speed, the open loop
+ * keeps the speed it lost to the motor's slip. */
+static void test_speed_loop(void)
+{
+    static const char *const open_loop[] = {"speed control.mode=open_loop"};
+    cd_probe pc[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.5, 3.0, 0.0}, {CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.5, 6.0, 0.0}};
+    cd_probe po[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.5, 3.0, 0.0}, {CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.5, 6.0, 0.0}};
+    cd_summary s;
+    if (!run_probed("data/r130/speed_loop_step.ini", 0, NULL, pc, 2, NULL, &s) ||
+        !run_probed("data/r130/speed_loop_step.ini", 1, open_loop, po, 2, NULL, &s))
+        return;
+    printf("  head speed before / 2.5 s after the step: pid %.4f / %.4f, open loop %.4f / %.4f rad/s\n", pc[0].value,
+           pc[1].value, po[0].value, po[1].value);
+    TK_CLOSE(pc[1].value, 9.24, 5e-4, 0, "closed loop: head speed back at its set value after the step (rad/s)");
+    TK_CLOSE(pc[0].value, 9.24, 5e-4, 0, "closed loop: head speed at its set value before the step (rad/s)");
+    TK_CHECK(po[0].value - po[1].value > 0.005 * po[0].value, "open loop: the step costs more than 0.5 %% of head speed");
+}
+
+/* 30 kN m of extra head load from 3 to 4.5 s takes the current over the 376-A limit: the
+ * frequency falls while it lasts and climbs back to f_ref after it. */
+static void test_current_limit(void)
+{
+    static const char *const on[] = {"speed control.mode=open_loop", "load step.head_torque_Nm=30000", "load step.end_s=4.5"};
+    static const char *const off[] = {"speed control.mode=open_loop", "load step.head_torque_Nm=30000", "load step.end_s=4.5",
+                                      "current limit.enabled=off"};
+    cd_probe pl[3] = {{CD_SIG_FREQUENCY, CD_STAT_MIN, 3.0, 4.5, 0.0}, {CD_SIG_FREQUENCY, CD_STAT_MEAN, 5.5, 6.0, 0.0},
+                      {CD_SIG_LIMIT_CURRENT, CD_STAT_MAX, 3.5, 4.5, 0.0}};
+    cd_probe pn[2] = {{CD_SIG_FREQUENCY, CD_STAT_MIN, 3.0, 4.5, 0.0}, {CD_SIG_LIMIT_CURRENT, CD_STAT_MAX, 3.5, 4.5, 0.0}};
+    cd_summary s, n;
+    if (!run_probed("data/r130/speed_loop_step.ini", 3, on, pl, 3, NULL, &s) ||
+        !run_probed("data/r130/speed_loop_step.ini", 4, off, pn, 2, NULL, &n))
+        return;
+    printf("  overload: limit on f_min %.2f Hz, current %.1f A, f after %.3f Hz; limit off f_min %.2f Hz, current %.1f A\n",
+           pl[0].value, pl[2].value, pl[1].value, pn[0].value, pn[1].value);
+    TK_CHECK(pn[1].value > 376.0 && pn[0].value == 50.0, "without the limit the overload runs at 50 Hz above 376 A");
+    TK_CHECK(pl[0].value < 46.0, "with the limit the frequency falls under the overload (to %.2f Hz)", pl[0].value);
+    /* (the head load here does not fall with speed, so a lower frequency does not relieve the
+     * current: stall prevention trades speed, not current) */
+    TK_CLOSE(pl[1].value, 50.0, 0, 1e-6, "the frequency recovers to f_ref after the overload (Hz)");
+    TK_CHECK(s.mean_inverter_frequency_Hz < n.mean_inverter_frequency_Hz, "the summary's mean inverter frequency shows the reduction");
+}
+
+/* Any set frequency: start-up to 25 Hz is shorter and reaches half the head speed; 60 Hz runs
+ * faster at the rated voltage (field weakening). */
+static void test_set_frequencies(void)
+{
+    static const char *const f60[] = {"inverter.f_ref=60"};
+    cd_probe p50[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_UA, CD_STAT_ABSMAX, 0.0, 2.5, 0.0}};
+    cd_probe p25[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_FREQUENCY, CD_STAT_MEAN, 2.0, 2.5, 0.0}};
+    cd_probe p60[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_UA, CD_STAT_ABSMAX, 0.0, 2.5, 0.0}};
+    cd_summary s50, s25, s60;
+    if (!run_probed("data/r130/startup.ini", 0, NULL, p50, 2, NULL, &s50) ||
+        !run_probed("data/r130/startup_25Hz.ini", 0, NULL, p25, 2, NULL, &s25) ||
+        !run_probed("data/r130/startup.ini", 1, f60, p60, 2, NULL, &s60))
+        return;
+    printf("  start-up time 50 Hz %.3f s, 25 Hz %.3f s; idle head speed 25/50/60 Hz: %.4f %.4f %.4f rad/s\n",
+           s50.startup_time_s, s25.startup_time_s, p25[0].value, p50[0].value, p60[0].value);
+    TK_CHECK(s25.startup_time_s < 0.5 * s50.startup_time_s, "start-up to 25 Hz is shorter (TARGETS.md, qualitative)");
+    TK_CLOSE(p25[1].value, 25.0, 0, 1e-9, "25 Hz: the ramp ends at f_ref (Hz)");
+    TK_CLOSE(p25[0].value, 0.5 * p50[0].value, 2e-3, 0, "25 Hz: half the idle head speed (rad/s)");
+    TK_CLOSE(p60[0].value, 1.2 * p50[0].value, 3e-3, 0, "60 Hz: 1.2 times the idle head speed (rad/s)");
+    TK_CLOSE(p60[1].value, p50[1].value, 1e-3, 0, "60 Hz: phase voltage held at the rated peak (field weakening, V)");
+}
+
+/* [A]'s reference rock at half the head speed: the dynamic load rises (TARGETS.md); with the
+ * drive's current limit the overload is met by stall prevention, and the head is never driven
+ * backwards. */
+static void test_cutting_25Hz(void)
+{
+    static const char *const no_limit[] = {"current limit.enabled=off"};
+    cd_probe pw[1] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 6.0, 7.5, 0.0}};
+    cd_summary s50, s25, s25n;
+    if (!run_probed("data/r130/cutting.ini", 0, NULL, NULL, 0, NULL, &s50) ||
+        !run_probed("data/r130/cutting_25Hz.ini", 1, no_limit, NULL, 0, NULL, &s25n) ||
+        !run_probed("data/r130/cutting_25Hz.ini", 0, NULL, pw, 1, NULL, &s25))
+        return;
+    printf("  25 Hz cut without limit: head %.3f rad/s, torque amplitude %.0f N m (50 Hz: %.0f), speed amplitude %.1f rad/s "
+           "(50 Hz: %.1f), specific energy %.2f kWh/m3 (50 Hz: %.2f); with limit: mean frequency %.2f Hz\n",
+           s25n.mean_head_speed_rad_s, s25n.amplitude_motor_torque_Nm, s50.amplitude_motor_torque_Nm,
+           s25n.amplitude_rotor_speed_rad_s, s50.amplitude_rotor_speed_rad_s, s25n.specific_energy_kWh_m3,
+           s50.specific_energy_kWh_m3, s25.mean_inverter_frequency_Hz);
+    TK_CLOSE(s25n.mean_head_speed_rad_s, 0.5 * s50.mean_head_speed_rad_s, 0.05, 0, "25 Hz cut: about half the head speed (rad/s)");
+    TK_CHECK(s25n.amplitude_motor_torque_Nm > 1.5 * s50.amplitude_motor_torque_Nm &&
+                 s25n.amplitude_rotor_speed_rad_s > 2.0 * s50.amplitude_rotor_speed_rad_s,
+             "25 Hz cut: the dynamic load rises a lot (TARGETS.md, qualitative)");
+    TK_CHECK(s25.mean_inverter_frequency_Hz < 25.0, "25 Hz cut with the 376-A limit: stall prevention lowers the frequency");
+    /* stalled at f_min, the elastic drivetrain rings around the held head (the rotor swings
+     * through zero); before the pick forces faded at stall, the rock spun it back at -11 rad/s */
+    TK_CHECK(pw[0].value > -0.5, "a stalling head is held, not driven backwards (mean head speed %.4f rad/s)", pw[0].value);
+}
+
+/* Inputs that make no sense are refused at load time, the key named. */
+static void test_bad_inputs(void)
+{
+    static const struct { const char *set, *expect; } bad[] = {
+        {"inverter.pwm_frequency_Hz=0", "pwm_frequency_Hz"},
+        {"inverter.pwm_frequency_Hz=-2500", "pwm_frequency_Hz"},
+        {"inverter.pwm_frequency_Hz=50000", "pwm_frequency_Hz"},
+        {"inverter.u_dc_V=600", "DC link too low"},
+        {"inverter.mode=pwm", "mode"},
+        {"inverter.f_ref=150", "f_ref"},
+        {"inverter.f_start=2", "f_start"},
+        {"inverter.min_pulse_s=1e-4", "min_pulse_s"},
+        {"output filter.kind=rc", "kind"},
+        {"output filter.tau_s=0.5", "tau_s"},
+        {"output filter.tau_s=-1e-4", "tau_s"},
+        {"output filter.capacitance_F=1e-9", "capacitance_F"},
+        {"speed control.kp_Hz_per_rad_s=-1", "kp_Hz_per_rad_s"},
+        {"speed control.output_min_Hz=1", "output_min_Hz"},
+        {"speed control.kp_Hz_per_rad_s=1e6", "kp_Hz_per_rad_s"},
+        {"speed control.derivative_filter_s=0", "derivative_filter_s"},
+        {"speed control.feedback=shaft", "feedback"},
+        {"current limit.limit_A=20", "limit_A"},
+        {"current limit.gain_Hz_s=0", "gain_Hz_s"},
+        {"current limit.enabled=maybe", "enabled"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char err[1024] = "";
+        const char *over[2] = {bad[i].set, "output filter.kind=lc"};
+        /* the capacitance check belongs to the LC filter */
+        int n = strstr(bad[i].set, "capacitance") ? 2 : 1;
+        cd_case *c = cd_case_load("data/r130/cutting.ini", n, over, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, bad[i].expect) != NULL, "--set %s refused naming '%s': %s", bad[i].set,
+                 bad[i].expect, err);
+        cd_case_destroy(c);
+    }
+    {
+        static const char *const pid_zero[] = {"speed control.mode=pid", "speed control.kp_Hz_per_rad_s=0",
+                                               "speed control.ki_Hz_per_rad=0"};
+        char err[1024] = "";
+        cd_case *c = cd_case_load("data/r130/cutting.ini", 3, pid_zero, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, "needs kp or ki"), "a PID with no gain is refused: %s", err);
+        cd_case_destroy(c);
+    }
+    {
+        static const char *const step[] = {"load step.head_torque_Nm=1", "load step.start_s=3", "load step.end_s=2"};
+        char err[1024] = "";
+        cd_case *c = cd_case_load("data/r130/cutting.ini", 3, step, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, "end_s"), "a load step ending before it starts is refused: %s", err);
+        cd_case_destroy(c);
+    }
+}
+
+int main(void)
+{
+    test_bad_inputs();
+    test_set_frequencies();
+    test_speed_loop();
+    test_current_limit();
+    test_cutting_25Hz();
+    test_switching_waveforms();
+    test_modes_agree();
+    return tk_finish();
+}
