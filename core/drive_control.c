@@ -67,7 +67,7 @@ static int load_limit(cd_drive_control *c, cd_params *p, double rated_current, d
     int on = 1;
     c->i_limit = 2.0 * rated_current; /* a heavy-duty drive's short-time current */
     c->gain = 100.0;                  /* 10 % over the limit: 10 Hz/s */
-    c->t_filter = 0.02;               /* one 50-Hz period */
+    c->t_filter = 0.1;                /* five 50-Hz periods: switch-on transients and single pick impacts pass */
     c->recovery = ramp_rate;
     if (cd_params_get_choice(p, sec, "enabled", onoff, &on, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "limit_A", CD_PARAM_POSITIVE, &c->i_limit, err, errlen) < 0 ||

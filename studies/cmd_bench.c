@@ -63,6 +63,44 @@ static void report(const char *label, const cd_summary *s, const cd_summary *ref
            s->wall_s / base_wall, s->steps, s->rhs_evals, s->lin_setups, 100.0 * e, key);
 }
 
+/* The switching inverter: its cost per simulated second and its ratio to the averaged model
+ * (same case, same run of this program), per output filter, and how far its cycle means are
+ * from the averaged model's. */
+static void bench_switching(const char *path, int repeat, const cd_summary *averaged)
+{
+    static const struct { const char *label; const char *over[2]; int n; } variants[] = {
+        {"svpwm, first-order filter (default)", {"inverter.mode=svpwm"}, 1},
+        {"svpwm, no output filter", {"inverter.mode=svpwm", "output filter.kind=none"}, 2},
+        {"svpwm, LC filter", {"inverter.mode=svpwm", "output filter.kind=lc"}, 2},
+    };
+    static const char *const agree_keys[] = {"mean_motor_torque_Nm", "mean_rms_current_A", "mean_electrical_power_W"};
+    char err[1024];
+    double sim_s = averaged->t_end_s;
+    printf("switching inverter (%s, %.2f s simulated; best of %d runs, one thread)\n", path, sim_s, repeat);
+    printf("  %-36s %9s %12s %9s %8s   %s\n", "variant", "wall", "per sim. s", "vs avg.", "steps",
+           "cycle means vs averaged: torque, RMS current, el. power");
+    printf("  %-36s %7.1f ms %9.2f ms %8.2fx %8ld\n", "averaged (default settings)", 1e3 * averaged->wall_s,
+           1e3 * averaged->wall_s / sim_s, 1.0, averaged->steps);
+    for (size_t v = 0; v < sizeof variants / sizeof variants[0]; v++) {
+        cd_summary s;
+        if (time_case(path, variants[v].n, variants[v].over, repeat, &s, err, sizeof err) != 0) {
+            printf("  %-36s failed: %s\n", variants[v].label, err);
+            continue;
+        }
+        printf("  %-36s %7.0f ms %9.1f ms %8.1fx %8ld  ", variants[v].label, 1e3 * s.wall_s, 1e3 * s.wall_s / sim_s,
+               s.wall_s / averaged->wall_s, s.steps);
+        for (size_t k = 0; k < sizeof agree_keys / sizeof agree_keys[0]; k++) {
+            double a, b;
+            cd_summary_get(&s, agree_keys[k], &a);
+            cd_summary_get(averaged, agree_keys[k], &b);
+            printf(" %+6.2f %%", 100.0 * (a - b) / b);
+        }
+        printf("\n");
+        if (v == 0)
+            printf("  %-36s %7.2f s (target: at most 5 s on one core)\n", "  -> 5 s of cutting would take", 5.0 * s.wall_s / sim_s);
+    }
+}
+
 int cd_cmd_bench(int argc, char **argv)
 {
     const char *path = NULL;
@@ -116,5 +154,6 @@ int cd_cmd_bench(int argc, char **argv)
         }
         report(variants[v].label, &alt, &ref, base.wall_s);
     }
+    bench_switching(path, repeat < 3 ? repeat : 3, &base);
     return 0;
 }

@@ -132,7 +132,7 @@ static void test_current_limit(void)
     printf("  overload: limit on f_min %.2f Hz, current %.1f A, f after %.3f Hz; limit off f_min %.2f Hz, current %.1f A\n",
            pl[0].value, pl[2].value, pl[1].value, pn[0].value, pn[1].value);
     TK_CHECK(pn[1].value > 376.0 && pn[0].value == 50.0, "without the limit the overload runs at 50 Hz above 376 A");
-    TK_CHECK(pl[0].value < 46.0, "with the limit the frequency falls under the overload (to %.2f Hz)", pl[0].value);
+    TK_CHECK(pl[0].value < 48.0, "with the limit the frequency falls under the overload (to %.2f Hz)", pl[0].value);
     /* (the head load here does not fall with speed, so a lower frequency does not relieve the
      * current: stall prevention trades speed, not current) */
     TK_CLOSE(pl[1].value, 50.0, 0, 1e-6, "the frequency recovers to f_ref after the overload (Hz)");
