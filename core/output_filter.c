@@ -16,7 +16,7 @@ int cd_output_filter_load(cd_output_filter *f, cd_params *p, double pwm_hz, char
     static const char *const kinds[] = {"none", "first_order", "lc", NULL};
     static const char *const sec = "output filter";
     int kind = CD_FILTER_FIRST_ORDER;
-    f->tau_s = 1e-4; /* corner 1.6 kHz: below any usual carrier, 2 degrees of lag at 50 Hz */
+    f->tau_s = 3e-4; /* corner 530 Hz: well below any usual carrier, 5 degrees of lag at 50 Hz */
     /* a sine filter of a 200-A drive: 1 kHz resonance, damped by r_c */
     f->l_H = 5e-4;
     f->r_l = 0.01;

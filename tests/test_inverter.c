@@ -25,14 +25,13 @@ static int run_probed(const char *path, int n, const char *const *over, cd_probe
 
 static double relative_difference(double a, double b) { return fabs(a - b) / fabs(b); }
 
-/* The two inverter modes over 2 s of [A]'s reference cut: the same cycle means within 2 %. */
+/* The two inverter modes over [A]'s 5-s reference cut: the same cycle means within 2 %; the
+ * switching model's instantaneous power peaks are [A]'s (TARGETS.md: ~420 kW, +-20 %). */
 static void test_modes_agree(void)
 {
-    static const char *const averaged[] = {"run.duration_s=4.5"};
-    static const char *const svpwm[] = {"run.duration_s=4.5", "inverter.mode=svpwm"};
     cd_summary a, s;
-    if (!run_probed("data/r130/cutting.ini", 1, averaged, NULL, 0, NULL, &a) ||
-        !run_probed("data/r130/cutting.ini", 2, svpwm, NULL, 0, NULL, &s))
+    if (!run_probed("data/r130/cutting.ini", 0, NULL, NULL, 0, NULL, &a) ||
+        !run_probed("data/r130/cutting_svpwm.ini", 0, NULL, NULL, 0, NULL, &s))
         return;
     printf("  averaged: torque %.2f N m, RMS current %.2f A, electrical power %.0f W; svpwm: %.2f, %.2f, %.0f\n",
            a.mean_motor_torque_Nm, a.mean_rms_current_A, a.mean_electrical_power_W, s.mean_motor_torque_Nm,
@@ -43,6 +42,8 @@ static void test_modes_agree(void)
              "mean RMS current: svpwm %.2f vs averaged %.2f A (<= 2 %%)", s.mean_rms_current_A, a.mean_rms_current_A);
     TK_CHECK(relative_difference(s.mean_electrical_power_W, a.mean_electrical_power_W) <= 0.02,
              "mean electrical power: svpwm %.0f vs averaged %.0f W (<= 2 %%)", s.mean_electrical_power_W, a.mean_electrical_power_W);
+    TK_CLOSE(s.peak_electrical_power_W, 420e3, 0.20, 0, "svpwm: peak instantaneous electrical power (W, TARGETS.md)");
+    TK_CLOSE(s.efficiency, 0.954, 0, 0.021, "svpwm: motor efficiency (TARGETS.md, +-2 points)");
     /* the switching model carries the pulse losses: a little more power, never less */
     TK_CHECK(s.mean_electrical_power_W > a.mean_electrical_power_W, "PWM ripple adds losses");
     /* electrical energy: terminal = copper + air gap + stored, whatever the inverter */
