@@ -177,6 +177,28 @@ void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
              c->solver.analytic_jacobian ? "analytic" : "difference-quotient", c->sample_dt);
 }
 
+void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
+{
+    const cd_machine_a *m = &c->machine;
+    char mode[96], filter[96], limit[96];
+    if (m->switching)
+        snprintf(mode, sizeof mode, "svpwm inverter, %g-Hz carrier on %g V DC", m->inv.f_pwm, m->inv.u_dc);
+    else
+        snprintf(mode, sizeof mode, "averaged inverter");
+    if (m->filter.kind == CD_FILTER_FIRST_ORDER)
+        snprintf(filter, sizeof filter, "first-order filter %g ms", 1e3 * m->filter.tau_s);
+    else if (m->filter.kind == CD_FILTER_LC)
+        snprintf(filter, sizeof filter, "LC filter %g mH / %g uF", 1e3 * m->filter.l_H, 1e6 * m->filter.c_F);
+    else
+        snprintf(filter, sizeof filter, "no output filter");
+    if (m->control.limit_on)
+        snprintf(limit, sizeof limit, "current limit %g A", m->control.i_limit);
+    else
+        snprintf(limit, sizeof limit, "no current limit");
+    snprintf(buf, buflen, "%s, %s, U/f %s, f_ref %g Hz, %s", mode, filter,
+             m->control.pid_on ? "with PID speed loop" : "open loop", m->inv.f_ref, limit);
+}
+
 static double now_s(void)
 {
     struct timespec ts;

@@ -112,6 +112,8 @@ void cd_json_write_string(FILE *f, const char *s);
 int cd_summary_get(const cd_summary *s, const char *key, double *value);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
+/* Inverter, filter and control in one line ("svpwm 2500 Hz on 710 V DC, first_order filter, ..."). */
+void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen);
 /* Solver settings in one line ("bdf order 5, rtol 1e-05, dense, analytic Jacobian"). */
 void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen);
 

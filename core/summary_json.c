@@ -80,7 +80,7 @@ int cd_summary_get(const cd_summary *s, const char *key, double *value)
 
 int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
 {
-    char solver[256];
+    char solver[256], drive[256];
     summary_field fields[MAX_FIELDS];
     size_t n_fields = summary_fields(s, fields);
     fprintf(f, "{\n  \"cutdrive_version\": \"%s\",\n  \"status\": \"%s\",\n  \"message\": ", cd_version(),
@@ -89,6 +89,9 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
     cd_case_solver_description(c, solver, sizeof solver);
     fprintf(f, ",\n  \"solver\": ");
     cd_json_write_string(f, solver);
+    cd_case_drive_description(c, drive, sizeof drive);
+    fprintf(f, ",\n  \"drive\": ");
+    cd_json_write_string(f, drive);
     fprintf(f, ",\n");
     for (size_t i = 0; i < n_fields; i++)
         num(f, fields[i].key, fields[i].v, 0);

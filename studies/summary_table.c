@@ -21,10 +21,12 @@ static void row(FILE *f, const char *label, double v, const char *unit, double s
 
 void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
 {
-    char solver[256];
+    char solver[256], drive[256];
     cd_case_solver_description(c, solver, sizeof solver);
+    cd_case_drive_description(c, drive, sizeof drive);
     fprintf(f, "cutdrive %s — run %s (t = 0 .. %.3f s, metrics from %.3f s)\n", cd_version(),
             cd_status_str((cd_status)s->status), s->t_end_s, s->metrics_from_s);
+    fprintf(f, "  drive: %s\n", drive);
     if (s->status != CD_OK)
         fprintf(f, "  reason: %s\n", s->message);
     row(f, "mean motor shaft torque", s->mean_motor_torque_Nm, "N m", 1, "%10.1f");
@@ -41,6 +43,7 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
     row(f, "peak electrical power", s->peak_electrical_power_W, "kW", 1e-3, "%10.1f");
     row(f, "mean mechanical power", s->mean_mechanical_power_W, "kW", 1e-3, "%10.2f");
     row(f, "peak mechanical power", s->peak_mechanical_power_W, "kW", 1e-3, "%10.1f");
+    row(f, "mean inverter frequency", s->mean_inverter_frequency_Hz, "Hz", 1, "%10.2f");
     row(f, "motor efficiency", s->efficiency, "%", 100, "%10.2f");
     row(f, "specific energy of cutting", s->specific_energy_kWh_m3, "kWh/m3", 1, "%10.2f");
     row(f, "output", s->output_m3_h, "m3/h", 1, "%10.2f");

@@ -116,6 +116,27 @@ static void test_speed_loop(void)
     TK_CHECK(po[0].value - po[1].value > 0.005 * po[0].value, "open loop: the step costs more than 0.5 %% of head speed");
 }
 
+/* A 25 kN m step that needs more correction than the loop's 0.3-Hz limit: with back-calculation
+ * the integral does not wind up while saturated, so the head is back at its set speed soon
+ * after the step ends; without it (tracking time 1000 s) the wound-up integral overshoots. */
+static void test_anti_windup(void)
+{
+    static const char *const with_aw[] = {"speed control.output_max_Hz=0.3", "load step.head_torque_Nm=25000",
+                                          "load step.end_s=4.5"};
+    static const char *const no_aw[] = {"speed control.output_max_Hz=0.3", "load step.head_torque_Nm=25000",
+                                        "load step.end_s=4.5", "speed control.tracking_s=1000"};
+    cd_probe pw[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.2, 5.6, 0.0}, {CD_SIG_PID_CORRECTION, CD_STAT_MAX, 3.5, 4.5, 0.0}};
+    cd_probe pn[1] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.2, 5.6, 0.0}};
+    cd_summary s;
+    if (!run_probed("data/r130/speed_loop_step.ini", 3, with_aw, pw, 2, NULL, &s) ||
+        !run_probed("data/r130/speed_loop_step.ini", 4, no_aw, pn, 1, NULL, &s))
+        return;
+    printf("  after a saturating step: head speed %.4f rad/s with anti-windup, %.4f without (set 9.24)\n", pw[0].value, pn[0].value);
+    TK_CLOSE(pw[1].value, 0.3, 0, 1e-9, "the loop saturates at output_max_Hz during the step (Hz)");
+    TK_CHECK(fabs(pw[0].value - 9.24) < 0.012, "anti-windup: back near the set speed 0.7-1.1 s after the step");
+    TK_CHECK(pn[0].value - pw[0].value > 0.015, "without anti-windup the wound-up integral overshoots");
+}
+
 /* 30 kN m of extra head load from 3 to 4.5 s takes the current over the 376-A limit: the
  * frequency falls while it lasts and climbs back to f_ref after it. */
 static void test_current_limit(void)
@@ -246,6 +267,7 @@ int main(void)
     test_bad_inputs();
     test_set_frequencies();
     test_speed_loop();
+    test_anti_windup();
     test_current_limit();
     test_cutting_25Hz();
     test_switching_waveforms();
