@@ -68,6 +68,49 @@ static void test_jacobian(const char *what, int n_over, const char *const *over)
     cd_params_destroy(p);
 }
 
+/* The switching mode's input events are the modulator's edges: strictly increasing, one leg
+ * switching at each, the carrier periods tiled exactly; the run stops at each of them. */
+static void test_switching_events(void)
+{
+    char err[CD_ERR_LEN];
+    cd_params *p = cd_params_create();
+    cd_machine_a m;
+    TK_CHECK(cd_params_load_file(p, "data/r130/cutting.ini", err, sizeof err) == 0, "%s", err);
+    TK_CHECK(cd_params_set_override(p, "inverter.mode=svpwm", err, sizeof err) == 0, "%s", err);
+    TK_CHECK(cd_machine_a_build(&m, p, err, sizeof err) == 0, "%s", err);
+    {
+        double *y = calloc((size_t)m.n_states, sizeof(double)), t = 0.0, tm = 1.0 / m.inv.f_pwm;
+        int bad_order = 0, bad_leg = 0, period_ends = 0, edges = 0, last_state = 0;
+        y[m.off_angle] = 0.4;
+        cd_machine_a_begin_run(&m, y);
+        last_state = m.pwm.plan.state[m.pwm.seg];
+        while (t < 3.0 * tm - 1e-12) {
+            double ev = cd_machine_a_next_event(&m, t);
+            int state;
+            if (!(ev > t))
+                bad_order++;
+            t = ev;
+            cd_machine_a_event(&m, t, y);
+            state = m.pwm.plan.state[m.pwm.seg];
+            if (state != last_state) {
+                int diff = state ^ last_state;
+                edges++;
+                if (diff != 1 && diff != 2 && diff != 4)
+                    bad_leg++;
+            }
+            last_state = state;
+            if (fabs(t / tm - floor(t / tm + 0.5)) < 1e-9)
+                period_ends++;
+        }
+        TK_CHECK(bad_order == 0, "switching events strictly increase");
+        TK_CHECK(bad_leg == 0 && edges == 18, "6 one-leg edges per carrier period over 3 periods (%d edges, %d bad)", edges, bad_leg);
+        TK_CHECK(period_ends == 3 && fabs(t - 3.0 * tm) < 1e-15, "the carrier periods end exactly at k / f_pwm");
+        free(y);
+    }
+    cd_machine_a_free(&m);
+    cd_params_destroy(p);
+}
+
 static void test_kinematics(void)
 {
     /* chip thickness of MODELS.md B5 scales as 1 / head speed and as 1 / picks per line */
@@ -227,6 +270,7 @@ static void test_targets(void)
 
 int main(void)
 {
+    test_switching_events();
     test_kinematics();
     test_strength_scatter();
     {
