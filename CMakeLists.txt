@@ -27,6 +27,10 @@ foreach(comp cvodes nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunli
   endif()
 endforeach()
 
+# CVODES: CVODE plus the quadratures the run integrates its energy flows with
+set(CUTDRIVE_SUNDIALS_LIBS SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+
 set(CUTDRIVE_WARNINGS -Wall -Wextra -Wshadow -Wpedantic -Wno-unused-parameter)
 if(CUTDRIVE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -39,19 +43,16 @@ add_library(cutdrive_core_obj OBJECT ${CORE_SOURCES})
 target_include_directories(cutdrive_core_obj PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_compile_options(cutdrive_core_obj PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive_core_obj PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cutdrive_core_obj PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
-  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+target_link_libraries(cutdrive_core_obj PUBLIC ${CUTDRIVE_SUNDIALS_LIBS})
 
 add_library(cutdrive_core STATIC $<TARGET_OBJECTS:cutdrive_core_obj>)
 target_include_directories(cutdrive_core PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(cutdrive_core PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
-  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+target_link_libraries(cutdrive_core PUBLIC ${CUTDRIVE_SUNDIALS_LIBS})
 
 # The same core as a shared library for other programs (Python ctypes, Julia, test harnesses).
 add_library(cutdrive_shared SHARED $<TARGET_OBJECTS:cutdrive_core_obj>)
 set_target_properties(cutdrive_shared PROPERTIES OUTPUT_NAME cutdrive)
-target_link_libraries(cutdrive_shared PUBLIC SUNDIALS::cvodes SUNDIALS::nvecserial
-  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+target_link_libraries(cutdrive_shared PUBLIC ${CUTDRIVE_SUNDIALS_LIBS})
 
 # ---- optim: NLopt drivers
 file(GLOB OPTIM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/optim/*.c)

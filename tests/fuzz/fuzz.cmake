@@ -30,7 +30,6 @@ target_link_libraries(fuzz_csv PRIVATE m)
 
 file(GLOB CUTDRIVE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.c)
 cutdrive_add_fuzzer(fuzz_case ${CUTDRIVE_FUZZ_DIR}/fuzz_case.c ${CUTDRIVE_FUZZ_CORE_SOURCES})
-target_link_libraries(fuzz_case PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
-  SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+target_link_libraries(fuzz_case PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
 
 add_custom_target(fuzzers DEPENDS fuzz_params fuzz_csv fuzz_case)
