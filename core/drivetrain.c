@@ -2,6 +2,9 @@
  * See drivetrain.h for the element convention and the twist coordinates. */
 #include "drivetrain.h"
 
+#include "cd_math.h"
+#include "planetary.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -203,6 +206,97 @@ static int load_linear(cd_drivetrain *dt, cd_params *p, const char *sec, cd_elem
     return load_spring(p, sec, el, err, errlen);
 }
 
+/* The speed ratios that element-by-element propagation cannot fix (a planetary stage: the
+ * planet and the carrier follow from two meshes together) by least squares over every element
+ * that touches an unknown: sum_known a inv + sum_unknown a x = 0. A DOF the equations leave
+ * undetermined (a zero pivot) stays unknown, and is reported as disconnected. */
+static int solve_remaining_ratios(cd_drivetrain *dt, double *inv)
+{
+    int n = dt->n_dof, m = 0, *col = malloc((size_t)n * sizeof(int));
+    double *ata = NULL, *atb = NULL;
+    if (!col)
+        return -1;
+    for (int k = 0; k < n; k++)
+        col[k] = inv[k] == 0.0 ? m++ : -1;
+    if (m == 0) {
+        free(col);
+        return 0;
+    }
+    ata = calloc((size_t)m * (size_t)m, sizeof(double));
+    atb = calloc((size_t)m, sizeof(double));
+    if (!ata || !atb) {
+        free(col), free(ata), free(atb);
+        return -1;
+    }
+    for (int e = 0; e < dt->n_elements; e++) {
+        const cd_element *el = &dt->elements[e];
+        double row[CD_ELEMENT_MAX_TERMS], rhs = 0.0;
+        int any = 0;
+        for (int t = 0; t < el->n_terms; t++) {
+            row[t] = col[el->dof[t]] >= 0 ? el->coef[t] : 0.0;
+            any |= col[el->dof[t]] >= 0;
+            if (col[el->dof[t]] < 0)
+                rhs -= el->coef[t] * inv[el->dof[t]];
+        }
+        if (!any)
+            continue;
+        for (int a = 0; a < el->n_terms; a++) {
+            int i = col[el->dof[a]];
+            if (i < 0)
+                continue;
+            atb[i] += row[a] * rhs;
+            for (int b = 0; b < el->n_terms; b++)
+                if (col[el->dof[b]] >= 0)
+                    ata[i * m + col[el->dof[b]]] += row[a] * row[b];
+        }
+    }
+    /* Gauss-Jordan with partial pivoting; a vanishing pivot leaves that DOF unknown */
+    {
+        int *solved = calloc((size_t)m, sizeof(int));
+        double scale = 0.0;
+        if (!solved) {
+            free(col), free(ata), free(atb);
+            return -1;
+        }
+        for (int i = 0; i < m * m; i++)
+            scale = fmax(scale, fabs(ata[i]));
+        for (int c = 0; c < m; c++) {
+            int piv = -1;
+            for (int r = 0; r < m; r++)
+                if (!solved[r] && (piv < 0 || fabs(ata[r * m + c]) > fabs(ata[piv * m + c])))
+                    piv = r;
+            if (piv < 0 || fabs(ata[piv * m + c]) <= 1e-12 * scale)
+                continue;
+            solved[piv] = c + 1;
+            for (int r = 0; r < m; r++) {
+                double f;
+                if (r == piv || ata[r * m + c] == 0.0)
+                    continue;
+                f = ata[r * m + c] / ata[piv * m + c];
+                for (int j = 0; j < m; j++)
+                    ata[r * m + j] -= f * ata[piv * m + j];
+                atb[r] -= f * atb[piv];
+            }
+        }
+        for (int k = 0; k < n; k++) {
+            if (col[k] < 0)
+                continue;
+            for (int r = 0; r < m; r++)
+                if (solved[r] == col[k] + 1) {
+                    int free_cols = 0;
+                    for (int j = 0; j < m; j++)
+                        if (j != col[k] && fabs(ata[r * m + j]) > 1e-12 * scale)
+                            free_cols++;
+                    if (!free_cols) /* determined, not tied to an undetermined DOF */
+                        inv[k] = atb[r] / ata[r * m + col[k]];
+                }
+        }
+        free(solved);
+    }
+    free(col), free(ata), free(atb);
+    return 0;
+}
+
 /* Propagates the rigid-body speed ratios from the input DOF: every element whose terms are all
  * known but one fixes that one (sum_k a_k / n_k = 0). Repeats until nothing changes, then
  * checks every element closes (this is the loop check). */
@@ -243,6 +337,11 @@ static int solve_ratios(cd_drivetrain *dt, cd_params *p, const char *const *sec_
                 changed = 1;
             }
         }
+    }
+    if (solve_remaining_ratios(dt, inv) != 0) {
+        snprintf(err, errlen, "out of memory");
+        rc = -1;
+        goto done;
     }
     for (int k = 0; k < dt->n_dof; k++) {
         if (inv[k] == 0.0) {
@@ -304,16 +403,27 @@ static void assemble(cd_drivetrain *dt)
 int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen)
 {
     const char *inertia_sec[MAX_SECTIONS], *shaft_sec[MAX_SECTIONS], *mesh_sec[MAX_SECTIONS],
-        *linear_sec[MAX_SECTIONS], *el_sec[3 * MAX_SECTIONS];
-    size_t n_in, n_sh, n_me, n_li;
+        *linear_sec[MAX_SECTIONS], *planetary_sec[MAX_SECTIONS / 16], *el_sec[3 * MAX_SECTIONS];
+    size_t n_in, n_sh, n_me, n_li, n_pl;
     const char *input;
-    int e = 0;
+    int e = 0, n_planets = 0, n_dof;
 
     memset(dt, 0, sizeof *dt);
     n_in = cd_params_sections_with_prefix(p, "inertia ", inertia_sec, MAX_SECTIONS);
     n_sh = cd_params_sections_with_prefix(p, "shaft ", shaft_sec, MAX_SECTIONS);
     n_me = cd_params_sections_with_prefix(p, "mesh ", mesh_sec, MAX_SECTIONS);
     n_li = cd_params_sections_with_prefix(p, "linear ", linear_sec, MAX_SECTIONS);
+    n_pl = cd_params_sections_with_prefix(p, "planetary ", planetary_sec, MAX_SECTIONS / 16);
+    if (n_pl >= MAX_SECTIONS / 16) {
+        snprintf(err, errlen, "too many planetary stages (at most %d)", MAX_SECTIONS / 16 - 1);
+        return -1;
+    }
+    for (size_t s = 0; s < n_pl; s++) {
+        int np;
+        if (cd_planetary_count(p, planetary_sec[s], &np, err, errlen) != 0)
+            return -1;
+        n_planets += np;
+    }
     if (n_in == 0) {
         snprintf(err, errlen, "the parameter set has no [inertia NAME] sections: no drivetrain is defined");
         return -1;
@@ -322,7 +432,7 @@ int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen
         snprintf(err, errlen, "drivetrain too large (at most %d inertias and elements)", MAX_SECTIONS - 1);
         return -1;
     }
-    if (alloc_dofs(dt, (int)n_in, (int)(n_sh + n_me + n_li)) != 0) {
+    if (alloc_dofs(dt, (int)n_in + n_planets, (int)(n_sh + n_me + n_li) + 2 * n_planets) != 0) {
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
@@ -343,6 +453,10 @@ int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen
             goto fail;
         dt->to_physical[k] = 1.0;
     }
+    n_dof = (int)n_in;
+    for (size_t s = 0; s < n_pl; s++)
+        if (cd_planetary_add_dofs(dt, p, planetary_sec[s], &n_dof, err, errlen) != 0)
+            goto fail;
     for (size_t s = 0; s < n_sh + n_me + n_li; s++, e++) {
         const char *sec = s < n_sh ? shaft_sec[s] : s < n_sh + n_me ? mesh_sec[s - n_sh] : linear_sec[s - n_sh - n_me];
         cd_element *el = &dt->elements[e];
@@ -365,6 +479,9 @@ int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen
                     goto fail;
                 }
     }
+    for (size_t s = 0; s < n_pl; s++)
+        if (cd_planetary_add_meshes(dt, p, planetary_sec[s], &e, el_sec, err, errlen) != 0)
+            goto fail;
     if (cd_params_get_string(p, "drivetrain", "input", &input, err, errlen) != 0) {
         snprintf(err, errlen, "missing key 'input' in section [drivetrain] (the DOF driven by the motor)");
         goto fail;
@@ -424,6 +541,59 @@ double cd_drivetrain_angle(const cd_drivetrain *dt, const double *y, int k)
     return y[k] + y[dt->input_dof] / dt->ratio[k];
 }
 
+/* C1 step from 0 to 1 over [0, 1] */
+static double smoothstep(double x) { return x <= 0.0 ? 0.0 : x >= 1.0 ? 1.0 : x * x * (3.0 - 2.0 * x); }
+
+static double pair_stiffness(const cd_tvms *tv, double x)
+{
+    double d = tv->k1 - tv->k2;
+    return tv->k2 + 4.0 / tv->eps * d * x - 4.0 / (tv->eps * tv->eps) * d * x * x;
+}
+
+/* The two regimes of the law: two tooth pairs (valid on [0, eps - 1]) and one (on (eps - 1, 1)),
+ * each a smooth function that extends a little past its range for the blends. */
+static double two_pairs(const cd_tvms *tv, double x) { return tv->kv * (pair_stiffness(tv, x) + pair_stiffness(tv, x + 1.0)); }
+
+double cd_tvms_stiffness(const cd_tvms *tv, double x)
+{
+    double w = tv->smoothing, x1 = tv->eps - 1.0;
+    x -= floor(x);
+    if (fabs(x - x1) < 0.5 * w) { /* a pair leaves: two -> one */
+        double s = smoothstep((x - x1) / w + 0.5);
+        return (1.0 - s) * two_pairs(tv, x) + s * pair_stiffness(tv, x);
+    }
+    if (x < 0.5 * w || x > 1.0 - 0.5 * w) { /* a pair enters at the cycle start: one -> two */
+        double u = x < 0.5 ? x : x - 1.0, s = smoothstep(u / w + 0.5);
+        return (1.0 - s) * pair_stiffness(tv, u + 1.0) + s * two_pairs(tv, u);
+    }
+    return x <= x1 ? two_pairs(tv, x) : pair_stiffness(tv, x);
+}
+
+double cd_tvms_kv_for_mean(const cd_tvms *tv, double k_mean)
+{
+    /* K is linear in kv: mean = kv A + B, with A and B by the midpoint rule on the raw law */
+    const int n = 20000;
+    double a = 0.0, b = 0.0, kv;
+    for (int i = 0; i < n; i++) {
+        double x = (i + 0.5) / n;
+        if (x <= tv->eps - 1.0)
+            a += (pair_stiffness(tv, x) + pair_stiffness(tv, x + 1.0)) / n;
+        else
+            b += pair_stiffness(tv, x) / n;
+    }
+    kv = a > 0.0 ? (k_mean - b) / a : 0.0;
+    return kv > 0.0 ? kv : 0.0;
+}
+
+double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e)
+{
+    const cd_element *el = &dt->elements[e];
+    if (!el->tvms.on)
+        return el->k;
+    return cd_tvms_stiffness(&el->tvms, el->tvms.teeth * cd_drivetrain_angle(dt, y, el->tvms.phase_dof) / CD_TWO_PI +
+                                            el->tvms.offset);
+}
+
 void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e, double *delta,
                                 double *load)
 {
@@ -439,7 +609,7 @@ void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e,
     }
     if (delta)
         *delta = d;
-    *load = el->k * d + el->c * dd;
+    *load = cd_drivetrain_element_stiffness(dt, y, e) * d + el->c * dd;
 }
 
 void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q_ext, double *ydot)
@@ -462,10 +632,23 @@ void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q
         acc[k] /= dt->inertia[k];
 }
 
-void cd_drivetrain_jacobian(const cd_drivetrain *dt, double *jac, int ld)
+void cd_drivetrain_jacobian(const cd_drivetrain *dt, const double *y, double *jac, int ld)
 {
     int n = dt->n_dof;
 #define JAC(r, c) jac[(size_t)(c) * (size_t)ld + (size_t)(r)]
+    /* time-varying meshes: their stiffness beyond the assembled mean (the phase's own
+     * dependence on the carrier angle is left out: Newton needs no more) */
+    for (int e = 0; e < dt->n_elements; e++) {
+        const cd_element *el = &dt->elements[e];
+        double dk;
+        if (!el->tvms.on)
+            continue;
+        dk = cd_drivetrain_element_stiffness(dt, y, e) - el->k;
+        for (int a = 0; a < el->n_terms; a++)
+            for (int b = 0; b < el->n_terms; b++)
+                if (el->dof[b] != dt->input_dof)
+                    JAC(n + el->dof[a], el->dof[b]) -= dk * el->coef[a] * el->coef[b] / dt->inertia[el->dof[a]];
+    }
     for (int k = 0; k < n; k++) {
         JAC(k, n + k) += 1.0;
         if (k != dt->input_dof)
@@ -515,7 +698,7 @@ void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const 
     const double *w = y + dt->n_dof;
     double e = 0.0, pw = 0.0;
     for (int i = 0; i < dt->n_elements; i++) {
-        e += 0.5 * dt->elements[i].k * delta[i] * delta[i];
+        e += 0.5 * cd_drivetrain_element_stiffness(dt, y, i) * delta[i] * delta[i];
         pw += dt->elements[i].c * rate[i] * rate[i];
     }
     for (int k = 0; k < dt->n_dof; k++)

@@ -27,14 +27,29 @@
 
 typedef enum { CD_ELEMENT_SHAFT, CD_ELEMENT_MESH, CD_ELEMENT_LINEAR } cd_element_kind;
 
+/* Time-varying mesh stiffness of MODELS.md B2, driven by the mesh phase
+ * x = frac(teeth * theta_phase_dof / 2 pi + offset):
+ *   k(x) = k2 + (4/eps)(k1 - k2) x - (4/eps^2)(k1 - k2) x^2,
+ *   K(x) = kv [k(x) + k(x+1)] for 0 <= x <= eps - 1 (two tooth pairs), k(x) otherwise.
+ * The jumps where a pair enters or leaves are smoothed over `smoothing` of a mesh cycle (C1),
+ * so the integrator can follow them; kv is set so that K's cycle mean is the element's mean k. */
+typedef struct cd_tvms {
+    int on;
+    int phase_dof;
+    double teeth, offset;
+    double eps, k1, k2, kv, smoothing;
+} cd_tvms;
+
 typedef struct cd_element {
     char name[CD_NAME_LEN];
     cd_element_kind kind;
     int n_terms;
     int dof[CD_ELEMENT_MAX_TERMS];
     double coef[CD_ELEMENT_MAX_TERMS];
-    double k; /* stiffness, N m/rad (or N/m for line-of-action elements) */
+    double k; /* stiffness, N m/rad (or N/m for line-of-action elements); the mean under TVMS */
     double c; /* damping, N m s/rad (or N s/m) */
+    cd_tvms tvms;
+    char group[CD_NAME_LEN]; /* planetary meshes: "<stage>_sp" or "<stage>_rp", else "" */
 } cd_element;
 
 typedef struct cd_drivetrain {
@@ -53,8 +68,9 @@ typedef struct cd_drivetrain {
 } cd_drivetrain;
 
 /* Builds the network from sections "[inertia NAME]" (J, c_ground), "[shaft NAME]"
- * (between = A, B; k; c), "[mesh NAME]" (from, to, ratio, k, c) and "[linear NAME]"
- * (terms = DOF:coef, DOF:coef...; k; c) and "[drivetrain] input = NAME".
+ * (between = A, B; k; c), "[mesh NAME]" (from, to, ratio, k, c), "[linear NAME]"
+ * (terms = DOF:coef, DOF:coef...; k; c), "[planetary NAME]" (planetary.h: adds the planets'
+ * DOFs and the meshes) and "[drivetrain] input = NAME".
  * DOFs are numbered in order of their [inertia] sections. 0 or -1 with a message. */
 int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen);
 void cd_drivetrain_free(cd_drivetrain *dt);
@@ -83,9 +99,15 @@ void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e,
 /* Time derivatives of the drivetrain block given generalised external torques q_ext[n_dof]
  * (state coordinates). */
 void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q_ext, double *ydot);
-/* Adds the drivetrain block's constant Jacobian into J (column-major, leading dimension ld),
- * with the block starting at row/column offset 0. */
-void cd_drivetrain_jacobian(const cd_drivetrain *dt, double *jac, int ld);
+/* Adds the drivetrain block's Jacobian at state y into J (column-major, leading dimension ld),
+ * with the block starting at row/column offset 0 (constant but for time-varying meshes). */
+void cd_drivetrain_jacobian(const cd_drivetrain *dt, const double *y, double *jac, int ld);
+/* Stiffness of element e at state y (its mesh law when time-varying). */
+double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e);
+/* The time-varying mesh stiffness K(x) of B2 at mesh phase x (any real; periodic in 1). */
+double cd_tvms_stiffness(const cd_tvms *tv, double x);
+/* kv making K's mean over a mesh cycle equal k_mean (0 when no positive kv does). */
+double cd_tvms_kv_for_mean(const cd_tvms *tv, double k_mean);
 /* Initial state at rest: all angles and speeds zero. */
 void cd_drivetrain_rest_state(const cd_drivetrain *dt, double *y);
 /* Kinetic energy (J) at state y. */

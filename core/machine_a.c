@@ -453,7 +453,7 @@ int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac,
     double dw[6], dtorque[6], s_in = m->dt.to_physical[in];
     machine_point pt;
     evaluate(m, t, y, NULL, &pt, 0);
-    cd_drivetrain_jacobian(&m->dt, jac, ld);
+    cd_drivetrain_jacobian(&m->dt, y, jac, ld);
     cd_motor_jacobian(&m->motor, y + om, pt.w_frame, s_in * y[n + in], jac + (size_t)om * (size_t)ld + (size_t)om, ld, dw, dtorque);
     for (int i = 0; i < 6; i++) {
         JAC(om + i, n + in) += dw[i] * s_in;                          /* fluxes vs rotor speed */
