@@ -104,7 +104,16 @@ static int split_pair(const char *s, char *a, char *b, size_t len)
 
 static int load_spring(cd_params *p, const char *sec, cd_element *el, char *err, size_t errlen)
 {
+    const char *from;
     el->c = 0.0;
+    /* "params = coupler1": k and c live in that section (a study's --set coupler1.k=...) */
+    if (cd_params_get_string(p, sec, "params", &from, err, errlen) == 0) {
+        if (!cd_params_has_section(p, from)) {
+            cd_params_error(p, sec, "params", err, errlen, "no section [%s] holds this element's k and c", from);
+            return -1;
+        }
+        sec = from;
+    }
     if (cd_params_get_double_req(p, sec, "k", CD_PARAM_POSITIVE, &el->k, err, errlen) != 0)
         return -1;
     return cd_params_get_double(p, sec, "c", CD_PARAM_NONNEGATIVE, &el->c, err, errlen) < 0 ? -1 : 0;
@@ -400,7 +409,40 @@ static void assemble(cd_drivetrain *dt)
 
 #define MAX_SECTIONS 256
 
+/* Takes DOF k out of the network with every element that touches it (el_sec kept in step). */
+static void remove_dof(cd_drivetrain *dt, int k, const char **el_sec)
+{
+    int kept = 0;
+    for (int e = 0; e < dt->n_elements; e++) {
+        cd_element *el = &dt->elements[e];
+        int touches = 0;
+        for (int t = 0; t < el->n_terms; t++)
+            touches |= el->dof[t] == k;
+        if (touches)
+            continue;
+        for (int t = 0; t < el->n_terms; t++)
+            el->dof[t] -= el->dof[t] > k;
+        if (el->tvms.on)
+            el->tvms.phase_dof -= el->tvms.phase_dof > k;
+        el_sec[kept] = el_sec[e];
+        dt->elements[kept++] = *el;
+    }
+    dt->n_elements = kept;
+    for (int j = k; j + 1 < dt->n_dof; j++) {
+        memcpy(dt->dof_name[j], dt->dof_name[j + 1], CD_NAME_LEN);
+        dt->inertia[j] = dt->inertia[j + 1];
+        dt->ground_damping[j] = dt->ground_damping[j + 1];
+        dt->to_physical[j] = dt->to_physical[j + 1];
+    }
+    dt->n_dof--;
+}
+
 int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen)
+{
+    return cd_drivetrain_load_without(dt, p, NULL, err, errlen);
+}
+
+int cd_drivetrain_load_without(cd_drivetrain *dt, cd_params *p, const char *without, char *err, size_t errlen)
 {
     const char *inertia_sec[MAX_SECTIONS], *shaft_sec[MAX_SECTIONS], *mesh_sec[MAX_SECTIONS],
         *linear_sec[MAX_SECTIONS], *planetary_sec[MAX_SECTIONS / 16], *el_sec[3 * MAX_SECTIONS];
@@ -485,6 +527,14 @@ int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen
     if (cd_params_get_string(p, "drivetrain", "input", &input, err, errlen) != 0) {
         snprintf(err, errlen, "missing key 'input' in section [drivetrain] (the DOF driven by the motor)");
         goto fail;
+    }
+    if (without) {
+        int k = cd_drivetrain_find_dof(dt, without);
+        if (k < 0) {
+            snprintf(err, errlen, "the drivetrain has no DOF '%s' to leave out", without);
+            goto fail;
+        }
+        remove_dof(dt, k, el_sec);
     }
     if (dof_of(dt, p, "drivetrain", "input", input, &dt->input_dof, err, errlen) != 0)
         goto fail;

@@ -68,11 +68,14 @@ typedef struct cd_drivetrain {
 } cd_drivetrain;
 
 /* Builds the network from sections "[inertia NAME]" (J, c_ground), "[shaft NAME]"
- * (between = A, B; k; c), "[mesh NAME]" (from, to, ratio, k, c), "[linear NAME]"
+ * (between = A, B; k; c, or params = SECTION holding k and c), "[mesh NAME]" (from, to,
+ * ratio, k, c), "[linear NAME]"
  * (terms = DOF:coef, DOF:coef...; k; c), "[planetary NAME]" (planetary.h: adds the planets'
  * DOFs and the meshes) and "[drivetrain] input = NAME".
  * DOFs are numbered in order of their [inertia] sections. 0 or -1 with a message. */
 int cd_drivetrain_load(cd_drivetrain *dt, cd_params *p, char *err, size_t errlen);
+/* The same network without DOF `without` and the elements that touch it (NULL: all). */
+int cd_drivetrain_load_without(cd_drivetrain *dt, cd_params *p, const char *without, char *err, size_t errlen);
 void cd_drivetrain_free(cd_drivetrain *dt);
 
 /* An equivalent network with every DOF referred to the input shaft (J/n^2, plain springs),

@@ -45,13 +45,17 @@ int cd_planetary_add_dofs(cd_drivetrain *dt, cd_params *p, const char *sec, int 
 
 /* Mesh constants of one kind ("sp" or "rp") of a stage. */
 typedef struct mesh_data {
-    double k, eps, k1, k2, xi;
+    double k, eps, k1, k2, xi, c; /* c: explicit damping (N s/m), NAN for B2's formula */
 } mesh_data;
 
 static int load_mesh_data(cd_params *p, const char *sec, const char *kind, int tvms, mesh_data *md, char *err, size_t errlen)
 {
     char key[32];
     md->xi = 0.1;
+    md->c = NAN;
+    snprintf(key, sizeof key, "%s_c", kind);
+    if (cd_params_get_double(p, sec, key, CD_PARAM_NONNEGATIVE, &md->c, err, errlen) < 0)
+        return -1;
     snprintf(key, sizeof key, "%s_k", kind);
     if (cd_params_get_double_req(p, sec, key, CD_PARAM_POSITIVE, &md->k, err, errlen) != 0)
         return -1;
@@ -225,7 +229,7 @@ int cd_planetary_add_meshes(cd_drivetrain *dt, cd_params *p, const char *sec, in
         sp->dof[2] = st.carrier, sp->coef[2] = -(st.rbs + st.rbp);
         if (set_mesh(sp, nm, "sp", j, &st.sp, &st, st.zs * j / (double)st.n, p, sec, err, errlen) != 0)
             return -1;
-        sp->c = mesh_damping(st.sp.xi, st.sp.k, st.rbs, i_sun, st.rbp, st.j_p);
+        sp->c = isnan(st.sp.c) ? mesh_damping(st.sp.xi, st.sp.k, st.rbs, i_sun, st.rbp, st.j_p) : st.sp.c;
         /* ring-planet */
         rp->n_terms = 2;
         rp->dof[0] = pj, rp->coef[0] = -st.rbp;
@@ -236,7 +240,7 @@ int cd_planetary_add_meshes(cd_drivetrain *dt, cd_params *p, const char *sec, in
         }
         if (set_mesh(rp, nm, "rp", j, &st.rp, &st, st.zr * j / (double)st.n + st.rp_phase, p, sec, err, errlen) != 0)
             return -1;
-        rp->c = mesh_damping(st.rp.xi, st.rp.k, st.rbr, i_ring, st.rbp, st.j_p);
+        rp->c = isnan(st.rp.c) ? mesh_damping(st.rp.xi, st.rp.k, st.rbr, i_ring, st.rbp, st.j_p) : st.rp.c;
         sec_of_el[*n_el - 2] = sec;
         sec_of_el[*n_el - 1] = sec;
     }
