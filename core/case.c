@@ -9,7 +9,7 @@
 #include <time.h>
 
 #include "cd_math.h"
-#include "machine_a.h"
+#include "machine.h"
 #include "metrics.h"
 #include "params.h"
 #include "solver.h"
@@ -21,10 +21,10 @@
 
 struct cd_case {
     cd_params *params;
-    cd_machine_a machine;
+    cd_machine machine;
     cd_solver_settings solver;
     double *atol;
-    double duration_s, sample_dt, startup_tol, ramp_steps;
+    double duration_s, sample_dt, startup_tol, ramp_steps, metrics_from;
     double *signal_mean; /* per-signal means of the last run */
     double *y, *sig;     /* run workspaces: state and signals */
     cd_metrics metrics;
@@ -49,7 +49,7 @@ void cd_case_destroy(cd_case *c)
 {
     if (!c)
         return;
-    cd_machine_a_free(&c->machine);
+    cd_machine_free(&c->machine);
     cd_params_destroy(c->params);
     cd_metrics_free(&c->metrics);
     free(c->atol);
@@ -65,11 +65,18 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     c->sample_dt = 1e-4;
     c->startup_tol = 0.01;
     c->ramp_steps = 2.0;
+    c->metrics_from = NAN; /* the start of cutting, or 0 */
     if (cd_params_get_double_req(p, "run", "duration_s", CD_PARAM_POSITIVE, &c->duration_s, err, errlen) != 0 ||
         cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "startup_speed_tolerance", CD_PARAM_POSITIVE, &c->startup_tol, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0)
+        cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0 ||
+        cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0)
         return -1;
+    if (c->metrics_from >= c->duration_s) {
+        cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
+                        c->metrics_from, c->duration_s);
+        return -1;
+    }
     if (c->solver.hmax > 0.0 && c->solver.hmin > c->solver.hmax) {
         cd_params_error(p, "solver", "hmin_s", err, errlen, "hmin_s = %g s is larger than hmax_s = %g s", c->solver.hmin, c->solver.hmax);
         return -1;
@@ -106,7 +113,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
     for (int i = 0; i < n_overrides; i++)
         if (cd_params_set_override(c->params, overrides[i], err, errlen) != 0)
             goto fail;
-    if (cd_machine_a_build(&c->machine, c->params, err, errlen) != 0)
+    if (cd_machine_build(&c->machine, c->params, err, errlen) != 0)
         goto fail;
     cd_solver_defaults(&c->solver);
     if (cd_solver_settings_load(&c->solver, c->params, err, errlen) != 0 || load_run_settings(c, err, errlen) != 0)
@@ -119,7 +126,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
-    if (cd_machine_a_atol(&c->machine, c->params, c->atol, err, errlen) != 0)
+    if (cd_machine_atol(&c->machine, c->params, c->atol, err, errlen) != 0)
         goto fail;
     if (cd_params_check_unused(c->params, err, errlen) != 0)
         goto fail;
@@ -138,12 +145,12 @@ const char *cd_case_state_unit(const cd_case *c, int i)
 {
     return i >= 0 && i < c->machine.n_states ? c->machine.state_unit[i] : NULL;
 }
-void cd_case_initial_state(const cd_case *c, double *y) { cd_machine_a_initial_state(&c->machine, y); }
+void cd_case_initial_state(const cd_case *c, double *y) { cd_machine_initial_state(&c->machine, y); }
 int cd_case_rhs(cd_case *c, double t, const double *y, double *ydot)
 {
-    return cd_machine_a_rhs(t, y, ydot, &c->machine);
+    return cd_machine_rhs(t, y, ydot, &c->machine);
 }
-void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_a_start_cutting(&c->machine, y); }
+void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_start_cutting(&c->machine, y); }
 int cd_case_n_signals(const cd_case *c) { return c->machine.n_signals; }
 const char *cd_case_signal_name(const cd_case *c, int i)
 {
@@ -162,7 +169,7 @@ int cd_case_find_signal(const cd_case *c, const char *name)
 }
 void cd_case_signals(cd_case *c, double t, const double *y, double *sig)
 {
-    cd_machine_a_signals(&c->machine, t, y, sig);
+    cd_machine_signals(&c->machine, t, y, sig);
 }
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 {
@@ -179,24 +186,7 @@ void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
 
 void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
 {
-    const cd_machine_a *m = &c->machine;
-    char mode[96], filter[96], limit[96];
-    if (m->switching)
-        snprintf(mode, sizeof mode, "svpwm inverter, %g-Hz carrier on %g V DC", m->inv.f_pwm, m->inv.u_dc);
-    else
-        snprintf(mode, sizeof mode, "averaged inverter");
-    if (m->filter.kind == CD_FILTER_FIRST_ORDER)
-        snprintf(filter, sizeof filter, "first-order filter %g ms", 1e3 * m->filter.tau_s);
-    else if (m->filter.kind == CD_FILTER_LC)
-        snprintf(filter, sizeof filter, "LC filter %g mH / %g uF", 1e3 * m->filter.l_H, 1e6 * m->filter.c_F);
-    else
-        snprintf(filter, sizeof filter, "no output filter");
-    if (m->control.limit_on)
-        snprintf(limit, sizeof limit, "current limit %g A", m->control.i_limit);
-    else
-        snprintf(limit, sizeof limit, "no current limit");
-    snprintf(buf, buflen, "%s, %s, U/f %s, f_ref %g Hz, %s", mode, filter,
-             m->control.pid_on ? "with PID speed loop" : "open loop", m->inv.f_ref, limit);
+    cd_machine_describe(&c->machine, buf, buflen);
 }
 
 static double now_s(void)
@@ -216,7 +206,7 @@ static run_plan plan_run(const cd_case *c)
 {
     run_plan pl;
     pl.t_end = c->duration_s;
-    pl.t_cut = c->machine.load.start_s;
+    pl.t_cut = c->machine.t_cut;
     pl.n_samples = lround(floor(pl.t_end / c->sample_dt + 1e-9)) + 1;
     return pl;
 }
@@ -224,12 +214,12 @@ static run_plan plan_run(const cd_case *c)
 /* Once cutting runs, no step may be longer than a fraction of the shortest pick ramp. */
 static void limit_step_for_cutting(cd_case *c, cd_solver *s, double t, const double *y)
 {
-    cd_machine_a *m = &c->machine;
+    cd_machine *m = &c->machine;
     double w_head, ramp_time;
-    cd_machine_a_signals(m, t, y, c->sig);
-    w_head = c->sig[CD_SIG_HEAD_SPEED];
-    if (w_head > 0.0 && isfinite(m->load.min_ramp_rad)) {
-        ramp_time = m->load.min_ramp_rad / w_head;
+    cd_machine_signals(m, t, y, c->sig);
+    w_head = c->sig[m->map.head_speed];
+    if (w_head > 0.0 && isfinite(m->min_ramp_rad)) {
+        ramp_time = m->min_ramp_rad / w_head;
         if (c->solver.hmax <= 0.0 || ramp_time / c->ramp_steps < c->solver.hmax)
             cd_solver_set_hmax(s, ramp_time / c->ramp_steps);
     }
@@ -243,9 +233,9 @@ static void limit_step_for_cutting(cd_case *c, cd_solver *s, double t, const dou
 static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, double t_next,
                       double *y, char *err, size_t errlen)
 {
-    cd_machine_a *m = &c->machine;
+    cd_machine *m = &c->machine;
     while (*t < t_next) {
-        double ev = cd_machine_a_next_event(m, *t), stop = ev <= t_next + SNAP_S ? ev : t_next;
+        double ev = cd_machine_next_event(m, *t), stop = ev <= t_next + SNAP_S ? ev : t_next;
         double tstop = fmin(ev, pl->t_end);
         int flags;
         if (stop - *t > SNAP_S && cd_solver_advance(s, stop, tstop, y, err, errlen) != 0)
@@ -253,7 +243,7 @@ static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, d
         *t = stop;
         if (stop != ev)
             continue;
-        flags = cd_machine_a_event(m, stop, y);
+        flags = cd_machine_event(m, stop, y);
         if ((flags & CD_EVENT_RESTART) && cd_solver_reinit(s, stop, y, err, errlen) != 0)
             return -1;
         if (flags & CD_EVENT_CUT_STARTED)
@@ -278,13 +268,13 @@ static void fill_solver_stats(const cd_solver *s, cd_summary *out)
 
 cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen)
 {
-    cd_machine_a *m = &c->machine;
+    cd_machine *m = &c->machine;
     static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
     run_plan pl = plan_run(c);
-    cd_ode ode = {m->n_states, cd_machine_a_rhs, cd_machine_a_jac, CD_N_EXACT_POWERS, cd_machine_a_exact_powers, m};
+    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m};
     cd_solver *s = NULL;
     cd_trace *tr = NULL;
-    double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[CD_N_EXACT_POWERS];
+    double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[16] = {0};
     cd_status status = CD_OK;
     long k;
 
@@ -293,11 +283,11 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     memset(out, 0, sizeof *out);
     if (errlen)
         err[0] = '\0';
-    window_from = pl.t_cut < pl.t_end ? pl.t_cut : 0.0;
-    w_set = CD_TWO_PI * m->inv.f_ref / m->motor.pole_pairs * (1.0 - c->startup_tol);
+    window_from = !isnan(c->metrics_from) ? c->metrics_from : pl.t_cut < pl.t_end ? pl.t_cut : 0.0;
+    w_set = m->w_startup * (1.0 - c->startup_tol);
     cd_metrics_free(&c->metrics);
-    if (cd_metrics_init(&c->metrics, m->n_signals, c->sample_dt, window_from, pl.t_cut, w_set,
-                                      m->inv.f_min, opt->probes, opt->n_probes) != 0) {
+    if (cd_metrics_init(&c->metrics, &m->map, m->n_signals, m->n_quad, c->sample_dt, window_from, pl.t_cut, w_set,
+                        m->f_min_Hz, opt->probes, opt->n_probes) != 0) {
         snprintf(err, errlen, "out of memory");
         status = CD_ERR_MEMORY;
         goto done;
@@ -310,8 +300,8 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
             goto done;
         }
     }
-    cd_machine_a_initial_state(m, y);
-    cd_machine_a_begin_run(m, y);
+    cd_machine_initial_state(m, y);
+    cd_machine_begin_run(m, y);
     s = cd_solver_create(&ode, &c->solver, c->atol, 0.0, y, err, errlen);
     if (!s) {
         status = CD_ERR_SOLVER;
@@ -319,13 +309,13 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     }
     for (k = 0; k < pl.n_samples; k++) {
         double t = (double)k * c->sample_dt;
-        if (k == 0 && m->cutting)
+        if (k == 0 && pl.t_cut <= 0.0)
             limit_step_for_cutting(c, s, t, y);
         if (k > 0 && advance_to(c, s, &pl, &t_now, t, y, err, errlen) != 0) {
             status = strstr(err, "budget") ? CD_ERR_BUDGET : CD_ERR_SOLVER;
             break;
         }
-        cd_machine_a_signals(m, t, y, sig);
+        cd_machine_signals(m, t, y, sig);
         cd_solver_get_quad(s, energy);
         cd_metrics_add(&c->metrics, t, sig, energy);
         if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
@@ -341,8 +331,9 @@ done:
         for (int i = 0; i < m->n_signals; i++)
             c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / (double)c->metrics.n_window : NAN;
         out->signal_mean = c->signal_mean;
-        if (pl.t_cut < pl.t_end && m->load.slew_speed_m_s > 0.0) {
-            double rate = m->load.layer_height_m * m->load.web_m * m->load.slew_speed_m_s; /* m^3/s */
+        cd_machine_finish_summary(m, c->metrics.quad, c->metrics.smooth, out);
+        if (pl.t_cut < pl.t_end && m->cut_rate_m3_s > 0.0) {
+            double rate = m->cut_rate_m3_s;
             out->specific_energy_kWh_m3 = out->mean_electrical_power_W / rate / 3.6e6;
             out->output_m3_h = rate * 3600.0;
         } else {

@@ -75,6 +75,8 @@ typedef struct cd_run_options {
 /* What a run reports (MODELS.md A5). NaN marks "not applicable" (JSON null). Means, peaks
  * and amplitudes (max - min) are taken over the metrics window: the cutting interval when the
  * run cuts, else the whole run; start-up figures over the time before cutting starts. */
+#define CD_SUMMARY_MAX_EXTRA 32
+
 typedef struct cd_summary {
     double t_end_s, metrics_from_s;
     double mean_motor_torque_Nm, peak_motor_torque_Nm, min_motor_torque_Nm, amplitude_motor_torque_Nm;
@@ -92,6 +94,10 @@ typedef struct cd_summary {
     /* per-signal statistics over the metrics window; arrays of cd_case_n_signals() owned by
      * the case, valid until its next run */
     const double *signal_mean, *signal_min, *signal_max;
+    /* machine-specific figures (machine B: mean_em_torque_Nm, peak_mesh_force_<mesh>_N, ...),
+     * read with cd_summary_get like the fixed ones */
+    int n_extra;
+    struct { char key[64]; double value; } extra[CD_SUMMARY_MAX_EXTRA];
     /* solver */
     long steps, rhs_evals, lin_setups, jac_evals, nonlin_iters, err_test_fails, nonlin_fails, samples;
     double wall_s, solver_wall_s;

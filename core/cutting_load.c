@@ -214,6 +214,29 @@ static int read_heads(cd_cutting_load *cl, cd_params *p, char *err, size_t errle
     return 0;
 }
 
+/* [rock] gives the mean compressive strength rc (MPa) or Protodyakonov's hardness f, with
+ * MODELS.md A4's f = Rc / 10 — one of the two. */
+static int read_rock(cd_cutting_load *cl, cd_params *p, char *err, size_t errlen)
+{
+    double f = NAN;
+    int has_rc, has_f;
+    cl->rc_MPa = NAN;
+    if ((has_rc = cd_params_get_double(p, "rock", "rc", CD_PARAM_POSITIVE, &cl->rc_MPa, err, errlen)) < 0 ||
+        (has_f = cd_params_get_double(p, "rock", "f", CD_PARAM_POSITIVE, &f, err, errlen)) < 0)
+        return -1;
+    if (has_rc == 0 && has_f == 0) {
+        cd_params_error(p, "rock", "f", err, errlen, "give the rock's strength once: rc (MPa) or f (Protodyakonov), not both");
+        return -1;
+    }
+    if (has_rc != 0 && has_f != 0) {
+        snprintf(err, errlen, "section [rock]: missing key 'rc' (compressive strength, MPa) or 'f' (Protodyakonov hardness)");
+        return -1;
+    }
+    if (has_f == 0)
+        cl->rc_MPa = 10.0 * f;
+    return 0;
+}
+
 int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t errlen)
 {
     double seed = 1.0, ramp_in_deg = 3.0, ramp_out_deg = 5.0;
@@ -222,8 +245,7 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
     cl->feed_filter_s = 0.2;
     cl->max_chip_mm = 80.0;
     cl->stall_speed_rad_s = 0.2;
-    if (read_heads(cl, p, err, errlen) != 0 ||
-        cd_params_get_double_req(p, "rock", "rc", CD_PARAM_POSITIVE, &cl->rc_MPa, err, errlen) != 0 ||
+    if (read_heads(cl, p, err, errlen) != 0 || read_rock(cl, p, err, errlen) != 0 ||
         cd_params_get_double_req(p, "cutting", "contact_strength_per_rc", CD_PARAM_POSITIVE, &cl->contact_strength_per_rc, err, errlen) != 0 ||
         cd_params_get_double(p, "cutting", "k_type", CD_PARAM_POSITIVE, &cl->k_type, err, errlen) < 0 ||
         cd_params_get_double(p, "cutting", "k_geometry", CD_PARAM_POSITIVE, &cl->k_geometry, err, errlen) < 0 ||

@@ -5,20 +5,23 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "machine_a.h"
 
-static const int energy_signal[3] = {CD_SIG_KINETIC_ENERGY, CD_SIG_SPRING_ENERGY, CD_SIG_MAGNETIC_ENERGY};
+/* a signal of the map, or NaN where the machine has none */
+static double at(const double *sig, int i) { return i >= 0 ? sig[i] : NAN; }
 
-int cd_metrics_init(cd_metrics *m, int n_sig, double dt, double window_from, double t_cut,
-                    double startup_speed, double f_min, cd_probe *probes, int n_probes)
+int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
+                    double t_cut, double startup_speed, double f_min, cd_probe *probes, int n_probes)
 {
     memset(m, 0, sizeof *m);
+    m->map = *map;
+    m->n_quad = n_quad;
     m->n_sig = n_sig;
     m->dt = dt;
     m->window_from = window_from;
     m->t_cut = t_cut;
     m->startup_speed = startup_speed;
     m->startup_time = NAN;
+    m->f_min = f_min;
     m->ring_len = (long)ceil(1.0 / (f_min * dt)) + 2;
     m->sum = calloc((size_t)n_sig, sizeof(double));
     m->min = malloc((size_t)n_sig * sizeof(double));
@@ -55,9 +58,14 @@ void cd_metrics_free(cd_metrics *m)
 /* RMS phase current over the last electrical period ending at this sample. */
 static double rms_current(cd_metrics *m, const double *sig)
 {
-    double msq = (sig[CD_SIG_IA] * sig[CD_SIG_IA] + sig[CD_SIG_IB] * sig[CD_SIG_IB] +
-                  sig[CD_SIG_IC] * sig[CD_SIG_IC]) / 3.0;
-    long n = lround(1.0 / (sig[CD_SIG_FREQUENCY] * m->dt)), have;
+    const cd_metric_map *mp = &m->map;
+    double msq, f;
+    long n, have;
+    if (mp->ia < 0)
+        return NAN; /* no phase currents (machine B's static motor) */
+    msq = (sig[mp->ia] * sig[mp->ia] + sig[mp->ib] * sig[mp->ib] + sig[mp->ic] * sig[mp->ic]) / 3.0;
+    f = mp->frequency >= 0 ? sig[mp->frequency] : m->f_min;
+    n = lround(1.0 / (f * m->dt));
     double old;
     m->cum += msq;
     m->ring[m->k % m->ring_len] = m->cum;
@@ -108,27 +116,27 @@ static void add_probe(cd_metrics *m, int i, double t, const double *sig, double 
 
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy)
 {
+    const cd_metric_map *mp = &m->map;
+    const int energy_signal[3] = {mp->kinetic, mp->spring, mp->magnetic};
     double rms = rms_current(m, sig);
-    double phase = fmax(fabs(sig[CD_SIG_IA]), fmax(fabs(sig[CD_SIG_IB]), fabs(sig[CD_SIG_IC])));
-    static const int smooth_power[CD_N_POWERS] = {[CD_POWER_HEADS] = CD_SIG_HEAD_POWER,
-                                                  [CD_POWER_DAMPING] = CD_SIG_DAMPING_POWER};
-    memcpy(m->energy, energy, CD_N_EXACT_POWERS * sizeof(double));
-    for (int e = CD_N_EXACT_POWERS; e < CD_N_POWERS; e++) { /* trapezoidal on the output grid */
-        double p = sig[smooth_power[e]];
+    double phase = mp->ia >= 0 ? fmax(fabs(sig[mp->ia]), fmax(fabs(sig[mp->ib]), fabs(sig[mp->ic]))) : NAN;
+    memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
+    for (int e = 0; e < 2; e++) { /* smooth flows: trapezoidal on the output grid */
+        double p = mp->smooth_power[e] >= 0 ? sig[mp->smooth_power[e]] : 0.0;
         if (m->n_samples > 0)
-            m->energy[e] += 0.5 * (m->prev[e] + p) * m->dt;
+            m->smooth[e] += 0.5 * (m->prev[e] + p) * m->dt;
         m->prev[e] = p;
     }
     for (int e = 0; e < 3; e++) {
         if (m->n_samples == 0)
-            m->first_energy[e] = sig[energy_signal[e]];
-        m->last_energy[e] = sig[energy_signal[e]];
+            m->first_energy[e] = at(sig, energy_signal[e]);
+        m->last_energy[e] = at(sig, energy_signal[e]);
     }
     m->n_samples++;
     if (t < m->t_cut) {
-        m->startup_peak_torque = fmax(m->startup_peak_torque, fabs(sig[CD_SIG_MOTOR_TORQUE]));
+        m->startup_peak_torque = fmax(m->startup_peak_torque, fabs(sig[mp->motor_torque]));
         m->startup_peak_phase = fmax(m->startup_peak_phase, phase);
-        if (isnan(m->startup_time) && sig[CD_SIG_ROTOR_SPEED] >= m->startup_speed)
+        if (isnan(m->startup_time) && sig[mp->rotor_speed] >= m->startup_speed)
             m->startup_time = t;
     }
     for (int i = 0; i < m->n_probes; i++)
@@ -137,7 +145,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
         return;
     if (m->n_window == 0) {
         m->t_window_first = t;
-        m->window_electrical_J = energy[CD_POWER_ELECTRICAL];
+        m->window_electrical_J = energy[mp->quad_electrical];
     }
     m->t_window_last = t;
     m->n_window++;
@@ -148,52 +156,49 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
         if (sig[i] > m->max[i])
             m->max[i] = sig[i];
     }
-    m->rms_sum += rms;
-    m->rms_count++;
-    if (rms > m->rms_max)
-        m->rms_max = rms;
-    if (phase > m->peak_phase)
-        m->peak_phase = phase;
+    if (!isnan(rms)) {
+        m->rms_sum += rms;
+        m->rms_count++;
+        if (rms > m->rms_max)
+            m->rms_max = rms;
+        if (phase > m->peak_phase)
+            m->peak_phase = phase;
+    }
 }
 
 void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
 {
+    const cd_metric_map *mp = &m->map;
     double n = (double)m->n_window;
-#define MEAN(sig) (m->n_window ? m->sum[sig] / n : NAN)
-#define MAXV(sig) (m->n_window ? m->max[sig] : NAN)
-#define MINV(sig) (m->n_window ? m->min[sig] : NAN)
-    s->mean_motor_torque_Nm = MEAN(CD_SIG_MOTOR_TORQUE);
-    s->peak_motor_torque_Nm = MAXV(CD_SIG_MOTOR_TORQUE);
-    s->min_motor_torque_Nm = MINV(CD_SIG_MOTOR_TORQUE);
-    s->amplitude_motor_torque_Nm = MAXV(CD_SIG_MOTOR_TORQUE) - MINV(CD_SIG_MOTOR_TORQUE);
-    s->mean_rotor_speed_rad_s = MEAN(CD_SIG_ROTOR_SPEED);
-    s->amplitude_rotor_speed_rad_s = MAXV(CD_SIG_ROTOR_SPEED) - MINV(CD_SIG_ROTOR_SPEED);
-    s->mean_head_speed_rad_s = MEAN(CD_SIG_HEAD_SPEED);
+#define MEAN(sig) (m->n_window && (sig) >= 0 ? m->sum[sig] / n : NAN)
+#define MAXV(sig) (m->n_window && (sig) >= 0 ? m->max[sig] : NAN)
+#define MINV(sig) (m->n_window && (sig) >= 0 ? m->min[sig] : NAN)
+    s->mean_motor_torque_Nm = MEAN(mp->motor_torque);
+    s->peak_motor_torque_Nm = MAXV(mp->motor_torque);
+    s->min_motor_torque_Nm = MINV(mp->motor_torque);
+    s->amplitude_motor_torque_Nm = MAXV(mp->motor_torque) - MINV(mp->motor_torque);
+    s->mean_rotor_speed_rad_s = MEAN(mp->rotor_speed);
+    s->amplitude_rotor_speed_rad_s = MAXV(mp->rotor_speed) - MINV(mp->rotor_speed);
+    s->mean_head_speed_rad_s = MEAN(mp->head_speed);
     s->mean_rms_current_A = m->rms_count ? m->rms_sum / (double)m->rms_count : NAN;
     s->peak_rms_current_A = m->rms_count ? m->rms_max : NAN;
-    s->peak_phase_current_A = m->n_window ? m->peak_phase : NAN;
+    s->peak_phase_current_A = m->n_window && m->rms_count ? m->peak_phase : NAN;
     /* from the exact energy integral: in the switching mode the sampled power is a pulse train */
-    s->mean_electrical_power_W = m->n_window > 1 ? (m->energy[CD_POWER_ELECTRICAL] - m->window_electrical_J) /
+    s->mean_electrical_power_W = m->n_window > 1 ? (m->quad[mp->quad_electrical] - m->window_electrical_J) /
                                                        (m->t_window_last - m->t_window_first)
-                                                 : MEAN(CD_SIG_ELECTRICAL_POWER);
-    s->peak_electrical_power_W = MAXV(CD_SIG_ELECTRICAL_POWER);
-    s->mean_mechanical_power_W = MEAN(CD_SIG_MECHANICAL_POWER);
-    s->peak_mechanical_power_W = MAXV(CD_SIG_MECHANICAL_POWER);
-    s->mean_head_load_torque_Nm = MEAN(CD_SIG_HEAD_LOAD);
-    s->mean_inverter_frequency_Hz = MEAN(CD_SIG_FREQUENCY);
+                                                 : MEAN(mp->electrical_power);
+    s->peak_electrical_power_W = MAXV(mp->electrical_power);
+    s->mean_mechanical_power_W = MEAN(mp->mechanical_power);
+    s->peak_mechanical_power_W = MAXV(mp->mechanical_power);
+    s->mean_head_load_torque_Nm = MEAN(mp->head_load);
+    s->mean_inverter_frequency_Hz = MEAN(mp->frequency);
 #undef MEAN
 #undef MAXV
 #undef MINV
     s->efficiency = s->mean_electrical_power_W > 0.0 ? s->mean_mechanical_power_W / s->mean_electrical_power_W : NAN;
     s->startup_time_s = m->startup_time;
     s->startup_peak_motor_torque_Nm = m->t_cut > 0.0 ? m->startup_peak_torque : NAN;
-    s->startup_peak_phase_current_A = m->t_cut > 0.0 ? m->startup_peak_phase : NAN;
-    s->energy_electrical_J = m->energy[CD_POWER_ELECTRICAL];
-    s->energy_inverter_J = m->energy[CD_POWER_INVERTER];
-    s->energy_copper_J = m->energy[CD_POWER_COPPER];
-    s->energy_airgap_J = m->energy[CD_POWER_AIRGAP];
-    s->energy_heads_J = m->energy[CD_POWER_HEADS];
-    s->energy_damping_J = m->energy[CD_POWER_DAMPING];
+    s->startup_peak_phase_current_A = m->t_cut > 0.0 && mp->ia >= 0 ? m->startup_peak_phase : NAN;
     s->delta_kinetic_J = m->last_energy[0] - m->first_energy[0];
     s->delta_spring_J = m->last_energy[1] - m->first_energy[1];
     s->delta_magnetic_J = m->last_energy[2] - m->first_energy[2];

@@ -4,10 +4,12 @@
 #define CUTDRIVE_METRICS_H
 
 #include "cutdrive.h"
-#include "machine_a.h"
+#include "machine.h"
 
 typedef struct cd_metrics {
-    int n_sig;
+    cd_metric_map map;
+    int n_sig, n_quad;
+    double f_min;
     double dt, window_from, t_cut;
     double *sum, *min, *max; /* per signal over the metrics window */
     long n_window;
@@ -19,8 +21,9 @@ typedef struct cd_metrics {
     long rms_count;
     double peak_phase, startup_peak_torque, startup_peak_phase;
     double startup_speed, startup_time;
-    /* energy integrals: exact ones from the run's quadratures, the others trapezoidal */
-    double energy[CD_N_POWERS], prev[CD_N_POWERS];
+    /* energy integrals: the run's exact quadratures (latest values), and the map's smooth
+     * power flows integrated trapezoidally on the output grid */
+    double quad[16], smooth[2], prev[2];
     double t_window_first, t_window_last, window_electrical_J;
     double first_energy[3], last_energy[3];
     long n_samples;
@@ -29,13 +32,14 @@ typedef struct cd_metrics {
     double *probe_acc; /* sum, count per probe */
 } cd_metrics;
 
-/* window_from: start of the metrics window; t_cut: start of cutting (startup figures before);
+/* map: where the machine's signals are; n_quad: its exact integrals (at most 16);
+ * window_from: start of the metrics window; t_cut: start of cutting (startup figures before);
  * startup_speed: rotor speed that counts as "set speed reached"; f_min: lowest inverter
  * frequency (sizes the RMS window). Returns 0 or -1 (out of memory). */
-int cd_metrics_init(cd_metrics *m, int n_sig, double dt, double window_from, double t_cut,
-                    double startup_speed, double f_min, cd_probe *probes, int n_probes);
+int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
+                    double t_cut, double startup_speed, double f_min, cd_probe *probes, int n_probes);
 void cd_metrics_free(cd_metrics *m);
-/* sig: the signals at t; energy[CD_N_EXACT_POWERS]: those power flows integrated from 0 to t. */
+/* sig: the signals at t; energy[n_quad]: the machine's exact integrals from 0 to t. */
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy);
 /* Fills the metric fields of s (not the solver fields). */
 void cd_metrics_finish(const cd_metrics *m, cd_summary *s);

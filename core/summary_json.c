@@ -33,7 +33,7 @@ typedef struct summary_field {
     double v;
 } summary_field;
 
-#define MAX_FIELDS 64
+#define MAX_FIELDS (64 + CD_SUMMARY_MAX_EXTRA)
 
 static size_t summary_fields(const cd_summary *s, summary_field *out)
 {
@@ -63,6 +63,10 @@ static size_t summary_fields(const cd_summary *s, summary_field *out)
     size_t n = sizeof fields / sizeof fields[0];
     for (size_t i = 0; i < n; i++)
         out[i] = fields[i];
+    for (int i = 0; i < s->n_extra && i < CD_SUMMARY_MAX_EXTRA; i++) { /* the machine's own figures */
+        out[n].key = s->extra[i].key;
+        out[n++].v = s->extra[i].value;
+    }
     return n;
 }
 

@@ -1,0 +1,62 @@
+/* hydraulics: machine B's hydraulic circuit (MODELS.md B4) — the walking unit's constant-power
+ * variable pump with pressure cut-off, a 4-way valve, the variable hydraulic motor (HM), and the
+ * displacement control that makes the three working modes. Assumptions of [B]: no leakage, ideal
+ * zero-lap spool, orifice area linear in the spool opening, valve friction neglected.
+ *
+ * States (6): [x_v, v_v, e_p, p_s, p_L, e_m]
+ *   power valve spool  m_v x_v'' = F_a - F_0 - K_v x_v - c_v x_v'   (c_v: the flow forces' damping,
+ *                      without which B4's spool would ring for ever)
+ *   lever              F_a l_a = p_s A_0 l_b,  l_b = l_b0 e_p: the arm follows the swash plate,
+ *                      so the spool balances at p_s e_p = const, i.e. constant power
+ *   swash plate        e_p' = -(x_v / x_sat) / t_stroke (servo, rate-limited), e_p in [e_min, 1];
+ *                      the cut-off valve overrides it above p_cut, taking e_p to e_min; at rest
+ *                      the springs hold e_p = 1 (V_gmax)
+ *   pump flow          Q_p = e_p V_gmax n_p            (B4: Q_p = -K_Q n x_p, x_p = l sin th_p)
+ *   pump pressure      (V_t / beta) p_s' = Q_p - Q_L - Q_relief
+ *   4-way valve        Q_L = K_q x_m sqrt(p_s - p_L)   (the orifice law B4 linearises; x_m = 1)
+ *   HM continuity      (V_m / 4 beta) p_L' = Q_L - D_m w_m,   D_m = e_m D_max
+ *   HM torque          T_m = p_L D_m on the HM's DOF (its inertia, damping and stiffness are
+ *                      the drivetrain's)
+ *   displacement       e_m' = (M_e / M_rated - 1) / t_control, rate-limited to 1 / t_stroke_m,
+ *   control            e_m in [0, 1]: light load drives e_m to 0 (EM alone), normal load holds
+ *                      the EM at its rated torque, heavy load saturates e_m at 1.
+ */
+#ifndef CUTDRIVE_HYDRAULICS_H
+#define CUTDRIVE_HYDRAULICS_H
+
+#include <stddef.h>
+
+#include "params.h"
+
+#define CD_HYDRAULICS_N_STATES 6
+
+enum { CD_HYD_XV, CD_HYD_VV, CD_HYD_EP, CD_HYD_PS, CD_HYD_PL, CD_HYD_EM };
+
+typedef struct cd_hydraulics {
+    /* pump */
+    double v_gmax, n_pump, power_set, p_cut, dp_cut, p_relief, k_relief, e_min, t_stroke_p;
+    /* power valve */
+    double m_v, k_v, c_v, f_0, x_sat, gain; /* gain = A_0 l_b0 / l_a */
+    /* lines, valve, motor */
+    double v_t, v_m, beta, k_q, d_max, p_max;
+    /* displacement control */
+    double t_control, t_stroke_m, em_rated_torque;
+} cd_hydraulics;
+
+/* What the circuit does at one instant. */
+typedef struct cd_hyd_out {
+    double q_pump, q_load, q_relief;   /* m^3/s */
+    double hm_torque, hm_flow;         /* N m; m^3/s through the HM */
+    double displacement;               /* m^3/rad */
+} cd_hyd_out;
+
+/* Reads [pump], [hydraulic motor] and [displacement control]; em_rated_torque from the EM. */
+int cd_hydraulics_load(cd_hydraulics *h, cd_params *p, double em_rated_torque, char *err, size_t errlen);
+/* State at rest: springs hold the pump at full stroke, no pressure, HM at zero displacement. */
+void cd_hydraulics_initial_state(const cd_hydraulics *h, double *x);
+/* Derivatives for HM speed w_m (rad/s) and EM torque em_torque (N m). */
+void cd_hydraulics_rhs(const cd_hydraulics *h, const double *x, double w_m, double em_torque, double *dx, cd_hyd_out *out);
+/* Pressure and flow balance at state x (out only). */
+void cd_hydraulics_outputs(const cd_hydraulics *h, const double *x, double w_m, cd_hyd_out *out);
+
+#endif

@@ -1,0 +1,398 @@
+/* machine_b: the hybrid cutting drive of [B] (MODELS.md B1-B6). See machine_b.h. */
+#include "machine_b.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cd_math.h"
+
+#define EVENT_EPS_S 1e-12
+
+static const struct { const char *name, *unit; } fixed_signals[CD_B_N_FIXED] = {
+    {"em_torque", "Nm"}, {"em_speed", "rad_s"}, {"em_power", "W"}, {"em_current", "A"}, {"em_input_power", "W"},
+    {"hm_torque", "Nm"}, {"hm_speed", "rad_s"}, {"hm_power", "W"}, {"hm_pressure", "Pa"}, {"pump_pressure", "Pa"},
+    {"pump_flow", "m3_s"}, {"hm_flow", "m3_s"}, {"pump_stroke", "1"}, {"hm_displacement", "1"}, {"working_mode", "1"},
+    {"total_power", "W"}, {"motor_torque", "Nm"}, {"head_load_torque", "Nm"}, {"head_speed", "rad_s"},
+    {"head_power", "W"}, {"damping_power", "W"}, {"kinetic_energy", "J"}, {"spring_energy", "J"},
+    {"engaged_picks", "1"},
+};
+
+void cd_machine_b_free(cd_machine_b *m)
+{
+    if (!m)
+        return;
+    cd_drivetrain_free(&m->dt);
+    cd_cutting_load_free(&m->load);
+    cd_load_profile_free(&m->profile);
+    free(m->state_name);
+    free(m->state_unit);
+    free(m->signal_name);
+    free(m->signal_unit);
+    free(m->delta);
+    free(m->work);
+    memset(m, 0, sizeof *m);
+}
+
+static int find_dof_key(cd_machine_b *m, cd_params *p, const char *key, const char *def, int *out, int may_lack,
+                        char *err, size_t errlen)
+{
+    const char *name = def;
+    if (cd_params_get_string(p, "drive", key, &name, err, errlen) < 0)
+        return -1;
+    *out = cd_drivetrain_find_dof(&m->dt, name);
+    if (*out < 0 && !may_lack) {
+        cd_params_error(p, "drive", key, err, errlen, "the drivetrain has no DOF '%s'", name);
+        return -1;
+    }
+    return 0;
+}
+
+static int build_load(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
+{
+    int rc = cd_load_profile_load(&m->profile, p, err, errlen);
+    if (rc < 0)
+        return -1;
+    m->pick_load = rc == 1;
+    if (!m->pick_load) {
+        if (cd_params_has_section(p, "cutting")) {
+            cd_params_error(p, "cutting", NULL, err, errlen, "a case has either a pick-by-pick load ([cutting]) or a [load profile], not both");
+            return -1;
+        }
+        return 0;
+    }
+    if (!cd_params_has_section(p, "cutting")) {
+        snprintf(err, errlen, "machine B needs a head load: a [cutting] section (pick by pick) or a [load profile]");
+        return -1;
+    }
+    if (cd_cutting_load_load(&m->load, p, err, errlen) != 0)
+        return -1;
+    if (m->load.n_heads != 1 || cd_drivetrain_find_dof(&m->dt, m->load.head_dof[0]) != m->head_dof) {
+        cd_params_error(p, "cutting", "heads", err, errlen, "machine B cuts with one head, the [drive] head DOF");
+        return -1;
+    }
+    return 0;
+}
+
+static int name_layout(cd_machine_b *m)
+{
+    static const char *const hyd[CD_HYDRAULICS_N_STATES] = {"valve_spool", "valve_spool_speed", "pump_stroke",
+                                                            "pump_pressure", "hm_pressure", "hm_displacement"};
+    static const char *const hyd_unit[CD_HYDRAULICS_N_STATES] = {"m", "m/s", "1", "Pa", "Pa", "1"};
+    int n = m->dt.n_dof;
+    m->state_name = calloc((size_t)m->n_states, sizeof *m->state_name);
+    m->state_unit = calloc((size_t)m->n_states, sizeof *m->state_unit);
+    m->signal_name = calloc((size_t)m->n_signals, sizeof *m->signal_name);
+    m->signal_unit = calloc((size_t)m->n_signals, sizeof *m->signal_unit);
+    m->delta = calloc((size_t)(2 * m->dt.n_elements + 2), sizeof(double));
+    m->work = calloc((size_t)(3 * m->n_states), sizeof(double));
+    if (!m->state_name || !m->state_unit || !m->signal_name || !m->signal_unit || !m->delta || !m->work)
+        return -1;
+    m->rate = m->delta + m->dt.n_elements;
+    for (int k = 0; k < n; k++) {
+        snprintf(m->state_name[k], 48, "%s_%s", k == m->dt.input_dof ? "angle" : "twist", m->dt.dof_name[k]);
+        m->state_unit[k] = "rad";
+        snprintf(m->state_name[n + k], 48, "speed_%s", m->dt.dof_name[k]);
+        m->state_unit[n + k] = "rad/s";
+    }
+    for (int i = 0; m->hybrid && i < CD_HYDRAULICS_N_STATES; i++) {
+        snprintf(m->state_name[m->off_hyd + i], 48, "%s", hyd[i]);
+        m->state_unit[m->off_hyd + i] = hyd_unit[i];
+    }
+    if (m->pick_load) {
+        snprintf(m->state_name[m->off_feed], 48, "feed_speed_%s", m->dt.dof_name[m->head_dof]);
+        m->state_unit[m->off_feed] = "rad/s";
+    }
+    for (int s = 0; s < CD_B_N_FIXED; s++) {
+        snprintf(m->signal_name[s], 48, "%s", fixed_signals[s].name);
+        m->signal_unit[s] = fixed_signals[s].unit;
+    }
+    for (int e = 0; e < m->dt.n_elements; e++) {
+        int linear = m->dt.elements[e].kind == CD_ELEMENT_LINEAR;
+        snprintf(m->signal_name[CD_B_N_FIXED + e], 48, "%s_%s", linear ? "force" : "torque", m->dt.elements[e].name);
+        m->signal_unit[CD_B_N_FIXED + e] = linear ? "N" : "Nm";
+    }
+    return 0;
+}
+
+int cd_machine_b_build(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
+{
+    static const char *const onoff[] = {"off", "on", NULL};
+    const char *hm_name = "HM", *shaft;
+    memset(m, 0, sizeof *m);
+    m->hybrid = 1;
+    if (cd_params_get_choice(p, "drive", "hm", onoff, &m->hybrid, err, errlen) < 0 ||
+        cd_params_get_string(p, "drive", "hm_dof", &hm_name, err, errlen) < 0)
+        goto fail;
+    if (cd_drivetrain_load_without(&m->dt, p, m->hybrid ? NULL : hm_name, err, errlen) != 0)
+        goto fail;
+    if (find_dof_key(m, p, "em", "EM", &m->em_dof, 0, err, errlen) != 0 ||
+        find_dof_key(m, p, "head", "HEAD", &m->head_dof, 0, err, errlen) != 0)
+        goto fail;
+    m->hm_dof = cd_drivetrain_find_dof(&m->dt, hm_name);
+    if (m->hybrid && m->hm_dof < 0) {
+        cd_params_error(p, "drive", "hm_dof", err, errlen, "the drivetrain has no DOF '%s' for the hydraulic motor", hm_name);
+        goto fail;
+    }
+    if (m->em_dof != m->dt.input_dof) {
+        cd_params_error(p, "drive", "em", err, errlen, "the electric motor must drive the drivetrain's input DOF");
+        goto fail;
+    }
+    if (cd_em_static_load(&m->em, p, err, errlen) != 0)
+        goto fail;
+    if (m->hybrid) {
+        if (cd_hydraulics_load(&m->hyd, p, m->em.rated_torque_Nm, err, errlen) != 0)
+            goto fail;
+    } else { /* the traditional drive has no hydraulics: their data are not an error */
+        cd_params_mark_section_used(p, "pump");
+        cd_params_mark_section_used(p, "hydraulic motor");
+        cd_params_mark_section_used(p, "displacement control");
+    }
+    if (cd_params_get_string(p, "drivetrain", "motor_shaft_element", &shaft, err, errlen) != 0 ||
+        (m->coupler_element = cd_drivetrain_find_element(&m->dt, shaft)) < 0) {
+        cd_params_error(p, "drivetrain", "motor_shaft_element", err, errlen, "needs the name of the EM's coupler element");
+        goto fail;
+    }
+    if (build_load(m, p, err, errlen) != 0)
+        goto fail;
+    m->off_hyd = cd_drivetrain_n_states(&m->dt);
+    m->off_feed = m->off_hyd + (m->hybrid ? CD_HYDRAULICS_N_STATES : 0);
+    m->n_states = m->off_feed + (m->pick_load ? 1 : 0);
+    m->n_signals = CD_B_N_FIXED + m->dt.n_elements;
+    m->theta_cut = NAN;
+    if (name_layout(m) != 0) {
+        snprintf(err, errlen, "out of memory");
+        goto fail;
+    }
+    return 0;
+fail:
+    cd_machine_b_free(m);
+    return -1;
+}
+
+void cd_machine_b_initial_state(const cd_machine_b *m, double *y)
+{
+    memset(y, 0, (size_t)m->n_states * sizeof(double));
+    if (m->hybrid)
+        cd_hydraulics_initial_state(&m->hyd, y + m->off_hyd);
+}
+
+int cd_machine_b_atol(const cd_machine_b *m, cd_params *p, double *atol, char *err, size_t errlen)
+{
+    /* twists: a 1e-9 rad twist of a 1e9-N m/rad spline is 1 N m; pressures ~1e7 Pa */
+    double a_angle = 1e-4, a_twist = 1e-9, a_speed = 1e-5, a_pressure = 10.0;
+    int n = m->dt.n_dof;
+    if (cd_params_get_double(p, "solver", "atol_angle", CD_PARAM_POSITIVE, &a_angle, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_twist", CD_PARAM_POSITIVE, &a_twist, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_speed", CD_PARAM_POSITIVE, &a_speed, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_pressure", CD_PARAM_POSITIVE, &a_pressure, err, errlen) < 0)
+        return -1;
+    for (int k = 0; k < n; k++) {
+        atol[k] = k == m->dt.input_dof ? a_angle : a_twist;
+        atol[n + k] = a_speed;
+    }
+    if (m->hybrid) {
+        double *a = atol + m->off_hyd;
+        a[CD_HYD_XV] = 1e-9;  /* m: the spool moves ~0.01 mm */
+        a[CD_HYD_VV] = 1e-6;
+        a[CD_HYD_EP] = 1e-6;
+        a[CD_HYD_PS] = a_pressure;
+        a[CD_HYD_PL] = a_pressure;
+        a[CD_HYD_EM] = 1e-6;
+    }
+    if (m->pick_load)
+        atol[m->off_feed] = a_speed;
+    return 0;
+}
+
+/* ---- one evaluation ---- */
+
+typedef struct point_b {
+    double w_em, me, dme_dw, w_hm, w_head, head_load;
+    int engaged;
+    cd_hyd_out hyd;
+} point_b;
+
+static double speed(const cd_machine_b *m, const double *y, int k) { return y[m->dt.n_dof + k]; }
+
+static void head_load(const cd_machine_b *m, double t, const double *y, point_b *pt)
+{
+    pt->engaged = 0;
+    if (!m->pick_load) {
+        pt->head_load = cd_load_profile_torque(&m->profile, t);
+        return;
+    }
+    {
+        double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof), w = pt->w_head, w_feed = y[m->off_feed];
+        cd_cutting_load_torques(&m->load, &theta, &w, &w_feed, &m->theta_cut, &pt->head_load, &pt->engaged);
+    }
+}
+
+static void evaluate(const cd_machine_b *m, double t, const double *y, double *ydot, point_b *pt)
+{
+    int n = m->dt.n_dof;
+    double q_ext[256];
+    pt->w_em = speed(m, y, m->em_dof);
+    pt->w_head = speed(m, y, m->head_dof);
+    pt->me = cd_em_static_torque(&m->em, pt->w_em, &pt->dme_dw);
+    pt->w_hm = m->hybrid ? speed(m, y, m->hm_dof) : 0.0;
+    memset(&pt->hyd, 0, sizeof pt->hyd);
+    if (m->hybrid) {
+        if (ydot)
+            cd_hydraulics_rhs(&m->hyd, y + m->off_hyd, pt->w_hm, pt->me, ydot + m->off_hyd, &pt->hyd);
+        else
+            cd_hydraulics_outputs(&m->hyd, y + m->off_hyd, pt->w_hm, &pt->hyd);
+    }
+    head_load(m, t, y, pt);
+    if (!ydot)
+        return;
+    memset(q_ext, 0, (size_t)n * sizeof(double));
+    q_ext[m->em_dof] += pt->me;
+    if (m->hybrid)
+        q_ext[m->hm_dof] += pt->hyd.hm_torque;
+    q_ext[m->head_dof] -= pt->head_load;
+    cd_drivetrain_rhs(&m->dt, y, q_ext, ydot);
+    if (m->pick_load)
+        ydot[m->off_feed] = (pt->w_head - y[m->off_feed]) / m->load.feed_filter_s;
+}
+
+int cd_machine_b_rhs(double t, const double *y, double *ydot, void *self)
+{
+    const cd_machine_b *m = self;
+    point_b pt;
+    evaluate(m, t, y, ydot, &pt);
+    for (int i = 0; i < m->n_states; i++)
+        if (!isfinite(ydot[i]))
+            return -1;
+    return 0;
+}
+
+#define JAC(r, c) jac[(size_t)(c) * (size_t)ld + (size_t)(r)]
+
+int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac, int ld, void *self)
+{
+    const cd_machine_b *m = self;
+    int n = m->dt.n_dof;
+    point_b pt;
+    evaluate(m, t, y, NULL, &pt);
+    cd_drivetrain_jacobian(&m->dt, y, jac, ld);
+    JAC(n + m->em_dof, n + m->em_dof) += pt.dme_dw / m->dt.inertia[m->em_dof];
+    if (m->pick_load) {
+        JAC(m->off_feed, n + m->head_dof) += 1.0 / m->load.feed_filter_s;
+        JAC(m->off_feed, m->off_feed) -= 1.0 / m->load.feed_filter_s;
+    }
+    if (m->hybrid) {
+        /* the hydraulic columns by difference quotients (saturations and the valve's square
+         * root); the HM speed's stiff path into its chamber pressure analytically */
+        double *yp = m->work, *fp = m->work + m->n_states, *f0 = m->work + 2 * m->n_states;
+        if (!ydot) {
+            if (cd_machine_b_rhs(t, y, f0, (void *)m) != 0)
+                return 1;
+            ydot = f0;
+        }
+        memcpy(yp, y, (size_t)m->n_states * sizeof(double));
+        for (int j = m->off_hyd; j < m->off_hyd + CD_HYDRAULICS_N_STATES; j++) {
+            double h = 1e-7 * fmax(fabs(y[j]), j - m->off_hyd == CD_HYD_PS || j - m->off_hyd == CD_HYD_PL ? 1e4 : 1e-3);
+            yp[j] = y[j] + h;
+            if (cd_machine_b_rhs(t, yp, fp, (void *)m) != 0)
+                return 1;
+            for (int i = 0; i < m->n_states; i++)
+                JAC(i, j) = (fp[i] - ydot[i]) / h;
+            yp[j] = y[j];
+        }
+        JAC(m->off_hyd + CD_HYD_PL, n + m->hm_dof) -= pt.hyd.displacement * 4.0 * m->hyd.beta / m->hyd.v_m;
+    }
+    return 0;
+}
+
+#undef JAC
+
+int cd_machine_b_exact_powers(double t, const double *y, double *p, void *self)
+{
+    cd_machine_b *m = self;
+    point_b pt;
+    double spring;
+    evaluate(m, t, y, NULL, &pt);
+    p[CD_B_Q_EM_INPUT] = cd_em_static_input_power(&m->em, pt.w_em);
+    p[CD_B_Q_EM] = pt.me * pt.w_em;
+    p[CD_B_Q_HM] = pt.hyd.hm_torque * pt.w_hm;
+    p[CD_B_Q_HEADS] = pt.head_load * pt.w_head;
+    cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
+    cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, &spring, &p[CD_B_Q_DAMPING]);
+    return 0;
+}
+
+/* ---- events ---- */
+
+void cd_machine_b_begin_run(cd_machine_b *m, const double *y0)
+{
+    m->cutting = 0;
+    m->theta_cut = NAN;
+    if (m->pick_load && m->load.start_s <= 0.0) {
+        m->theta_cut = cd_drivetrain_angle(&m->dt, y0, m->head_dof);
+        m->cutting = 1;
+    }
+}
+
+double cd_machine_b_next_event(const cd_machine_b *m, double t)
+{
+    double best = INFINITY, jump = cd_load_profile_jump_time(&m->profile);
+    if (!m->pick_load && jump > t + EVENT_EPS_S)
+        best = jump;
+    if (m->pick_load && !m->cutting && m->load.start_s > t + EVENT_EPS_S && m->load.start_s < best)
+        best = m->load.start_s;
+    return best;
+}
+
+int cd_machine_b_event(cd_machine_b *m, double t, const double *y)
+{
+    int flags = 0;
+    if (!m->pick_load && fabs(cd_load_profile_jump_time(&m->profile) - t) <= EVENT_EPS_S)
+        flags |= 1; /* the load jumps: restart */
+    if (m->pick_load && !m->cutting && fabs(m->load.start_s - t) <= EVENT_EPS_S) {
+        m->theta_cut = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+        m->cutting = 1;
+        flags |= 2;
+    }
+    return flags;
+}
+
+/* ---- signals ---- */
+
+void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *sig)
+{
+    point_b pt;
+    double load, em_min = 0.01, q[CD_B_N_QUAD];
+    evaluate(m, t, y, NULL, &pt);
+    cd_machine_b_exact_powers(t, y, q, m);
+    sig[CD_B_EM_TORQUE] = pt.me;
+    sig[CD_B_EM_SPEED] = pt.w_em;
+    sig[CD_B_EM_POWER] = q[CD_B_Q_EM];
+    sig[CD_B_EM_CURRENT] = cd_em_static_current(&m->em, pt.w_em);
+    sig[CD_B_EM_INPUT_POWER] = q[CD_B_Q_EM_INPUT];
+    sig[CD_B_HM_TORQUE] = pt.hyd.hm_torque;
+    sig[CD_B_HM_SPEED] = pt.w_hm;
+    sig[CD_B_HM_POWER] = q[CD_B_Q_HM];
+    sig[CD_B_HM_PRESSURE] = m->hybrid ? y[m->off_hyd + CD_HYD_PL] : 0.0;
+    sig[CD_B_PUMP_PRESSURE] = m->hybrid ? y[m->off_hyd + CD_HYD_PS] : 0.0;
+    sig[CD_B_PUMP_FLOW] = pt.hyd.q_pump;
+    sig[CD_B_HM_FLOW] = pt.hyd.hm_flow;
+    sig[CD_B_PUMP_STROKE] = m->hybrid ? y[m->off_hyd + CD_HYD_EP] : 0.0;
+    sig[CD_B_HM_DISPLACEMENT] = m->hybrid ? fmin(1.0, fmax(0.0, y[m->off_hyd + CD_HYD_EM])) : 0.0;
+    /* the three working modes: HM at minimum (light), following the load (normal), at maximum */
+    sig[CD_B_MODE] = sig[CD_B_HM_DISPLACEMENT] <= em_min ? 0.0 : sig[CD_B_HM_DISPLACEMENT] >= 1.0 - em_min ? 2.0 : 1.0;
+    sig[CD_B_TOTAL_POWER] = q[CD_B_Q_EM] + q[CD_B_Q_HM];
+    cd_drivetrain_element_load(&m->dt, y, m->coupler_element, NULL, &load);
+    sig[CD_B_COUPLER_TORQUE] = load;
+    sig[CD_B_HEAD_LOAD] = pt.head_load;
+    sig[CD_B_HEAD_SPEED] = pt.w_head;
+    sig[CD_B_HEAD_POWER] = q[CD_B_Q_HEADS];
+    sig[CD_B_DAMPING_POWER] = q[CD_B_Q_DAMPING];
+    sig[CD_B_KINETIC_ENERGY] = cd_drivetrain_kinetic_energy(&m->dt, y);
+    cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
+    cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, &sig[CD_B_SPRING_ENERGY], &load);
+    sig[CD_B_ENGAGED_PICKS] = pt.engaged;
+    for (int e = 0; e < m->dt.n_elements; e++)
+        sig[CD_B_N_FIXED + e] = cd_drivetrain_element_stiffness(&m->dt, y, e) * m->delta[e] + m->dt.elements[e].c * m->rate[e];
+}
