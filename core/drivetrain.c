@@ -756,3 +756,73 @@ void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const 
     *spring_energy = e;
     *damping_power = pw;
 }
+
+/* Solves the n x n system a x = b in place (partial pivoting); -1 when singular. */
+static int solve_dense(double *a, double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int piv = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r * n + c]) > fabs(a[piv * n + c]))
+                piv = r;
+        if (a[piv * n + c] == 0.0)
+            return -1;
+        if (piv != c) {
+            for (int j = 0; j < n; j++) {
+                double t = a[c * n + j];
+                a[c * n + j] = a[piv * n + j];
+                a[piv * n + j] = t;
+            }
+            double t = b[c];
+            b[c] = b[piv];
+            b[piv] = t;
+        }
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r * n + c] / a[c * n + c];
+            for (int j = c; j < n; j++)
+                a[r * n + j] -= f * a[c * n + j];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = n - 1; r >= 0; r--) {
+        for (int j = r + 1; j < n; j++)
+            b[r] -= a[r * n + j] * b[j];
+        b[r] /= a[r * n + r];
+    }
+    return 0;
+}
+
+int cd_drivetrain_static_twists(const cd_drivetrain *dt, const double *q_ext, double *y)
+{
+    /* K q = Q with the input's column dropped: least squares over all n rows (the rows are
+     * consistent when the torques balance, and K's rigid mode is what the column removes) */
+    int n = dt->n_dof, m = n - 1, rc;
+    double *k = calloc((size_t)n * (size_t)n, sizeof(double)), *ata = calloc((size_t)m * (size_t)m, sizeof(double));
+    double *atb = calloc((size_t)m, sizeof(double));
+    int *col = malloc((size_t)n * sizeof(int));
+    if (!k || !ata || !atb || !col) {
+        free(k), free(ata), free(atb), free(col);
+        return -1;
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            k[i * n + j] = dt->k_over_j[i * n + j] * dt->inertia[i];
+    for (int j = 0, c = 0; j < n; j++)
+        col[j] = j == dt->input_dof ? -1 : c++;
+    for (int r = 0; r < n; r++)
+        for (int a = 0; a < n; a++) {
+            if (col[a] < 0)
+                continue;
+            atb[col[a]] += k[r * n + a] * q_ext[r];
+            for (int b = 0; b < n; b++)
+                if (col[b] >= 0)
+                    ata[col[a] * m + col[b]] += k[r * n + a] * k[r * n + b];
+        }
+    rc = solve_dense(ata, atb, m);
+    if (rc == 0)
+        for (int j = 0; j < n; j++)
+            if (col[j] >= 0)
+                y[j] = atb[col[j]];
+    free(k), free(ata), free(atb), free(col);
+    return rc;
+}

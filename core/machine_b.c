@@ -171,11 +171,41 @@ fail:
     return -1;
 }
 
+/* EM speed at which its torque carries `torque` (the stable branch, bisection); the
+ * breakdown speed when it cannot. */
+static double em_speed_for(const cd_em_static *em, double torque)
+{
+    double lo = em->w_sync * 0.5, hi = em->w_sync;
+    for (int i = 0; i < 100; i++) { /* Me falls from near breakdown to 0 between lo and hi */
+        double mid = 0.5 * (lo + hi);
+        if (cd_em_static_torque(em, mid, NULL) > torque)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 void cd_machine_b_initial_state(const cd_machine_b *m, double *y)
 {
+    /* running at the operating point of the initial head load (the EM alone carries it), every
+     * shaft and mesh at its static twist: a run starts steady instead of from a direct-on-line
+     * start under full load */
+    int n = m->dt.n_dof;
+    double load = m->pick_load ? 0.0 : cd_load_profile_torque(&m->profile, 0.0);
+    double n_head = m->dt.ratio[m->head_dof], w0 = em_speed_for(&m->em, load / n_head), q_ext[256];
     memset(y, 0, (size_t)m->n_states * sizeof(double));
+    for (int k = 0; k < n; k++)
+        y[n + k] = w0 / m->dt.ratio[k];
+    memset(q_ext, 0, (size_t)n * sizeof(double));
+    q_ext[m->em_dof] = load / n_head;
+    q_ext[m->head_dof] = -load;
+    cd_drivetrain_static_twists(&m->dt, q_ext, y);
+    y[m->dt.input_dof] = 0.0;
     if (m->hybrid)
         cd_hydraulics_initial_state(&m->hyd, y + m->off_hyd);
+    if (m->pick_load)
+        y[m->off_feed] = w0 / n_head;
 }
 
 int cd_machine_b_atol(const cd_machine_b *m, cd_params *p, double *atol, char *err, size_t errlen)
@@ -220,7 +250,9 @@ static void head_load(const cd_machine_b *m, double t, const double *y, point_b 
 {
     pt->engaged = 0;
     if (!m->pick_load) {
-        pt->head_load = cd_load_profile_torque(&m->profile, t);
+        /* a cutting load resists motion: it fades out as the head stalls, as the pick load does */
+        double u = pt->w_head / 0.2, fade = u <= 0.0 ? 0.0 : u >= 1.0 ? 1.0 : u * u * (3.0 - 2.0 * u);
+        pt->head_load = fade * cd_load_profile_torque(&m->profile, t);
         return;
     }
     {

@@ -168,10 +168,13 @@ static int load_stage(cd_drivetrain *dt, cd_params *p, const char *sec, stage *s
                : 0;
 }
 
-/* B2's mesh damping for wheels (r1, I1), (r2, I2); I1 = INFINITY for a fixed wheel. */
+/* B2's mesh damping c = 2 xi sqrt(k m_e) for wheels (r1, I1), (r2, I2) on their base radii,
+ * with the mesh's equivalent mass m_e = I1 I2 / (r1^2 I2 + r2^2 I1) (kg; I1 = INFINITY for a
+ * fixed wheel: m_e = I2 / r2^2). MODELS.md prints r1^2 r2^2 I1 I2 / (r1^2 I1 + r2^2 I2), which
+ * is not a mass (kg m^4): the data take the dimensionally consistent form. */
 static double mesh_damping(double xi, double k, double r1, double i1, double r2, double i2)
 {
-    double m_eq = isfinite(i1) ? r1 * r1 * r2 * r2 * i1 * i2 / (r1 * r1 * i1 + r2 * r2 * i2) : r2 * r2 * i2;
+    double m_eq = isfinite(i1) ? i1 * i2 / (r1 * r1 * i2 + r2 * r2 * i1) : i2 / (r2 * r2);
     return 2.0 * xi * sqrt(k * m_eq);
 }
 

@@ -10,7 +10,8 @@
  * (zero under rigid motion; with the ring fixed the stage ratio is 1 + z_r / z_s), forces
  * F = k delta + c delta' with k the mesh's mean stiffness or its time-varying law (drivetrain.h,
  * phase x = z_r (th_c - th_r) / 2 pi plus the planet's offset), and damping from B2:
- *   c = 2 xi sqrt(k r1^2 r2^2 I1 I2 / (r1^2 I1 + r2^2 I2))   (I1 -> infinity for a fixed ring).
+ *   c = 2 xi sqrt(k m_e),  m_e = I1 I2 / (r1^2 I2 + r2^2 I1)   (I1 -> infinity for a fixed ring;
+ *   MODELS.md's printed form is not a mass, see planetary.c).
  * The planets' orbital inertia n m_p r_c^2 is added to the carrier.
  *
  * Keys: sun, carrier, ring; planets; z_sun, z_planet, z_ring; module_mm; pressure_angle_deg (20);
