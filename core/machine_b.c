@@ -113,6 +113,10 @@ static int name_layout(cd_machine_b *m)
         snprintf(m->signal_name[CD_B_N_FIXED + e], 48, "%s_%s", linear ? "force" : "torque", m->dt.elements[e].name);
         m->signal_unit[CD_B_N_FIXED + e] = linear ? "N" : "Nm";
     }
+    for (int k = 0; k < n; k++) {
+        snprintf(m->signal_name[CD_B_N_FIXED + m->dt.n_elements + k], 48, "speed_%s", m->dt.dof_name[k]);
+        m->signal_unit[CD_B_N_FIXED + m->dt.n_elements + k] = "rad_s";
+    }
     return 0;
 }
 
@@ -159,7 +163,7 @@ int cd_machine_b_build(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
     m->off_hyd = cd_drivetrain_n_states(&m->dt);
     m->off_feed = m->off_hyd + (m->hybrid ? CD_HYDRAULICS_N_STATES : 0);
     m->n_states = m->off_feed + (m->pick_load ? 1 : 0);
-    m->n_signals = CD_B_N_FIXED + m->dt.n_elements;
+    m->n_signals = CD_B_N_FIXED + m->dt.n_elements + m->dt.n_dof;
     m->theta_cut = NAN;
     if (name_layout(m) != 0) {
         snprintf(err, errlen, "out of memory");
@@ -427,4 +431,6 @@ void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *si
     sig[CD_B_ENGAGED_PICKS] = pt.engaged;
     for (int e = 0; e < m->dt.n_elements; e++)
         sig[CD_B_N_FIXED + e] = cd_drivetrain_element_stiffness(&m->dt, y, e) * m->delta[e] + m->dt.elements[e].c * m->rate[e];
+    for (int k = 0; k < m->dt.n_dof; k++)
+        sig[CD_B_N_FIXED + m->dt.n_elements + k] = speed(m, y, k);
 }

@@ -9,6 +9,8 @@
  * [hydraulic motor], [displacement control]; [cutting] + [rock] or [load profile]; the
  * drivetrain's sections.
  * State vector: [drivetrain (2 n_dof) | hydraulics (6, hybrid only) | feed speed (pick load only)].
+ * Signals: the fixed ones below, then the load in every drivetrain element (force_<mesh> N,
+ * torque_<shaft> N m), then every DOF's speed (speed_<DOF>).
  */
 #ifndef CUTDRIVE_MACHINE_B_H
 #define CUTDRIVE_MACHINE_B_H
