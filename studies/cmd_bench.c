@@ -14,6 +14,9 @@ static const char *const metric_keys[] = {
     "amplitude_rotor_speed_rad_s", "mean_head_speed_rad_s", "mean_rms_current_A", "peak_rms_current_A",
     "peak_phase_current_A", "mean_electrical_power_W", "mean_mechanical_power_W", "efficiency",
     "specific_energy_kWh_m3", "startup_time_s",
+    /* machine B */
+    "mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_hm_power_W", "peak_total_power_W",
+    "peak_mesh_force_stage1_sp_N", "peak_mesh_force_stage2_sp_N", "amplitude_mesh_force_stage2_rp_N",
 };
 #define N_METRICS (sizeof metric_keys / sizeof metric_keys[0])
 
@@ -107,9 +110,13 @@ int cd_cmd_bench(int argc, char **argv)
     int repeat = 5;
     char err[1024];
     cd_summary base, ref, alt;
-    static const char *const reference[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-11", "solver.atol_speed=1e-8",
-                                            "solver.atol_flux=1e-8", "solver.steps_per_ramp=8",
-                                            "run.sample_interval_s=1e-4"};
+    static const char *const reference_a[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-11", "solver.atol_speed=1e-8",
+                                              "solver.atol_flux=1e-8", "solver.steps_per_ramp=8",
+                                              "run.sample_interval_s=1e-4"};
+    static const char *const reference_b[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-12", "solver.atol_speed=1e-8",
+                                              "solver.atol_pressure=1e-2"};
+    const char *const *reference;
+    int n_reference, hybrid;
     static const struct { const char *label; const char *over[2]; int n; } variants[] = {
         {"SUNDIALS' own dense LU (-O0 lib)", {"solver.linear_solver=sundials_dense"}, 1},
         {"difference-quotient Jacobian", {"solver.jacobian=difference"}, 1},
@@ -137,8 +144,21 @@ int cd_cmd_bench(int argc, char **argv)
         fprintf(stderr, "cutdrive bench: no case file given\n");
         return 2;
     }
+    {
+        cd_case *probe = cd_case_load(path, 0, NULL, err, sizeof err);
+        char drive[256] = "";
+        if (!probe) {
+            fprintf(stderr, "cutdrive bench: %s\n", err);
+            return 2;
+        }
+        cd_case_drive_description(probe, drive, sizeof drive);
+        hybrid = strncmp(drive, "machine B", 9) == 0;
+        cd_case_destroy(probe);
+    }
+    reference = hybrid ? reference_b : reference_a;
+    n_reference = hybrid ? (int)(sizeof reference_b / sizeof reference_b[0]) : (int)(sizeof reference_a / sizeof reference_a[0]);
     if (time_case(path, 0, NULL, repeat, &base, err, sizeof err) != 0 ||
-        time_case(path, (int)(sizeof reference / sizeof reference[0]), reference, 1, &ref, err, sizeof err) != 0) {
+        time_case(path, n_reference, reference, 1, &ref, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive bench: %s\n", err);
         return 2;
     }
@@ -153,6 +173,22 @@ int cd_cmd_bench(int argc, char **argv)
             continue;
         }
         report(variants[v].label, &alt, &ref, base.wall_s);
+    }
+    if (hybrid) {
+        static const struct { const char *label; const char *over[1]; } b_variants[] = {
+            {"mean mesh stiffness", {"mesh.model=mean"}},
+            {"traditional drive (no HM)", {"drive.hm=off"}},
+        };
+        for (size_t v = 0; v < sizeof b_variants / sizeof b_variants[0]; v++) {
+            if (time_case(path, 1, b_variants[v].over, repeat, &alt, err, sizeof err) != 0) {
+                printf("  %-34s failed: %s\n", b_variants[v].label, err);
+                continue;
+            }
+            report(b_variants[v].label, &alt, &ref, base.wall_s);
+        }
+        printf("  %-34s %8.2f s per 5 s simulated (target: at most 1 s on one core)\n", "-> default settings",
+               5.0 * base.wall_s / base.t_end_s);
+        return 0;
     }
     bench_switching(path, repeat < 3 ? repeat : 3, &base);
     return 0;
