@@ -231,6 +231,58 @@ static void test_shock(void)
     TK_CHECK(extra(&t, "mean_hm_power_W") == 0.0, "the traditional drive has no HM power");
 }
 
+/* A prescribed load from a CSV time series, and the --set keys of a study. */
+static void test_profiles_and_keys(void)
+{
+    const char *csv = "build_test_profile.csv";
+    FILE *f = fopen(csv, "w");
+    char file_key[128];
+    const char *over[4];
+    int load = signal_of("data/hybrid/shock.ini", 0, NULL, "head_load_torque");
+    cd_probe pr[2] = {{load, CD_STAT_MEAN, 1.45, 1.55, 0}, {load, CD_STAT_MEAN, 2.9, 3.0, 0}};
+    cd_summary s, soft, stiff;
+    TK_CHECK(f != NULL, "profile file written");
+    if (!f)
+        return;
+    fprintf(f, "# a ramp from 50 to 70 kN m between 1 and 2 s\nt_s,torque_Nm\n0,50000\n1,50000\n2,70000\n");
+    fclose(f);
+    snprintf(file_key, sizeof file_key, "load profile.file=%s", csv);
+    over[0] = "load profile.kind=csv", over[1] = file_key, over[2] = "run.duration_s=3", over[3] = "mesh.model=mean";
+    /* the step keys of shock.ini do not belong to a csv profile: the case drops them */
+    {
+        char err[1024];
+        cd_case *c = cd_case_load("data/hybrid/shock.ini", 4, over, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, "initial_Nm"), "a csv profile with step keys left over is refused: %s", err);
+        cd_case_destroy(c);
+    }
+    {
+        /* a case file of its own: the hybrid machine and the csv profile */
+        FILE *cf = fopen("build_test_profile_case.ini", "w");
+        TK_CHECK(cf != NULL, "case written");
+        if (!cf) {
+            remove(csv);
+            return;
+        }
+        fprintf(cf, "include = data/hybrid/machine.ini\n[load profile]\nkind = csv\nfile = %s\n[run]\nduration_s = 3\n"
+                    "sample_interval_s = 5e-4\nmetrics_from_s = 0.5\n[mesh]\nmodel = mean\n", csv);
+        fclose(cf);
+    }
+    if (run_probed("build_test_profile_case.ini", 0, NULL, pr, 2, NULL, NULL, &s)) {
+        TK_CLOSE(pr[0].value, 60000.0, 2e-3, 0, "csv profile: linear between rows (N m at 1.5 s)");
+        TK_CLOSE(pr[1].value, 70000.0, 1e-9, 0, "csv profile: held after the last row (N m)");
+    }
+    remove("build_test_profile_case.ini");
+    remove(csv);
+    {
+        static const char *const k_soft[] = {"mesh.model=mean", "coupler1.k=1e3", "coupler1.c=1e2"};
+        static const char *const k_stiff[] = {"mesh.model=mean", "coupler1.k=1e6", "coupler1.c=1e2"};
+        if (run_probed("data/hybrid/shock.ini", 3, k_soft, NULL, 0, NULL, NULL, &soft) &&
+            run_probed("data/hybrid/shock.ini", 3, k_stiff, NULL, 0, NULL, NULL, &stiff))
+            TK_CHECK(fabs(extra(&soft, "peak_mesh_force_stage1_sp_N") - extra(&stiff, "peak_mesh_force_stage1_sp_N")) > 1.0,
+                     "--set coupler1.k reaches the EM coupler (Table 4 groups 3 and 6 differ)");
+    }
+}
+
 static void test_bad_inputs(void)
 {
     static const struct { const char *set, *expect; } bad[] = {
@@ -264,6 +316,7 @@ int main(void)
 {
     test_tvms_law();
     test_bad_inputs();
+    test_profiles_and_keys();
     test_hydraulic_relations();
     test_kinematics();
     test_power_balance();
