@@ -75,10 +75,11 @@ static void test_kinematics(void)
     int s_em = signal_of(path, 3, over, "speed_EM"), s_c1 = signal_of(path, 3, over, "speed_C1"),
         s_c2 = signal_of(path, 3, over, "speed_C2");
     cd_summary s;
-    if (!run_probed(path, 3, over, NULL, 0, NULL, NULL, &s) || s_em < 0 || s_c1 < 0 || s_c2 < 0)
+    cd_probe sp[3] = {{s_em, CD_STAT_MEAN, 0.6, 1.2, 0}, {s_c1, CD_STAT_MEAN, 0.6, 1.2, 0}, {s_c2, CD_STAT_MEAN, 0.6, 1.2, 0}};
+    if (s_em < 0 || s_c1 < 0 || s_c2 < 0 || !run_probed(path, 3, over, sp, 3, NULL, NULL, &s))
         return;
-    TK_CLOSE(s.signal_mean[s_em] / s.signal_mean[s_c1], 1.0 + 59.0 / 13.0, 1e-4, 0, "stage 1 ratio from the motion (5.538)");
-    TK_CLOSE(s.signal_mean[s_c1] / s.signal_mean[s_c2], 1.0 + 99.0 / 25.0, 1e-4, 0, "stage 2 ratio from the motion (4.960)");
+    TK_CLOSE(sp[0].value / sp[1].value, 1.0 + 59.0 / 13.0, 1e-4, 0, "stage 1 ratio from the motion (5.538)");
+    TK_CLOSE(sp[1].value / sp[2].value, 1.0 + 99.0 / 25.0, 1e-4, 0, "stage 2 ratio from the motion (4.960)");
     /* mesh frequency: the strongest line of the stage-2 sun-planet force's spectrum */
     {
         static const char *const tv[] = {"run.duration_s=1.6", "load profile.at_s=10", "mesh.model=tvms", "run.metrics_from_s=0.6"};
@@ -88,7 +89,8 @@ static void test_kinematics(void)
         double t, force, w_c2, *x = malloc(20000 * sizeof(double)), mean = 0.0, best = 0.0, f_best = 0.0, dt = 2e-4;
         long n = 0;
         cd_summary m;
-        if (!x || !run_probed(path, 4, tv, NULL, 0, trace, "force_stage2_sp1,speed_C2", &m)) {
+        cd_probe pc[1] = {{s_c2, CD_STAT_MEAN, 0.6, 1.6, 0}};
+        if (!x || !run_probed(path, 4, tv, pc, 1, trace, "force_stage2_sp1,speed_C2", &m)) {
             free(x);
             return;
         }
@@ -112,7 +114,7 @@ static void test_kinematics(void)
                 best = hypot(re, im), f_best = fr;
         }
         free(x);
-        w_c2 = m.signal_mean[s_c2];
+        w_c2 = pc[0].value;
         printf("  stage 2 sun-planet force: strongest line %.2f Hz; w_c z_r / 2 pi = %.2f Hz\n", f_best, w_c2 * 99.0 / CD_TWO_PI);
         TK_CLOSE(f_best, w_c2 * 99.0 / CD_TWO_PI, 0.01, 0, "mesh frequency w_c z_r / 2 pi from the simulated force (Hz)");
     }
