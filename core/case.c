@@ -184,6 +184,14 @@ void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
              c->solver.analytic_jacobian ? "analytic" : "difference-quotient", c->sample_dt);
 }
 
+int cd_case_has_summary_key(const cd_case *c, const char *key)
+{
+    cd_summary none;
+    double v;
+    memset(&none, 0, sizeof none);
+    return cd_summary_get(&none, key, &v) == 0 || cd_machine_has_extra_key(&c->machine, key);
+}
+
 void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
 {
     cd_machine_describe(&c->machine, buf, buflen);

@@ -116,6 +116,8 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f);
 void cd_json_write_string(FILE *f, const char *s);
 /* A summary figure by its JSON key (e.g. "mean_motor_torque_Nm"): 0, or -1 for an unknown key. */
 int cd_summary_get(const cd_summary *s, const char *key, double *value);
+/* 1 when a run of case c reports key (the fixed keys, and the machine's own figures). */
+int cd_case_has_summary_key(const cd_case *c, const char *key);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
 /* Inverter, filter and control in one line ("svpwm 2500 Hz on 710 V DC, first_order filter, ..."). */

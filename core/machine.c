@@ -188,6 +188,32 @@ static void add_extra(cd_summary *s, const char *key, double v)
     s->n_extra++;
 }
 
+static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
+                                     "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
+                                     "energy_hm_J", NULL};
+
+int cd_machine_has_extra_key(const cd_machine *m, const char *key)
+{
+    char name[64];
+    if (m->kind != CD_MACHINE_B)
+        return 0;
+    for (int i = 0; b_keys[i]; i++)
+        if (strcmp(b_keys[i], key) == 0)
+            return 1;
+    for (int e = 0; e < m->b.dt.n_elements; e++) {
+        const char *g = m->b.dt.elements[e].group;
+        if (!g[0])
+            continue;
+        snprintf(name, sizeof name, "peak_mesh_force_%.31s_N", g);
+        if (strcmp(name, key) == 0)
+            return 1;
+        snprintf(name, sizeof name, "amplitude_mesh_force_%.31s_N", g);
+        if (strcmp(name, key) == 0)
+            return 1;
+    }
+    return 0;
+}
+
 /* Machine B's figures (issue list of MODELS.md B): from the per-signal statistics. */
 static void extra_b(const cd_machine *m, const double *q, cd_summary *s)
 {
@@ -197,15 +223,13 @@ static void extra_b(const cd_machine *m, const double *q, cd_summary *s)
     int n_groups = 0;
     if (!mean || !mn || !mx)
         return;
-    add_extra(s, "mean_em_torque_Nm", mean[CD_B_EM_TORQUE]);
-    add_extra(s, "peak_em_torque_Nm", mx[CD_B_EM_TORQUE]);
-    add_extra(s, "min_em_speed_rad_s", mn[CD_B_EM_SPEED]);
-    add_extra(s, "mean_em_power_W", mean[CD_B_EM_POWER]);
-    add_extra(s, "mean_hm_power_W", mean[CD_B_HM_POWER]);
-    add_extra(s, "peak_hm_power_W", mx[CD_B_HM_POWER]);
-    add_extra(s, "peak_total_power_W", mx[CD_B_TOTAL_POWER]);
-    add_extra(s, "mean_head_load_Nm", mean[CD_B_HEAD_LOAD]);
-    add_extra(s, "energy_hm_J", q[CD_B_Q_HM]);
+    {
+        const double v[] = {mean[CD_B_EM_TORQUE], mx[CD_B_EM_TORQUE], mn[CD_B_EM_SPEED], mean[CD_B_EM_POWER],
+                            mean[CD_B_HM_POWER], mx[CD_B_HM_POWER], mx[CD_B_TOTAL_POWER], mean[CD_B_HEAD_LOAD],
+                            q[CD_B_Q_HM]};
+        for (int i = 0; b_keys[i]; i++) /* in b_keys' order */
+            add_extra(s, b_keys[i], v[i]);
+    }
     for (int e = 0; e < b->dt.n_elements; e++) {
         const char *g = b->dt.elements[e].group;
         int known = 0;

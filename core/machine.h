@@ -57,6 +57,8 @@ void cd_machine_signals(cd_machine *m, double t, const double *y, double *sig);
 void cd_machine_start_cutting(cd_machine *m, const double *y);
 /* One line naming the drive's configuration. */
 void cd_machine_describe(const cd_machine *m, char *buf, size_t buflen);
+/* 1 when key is one of the machine's own summary figures (cd_summary.extra). */
+int cd_machine_has_extra_key(const cd_machine *m, const char *key);
 /* Energy fields of the summary from the exact integrals q (n_quad) and the trapezoidal
  * integrals of map.smooth_power; machine-specific keys into s->extra. */
 void cd_machine_finish_summary(const cd_machine *m, const double *q, const double *smooth, cd_summary *s);

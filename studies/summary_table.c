@@ -115,10 +115,7 @@ static int load_target(cd_params *p, const char *sec, const cd_case *c, target *
         return -1;
     }
     if (metric) {
-        cd_summary probe_keys;
-        double v;
-        memset(&probe_keys, 0, sizeof probe_keys);
-        if (cd_summary_get(&probe_keys, metric, &v) != 0) {
+        if (!cd_case_has_summary_key(c, metric)) {
             cd_params_error(p, sec, "metric", err, errlen, "'%s' is not a summary key", metric);
             return -1;
         }
