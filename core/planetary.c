@@ -46,11 +46,17 @@ int cd_planetary_add_dofs(cd_drivetrain *dt, cd_params *p, const char *sec, int 
 /* Mesh constants of one kind ("sp" or "rp") of a stage. */
 typedef struct mesh_data {
     double k, eps, k1, k2, xi, c; /* c: explicit damping (N s/m), NAN for B2's formula */
+    int tvms;                     /* this mesh follows the time-varying law */
 } mesh_data;
 
 static int load_mesh_data(cd_params *p, const char *sec, const char *kind, int tvms, mesh_data *md, char *err, size_t errlen)
 {
+    static const char *const models[] = {"mean", "tvms", NULL};
     char key[32];
+    snprintf(key, sizeof key, "%s_stiffness", kind);
+    if (cd_params_get_choice(p, sec, key, models, &tvms, err, errlen) < 0)
+        return -1;
+    md->tvms = tvms;
     md->xi = 0.1;
     md->c = NAN;
     snprintf(key, sizeof key, "%s_c", kind);
@@ -150,7 +156,10 @@ static int load_stage(cd_drivetrain *dt, cd_params *p, const char *sec, stage *s
         cd_params_get_choice(p, sec, "stiffness", models, &model, err, errlen) < 0)
         return -1;
     st->tvms = model == 1;
-    if (st->tvms && st->ring >= 0) {
+    if (load_mesh_data(p, sec, "sp", st->tvms, &st->sp, err, errlen) != 0 ||
+        load_mesh_data(p, sec, "rp", st->tvms, &st->rp, err, errlen) != 0)
+        return -1;
+    if ((st->sp.tvms || st->rp.tvms) && st->ring >= 0) {
         cd_params_error(p, sec, "ring", err, errlen, "the time-varying mesh law needs a fixed ring (leave 'ring' out, or stiffness = mean)");
         return -1;
     }
@@ -162,10 +171,7 @@ static int load_stage(cd_drivetrain *dt, cd_params *p, const char *sec, stage *s
         st->rbr = 0.5 * m * zr * c;
         st->rc = 0.5 * m * (zs + zp);
     }
-    return load_mesh_data(p, sec, "sp", st->tvms, &st->sp, err, errlen) != 0 ||
-                   load_mesh_data(p, sec, "rp", st->tvms, &st->rp, err, errlen) != 0
-               ? -1
-               : 0;
+    return 0;
 }
 
 /* B2's mesh damping c = 2 xi sqrt(k m_e) for wheels (r1, I1), (r2, I2) on their base radii,
@@ -186,7 +192,7 @@ static int set_mesh(cd_element *el, const char *stage_nm, const char *kind, int 
     el->kind = CD_ELEMENT_LINEAR;
     el->k = md->k;
     memset(&el->tvms, 0, sizeof el->tvms);
-    if (!st->tvms)
+    if (!md->tvms)
         return 0;
     el->tvms.on = 1;
     el->tvms.phase_dof = st->carrier;

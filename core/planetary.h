@@ -17,7 +17,7 @@
  * Keys: sun, carrier, ring; planets; z_sun, z_planet, z_ring; module_mm; pressure_angle_deg (20);
  * planet_J, planet_mass_kg; sp_k, rp_k (mean, N/m); sp_eps, sp_k1, sp_k2, rp_eps, rp_k1, rp_k2
  * (the time-varying law); sp_damping_ratio, rp_damping_ratio (0.1) or sp_c, rp_c (N s/m, used
- * as given); stiffness = mean | tvms
+ * as given); stiffness = mean | tvms, per mesh kind sp_stiffness, rp_stiffness
  * (default: [mesh] model, itself tvms by default); tvms_smoothing (0.02 of a mesh cycle);
  * rp_phase (offset of the ring meshes against the sun meshes, cycles, 0).
  */
