@@ -190,13 +190,13 @@ static void add_extra(cd_summary *s, const char *key, double v)
 
 static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
                                      "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
-                                     "energy_hm_J", NULL};
+                                     "energy_hm_J", "peak_hm_speed_rad_s", NULL};
 
 int cd_machine_has_extra_key(const cd_machine *m, const char *key)
 {
     char name[64];
-    if (m->kind != CD_MACHINE_B)
-        return 0;
+    if (m->kind == CD_MACHINE_A)
+        return strcmp(key, "frequency_shortfall_Hz") == 0;
     for (int i = 0; b_keys[i]; i++)
         if (strcmp(b_keys[i], key) == 0)
             return 1;
@@ -226,7 +226,7 @@ static void extra_b(const cd_machine *m, const double *q, cd_summary *s)
     {
         const double v[] = {mean[CD_B_EM_TORQUE], mx[CD_B_EM_TORQUE], mn[CD_B_EM_SPEED], mean[CD_B_EM_POWER],
                             mean[CD_B_HM_POWER], mx[CD_B_HM_POWER], mx[CD_B_TOTAL_POWER], mean[CD_B_HEAD_LOAD],
-                            q[CD_B_Q_HM]};
+                            q[CD_B_Q_HM], mx[CD_B_HM_SPEED]};
         for (int i = 0; b_keys[i]; i++) /* in b_keys' order */
             add_extra(s, b_keys[i], v[i]);
     }
@@ -259,6 +259,9 @@ void cd_machine_finish_summary(const cd_machine *m, const double *q, const doubl
 {
     s->n_extra = 0;
     if (m->kind == CD_MACHINE_A) {
+        /* how far the current limit held the frequency below the set value, on average: the
+         * "no stall" figure of the speed optimisation (0 when the limit never acted) */
+        add_extra(s, "frequency_shortfall_Hz", m->a.inv.f_ref - s->mean_inverter_frequency_Hz);
         s->energy_electrical_J = q[CD_POWER_ELECTRICAL];
         s->energy_inverter_J = q[CD_POWER_INVERTER];
         s->energy_copper_J = q[CD_POWER_COPPER];

@@ -6,5 +6,7 @@
 int cd_cmd_simulate(int argc, char **argv);
 int cd_cmd_bench(int argc, char **argv);
 int cd_cmd_fit_motor(int argc, char **argv);
+int cd_cmd_sweep(int argc, char **argv);
+int cd_cmd_optimise(int argc, char **argv);
 
 #endif

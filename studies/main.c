@@ -16,6 +16,8 @@ static void usage(FILE *f)
             "                    [--compare TARGETS.ini] [--list-signals] [--quiet]\n"
             "  cutdrive bench CASE.ini [--repeat N]\n"
             "  cutdrive fit-motor MOTOR.ini | --csv FILE --out FILE\n"
+            "  cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh]\n"
+            "  cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N]\n"
             "  cutdrive version\n"
             "\n"
             "Exit status: 0 ok, 1 the run failed (solver, budget, output), 2 bad input or usage.\n",
@@ -34,6 +36,10 @@ int main(int argc, char **argv)
         return cd_cmd_bench(argc - 1, argv + 1);
     if (strcmp(argv[1], "fit-motor") == 0)
         return cd_cmd_fit_motor(argc - 1, argv + 1);
+    if (strcmp(argv[1], "sweep") == 0)
+        return cd_cmd_sweep(argc - 1, argv + 1);
+    if (strcmp(argv[1], "optimise") == 0 || strcmp(argv[1], "optimize") == 0)
+        return cd_cmd_optimise(argc - 1, argv + 1);
     if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0) {
         printf("cutdrive %s\n", cd_version());
         return 0;

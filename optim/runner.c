@@ -1,0 +1,79 @@
+/* runner: parallel case evaluation (see runner.h). */
+#include "runner.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_result *r)
+{
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    char err[512];
+    cd_case *c;
+    cd_summary s;
+    double t0 = now_s();
+    memset(r, 0, sizeof *r);
+    r->n_values = n_keys < CD_JOB_MAX_VALUES ? n_keys : CD_JOB_MAX_VALUES;
+    for (int k = 0; k < r->n_values; k++)
+        r->values[k] = NAN;
+    for (int i = 0; i < job->n_overrides; i++)
+        over[i] = job->overrides[i];
+    c = cd_case_load(job->case_path, job->n_overrides, over, err, sizeof err);
+    r->done = 1;
+    if (!c) {
+        r->status = CD_ERR_INPUT;
+        snprintf(r->message, sizeof r->message, "%s", err);
+        r->wall_s = now_s() - t0;
+        return;
+    }
+    r->status = cd_case_run(c, NULL, &s, err, sizeof err);
+    if (r->status != CD_OK)
+        snprintf(r->message, sizeof r->message, "%s", err);
+    for (int k = 0; k < r->n_values; k++)
+        if (cd_summary_get(&s, keys[k], &r->values[k]) != 0)
+            r->values[k] = NAN;
+    cd_case_destroy(c);
+    r->wall_s = now_s() - t0;
+}
+
+int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
+                cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress)
+{
+    int failed = 0, finished = 0, todo = 0;
+    double t0 = now_s();
+    for (int i = 0; i < n_jobs; i++)
+        todo += !results[i].done;
+    if (n_threads <= 0)
+        n_threads = omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads) reduction(+ : failed)
+    for (int i = 0; i < n_jobs; i++) {
+        if (results[i].done)
+            continue;
+        cd_run_job(&jobs[i], keys, n_keys, &results[i]);
+        failed += results[i].status != CD_OK;
+#pragma omp critical(cd_runner_report)
+        {
+            finished++;
+            if (on_done)
+                on_done(i, &results[i], ctx);
+            if (progress) {
+                double el = now_s() - t0;
+                fprintf(stderr, "\r  %d / %d cases, %.0f s elapsed, ~%.0f s left   ", finished, todo, el,
+                        el / finished * (todo - finished));
+                if (finished == todo)
+                    fprintf(stderr, "\n");
+                fflush(stderr);
+            }
+        }
+    }
+    return failed;
+}

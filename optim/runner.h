@@ -1,0 +1,44 @@
+/* runner: evaluates many cases in parallel on one machine (OpenMP), optionally spread over MPI
+ * processes (runner_mpi.c). Every job loads its own case (its own parameter set, solver,
+ * workspace and random stream, keyed by the case's seed), so a job's result is the same whatever
+ * the thread count or the order in which jobs finish. A failed job is recorded with its status
+ * and reason and does not stop the others.
+ */
+#ifndef CUTDRIVE_RUNNER_H
+#define CUTDRIVE_RUNNER_H
+
+#include <stddef.h>
+
+#include "cutdrive.h"
+
+#define CD_JOB_MAX_OVERRIDES 16
+#define CD_JOB_MAX_VALUES 48
+
+typedef struct cd_job {
+    const char *case_path;                    /* borrowed */
+    int n_overrides;
+    char overrides[CD_JOB_MAX_OVERRIDES][160]; /* "section.key=value" */
+} cd_job;
+
+/* What a job reports: its status and reason, and the requested summary figures. */
+typedef struct cd_job_result {
+    int done;        /* 1 once evaluated (or read back from a journal) */
+    int status;      /* cd_status */
+    char message[512];
+    int n_values;
+    double values[CD_JOB_MAX_VALUES]; /* the figures of `keys`, NaN where absent */
+    double wall_s;
+} cd_job_result;
+
+/* Called after each job, in completion order, one at a time (for streaming output). */
+typedef void (*cd_job_done_fn)(int index, const cd_job_result *r, void *ctx);
+
+/* Runs one job: load, run, pick the figures of keys[n_keys]. */
+void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_result *r);
+/* Runs the jobs not yet done (results[i].done == 0) on n_threads threads (0: OpenMP's default).
+ * progress: print a progress line to stderr (callers pass isatty(2)). Returns the number of
+ * failed jobs. */
+int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
+                cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress);
+
+#endif

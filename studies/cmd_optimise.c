@@ -1,0 +1,469 @@
+/* cmd_optimise: `cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N]` —
+ * the design problems O1-O3 of MODELS.md over a study file (study.h), solved with NLopt
+ * (design_opt.h), tables into DIR.
+ *
+ * Beyond study.h's sections:
+ *   [objective]        key = SUMMARY_KEY; sense = min | max
+ *   [constraint NAME]  key = SUMMARY_KEY; max = LIMIT (or min = LIMIT)
+ *   [optimiser]        algorithm = cobyla | neldermead | sbplx | bobyqa; xtol; max_evals; starts
+ *   speed:    [speed] rock_key = rock.rc; rocks = 20, 40, ... (one problem per rock strength, solved
+ *             in parallel); [output variant] enabled = on; key = cutting.slew_speed_m_s; min; max
+ *             (also choose the slewing speed to maximise output_m3_h under the same limits)
+ *   coupling, hybrid: one problem; [compare] points = a b; c d; ... (parameter values, in
+ *             [parameter] order) evaluated beside the optimum, e.g. Table 4's coupler groups.
+ */
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "commands.h"
+#include "design_opt.h"
+#include "result_table.h"
+#include "runner.h"
+#include "study.h"
+
+#define MAX_ROCKS 64
+
+typedef struct opt_args {
+    const char *kind, *study, *out;
+    int threads;
+} opt_args;
+
+static int parse_args(int argc, char **argv, opt_args *a)
+{
+    memset(a, 0, sizeof *a);
+    if (argc < 2 || (strcmp(argv[1], "speed") && strcmp(argv[1], "coupling") && strcmp(argv[1], "hybrid"))) {
+        fprintf(stderr, "usage: cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N]\n");
+        return -1;
+    }
+    a->kind = argv[1];
+    for (int i = 2; i < argc; i++) {
+        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
+            a->out = argv[++i];
+        else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
+            a->threads = atoi(argv[++i]);
+            if (a->threads < 1 || a->threads > 1024) {
+                fprintf(stderr, "cutdrive optimise: --threads needs 1..1024\n");
+                return -1;
+            }
+        } else if (!a->study && argv[i][0] != '-')
+            a->study = argv[i];
+        else {
+            fprintf(stderr, "cutdrive optimise: unexpected argument '%s'\n", argv[i]);
+            return -1;
+        }
+    }
+    if (!a->study || !a->out) {
+        fprintf(stderr, "usage: cutdrive optimise %s STUDY.ini --out DIR [--threads N]\n", a->kind);
+        return -1;
+    }
+    return 0;
+}
+
+/* The problem the study describes (objective, constraints, optimiser; parameters from study.h). */
+static int load_problem(const cd_study *s, cd_opt_problem *pb, char *err, size_t errlen)
+{
+    static const char *const senses[] = {"min", "max", NULL};
+    static const char *const algs[] = {"cobyla", "neldermead", "sbplx", "bobyqa", NULL};
+    const char *key, *secs[CD_OPT_MAX_CON + 1];
+    size_t n_con;
+    int alg = 0;
+    cd_opt_problem_init(pb, s->case_path);
+    if (s->n_params < 1 || s->n_params > CD_OPT_MAX_PARAMS) {
+        snprintf(err, errlen, "%.400s: an optimisation needs 1..%d [parameter] sections", s->path, CD_OPT_MAX_PARAMS);
+        return -1;
+    }
+    for (int i = 0; i < s->n_fixed; i++)
+        snprintf(pb->fixed[pb->n_fixed++], sizeof pb->fixed[0], "%s", s->fixed[i]);
+    for (int i = 0; i < s->n_params; i++) {
+        snprintf(pb->params[i].key, sizeof pb->params[i].key, "%s", s->params[i].key);
+        pb->params[i].min = s->params[i].min;
+        pb->params[i].max = s->params[i].max;
+        pb->params[i].log = s->params[i].log;
+    }
+    pb->n_params = s->n_params;
+    if (cd_params_get_string(s->p, "objective", "key", &key, err, errlen) != 0) {
+        snprintf(err, errlen, "%.400s: section [objective] needs 'key' (a summary key)", s->path);
+        return -1;
+    }
+    snprintf(pb->objective, sizeof pb->objective, "%s", key);
+    if (cd_params_get_choice(s->p, "objective", "sense", senses, &pb->maximise, err, errlen) < 0 ||
+        cd_params_get_choice(s->p, "optimiser", "algorithm", algs, &alg, err, errlen) < 0 ||
+        cd_params_get_double(s->p, "optimiser", "xtol", CD_PARAM_POSITIVE, &pb->xtol, err, errlen) < 0 ||
+        cd_params_get_int(s->p, "optimiser", "max_evals", 3, 100000, &pb->max_evals, err, errlen) < 0 ||
+        cd_params_get_int(s->p, "optimiser", "starts", 1, 64, &pb->starts, err, errlen) < 0)
+        return -1;
+    pb->algorithm = (cd_opt_algorithm)alg;
+    n_con = cd_params_sections_with_prefix(s->p, "constraint ", secs, CD_OPT_MAX_CON + 1);
+    if (n_con > CD_OPT_MAX_CON) {
+        snprintf(err, errlen, "%.400s: at most %d [constraint] sections", s->path, CD_OPT_MAX_CON);
+        return -1;
+    }
+    for (size_t i = 0; i < n_con; i++) {
+        cd_opt_constraint *c = &pb->con[pb->n_con++];
+        int has_max, has_min;
+        double lo = NAN, hi = NAN;
+        if (cd_params_get_string(s->p, secs[i], "key", &key, err, errlen) != 0) {
+            cd_params_error(s->p, secs[i], "key", err, errlen, "a constraint needs 'key' (a summary key)");
+            return -1;
+        }
+        snprintf(c->key, sizeof c->key, "%s", key);
+        if ((has_max = cd_params_get_double(s->p, secs[i], "max", CD_PARAM_ANY, &hi, err, errlen)) < 0 ||
+            (has_min = cd_params_get_double(s->p, secs[i], "min", CD_PARAM_ANY, &lo, err, errlen)) < 0)
+            return -1;
+        if ((has_max == 0) == (has_min == 0)) {
+            cd_params_error(s->p, secs[i], NULL, err, errlen, "give exactly one of 'max' or 'min'");
+            return -1;
+        }
+        c->upper = has_max == 0;
+        c->limit = c->upper ? hi : lo;
+    }
+    for (int k = 0; k < s->n_metrics && pb->n_report < CD_OPT_MAX_KEYS; k++)
+        snprintf(pb->report[pb->n_report++], sizeof pb->report[0], "%s", s->metrics[k]);
+    return 0;
+}
+
+/* The objective's and constraints' keys must be summary keys of the case. */
+static int check_keys(const cd_opt_problem *pb, const char *study, char *err, size_t errlen)
+{
+    cd_job_result r;
+    double x[CD_OPT_MAX_PARAMS];
+    char why[512];
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    cd_case *c;
+    int n = 0, bad = -1;
+    for (int i = 0; i < pb->n_fixed; i++)
+        over[n++] = pb->fixed[i];
+    c = cd_case_load(pb->case_path, n, over, why, sizeof why);
+    (void)r, (void)x;
+    if (!c) {
+        snprintf(err, errlen, "%.300s: the base case refuses the study's settings: %s", study, why);
+        return -1;
+    }
+    if (!cd_case_has_summary_key(c, pb->objective))
+        bad = 0;
+    for (int i = 0; bad < 0 && i < pb->n_con; i++)
+        if (!cd_case_has_summary_key(c, pb->con[i].key))
+            bad = 1 + i;
+    cd_case_destroy(c);
+    if (bad >= 0) {
+        snprintf(err, errlen, "%.300s: '%s' is not a summary key of this case", study, bad == 0 ? pb->objective : pb->con[bad - 1].key);
+        return -1;
+    }
+    return 0;
+}
+
+static void active_list(const cd_opt_problem *pb, const cd_opt_result *r, char *buf, size_t len)
+{
+    buf[0] = '\0';
+    for (int i = 0; i < pb->n_con; i++)
+        if (r->con_active[i]) {
+            size_t l = strlen(buf);
+            snprintf(buf + l, len - l, "%s%s %s %g", l ? "; " : "", pb->con[i].key, pb->con[i].upper ? "<=" : ">=", pb->con[i].limit);
+        }
+    if (!buf[0])
+        snprintf(buf, len, "none");
+}
+
+/* ---- O1: the head-speed schedule ---- */
+
+static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const opt_args *a, char *err, size_t errlen)
+{
+    static const char *const onoff[] = {"off", "on", NULL};
+    const char *rock_key = "rock.rc", *text, *v_key = "cutting.slew_speed_m_s";
+    double rocks[MAX_ROCKS], v_min = NAN, v_max = NAN;
+    int n_rocks, variant = 0, n_prob, fails = 0;
+    cd_opt_problem *pb;
+    cd_opt_result *res;
+    cd_table t;
+    if (cd_params_get_string(s->p, "speed", "rock_key", &rock_key, err, errlen) < 0)
+        return -1;
+    if (cd_params_get_string(s->p, "speed", "rocks", &text, err, errlen) != 0 || (n_rocks = cd_parse_list(text, rocks, MAX_ROCKS)) < 1) {
+        snprintf(err, errlen, "%.400s: [speed] needs 'rocks' (rock strengths, comma-separated, at most %d)", s->path, MAX_ROCKS);
+        return -1;
+    }
+    if (cd_params_get_choice(s->p, "output variant", "enabled", onoff, &variant, err, errlen) < 0 ||
+        cd_params_get_string(s->p, "output variant", "key", &v_key, err, errlen) < 0)
+        return -1;
+    if (cd_params_get_double(s->p, "output variant", "min", CD_PARAM_POSITIVE, &v_min, err, errlen) < 0 ||
+        cd_params_get_double(s->p, "output variant", "max", CD_PARAM_POSITIVE, &v_max, err, errlen) < 0)
+        return -1;
+    if (variant && (isnan(v_min) || isnan(v_max))) {
+        cd_params_error(s->p, "output variant", "min", err, errlen, "enabled = on needs the slewing speed's 'min' and 'max'");
+        return -1;
+    }
+    if (variant && !(v_max > v_min)) {
+        cd_params_error(s->p, "output variant", "max", err, errlen, "bounds reversed or empty: min = %g, max = %g", v_min, v_max);
+        return -1;
+    }
+    if (cd_params_check_unused(s->p, err, errlen) != 0)
+        return -1;
+    n_prob = n_rocks * (variant ? 2 : 1);
+    pb = calloc((size_t)n_prob, sizeof *pb);
+    res = calloc((size_t)n_prob, sizeof *res);
+    if (!pb || !res) {
+        free(pb), free(res);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (int r = 0; r < n_rocks; r++) {
+        for (int v = 0; v < (variant ? 2 : 1); v++) {
+            cd_opt_problem *p = &pb[r * (variant ? 2 : 1) + v];
+            *p = *base;
+            snprintf(p->fixed[p->n_fixed++], sizeof p->fixed[0], "%s=%.17g", rock_key, rocks[r]);
+            if (v == 1) { /* the variant: also the slewing speed, for the most output */
+                cd_opt_param *q = &p->params[p->n_params++];
+                snprintf(q->key, sizeof q->key, "%s", v_key);
+                q->min = v_min, q->max = v_max, q->log = 0;
+                snprintf(p->objective, sizeof p->objective, "output_m3_h");
+                p->maximise = 1;
+            }
+        }
+    }
+    /* every (problem, start) pair is a task: 6 rocks x 3 starts balance far better on a few
+     * threads than 6 whole problems; the merge per problem is the same whatever the order */
+    {
+        int starts = base->starts < 64 ? base->starts : 64, n_tasks = n_prob * starts, done = 0;
+        cd_opt_result *parts = calloc((size_t)n_tasks, sizeof *parts);
+        double t0 = omp_get_wtime();
+        if (!parts) {
+            free(pb), free(res);
+            snprintf(err, errlen, "out of memory");
+            return -1;
+        }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(a->threads > 0 ? a->threads : omp_get_max_threads())
+        for (int i = 0; i < n_tasks; i++) {
+            cd_opt_solve_start(&pb[i / starts], i % starts, &parts[i]);
+#pragma omp critical(cd_optimise_progress)
+            if (isatty(2)) {
+                done++;
+                fprintf(stderr, "\r  %d / %d optimiser starts, %.0f s   %s", done, n_tasks, omp_get_wtime() - t0, done == n_tasks ? "\n" : "");
+            }
+        }
+        for (int i = 0; i < n_prob; i++)
+            cd_opt_merge(&pb[i], parts + (size_t)i * (size_t)starts, starts, &res[i]);
+        free(parts);
+    }
+    /* the schedule table */
+    {
+        static const char *const cols[] = {"rock", "f_ref_Hz", "head_speed_rad_s", "specific_energy_kWh_m3",
+                                           "mean_torque_Nm", "peak_torque_Nm", "torque_amplitude_Nm", "mean_rms_current_A",
+                                           "efficiency", "output_m3_h", "active_limits", "nlopt_result", "evaluations",
+                                           "variant_f_ref_Hz", "variant_slew_m_s", "variant_output_m3_h", "variant_specific_energy",
+                                           "message"};
+        static const char *const keys[] = {"mean_head_speed_rad_s", "specific_energy_kWh_m3", "mean_motor_torque_Nm",
+                                           "peak_motor_torque_Nm", "amplitude_motor_torque_Nm", "mean_rms_current_A",
+                                           "efficiency", "output_m3_h"};
+        int n_cols = variant ? 18 : 14;
+        if (cd_table_init(&t, n_cols) != 0) {
+            free(pb), free(res);
+            snprintf(err, errlen, "out of memory");
+            return -1;
+        }
+        for (int c = 0; c < n_cols; c++)
+            cd_table_head(&t, c, c == n_cols - 1 ? "message" : cols[c]);
+        cd_table_head(&t, 0, rock_key);
+        for (int r = 0; r < n_rocks; r++) {
+            int stride = variant ? 2 : 1, row = cd_table_add_row(&t);
+            const cd_opt_result *o = &res[r * stride];
+            const cd_opt_problem *p = &pb[r * stride];
+            double fig[8];
+            char act[512];
+            /* the figures at the optimum: re-read from the report keys the base problem carries */
+            for (int k = 0; k < 8; k++) {
+                fig[k] = NAN;
+                for (int j = 0; j < p->n_report; j++)
+                    if (strcmp(p->report[j], keys[k]) == 0)
+                        fig[k] = o->report[j];
+                if (strcmp(p->objective, keys[k]) == 0)
+                    fig[k] = o->objective;
+            }
+            active_list(p, o, act, sizeof act);
+            cd_table_set_number(&t, row, 0, rocks[r]);
+            cd_table_set_number(&t, row, 1, o->feasible ? o->x[0] : NAN);
+            for (int k = 0; k < 8; k++)
+                cd_table_set_number(&t, row, 2 + k, o->feasible ? fig[k] : NAN);
+            if (!o->feasible) { /* which limits the last point broke */
+                act[0] = '\0';
+                for (int i = 0; i < p->n_con; i++) {
+                    double v = o->con_value[i];
+                    size_t l = strlen(act);
+                    if (isnan(v) || (p->con[i].upper ? v > p->con[i].limit : v < p->con[i].limit))
+                        snprintf(act + l, sizeof act - l, "%s%s = %.4g %s %g", l ? "; " : "infeasible: ", p->con[i].key, v,
+                                 p->con[i].upper ? ">" : "<", p->con[i].limit);
+                }
+                if (!act[0])
+                    snprintf(act, sizeof act, "infeasible: the runs failed");
+            }
+            cd_table_set(&t, row, 10, "%s", act);
+            cd_table_set(&t, row, 11, "%d", o->nlopt_code);
+            cd_table_set(&t, row, 12, "%d", o->evals);
+            if (variant) {
+                const cd_opt_result *w = &res[r * stride + 1];
+                double e = NAN;
+                for (int j = 0; j < pb[r * stride + 1].n_report; j++)
+                    if (strcmp(pb[r * stride + 1].report[j], "specific_energy_kWh_m3") == 0)
+                        e = w->report[j];
+                cd_table_set_number(&t, row, 13, w->feasible ? w->x[0] : NAN);
+                cd_table_set_number(&t, row, 14, w->feasible ? w->x[1] : NAN);
+                cd_table_set_number(&t, row, 15, w->feasible ? w->objective : NAN);
+                cd_table_set_number(&t, row, 16, w->feasible ? e : NAN);
+            }
+            cd_table_set(&t, row, n_cols - 1, "%s", o->message);
+            fails += !o->feasible;
+            printf("  %s = %-6g f_ref* = %-8.4g Hz  %s = %-8.5g  %s%s  (%d evaluations)\n", rock_key, rocks[r],
+                   o->feasible ? o->x[0] : NAN, p->objective, o->objective, o->feasible ? "active: " : "", act, o->evals);
+        }
+    }
+    if (cd_table_write(&t, a->out, "speed_schedule", s->path, err, errlen) != 0)
+        fails = -1;
+    cd_table_free(&t);
+    free(pb), free(res);
+    return fails;
+}
+
+/* ---- O2, O3: one problem, compared with given points ---- */
+
+static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const opt_args *a, char *err, size_t errlen)
+{
+    const char *text;
+    double pts[64 * CD_OPT_MAX_PARAMS];
+    int n_pts = 0, cols, row, fails = 0;
+    cd_opt_result o;
+    cd_job_result *cmp = NULL;
+    cd_table t;
+    if (cd_params_get_string(s->p, "compare", "points", &text, err, errlen) == 0) {
+        /* "a b; c d; ..." */
+        char buf[4096], *save = NULL, *tok;
+        snprintf(buf, sizeof buf, "%s", text);
+        for (tok = strtok_r(buf, ";", &save); tok && n_pts < 64; tok = strtok_r(NULL, ";", &save)) {
+            int k = 0;
+            char *e = tok;
+            for (; k < pb->n_params; k++) {
+                char *next;
+                pts[n_pts * CD_OPT_MAX_PARAMS + k] = strtod(e, &next);
+                if (next == e)
+                    break;
+                e = next;
+            }
+            if (k != pb->n_params) {
+                cd_params_error(s->p, "compare", "points", err, errlen, "point %d needs %d numbers (one per [parameter])", n_pts + 1, pb->n_params);
+                return -1;
+            }
+            n_pts++;
+        }
+    }
+    if (cd_params_check_unused(s->p, err, errlen) != 0)
+        return -1;
+    cmp = calloc((size_t)(n_pts > 0 ? n_pts : 1), sizeof *cmp);
+    if (!cmp) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    /* the comparison points run in parallel; then the optimisation */
+#pragma omp parallel for schedule(dynamic, 1) num_threads(a->threads > 0 ? a->threads : omp_get_max_threads())
+    for (int i = 0; i < n_pts; i++)
+        cd_opt_evaluate(pb, &pts[i * CD_OPT_MAX_PARAMS], &cmp[i]);
+    if (cd_opt_solve(pb, &o) != 0) {
+        snprintf(err, errlen, "%.300s: %s", s->path, o.message);
+        free(cmp);
+        return -1;
+    }
+    cols = 1 + pb->n_params + 1 + pb->n_con + pb->n_report + 2;
+    if (cd_table_init(&t, cols) != 0) {
+        free(cmp);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    cd_table_head(&t, 0, "point");
+    for (int k = 0; k < pb->n_params; k++)
+        cd_table_head(&t, 1 + k, pb->params[k].key);
+    cd_table_head(&t, 1 + pb->n_params, pb->objective);
+    for (int i = 0; i < pb->n_con; i++)
+        cd_table_head(&t, 2 + pb->n_params + i, pb->con[i].key);
+    for (int i = 0; i < pb->n_report; i++)
+        cd_table_head(&t, 2 + pb->n_params + pb->n_con + i, pb->report[i]);
+    cd_table_head(&t, cols - 2, "status");
+    cd_table_head(&t, cols - 1, "note");
+    for (int i = 0; i < n_pts; i++) {
+        row = cd_table_add_row(&t);
+        cd_table_set(&t, row, 0, "compare %d", i + 1);
+        for (int k = 0; k < pb->n_params; k++)
+            cd_table_set_number(&t, row, 1 + k, pts[i * CD_OPT_MAX_PARAMS + k]);
+        for (int j = 0; j < 1 + pb->n_con + pb->n_report; j++)
+            cd_table_set_number(&t, row, 1 + pb->n_params + j, cmp[i].values[j]);
+        cd_table_set(&t, row, cols - 2, "%s", cd_status_str((cd_status)cmp[i].status));
+        cd_table_set(&t, row, cols - 1, "%s", cmp[i].message);
+    }
+    row = cd_table_add_row(&t);
+    cd_table_set(&t, row, 0, "optimum");
+    {
+        char act[512];
+        active_list(pb, &o, act, sizeof act);
+        for (int k = 0; k < pb->n_params; k++)
+            cd_table_set_number(&t, row, 1 + k, o.feasible ? o.x[k] : NAN);
+        cd_table_set_number(&t, row, 1 + pb->n_params, o.objective);
+        for (int i = 0; i < pb->n_con; i++)
+            cd_table_set_number(&t, row, 2 + pb->n_params + i, o.con_value[i]);
+        for (int i = 0; i < pb->n_report; i++)
+            cd_table_set_number(&t, row, 2 + pb->n_params + pb->n_con + i, o.report[i]);
+        cd_table_set(&t, row, cols - 2, "%s", o.feasible ? "ok" : "infeasible");
+        cd_table_set(&t, row, cols - 1, "%s, NLopt %s result %d, %d evaluations, active limits: %s", o.message[0] ? o.message : "optimum",
+                     cd_opt_algorithm_name(pb->algorithm), o.nlopt_code, o.evals, act);
+        printf("  optimum:");
+        for (int k = 0; k < pb->n_params; k++)
+            printf(" %s = %.5g", pb->params[k].key, o.x[k]);
+        printf("  %s = %.6g  (%s, %d evaluations, active limits: %s)\n", pb->objective, o.objective,
+               o.feasible ? "feasible" : "infeasible", o.evals, act);
+    }
+    fails = !o.feasible;
+    if (cd_table_write(&t, a->out, a->kind, s->path, err, errlen) != 0)
+        fails = -1;
+    cd_table_free(&t);
+    free(cmp);
+    return fails;
+}
+
+int cd_cmd_optimise(int argc, char **argv)
+{
+    opt_args a;
+    cd_study s;
+    cd_opt_problem pb;
+    char err[1024] = "";
+    int rc;
+    if (parse_args(argc, argv, &a) != 0)
+        return 2;
+    if (cd_study_load(&s, a.study, 1, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        return 2;
+    }
+    if (load_problem(&s, &pb, err, sizeof err) != 0 || check_keys(&pb, s.path, err, sizeof err) != 0 ||
+        cd_make_dir(a.out, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        cd_study_free(&s);
+        return 2;
+    }
+    {
+        double mid[CD_OPT_MAX_PARAMS];
+        for (int i = 0; i < pb.n_params; i++)
+            mid[i] = 0.5 * (pb.params[i].min + pb.params[i].max);
+        if (cd_study_check(&s, mid, err, sizeof err) != 0) {
+            fprintf(stderr, "cutdrive optimise: %s\n", err);
+            cd_study_free(&s);
+            return 2;
+        }
+    }
+    rc = strcmp(a.kind, "speed") == 0 ? optimise_speed(&s, &pb, &a, err, sizeof err) : optimise_single(&s, &pb, &a, err, sizeof err);
+    cd_study_free(&s);
+    if (rc < 0) {
+        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        return 2;
+    }
+    printf("cutdrive optimise %s: tables in %s/%s.csv and .md%s\n", a.kind, a.out, strcmp(a.kind, "speed") == 0 ? "speed_schedule" : a.kind,
+           rc > 0 ? " (some problems had no feasible point)" : "");
+    return rc > 0 ? 1 : 0;
+}

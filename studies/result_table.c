@@ -1,0 +1,156 @@
+/* result_table: CSV and Markdown report tables (see result_table.h). */
+#include "result_table.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "atomic_file.h"
+
+int cd_table_init(cd_table *t, int n_cols)
+{
+    memset(t, 0, sizeof *t);
+    t->n_cols = n_cols;
+    t->head = calloc((size_t)n_cols, sizeof *t->head);
+    return t->head ? 0 : -1;
+}
+
+void cd_table_free(cd_table *t)
+{
+    for (int i = 0; i < t->n_rows * t->n_cols; i++)
+        free(t->cells[i]);
+    free(t->cells);
+    free(t->head);
+    memset(t, 0, sizeof *t);
+}
+
+void cd_table_head(cd_table *t, int col, const char *name) { snprintf(t->head[col], sizeof t->head[0], "%s", name); }
+
+int cd_table_add_row(cd_table *t)
+{
+    if (t->n_rows == t->cap) {
+        int cap = t->cap ? 2 * t->cap : 64;
+        char **c = realloc(t->cells, (size_t)cap * (size_t)t->n_cols * sizeof *c);
+        if (!c)
+            return -1;
+        t->cells = c;
+        t->cap = cap;
+    }
+    for (int j = 0; j < t->n_cols; j++)
+        t->cells[t->n_rows * t->n_cols + j] = NULL;
+    return t->n_rows++;
+}
+
+void cd_table_set(cd_table *t, int row, int col, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    free(t->cells[row * t->n_cols + col]);
+    t->cells[row * t->n_cols + col] = strdup(buf);
+}
+
+void cd_table_set_number(cd_table *t, int row, int col, double v)
+{
+    if (isnan(v))
+        cd_table_set(t, row, col, "%s", "");
+    else
+        cd_table_set(t, row, col, "%.6g", v);
+}
+
+static const char *cell(const cd_table *t, int r, int c)
+{
+    const char *s = t->cells[r * t->n_cols + c];
+    return s ? s : "";
+}
+
+/* CSV field: quoted when it holds a comma, quote or newline */
+static void csv_field(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\n")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', f);
+        fputc(*s == '\n' ? ' ' : *s, f);
+    }
+    fputc('"', f);
+}
+
+/* Markdown cell: pipes escaped, newlines flattened */
+static void md_field(FILE *f, const char *s)
+{
+    for (; *s; s++) {
+        if (*s == '|')
+            fputc('\\', f);
+        fputc(*s == '\n' ? ' ' : *s, f);
+    }
+}
+
+int cd_make_dir(const char *dir, char *err, size_t errlen)
+{
+    struct stat st;
+    if (stat(dir, &st) == 0) {
+        if (S_ISDIR(st.st_mode))
+            return 0;
+        snprintf(err, errlen, "%s: exists and is not a folder", dir);
+        return -1;
+    }
+    if (mkdir(dir, 0777) != 0) {
+        snprintf(err, errlen, "%s: cannot create the output folder: %s", dir, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int cd_table_write(const cd_table *t, const char *dir, const char *name, const char *title, char *err, size_t errlen)
+{
+    char path[4096];
+    cd_atomic_file af;
+    snprintf(path, sizeof path, "%s/%s.csv", dir, name);
+    if (cd_atomic_open(&af, path, err, errlen) != 0)
+        return -1;
+    for (int c = 0; c < t->n_cols; c++) {
+        csv_field(af.f, t->head[c]);
+        fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
+    }
+    for (int r = 0; r < t->n_rows; r++)
+        for (int c = 0; c < t->n_cols; c++) {
+            csv_field(af.f, cell(t, r, c));
+            fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
+        }
+    if (cd_atomic_commit(&af, err, errlen) != 0)
+        return -1;
+    snprintf(path, sizeof path, "%s/%s.md", dir, name);
+    if (cd_atomic_open(&af, path, err, errlen) != 0)
+        return -1;
+    fprintf(af.f, "## %s\n\n|", title);
+    for (int c = 0; c < t->n_cols; c++) {
+        fputc(' ', af.f);
+        md_field(af.f, t->head[c]);
+        fputs(" |", af.f);
+    }
+    fputs("\n|", af.f);
+    for (int c = 0; c < t->n_cols; c++)
+        fputs("---|", af.f);
+    fputc('\n', af.f);
+    for (int r = 0; r < t->n_rows; r++) {
+        fputc('|', af.f);
+        for (int c = 0; c < t->n_cols; c++) {
+            fputc(' ', af.f);
+            md_field(af.f, cell(t, r, c));
+            fputs(" |", af.f);
+        }
+        fputc('\n', af.f);
+    }
+    return cd_atomic_commit(&af, err, errlen);
+}

@@ -1,0 +1,26 @@
+/* result_table: the report tables of sweeps and optimisations, written as CSV (for programs)
+ * and Markdown (for reports), both atomically into an output folder. Cells are text. */
+#ifndef CUTDRIVE_RESULT_TABLE_H
+#define CUTDRIVE_RESULT_TABLE_H
+
+#include <stddef.h>
+
+typedef struct cd_table {
+    int n_cols, n_rows, cap;
+    char (*head)[64];
+    char **cells; /* n_rows * n_cols, owned */
+} cd_table;
+
+int cd_table_init(cd_table *t, int n_cols);
+void cd_table_free(cd_table *t);
+void cd_table_head(cd_table *t, int col, const char *name);
+int cd_table_add_row(cd_table *t); /* the new row's index, or -1 */
+void cd_table_set(cd_table *t, int row, int col, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+/* A number as the tables print it (%.6g; "" for NaN). */
+void cd_table_set_number(cd_table *t, int row, int col, double v);
+/* DIR/NAME.csv and DIR/NAME.md (title as the Markdown heading). 0 or -1 with a message. */
+int cd_table_write(const cd_table *t, const char *dir, const char *name, const char *title, char *err, size_t errlen);
+/* Creates DIR if missing. 0 or -1 with a message. */
+int cd_make_dir(const char *dir, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,224 @@
+/* study: study-file reader shared by sweep and optimise (see study.h). */
+#include "study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int cd_parse_list(const char *text, double *v, int max)
+{
+    int n = 0;
+    const char *s = text;
+    while (*s) {
+        char *end;
+        while (*s == ' ' || *s == '\t' || *s == ',')
+            s++;
+        if (!*s)
+            break;
+        if (n >= max)
+            return -1;
+        v[n] = strtod(s, &end);
+        if (end == s || !isfinite(v[n]))
+            return -1;
+        n++;
+        s = end;
+        while (*s == ' ' || *s == '\t')
+            s++;
+        if (*s && *s != ',')
+            return -1;
+    }
+    return n;
+}
+
+void cd_job_add(cd_job *job, const char *key, double value)
+{
+    if (job->n_overrides < CD_JOB_MAX_OVERRIDES)
+        snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s=%.17g", key, value);
+}
+
+void cd_study_job(const cd_study *s, const double *x, cd_job *job)
+{
+    memset(job, 0, sizeof *job);
+    job->case_path = s->case_path;
+    for (int i = 0; i < s->n_fixed; i++)
+        snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s", s->fixed[i]);
+    for (int i = 0; i < s->n_params; i++)
+        cd_job_add(job, s->params[i].key, x[i]);
+}
+
+static int load_values(cd_study *s, cd_study_param *pp, const char *sec, char *err, size_t errlen)
+{
+    const char *text;
+    if (cd_params_get_string(s->p, sec, "values", &text, err, errlen) == 0) {
+        pp->n_values = cd_parse_list(text, pp->values, CD_STUDY_MAX_VALUES);
+        if (pp->n_values < 1) {
+            cd_params_error(s->p, sec, "values", err, errlen, "expected a comma-separated list of numbers (at most %d)", CD_STUDY_MAX_VALUES);
+            return -1;
+        }
+        return 0;
+    }
+    if (cd_params_get_string(s->p, sec, "range", &text, err, errlen) == 0) {
+        double r[3];
+        int n = cd_parse_list(text, r, 3);
+        if (n != 3 || r[2] < 1 || r[2] > CD_STUDY_MAX_VALUES || r[2] != floor(r[2]) || (pp->log && (r[0] <= 0 || r[1] <= 0))) {
+            cd_params_error(s->p, sec, "range", err, errlen, "expected 'start, stop, count' (count 1..%d; positive ends for scale = log)",
+                            CD_STUDY_MAX_VALUES);
+            return -1;
+        }
+        pp->n_values = (int)r[2];
+        for (int i = 0; i < pp->n_values; i++) {
+            double u = pp->n_values > 1 ? (double)i / (pp->n_values - 1) : 0.0;
+            pp->values[i] = pp->log ? pow(10.0, log10(r[0]) + u * (log10(r[1]) - log10(r[0]))) : r[0] + u * (r[1] - r[0]);
+        }
+        return 0;
+    }
+    cd_params_error(s->p, sec, NULL, err, errlen, "a sweep parameter needs 'values' or 'range'");
+    return -1;
+}
+
+static int load_bounds(cd_study *s, cd_study_param *pp, const char *sec, char *err, size_t errlen)
+{
+    if (cd_params_get_double_req(s->p, sec, "min", CD_PARAM_ANY, &pp->min, err, errlen) != 0 ||
+        cd_params_get_double_req(s->p, sec, "max", CD_PARAM_ANY, &pp->max, err, errlen) != 0)
+        return -1;
+    if (!(pp->max > pp->min)) {
+        cd_params_error(s->p, sec, "max", err, errlen, "bounds reversed or empty: min = %g, max = %g", pp->min, pp->max);
+        return -1;
+    }
+    if (pp->log && pp->min <= 0.0) {
+        cd_params_error(s->p, sec, "min", err, errlen, "scale = log needs positive bounds (min = %g)", pp->min);
+        return -1;
+    }
+    return 0;
+}
+
+static int load_params(cd_study *s, int mode, char *err, size_t errlen)
+{
+    static const char *const scales[] = {"linear", "log", NULL};
+    const char *secs[CD_STUDY_MAX_PARAMS + 1];
+    size_t n = cd_params_sections_with_prefix(s->p, "parameter ", secs, CD_STUDY_MAX_PARAMS + 1);
+    if (n > CD_STUDY_MAX_PARAMS) {
+        snprintf(err, errlen, "%s: more than %d [parameter] sections", s->path, CD_STUDY_MAX_PARAMS);
+        return -1;
+    }
+    for (size_t i = 0; i < n; i++) {
+        cd_study_param *pp = &s->params[s->n_params++];
+        const char *key;
+        memset(pp, 0, sizeof *pp);
+        snprintf(pp->name, sizeof pp->name, "%s", secs[i] + strlen("parameter "));
+        if (cd_params_get_string(s->p, secs[i], "key", &key, err, errlen) != 0 || !strchr(key, '.')) {
+            cd_params_error(s->p, secs[i], "key", err, errlen, "needs 'key = section.key' (a key --set takes)");
+            return -1;
+        }
+        snprintf(pp->key, sizeof pp->key, "%s", key);
+        if (cd_params_get_choice(s->p, secs[i], "scale", scales, &pp->log, err, errlen) < 0)
+            return -1;
+        if ((mode == 0 ? load_values(s, pp, secs[i], err, errlen) : load_bounds(s, pp, secs[i], err, errlen)) != 0)
+            return -1;
+    }
+    return 0;
+}
+
+static int load_metrics(cd_study *s, char *err, size_t errlen)
+{
+    const char *text;
+    if (cd_params_get_string(s->p, "study", "metrics", &text, err, errlen) != 0)
+        return 0;
+    while (*text) {
+        size_t len;
+        while (*text == ' ' || *text == ',')
+            text++;
+        len = strcspn(text, ", ");
+        if (len == 0)
+            break;
+        if (s->n_metrics >= CD_STUDY_MAX_METRICS || len >= sizeof s->metrics[0]) {
+            cd_params_error(s->p, "study", "metrics", err, errlen, "at most %d keys of < 64 characters", CD_STUDY_MAX_METRICS);
+            return -1;
+        }
+        memcpy(s->metrics[s->n_metrics], text, len);
+        s->metrics[s->n_metrics][len] = '\0';
+        s->metric_ptr[s->n_metrics] = s->metrics[s->n_metrics];
+        s->n_metrics++;
+        text += len;
+    }
+    return 0;
+}
+
+static int load_fixed(cd_study *s, char *err, size_t errlen)
+{
+    const char *text;
+    if (cd_params_get_string(s->p, "study", "set", &text, err, errlen) != 0)
+        return 0;
+    while (*text) {
+        size_t len;
+        while (*text == ' ' || *text == ';')
+            text++;
+        len = strcspn(text, ";");
+        while (len > 0 && text[len - 1] == ' ')
+            len--;
+        if (len == 0)
+            break;
+        if (s->n_fixed >= CD_JOB_MAX_OVERRIDES - CD_STUDY_MAX_PARAMS - 2 || len >= sizeof s->fixed[0]) {
+            cd_params_error(s->p, "study", "set", err, errlen, "too many or too long overrides");
+            return -1;
+        }
+        memcpy(s->fixed[s->n_fixed], text, len);
+        s->fixed[s->n_fixed++][len] = '\0';
+        text += len;
+    }
+    return 0;
+}
+
+int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen)
+{
+    memset(s, 0, sizeof *s);
+    snprintf(s->path, sizeof s->path, "%s", path);
+    if (!(s->p = cd_params_create())) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    if (cd_params_load_file(s->p, path, err, errlen) != 0)
+        goto fail;
+    if (cd_params_get_path(s->p, "study", "case", s->case_path, sizeof s->case_path, err, errlen) != 0) {
+        if (!err[0])
+            snprintf(err, errlen, "%s: section [study] needs 'case' (the base case file)", path);
+        goto fail;
+    }
+    if (load_fixed(s, err, errlen) != 0 || load_params(s, mode, err, errlen) != 0 || load_metrics(s, err, errlen) != 0)
+        goto fail;
+    return 0;
+fail:
+    cd_study_free(s);
+    return -1;
+}
+
+void cd_study_free(cd_study *s)
+{
+    cd_params_destroy(s->p);
+    s->p = NULL;
+}
+
+int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen)
+{
+    cd_job job;
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    char why[512];
+    cd_case *c;
+    cd_study_job(s, x, &job);
+    for (int i = 0; i < job.n_overrides; i++)
+        over[i] = job.overrides[i];
+    c = cd_case_load(job.case_path, job.n_overrides, over, why, sizeof why);
+    if (!c) {
+        snprintf(err, errlen, "%s: the base case refuses the study's settings: %s", s->path, why);
+        return -1;
+    }
+    for (int k = 0; k < s->n_metrics; k++)
+        if (!cd_case_has_summary_key(c, s->metrics[k])) {
+            snprintf(err, errlen, "%s: [study] metrics: '%s' is not a summary key of this case", s->path, s->metrics[k]);
+            cd_case_destroy(c);
+            return -1;
+        }
+    cd_case_destroy(c);
+    return 0;
+}

@@ -1,0 +1,62 @@
+/* study: the study files of `cutdrive sweep` and `cutdrive optimise` (INI, read by params.h).
+ *
+ *   [study]
+ *   case = ../data/r130/cutting.ini   ; the base case, relative to the study file
+ *   metrics = key, key, ...            ; summary keys for the tables
+ *   set = section.key=value; ...       ; fixed overrides of the base case (optional)
+ *   [parameter NAME]                   ; one per varied parameter, in file order
+ *   key = inverter.f_ref               ; any key --set takes
+ *   values = 25, 30, 35                ; sweep: a list ...
+ *   range = 10, 50, 9                  ; ... or start, stop, count
+ *   min = 10                           ; optimise: bounds
+ *   max = 100
+ *   scale = linear | log               ; log: ranges and the optimiser work in log10
+ * Every parameter is checked against the base case when the study loads: an unknown key, a value
+ * the case refuses or reversed bounds are errors naming the study file's line.
+ */
+#ifndef CUTDRIVE_STUDY_H
+#define CUTDRIVE_STUDY_H
+
+#include <stddef.h>
+
+#include "params.h"
+#include "runner.h"
+
+#define CD_STUDY_MAX_PARAMS 8
+#define CD_STUDY_MAX_VALUES 1024
+#define CD_STUDY_MAX_METRICS 32
+
+typedef struct cd_study_param {
+    char name[64];
+    char key[160];
+    int n_values;
+    double values[CD_STUDY_MAX_VALUES];
+    double min, max;
+    int log;
+} cd_study_param;
+
+typedef struct cd_study {
+    cd_params *p;
+    char path[1024], case_path[1024];
+    int n_fixed;
+    char fixed[CD_JOB_MAX_OVERRIDES][160];
+    int n_params;
+    cd_study_param params[CD_STUDY_MAX_PARAMS];
+    int n_metrics;
+    char metrics[CD_STUDY_MAX_METRICS][64];
+    const char *metric_ptr[CD_STUDY_MAX_METRICS];
+} cd_study;
+
+/* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
+int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);
+void cd_study_free(cd_study *s);
+/* The job of the base case with the fixed overrides and parameter values x[n_params]. */
+void cd_study_job(const cd_study *s, const double *x, cd_job *job);
+/* Adds one more override to a job ("section.key=value"). */
+void cd_job_add(cd_job *job, const char *key, double value);
+/* Checks the study's keys against the base case, loading it once with x. */
+int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen);
+/* Parses "a, b, c" into v (at most max); the count or -1. */
+int cd_parse_list(const char *text, double *v, int max);
+
+#endif
