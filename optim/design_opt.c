@@ -157,9 +157,30 @@ static double halton(int i, int base)
     return r;
 }
 
+static int solve_from(const cd_opt_problem *pb, const double *u0, cd_opt_result *out);
+
 int cd_opt_solve_start(const cd_opt_problem *pb, int start, cd_opt_result *out)
 {
     static const int bases[CD_OPT_MAX_PARAMS] = {2, 3, 5, 7};
+    double u[CD_OPT_MAX_PARAMS];
+    for (int i = 0; i < pb->n_params; i++)
+        u[i] = start == 0 ? 0.5 : 0.05 + 0.9 * halton(start, bases[i]);
+    return solve_from(pb, u, out);
+}
+
+int cd_opt_solve_at(const cd_opt_problem *pb, const double *x0, cd_opt_result *out)
+{
+    double u[CD_OPT_MAX_PARAMS];
+    for (int i = 0; i < pb->n_params; i++) {
+        const cd_opt_param *p = &pb->params[i];
+        double v = fmin(p->max, fmax(p->min, x0[i]));
+        u[i] = p->log ? (log10(v) - log10(p->min)) / (log10(p->max) - log10(p->min)) : (v - p->min) / (p->max - p->min);
+    }
+    return solve_from(pb, u, out);
+}
+
+static int solve_from(const cd_opt_problem *pb, const double *u0, cd_opt_result *out)
+{
     solve_ctx cx;
     con_data cds[CD_OPT_MAX_CON];
     nlopt_algorithm alg = pb->algorithm == CD_OPT_NELDERMEAD ? NLOPT_LN_NELDERMEAD
@@ -181,7 +202,7 @@ int cd_opt_solve_start(const cd_opt_problem *pb, int start, cd_opt_result *out)
     }
     for (unsigned i = 0; i < n; i++) {
         lb[i] = 0.0, ub[i] = 1.0;
-        u[i] = start == 0 ? 0.5 : 0.05 + 0.9 * halton(start, bases[i]);
+        u[i] = u0[i];
         step[i] = 0.15; /* the first moves span ~15 % of each range */
     }
     nlopt_set_lower_bounds(opt, lb);

@@ -71,6 +71,8 @@ int cd_opt_solve(const cd_opt_problem *pb, cd_opt_result *out);
 /* One start of the multistart (start 0 is the box's centre) and the merge of several: for
  * callers that run the starts in parallel. cd_opt_solve = every start, then the merge. */
 int cd_opt_solve_start(const cd_opt_problem *pb, int start, cd_opt_result *out);
+/* One start from the parameter values x0 (clamped to the bounds). */
+int cd_opt_solve_at(const cd_opt_problem *pb, const double *x0, cd_opt_result *out);
 void cd_opt_merge(const cd_opt_problem *pb, const cd_opt_result *parts, int n, cd_opt_result *out);
 /* Evaluates the problem's case at x (unscaled parameter values): the objective and constraint
  * figures, then the report keys, into r. */

@@ -364,14 +364,31 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const op
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    /* the comparison points run in parallel; then the optimisation */
+    /* the comparison points and the optimiser's starts run in parallel; the best comparison
+     * point then seeds one more start (the optimum is never worse than the points it is shown
+     * beside) */
+    {
+        int starts = pb->starts < 63 ? pb->starts : 63, bad = 0, best = -1;
+        cd_opt_result parts[64];
 #pragma omp parallel for schedule(dynamic, 1) num_threads(a->threads > 0 ? a->threads : omp_get_max_threads())
-    for (int i = 0; i < n_pts; i++)
-        cd_opt_evaluate(pb, &pts[i * CD_OPT_MAX_PARAMS], &cmp[i]);
-    if (cd_opt_solve(pb, &o) != 0) {
-        snprintf(err, errlen, "%.300s: %s", s->path, o.message);
-        free(cmp);
-        return -1;
+        for (int i = 0; i < n_pts + starts; i++) {
+            if (i < n_pts)
+                cd_opt_evaluate(pb, &pts[i * CD_OPT_MAX_PARAMS], &cmp[i]);
+            else if (cd_opt_solve_start(pb, i - n_pts, &parts[i - n_pts]) != 0)
+                bad = 1;
+        }
+        for (int i = 0; i < n_pts; i++)
+            if (cmp[i].status == CD_OK && isfinite(cmp[i].values[0]) &&
+                (best < 0 || (pb->maximise ? cmp[i].values[0] > cmp[best].values[0] : cmp[i].values[0] < cmp[best].values[0])))
+                best = i;
+        if (!bad && best >= 0 && cd_opt_solve_at(pb, &pts[best * CD_OPT_MAX_PARAMS], &parts[starts]) != 0)
+            bad = 1;
+        if (bad) {
+            snprintf(err, errlen, "%.300s: %s", s->path, parts[0].message);
+            free(cmp);
+            return -1;
+        }
+        cd_opt_merge(pb, parts, starts + (best >= 0), &o);
     }
     cols = 1 + pb->n_params + 1 + pb->n_con + pb->n_report + 2;
     if (cd_table_init(&t, cols) != 0) {
