@@ -96,7 +96,8 @@ static const cd_job_result *evaluate_at(solve_ctx *cx, const double *u)
         const cd_job_result *r = &cx->last;
         int ok = r->status == CD_OK && isfinite(r->values[0]), feasible = ok;
         for (int i = 0; ok && i < pb->n_con; i++)
-            feasible = feasible && isfinite(r->values[1 + i]) && con_value(&pb->con[i], r->values[1 + i]) <= 1e-9;
+            /* a limit met to 0.1 % of itself counts: COBYLA ends on the boundary, a hair outside */
+            feasible = feasible && isfinite(r->values[1 + i]) && con_value(&pb->con[i], r->values[1 + i]) <= 1e-3;
         if (ok && cx->scale == 0.0)
             cx->scale = fabs(r->values[0]) > 0.0 ? fabs(r->values[0]) : 1.0;
         if (feasible) {
@@ -164,7 +165,7 @@ int cd_opt_solve_start(const cd_opt_problem *pb, int start, cd_opt_result *out)
     static const int bases[CD_OPT_MAX_PARAMS] = {2, 3, 5, 7};
     double u[CD_OPT_MAX_PARAMS];
     for (int i = 0; i < pb->n_params; i++)
-        u[i] = start == 0 ? 0.5 : 0.05 + 0.9 * halton(start, bases[i]);
+        u[i] = start == 0 ? 0.5 : 0.05 + 0.9 * halton(start + 1, bases[i]); /* halton(1) is the centre */
     return solve_from(pb, u, out);
 }
 

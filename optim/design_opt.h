@@ -6,7 +6,8 @@
  * (log10 where a parameter is log-scaled), constraints normalised by their limits. Every
  * evaluation is a fresh, deterministic run of the case (the case's seed fixes the rock: common
  * random numbers across evaluations), so a problem's answer does not depend on threads. A
- * failed run counts as infeasible. Multistart: `starts` deterministic starting points (a
+ * failed run counts as infeasible; a limit met to within 0.1 % of itself counts as met (COBYLA
+ * ends on a constraint's boundary, a hair outside). Multistart: `starts` deterministic starting points (a
  * Halton sequence in the box; the box's centre first), the best feasible end point wins.
  */
 #ifndef CUTDRIVE_DESIGN_OPT_H
