@@ -15,6 +15,7 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 
 option(CUTDRIVE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CUTDRIVE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+option(CUTDRIVE_MPI "Spread sweeps over MPI processes (Open MPI; tests/mpi_sweep.sh)" OFF)
 
 find_package(SUNDIALS 6 REQUIRED)
 find_package(NLopt REQUIRED)
@@ -67,6 +68,14 @@ add_executable(cutdrive ${STUDY_SOURCES})
 target_compile_options(cutdrive PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cutdrive PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C)
+
+# ---- MPI (optional): sweeps spread over processes under mpirun (optim/runner.h)
+if(CUTDRIVE_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_compile_definitions(cutdrive_optim PUBLIC CUTDRIVE_HAVE_MPI)
+  target_link_libraries(cutdrive_optim PUBLIC MPI::MPI_C)
+  target_compile_definitions(cutdrive PRIVATE CUTDRIVE_HAVE_MPI)
+endif()
 
 # ---- tests
 enable_testing()

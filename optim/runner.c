@@ -4,8 +4,13 @@
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
+
+#ifdef CUTDRIVE_HAVE_MPI
+#include <mpi.h>
+#endif
 
 static double now_s(void)
 {
@@ -45,6 +50,74 @@ void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_r
     r->wall_s = now_s() - t0;
 }
 
+int cd_runner_rank(void)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    int on = 0, rank = 0;
+    MPI_Initialized(&on);
+    if (on)
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank;
+#else
+    return 0;
+#endif
+}
+
+int cd_runner_size(void)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    int on = 0, size = 1;
+    MPI_Initialized(&on);
+    if (on)
+        MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return size;
+#else
+    return 1;
+#endif
+}
+
+void cd_runner_share(cd_job_result *results, int n)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    if (cd_runner_size() > 1)
+        MPI_Bcast(results, (int)((size_t)n * sizeof *results), MPI_BYTE, 0, MPI_COMM_WORLD);
+#else
+    (void)results, (void)n;
+#endif
+}
+
+/* Across MPI ranks: every rank runs its share (i % size == rank) with its threads, then each
+ * result travels from its owner to every rank; rank 0 reports them in job order. */
+static int run_distributed(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
+                           cd_job_result *results, cd_job_done_fn on_done, void *ctx)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    int rank = cd_runner_rank(), size = cd_runner_size(), failed = 0;
+    char *was_done = calloc((size_t)n_jobs, 1);
+    if (!was_done)
+        return n_jobs;
+    for (int i = 0; i < n_jobs; i++)
+        was_done[i] = (char)results[i].done;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads)
+    for (int i = 0; i < n_jobs; i++)
+        if (!results[i].done && i % size == rank)
+            cd_run_job(&jobs[i], keys, n_keys, &results[i]);
+    for (int i = 0; i < n_jobs; i++) {
+        if (was_done[i])
+            continue;
+        MPI_Bcast(&results[i], (int)sizeof results[i], MPI_BYTE, i % size, MPI_COMM_WORLD);
+        failed += results[i].status != CD_OK;
+        if (rank == 0 && on_done)
+            on_done(i, &results[i], ctx);
+    }
+    free(was_done);
+    return failed;
+#else
+    (void)jobs, (void)n_jobs, (void)keys, (void)n_keys, (void)n_threads, (void)results, (void)on_done, (void)ctx;
+    return 0;
+#endif
+}
+
 int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
                 cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress)
 {
@@ -54,6 +127,8 @@ int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_k
         todo += !results[i].done;
     if (n_threads <= 0)
         n_threads = omp_get_max_threads();
+    if (cd_runner_size() > 1)
+        return run_distributed(jobs, n_jobs, keys, n_keys, n_threads, results, on_done, ctx);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads) reduction(+ : failed)
     for (int i = 0; i < n_jobs; i++) {
         if (results[i].done)

@@ -41,4 +41,12 @@ void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_r
 int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
                 cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress);
 
+/* MPI (built with -DCUTDRIVE_MPI=ON and run under mpirun): this process's rank and the number
+ * of processes (0 and 1 otherwise). cd_run_jobs then gives job i to rank i % size (OpenMP threads
+ * inside each), shares every result with every rank, and calls on_done on rank 0 only. */
+int cd_runner_rank(void);
+int cd_runner_size(void);
+/* Copies rank 0's results to every rank (a resumed journal is read on rank 0). */
+void cd_runner_share(cd_job_result *results, int n);
+
 #endif

@@ -161,22 +161,27 @@ int cd_cmd_sweep(int argc, char **argv)
         snprintf(jp, sizeof jp, "%s/sweep.journal", a.out);
         remove(jp);
     }
-    if (cd_journal_open(&journal, a.out, "sweep", cd_jobs_hash(jobs, n, s.metric_ptr, s.n_metrics), n, s.n_metrics, res,
-                        &restored, err, sizeof err) != 0)
+    /* the journal and the tables are rank 0's (under MPI the other ranks only run cases) */
+    if (cd_runner_rank() == 0 && cd_journal_open(&journal, a.out, "sweep", cd_jobs_hash(jobs, n, s.metric_ptr, s.n_metrics), n,
+                                                 s.n_metrics, res, &restored, err, sizeof err) != 0)
         goto done;
+    cd_runner_share(res, n);
     if (restored)
         fprintf(stderr, "cutdrive sweep: resuming, %d of %d cases already done (%s/sweep.journal)\n", restored, n, a.out);
-    cd_run_jobs(jobs, n, s.metric_ptr, s.n_metrics, a.threads, res, on_done, &ctx, isatty(2));
+    cd_run_jobs(jobs, n, s.metric_ptr, s.n_metrics, a.threads, res, on_done, &ctx, isatty(2) && cd_runner_rank() == 0);
     cd_journal_close(&journal);
+    failed = 0;
+    for (int c = 0; c < n; c++)
+        failed += res[c].status != 0;
+    status = failed ? 1 : 0;
+    if (cd_runner_rank() != 0)
+        goto done;
     if (write_tables(&s, points, n, res, a.out, err, sizeof err) != 0) {
         status = 1;
         goto done;
     }
-    failed = 0;
-    for (int c = 0; c < n; c++)
-        failed += res[c].status != 0;
-    printf("cutdrive sweep: %d cases, %d failed; %s/sweep.csv, %s/sweep.md\n", n, failed, a.out, a.out);
-    status = failed ? 1 : 0;
+    printf("cutdrive sweep: %d cases, %d failed%s; %s/sweep.csv, %s/sweep.md\n", n, failed,
+           cd_runner_size() > 1 ? " (MPI)" : "", a.out, a.out);
 done:
     if (status == 2 && err[0])
         fprintf(stderr, "cutdrive sweep: %s\n", err);

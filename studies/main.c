@@ -5,6 +5,10 @@
 #include "commands.h"
 #include "cutdrive.h"
 
+#ifdef CUTDRIVE_HAVE_MPI
+#include <mpi.h>
+#endif
+
 static void usage(FILE *f)
 {
     fprintf(f,
@@ -24,7 +28,23 @@ static void usage(FILE *f)
             cd_version());
 }
 
+static int dispatch(int argc, char **argv);
+
 int main(int argc, char **argv)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    /* under mpirun, sweeps spread their cases over the processes (optim/runner.h) */
+    int rc;
+    MPI_Init(&argc, &argv);
+    rc = dispatch(argc, argv);
+    MPI_Finalize();
+    return rc;
+#else
+    return dispatch(argc, argv);
+#endif
+}
+
+static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);

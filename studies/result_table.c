@@ -99,6 +99,15 @@ static void md_field(FILE *f, const char *s)
 int cd_make_dir(const char *dir, char *err, size_t errlen)
 {
     struct stat st;
+    char parent[4096], *slash;
+    /* the parents first, as mkdir -p */
+    snprintf(parent, sizeof parent, "%s", dir);
+    slash = strrchr(parent, '/');
+    if (slash && slash != parent) {
+        *slash = '\0';
+        if (stat(parent, &st) != 0 && cd_make_dir(parent, err, errlen) != 0)
+            return -1;
+    }
     if (stat(dir, &st) == 0) {
         if (S_ISDIR(st.st_mode))
             return 0;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command of the README: installs what is missing (Debian 12, as root), builds in
 # build/ and runs the whole CTest suite, then again in build-asan/ under AddressSanitizer,
-# LeakSanitizer and UndefinedBehaviorSanitizer (any report fails the run), then fuzzes the
+# LeakSanitizer and UndefinedBehaviorSanitizer (any report fails the run), then runs the MPI
+# sweep check in build-mpi/ (mpirun -np 2), then fuzzes the
 # input loaders for a bounded time (tests/fuzz/run.sh). Non-zero on failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +17,11 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-asan --output-on-failure -j2
+
+# the MPI runner: a sweep over mpirun -np 2 gives the one-process table (Open MPI)
+cmake -S . -B build-mpi -DCMAKE_BUILD_TYPE=Release -DCUTDRIVE_MPI=ON
+cmake --build build-mpi -j"$jobs" --target cutdrive
+ctest --test-dir build-mpi --output-on-failure -R mpi_sweep
 
 # bounded fuzzing of the parameter, CSV and case loaders (libFuzzer, clang)
 bash tests/fuzz/run.sh 60

@@ -21,3 +21,9 @@ set_tests_properties(library_example PROPERTIES PASS_REGULAR_EXPRESSION "mean mo
 
 # Every input that once crashed a fuzz target, replayed in the normal suite.
 include(${PROJECT_SOURCE_DIR}/tests/fuzz/regress.cmake)
+
+# The MPI runner: built and tested only with -DCUTDRIVE_MPI=ON (tests/run.sh does that in build-mpi/).
+if(CUTDRIVE_MPI)
+  add_test(NAME mpi_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi_sweep.sh $<TARGET_FILE:cutdrive>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
