@@ -94,6 +94,9 @@ void cd_hydraulics_outputs(const cd_hydraulics *h, const double *x, double w_m, 
     out->hm_torque = pl * out->displacement;
 }
 
+/* make-up flow into a line at pressure p below the tank's (0): the full pump flow per band */
+static double makeup(const cd_hydraulics *h, double p) { return p < 0.0 ? -h->k_relief * p : 0.0; }
+
 void cd_hydraulics_rhs(const cd_hydraulics *h, const double *x, double w_m, double em_torque, double *dx, cd_hyd_out *out)
 {
     double ep = x[CD_HYD_EP], em = x[CD_HYD_EM], rate, cut;
@@ -113,8 +116,10 @@ void cd_hydraulics_rhs(const cd_hydraulics *h, const double *x, double w_m, doub
     if ((ep >= 1.0 && rate > 0.0) || (ep <= h->e_min && rate < 0.0))
         rate = 0.0;
     dx[CD_HYD_EP] = rate;
-    dx[CD_HYD_PS] = (o.q_pump - o.q_load - o.q_relief) * h->beta / h->v_t;
-    dx[CD_HYD_PL] = (o.q_load - o.hm_flow) * 4.0 * h->beta / h->v_m;
+    /* anti-cavitation (make-up) check valves: a line below tank pressure draws oil from the tank,
+     * so a motor asking more flow than the pump gives idles instead of pulling a vacuum */
+    dx[CD_HYD_PS] = (o.q_pump - o.q_load - o.q_relief + makeup(h, x[CD_HYD_PS])) * h->beta / h->v_t;
+    dx[CD_HYD_PL] = (o.q_load - o.hm_flow + makeup(h, x[CD_HYD_PL])) * 4.0 * h->beta / h->v_m;
     /* displacement control: integral action on the EM's torque against its rating */
     rate = (em_torque / h->em_rated_torque - 1.0) / h->t_control;
     rate = fmax(-1.0 / h->t_stroke_m, fmin(1.0 / h->t_stroke_m, rate));

@@ -14,7 +14,10 @@
  *   pump flow          Q_p = e_p V_gmax n_p            (B4: Q_p = -K_Q n x_p, x_p = l sin th_p)
  *   pump pressure      (V_t / beta) p_s' = Q_p - Q_L - Q_relief
  *   4-way valve        Q_L = K_q x_m sqrt(p_s - p_L)   (the orifice law B4 linearises; x_m = 1)
- *   HM continuity      (V_m / 4 beta) p_L' = Q_L - D_m w_m,   D_m = e_m D_max
+ *   HM continuity      (V_m / 4 beta) p_L' = Q_L - D_m w_m + Q_makeup,   D_m = e_m D_max
+ *   make-up valves     a line below tank pressure draws oil from the tank (anti-cavitation
+ *                      check valves, standard on motor circuits; B4 leaves them out): a motor
+ *                      that asks more flow than the pump gives idles instead of pulling a vacuum
  *   HM torque          T_m = p_L D_m on the HM's DOF (its inertia, damping and stiffness are
  *                      the drivetrain's)
  *   displacement       e_m' = (M_e / M_rated - 1) / t_control, rate-limited to 1 / t_stroke_m,
