@@ -23,6 +23,7 @@ int cd_hydraulics_load(cd_hydraulics *h, cd_params *p, double em_rated_torque, c
     h->v_m = 1e-3;
     h->beta = 1.4e9;
     h->t_control = 0.5;
+    h->threshold = 1.0;
     h->t_stroke_m = 0.15;
     if (cd_params_get_double(p, "pump", "displacement_cm3", CD_PARAM_POSITIVE, &pump_cm3, err, errlen) < 0 ||
         cd_params_get_double(p, "pump", "speed_rpm", CD_PARAM_POSITIVE, &pump_rpm, err, errlen) < 0 ||
@@ -40,11 +41,17 @@ int cd_hydraulics_load(cd_hydraulics *h, cd_params *p, double em_rated_torque, c
         cd_params_get_double(p, "hydraulic motor", "volume_m3", CD_PARAM_POSITIVE, &h->v_m, err, errlen) < 0 ||
         cd_params_get_double(p, "hydraulic motor", "valve_drop_Pa", CD_PARAM_POSITIVE, &dp_valve, err, errlen) < 0 ||
         cd_params_get_double(p, "displacement control", "time_constant_s", CD_PARAM_POSITIVE, &h->t_control, err, errlen) < 0 ||
+        cd_params_get_double(p, "displacement control", "torque_threshold", CD_PARAM_POSITIVE, &h->threshold, err, errlen) < 0 ||
         cd_params_get_double(p, "displacement control", "stroke_time_s", CD_PARAM_POSITIVE, &h->t_stroke_m, err, errlen) < 0)
         return -1;
     if (h->p_relief <= h->p_cut || h->dp_cut >= h->p_cut) {
         cd_params_error(p, "pump", "relief_Pa", err, errlen, "the relief valve (%g Pa) must open above the cut-off (%g Pa, band %g Pa)",
                         h->p_relief, h->p_cut, h->dp_cut);
+        return -1;
+    }
+    if (h->threshold < 0.3 || h->threshold > 2.0) {
+        cd_params_error(p, "displacement control", "torque_threshold", err, errlen,
+                        "%g of the EM's rated torque is outside 0.3 .. 2", h->threshold);
         return -1;
     }
     if (h->e_min >= 1.0) {
@@ -121,7 +128,7 @@ void cd_hydraulics_rhs(const cd_hydraulics *h, const double *x, double w_m, doub
     dx[CD_HYD_PS] = (o.q_pump - o.q_load - o.q_relief + makeup(h, x[CD_HYD_PS])) * h->beta / h->v_t;
     dx[CD_HYD_PL] = (o.q_load - o.hm_flow + makeup(h, x[CD_HYD_PL])) * 4.0 * h->beta / h->v_m;
     /* displacement control: integral action on the EM's torque against its rating */
-    rate = (em_torque / h->em_rated_torque - 1.0) / h->t_control;
+    rate = (em_torque / (h->threshold * h->em_rated_torque) - 1.0) / h->t_control;
     rate = fmax(-1.0 / h->t_stroke_m, fmin(1.0 / h->t_stroke_m, rate));
     if ((em >= 1.0 && rate > 0.0) || (em <= 0.0 && rate < 0.0))
         rate = 0.0;

@@ -20,9 +20,9 @@
  *                      that asks more flow than the pump gives idles instead of pulling a vacuum
  *   HM torque          T_m = p_L D_m on the HM's DOF (its inertia, damping and stiffness are
  *                      the drivetrain's)
- *   displacement       e_m' = (M_e / M_rated - 1) / t_control, rate-limited to 1 / t_stroke_m,
- *   control            e_m in [0, 1]: light load drives e_m to 0 (EM alone), normal load holds
- *                      the EM at its rated torque, heavy load saturates e_m at 1.
+ *   displacement       e_m' = (M_e / (thr M_rated) - 1) / t_control, rate-limited to 1 / t_stroke_m,
+ *   control            e_m in [0, 1] (thr = torque_threshold, 1 by default): light load drives
+ *                      e_m to 0 (EM alone), normal load holds the EM at thr x its rated torque, heavy load saturates e_m at 1.
  */
 #ifndef CUTDRIVE_HYDRAULICS_H
 #define CUTDRIVE_HYDRAULICS_H
@@ -43,7 +43,7 @@ typedef struct cd_hydraulics {
     /* lines, valve, motor */
     double v_t, v_m, beta, k_q, d_max, p_max;
     /* displacement control */
-    double t_control, t_stroke_m, em_rated_torque;
+    double t_control, t_stroke_m, em_rated_torque, threshold; /* threshold: of the rated torque */
 } cd_hydraulics;
 
 /* What the circuit does at one instant. */
