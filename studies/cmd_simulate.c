@@ -8,6 +8,7 @@
 #include "atomic_file.h"
 #include "commands.h"
 #include "cutdrive.h"
+#include "result_table.h"
 #include "summary_table.h"
 
 #define MAX_OVERRIDES 256
@@ -30,6 +31,26 @@ static int write_summary(const char *path, const cd_case *c, const cd_summary *s
     return 0;
 }
 
+/* --report DIR/NAME: DIR/NAME_summary.csv/.md and, with --compare, DIR/NAME_compare.csv/.md */
+static int write_report(const char *report, const cd_case *c, const char *case_path, const cd_targets *targets,
+                        const cd_summary *s)
+{
+    char dir[2048], name[512], err[1024];
+    const char *slash = strrchr(report, '/');
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - report) : 1, slash ? report : ".");
+    snprintf(name, sizeof name, "%s_summary", slash ? slash + 1 : report);
+    if (cd_make_dir(dir, err, sizeof err) != 0 || cd_summary_report(dir, name, c, case_path, s, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive: %s\n", err);
+        return -1;
+    }
+    snprintf(name, sizeof name, "%s_compare", slash ? slash + 1 : report);
+    if (targets && cd_targets_report(dir, name, targets, c, case_path, s, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
 static int parse_int(const char *s, int *out)
 {
     char *end;
@@ -42,7 +63,7 @@ static int parse_int(const char *s, int *out)
 
 int cd_cmd_simulate(int argc, char **argv)
 {
-    const char *case_path = NULL, *summary = NULL, *compare = NULL;
+    const char *case_path = NULL, *summary = NULL, *compare = NULL, *report = NULL;
     const char *overrides[MAX_OVERRIDES];
     int n_over = 0, quiet = 0, list = 0, rc = 0, n_probes = 0;
     cd_run_options opt = {NULL, NULL, 1, NULL, 0};
@@ -74,6 +95,8 @@ int cd_cmd_simulate(int argc, char **argv)
             }
         } else if (strcmp(a, "--compare") == 0 && has_value) {
             compare = argv[++i];
+        } else if (strcmp(a, "--report") == 0 && has_value) {
+            report = argv[++i];
         } else if (strcmp(a, "--quiet") == 0) {
             quiet = 1;
         } else if (strcmp(a, "--list-signals") == 0) {
@@ -121,6 +144,8 @@ int cd_cmd_simulate(int argc, char **argv)
     if (targets && !quiet)
         cd_targets_print(table, targets, &s);
     if (summary && write_summary(summary, c, &s) != 0)
+        rc = 1;
+    if (report && write_report(report, c, case_path, targets, &s) != 0)
         rc = 1;
     cd_targets_free(targets);
     cd_case_destroy(c);

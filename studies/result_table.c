@@ -19,8 +19,45 @@ int cd_table_init(cd_table *t, int n_cols)
     return t->head ? 0 : -1;
 }
 
+static void append(char **dst, const char *text)
+{
+    size_t old = *dst ? strlen(*dst) : 0, add = strlen(text);
+    char *n = realloc(*dst, old + add + 2);
+    if (!n)
+        return;
+    memcpy(n + old, text, add);
+    n[old + add] = '\n';
+    n[old + add + 1] = '\0';
+    *dst = n;
+}
+
+void cd_table_note(cd_table *t, const char *fmt, ...)
+{
+    char buf[2048];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    append(&t->notes, buf);
+}
+
+void cd_table_provenance(cd_table *t, const char *text) { append(&t->provenance, text); }
+
+/* Writes each line of text with a prefix. */
+static void lines(FILE *f, const char *text, const char *prefix)
+{
+    while (text && *text) {
+        size_t len = strcspn(text, "\n");
+        if (len > 0)
+            fprintf(f, "%s%.*s\n", prefix, (int)len, text);
+        text += len + (text[len] == '\n');
+    }
+}
+
 void cd_table_free(cd_table *t)
 {
+    free(t->notes);
+    free(t->provenance);
     for (int i = 0; i < t->n_rows * t->n_cols; i++)
         free(t->cells[i]);
     free(t->cells);
@@ -128,6 +165,8 @@ int cd_table_write(const cd_table *t, const char *dir, const char *name, const c
     snprintf(path, sizeof path, "%s/%s.csv", dir, name);
     if (cd_atomic_open(&af, path, err, errlen) != 0)
         return -1;
+    lines(af.f, t->notes, "# ");
+    lines(af.f, t->provenance, "# ");
     for (int c = 0; c < t->n_cols; c++) {
         csv_field(af.f, t->head[c]);
         fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
@@ -142,7 +181,9 @@ int cd_table_write(const cd_table *t, const char *dir, const char *name, const c
     snprintf(path, sizeof path, "%s/%s.md", dir, name);
     if (cd_atomic_open(&af, path, err, errlen) != 0)
         return -1;
-    fprintf(af.f, "## %s\n\n|", title);
+    fprintf(af.f, "## %s\n\n", title);
+    lines(af.f, t->notes, "- ");
+    fputs(t->notes ? "\n|" : "|", af.f);
     for (int c = 0; c < t->n_cols; c++) {
         fputc(' ', af.f);
         md_field(af.f, t->head[c]);

@@ -9,12 +9,18 @@ typedef struct cd_table {
     int n_cols, n_rows, cap;
     char (*head)[64];
     char **cells; /* n_rows * n_cols, owned */
+    char *notes;      /* lines shown above the table: '#' lines in CSV, a list in Markdown */
+    char *provenance; /* lines for the CSV header only (the resolved parameter set) */
 } cd_table;
 
 int cd_table_init(cd_table *t, int n_cols);
 void cd_table_free(cd_table *t);
 void cd_table_head(cd_table *t, int col, const char *name);
 int cd_table_add_row(cd_table *t); /* the new row's index, or -1 */
+/* A note line above the table (program version, case, settings). */
+void cd_table_note(cd_table *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Multi-line text for the CSV header (each line prefixed '# '). */
+void cd_table_provenance(cd_table *t, const char *text);
 void cd_table_set(cd_table *t, int row, int col, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 /* A number as the tables print it (%.6g; "" for NaN). */
 void cd_table_set_number(cd_table *t, int row, int col, double v);

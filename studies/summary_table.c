@@ -7,16 +7,39 @@
 #include <string.h>
 
 #include "params.h"
+#include "result_table.h"
 
-static void row(FILE *f, const char *label, double v, const char *unit, double scale, const char *fmt)
+/* The A5 figures as the tables show them: label, summary key, unit, scale, text format. */
+static const struct { const char *label, *key, *unit; double scale; const char *fmt; } figures[] = {
+    {"mean motor shaft torque", "mean_motor_torque_Nm", "N m", 1, "%10.1f"},
+    {"peak motor shaft torque", "peak_motor_torque_Nm", "N m", 1, "%10.1f"},
+    {"min motor shaft torque", "min_motor_torque_Nm", "N m", 1, "%10.1f"},
+    {"torque amplitude (max - min)", "amplitude_motor_torque_Nm", "N m", 1, "%10.1f"},
+    {"mean rotor speed", "mean_rotor_speed_rad_s", "rad/s", 1, "%10.2f"},
+    {"rotor speed amplitude", "amplitude_rotor_speed_rad_s", "rad/s", 1, "%10.2f"},
+    {"mean head speed", "mean_head_speed_rad_s", "rad/s", 1, "%10.3f"},
+    {"mean RMS phase current", "mean_rms_current_A", "A", 1, "%10.1f"},
+    {"peak RMS phase current", "peak_rms_current_A", "A", 1, "%10.1f"},
+    {"peak phase current", "peak_phase_current_A", "A", 1, "%10.1f"},
+    {"mean electrical power", "mean_electrical_power_W", "kW", 1e-3, "%10.2f"},
+    {"peak electrical power", "peak_electrical_power_W", "kW", 1e-3, "%10.1f"},
+    {"mean mechanical power", "mean_mechanical_power_W", "kW", 1e-3, "%10.2f"},
+    {"peak mechanical power", "peak_mechanical_power_W", "kW", 1e-3, "%10.1f"},
+    {"mean inverter frequency", "mean_inverter_frequency_Hz", "Hz", 1, "%10.2f"},
+    {"motor efficiency", "efficiency", "%", 100, "%10.2f"},
+    {"specific energy of cutting", "specific_energy_kWh_m3", "kWh/m3", 1, "%10.2f"},
+    {"output", "output_m3_h", "m3/h", 1, "%10.2f"},
+    {"start-up time (set speed reached)", "startup_time_s", "s", 1, "%10.3f"},
+    {"start-up peak motor torque", "startup_peak_motor_torque_Nm", "N m", 1, "%10.1f"},
+    {"start-up peak phase current", "startup_peak_phase_current_A", "A", 1, "%10.1f"},
+};
+#define N_FIGURES (sizeof figures / sizeof figures[0])
+
+static double figure(const cd_summary *s, size_t i)
 {
-    if (isfinite(v)) {
-        fprintf(f, "  %-34s ", label);
-        fprintf(f, fmt, v * scale);
-        fprintf(f, " %s\n", unit);
-    } else {
-        fprintf(f, "  %-34s %10s %s\n", label, "n/a", unit);
-    }
+    double v = NAN;
+    cd_summary_get(s, figures[i].key, &v);
+    return v * figures[i].scale;
 }
 
 void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
@@ -29,32 +52,69 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
     fprintf(f, "  drive: %s\n", drive);
     if (s->status != CD_OK)
         fprintf(f, "  reason: %s\n", s->message);
-    row(f, "mean motor shaft torque", s->mean_motor_torque_Nm, "N m", 1, "%10.1f");
-    row(f, "peak motor shaft torque", s->peak_motor_torque_Nm, "N m", 1, "%10.1f");
-    row(f, "min motor shaft torque", s->min_motor_torque_Nm, "N m", 1, "%10.1f");
-    row(f, "torque amplitude (max - min)", s->amplitude_motor_torque_Nm, "N m", 1, "%10.1f");
-    row(f, "mean rotor speed", s->mean_rotor_speed_rad_s, "rad/s", 1, "%10.2f");
-    row(f, "rotor speed amplitude", s->amplitude_rotor_speed_rad_s, "rad/s", 1, "%10.2f");
-    row(f, "mean head speed", s->mean_head_speed_rad_s, "rad/s", 1, "%10.3f");
-    row(f, "mean RMS phase current", s->mean_rms_current_A, "A", 1, "%10.1f");
-    row(f, "peak RMS phase current", s->peak_rms_current_A, "A", 1, "%10.1f");
-    row(f, "peak phase current", s->peak_phase_current_A, "A", 1, "%10.1f");
-    row(f, "mean electrical power", s->mean_electrical_power_W, "kW", 1e-3, "%10.2f");
-    row(f, "peak electrical power", s->peak_electrical_power_W, "kW", 1e-3, "%10.1f");
-    row(f, "mean mechanical power", s->mean_mechanical_power_W, "kW", 1e-3, "%10.2f");
-    row(f, "peak mechanical power", s->peak_mechanical_power_W, "kW", 1e-3, "%10.1f");
-    row(f, "mean inverter frequency", s->mean_inverter_frequency_Hz, "Hz", 1, "%10.2f");
-    row(f, "motor efficiency", s->efficiency, "%", 100, "%10.2f");
-    row(f, "specific energy of cutting", s->specific_energy_kWh_m3, "kWh/m3", 1, "%10.2f");
-    row(f, "output", s->output_m3_h, "m3/h", 1, "%10.2f");
-    row(f, "start-up time (set speed reached)", s->startup_time_s, "s", 1, "%10.3f");
-    row(f, "start-up peak motor torque", s->startup_peak_motor_torque_Nm, "N m", 1, "%10.1f");
-    row(f, "start-up peak phase current", s->startup_peak_phase_current_A, "A", 1, "%10.1f");
+    for (size_t i = 0; i < N_FIGURES; i++) {
+        double v = figure(s, i);
+        fprintf(f, "  %-34s ", figures[i].label);
+        if (isfinite(v))
+            fprintf(f, figures[i].fmt, v);
+        else
+            fprintf(f, "%10s", "n/a");
+        fprintf(f, " %s\n", figures[i].unit);
+    }
+    for (int i = 0; i < s->n_extra; i++)
+        fprintf(f, "  %-34s %10.5g\n", s->extra[i].key, s->extra[i].value);
     fprintf(f, "  solver: %s\n", solver);
     fprintf(f, "  steps %ld, RHS evaluations %ld, linear-solver setups %ld, Jacobians %ld, "
                "error-test failures %ld, samples %ld, wall %.1f ms (solver %.1f ms)\n",
             s->steps, s->rhs_evals, s->lin_setups, s->jac_evals, s->err_test_fails, s->samples,
             1e3 * s->wall_s, 1e3 * s->solver_wall_s);
+}
+
+/* The header every report table carries: program, case, drive, solver; the resolved parameters
+ * (with where each came from) in the CSV. */
+static void provenance(cd_table *t, const cd_case *c, const char *case_path)
+{
+    char line[512], *dump;
+    size_t n = cd_case_dump_params(c, NULL, 0);
+    cd_table_note(t, "cutdrive %s, case %s", cd_version(), case_path);
+    cd_case_drive_description(c, line, sizeof line);
+    cd_table_note(t, "drive: %s", line);
+    cd_case_solver_description(c, line, sizeof line);
+    cd_table_note(t, "solver: %s", line);
+    dump = malloc(n + 1);
+    if (dump) {
+        cd_case_dump_params(c, dump, n + 1);
+        cd_table_provenance(t, "resolved parameters:");
+        cd_table_provenance(t, dump);
+        free(dump);
+    }
+}
+
+int cd_summary_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_summary *s,
+                      char *err, size_t errlen)
+{
+    cd_table t;
+    int rc;
+    if (cd_table_init(&t, 3) != 0)
+        return -1;
+    cd_table_head(&t, 0, "figure");
+    cd_table_head(&t, 1, "value");
+    cd_table_head(&t, 2, "unit");
+    provenance(&t, c, case_path);
+    for (size_t i = 0; i < N_FIGURES; i++) {
+        int r = cd_table_add_row(&t);
+        cd_table_set(&t, r, 0, "%s", figures[i].label);
+        cd_table_set_number(&t, r, 1, figure(s, i));
+        cd_table_set(&t, r, 2, "%s", figures[i].unit);
+    }
+    for (int i = 0; i < s->n_extra; i++) {
+        int r = cd_table_add_row(&t);
+        cd_table_set(&t, r, 0, "%s", s->extra[i].key);
+        cd_table_set_number(&t, r, 1, s->extra[i].value);
+    }
+    rc = cd_table_write(&t, dir, name, case_path, err, errlen);
+    cd_table_free(&t);
+    return rc;
 }
 
 typedef struct target {
@@ -187,6 +247,23 @@ fail:
     return NULL;
 }
 
+/* One target's comparison: simulated value, difference and tolerance in per cent, verdict. */
+static int compare_target(const cd_targets *t, int i, const cd_summary *s, double *sim, double *diff_pct, double *tol_pct)
+{
+    const target *tg = &t->t[i];
+    double diff, tol;
+    *sim = NAN;
+    if (tg->probe >= 0)
+        *sim = t->probes[tg->probe].value;
+    else
+        cd_summary_get(s, tg->metric, sim);
+    diff = *sim - tg->published;
+    tol = tg->tol_abs + tg->tol_rel * fabs(tg->published);
+    *diff_pct = tg->published != 0.0 ? 100.0 * diff / fabs(tg->published) : NAN;
+    *tol_pct = tg->published != 0.0 ? 100.0 * tol / fabs(tg->published) : NAN;
+    return isfinite(*sim) && (tg->at_least ? diff >= -tol : fabs(diff) <= tol);
+}
+
 int cd_targets_print(FILE *f, const cd_targets *t, const cd_summary *s)
 {
     int outside = 0;
@@ -194,20 +271,38 @@ int cd_targets_print(FILE *f, const cd_targets *t, const cd_summary *s)
     fprintf(f, "  %-24s %-36s %11s %11s %8s %8s  %s\n", "target", "measured as", "published", "simulated",
             "diff %", "tol %", "verdict");
     for (int i = 0; i < t->n; i++) {
-        const target *tg = &t->t[i];
-        double sim = NAN, diff, tol;
-        int ok;
-        if (tg->probe >= 0)
-            sim = t->probes[tg->probe].value;
-        else
-            cd_summary_get(s, tg->metric, &sim);
-        diff = sim - tg->published;
-        tol = tg->tol_abs + tg->tol_rel * fabs(tg->published);
-        ok = isfinite(sim) && (tg->at_least ? diff >= -tol : fabs(diff) <= tol);
+        double sim, diff, tol;
+        int ok = compare_target(t, i, s, &sim, &diff, &tol);
         outside += !ok;
-        fprintf(f, "  %-24s %-36s %11.4g %11.4g %8.1f %8.1f  %s\n", tg->name, tg->metric, tg->published, sim,
-                tg->published != 0.0 ? 100.0 * diff / fabs(tg->published) : NAN,
-                tg->published != 0.0 ? 100.0 * tol / fabs(tg->published) : NAN, ok ? "within" : "OUTSIDE");
+        fprintf(f, "  %-24s %-36s %11.4g %11.4g %8.1f %8.1f  %s\n", t->t[i].name, t->t[i].metric, t->t[i].published, sim,
+                diff, tol, ok ? "within" : "OUTSIDE");
     }
     return outside;
+}
+
+int cd_targets_report(const char *dir, const char *name, const cd_targets *t, const cd_case *c, const char *case_path,
+                      const cd_summary *s, char *err, size_t errlen)
+{
+    static const char *const heads[] = {"target", "measured as", "published", "simulated", "difference (%)", "tolerance (%)", "verdict"};
+    cd_table tb;
+    int rc;
+    if (cd_table_init(&tb, 7) != 0)
+        return -1;
+    for (int i = 0; i < 7; i++)
+        cd_table_head(&tb, i, heads[i]);
+    provenance(&tb, c, case_path);
+    for (int i = 0; i < t->n; i++) {
+        double sim, diff, tol;
+        int ok = compare_target(t, i, s, &sim, &diff, &tol), r = cd_table_add_row(&tb);
+        cd_table_set(&tb, r, 0, "%s", t->t[i].name);
+        cd_table_set(&tb, r, 1, "%s", t->t[i].metric);
+        cd_table_set_number(&tb, r, 2, t->t[i].published);
+        cd_table_set_number(&tb, r, 3, sim);
+        cd_table_set_number(&tb, r, 4, isfinite(diff) ? round(10.0 * diff) / 10.0 : NAN);
+        cd_table_set_number(&tb, r, 5, isfinite(tol) ? round(10.0 * tol) / 10.0 : NAN);
+        cd_table_set(&tb, r, 6, "%s", ok ? "within" : "OUTSIDE");
+    }
+    rc = cd_table_write(&tb, dir, name, "published versus simulated", err, errlen);
+    cd_table_free(&tb);
+    return rc;
 }

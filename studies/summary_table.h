@@ -19,4 +19,12 @@ cd_probe *cd_targets_probes(cd_targets *t, int *n);
 /* Prints published, simulated, difference and verdict; returns the number outside tolerance. */
 int cd_targets_print(FILE *f, const cd_targets *t, const cd_summary *s);
 
+/* Report tables (result_table.h: DIR/NAME.csv and .md, with the program version, the case, the
+ * drive and the resolved parameters in the header): the A5 figures of a run, and the
+ * published-versus-simulated comparison. 0 or -1 with a message. */
+int cd_summary_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_summary *s,
+                      char *err, size_t errlen);
+int cd_targets_report(const char *dir, const char *name, const cd_targets *t, const cd_case *c, const char *case_path,
+                      const cd_summary *s, char *err, size_t errlen);
+
 #endif

@@ -1,0 +1,18 @@
+# Shared by the study scripts of Makefile.studies: paths, a progress line, gnuplot set-up.
+# Each script runs from the repository root with CUTDRIVE (the program) and OUT (its folder).
+set -euo pipefail
+: "${CUTDRIVE:=build/cutdrive}"
+: "${OUT:?OUT, the report folder of the study, is not set}"
+mkdir -p "$OUT"
+study=$(basename "$OUT")
+step() { printf '[%s] %s\n' "$study" "$*" >&2; }
+# plot FILE.png <<'GP' ... GP : a gnuplot script (with "OUT/" standing for the study's folder)
+# drawn into a 1100 x 650 PNG, readable in a report
+plot() {
+  local png=$1
+  { printf 'set terminal pngcairo noenhanced size 1100,650 font "DejaVu Sans,12" linewidth 1.5\n'
+    printf 'set output "%s"\nset datafile separator ","\nset datafile commentschars "#"\n' "$png"
+    printf 'set key outside right top box\nset grid\nset border lw 1\n'
+    sed "s#OUT/#$OUT/#g"
+  } | gnuplot
+}

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# coupling: Table 4's coupler-1 groups under steady load (f = 8) and under the shock, meshing
+# forces of both stages ([B] Fig. 16-18), and the O2 optimum beside them.
+. "$(dirname "$0")/common.sh"
+step "Table 4 groups, steady and shock"
+cat > "$OUT/table4_steady.ini" <<INI
+[study]
+case = $PWD/data/hybrid/steady.ini
+set = mesh.model=tvms
+metrics = amplitude_mesh_force_stage1_sp_N, amplitude_mesh_force_stage2_sp_N, peak_mesh_force_stage2_sp_N, mean_em_power_W
+[sweep]
+mode = list
+[parameter k]
+key = coupler1.k
+values = 1e4, 1e4, 1e3, 1e4, 1e5, 1e6, 1e4
+[parameter c]
+key = coupler1.c
+values = 0, 10, 1e2, 1e2, 1e2, 1e2, 1e3
+INI
+sed -e 's#steady.ini#shock.ini#' -e 's#mean_em_power_W#peak_em_torque_Nm#' "$OUT/table4_steady.ini" > "$OUT/table4_shock.ini"
+"$CUTDRIVE" sweep "$OUT/table4_steady.ini" --out "$OUT/steady" --fresh >/dev/null
+"$CUTDRIVE" sweep "$OUT/table4_shock.ini" --out "$OUT/shock" --fresh >/dev/null
+step "O2 optimum"
+"$CUTDRIVE" optimise coupling studies/coupling.ini --out "$OUT/optimum" >/dev/null
+step plots
+plot "$OUT/groups.png" <<'GP'
+set multiplot layout 1,2 title "Machine B, coupler 1 groups of Table 4 (time-varying mesh stiffness)"
+set style data linespoints
+set xlabel "Table 4 group"; set xtics 1; set xrange [0.5:7.5]
+set ylabel "meshing-force amplitude, steady f = 8 (kN)"
+plot "OUT/steady/sweep.csv" using ($1+1):($5/1e3) pt 7 title "stage 1 sun-planet", "" using ($1+1):($6/1e3) pt 5 title "stage 2 sun-planet"
+set ylabel "meshing-force peak, shock (kN)"
+plot "OUT/shock/sweep.csv" using ($1+1):($7/1e3) pt 7 title "stage 2 sun-planet"
+unset multiplot
+GP

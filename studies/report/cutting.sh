@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# cutting: [A]'s reference cut at f_ref 50 and 25 Hz ([A] Fig. 12-13): torque and speed, RMS
+# current, electrical and mechanical power over time, the A5 summary of both, and published
+# versus simulated (50 Hz). The 25-Hz run is [A]'s drive: no current limit (with the shipped
+# 376-A limit the drive stalls at 25 Hz: data/r130/cutting_25Hz.ini).
+. "$(dirname "$0")/common.sh"
+cols=motor_torque,rotor_speed,head_speed,current_amplitude,electrical_power,mechanical_power
+step "cuts at 50 and 25 Hz"
+"$CUTDRIVE" simulate data/r130/cutting.ini --compare data/r130/targets_cutting.ini --report "$OUT/cutting_50Hz" \
+  --trace "$OUT/trace_50Hz.csv" --trace-columns "$cols" --quiet &
+"$CUTDRIVE" simulate data/r130/cutting_25Hz.ini --set "current limit.enabled=off" --report "$OUT/cutting_25Hz" \
+  --trace "$OUT/trace_25Hz.csv" --trace-columns "$cols" --quiet &
+"$CUTDRIVE" simulate data/r130/cutting_svpwm.ini --compare data/r130/targets_cutting.ini --report "$OUT/cutting_50Hz_svpwm" --quiet &
+wait
+step plots
+plot "$OUT/torque_speed.png" <<'GP'
+set multiplot layout 2,1 title "Machine A, cutting Rc 55 MPa (h 0.15 m, z 0.14 m, v_OW 0.05 m/s) from 2.5 s"
+set ylabel "motor shaft torque (N m)"; set xrange [2.5:7.5]
+plot "OUT/trace_25Hz.csv" using 1:2 with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:2 with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     468 with lines dt 2 lc "black" title "[A] mean 468 (50 Hz)", 1635 with lines dt 3 lc "black" title "[A] peak 1635 (50 Hz)"
+set ylabel "rotor speed (rad/s)"; set xlabel "time (s)"
+plot "OUT/trace_25Hz.csv" using 1:3 with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:3 with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     156 with lines dt 2 lc "black" title "[A] mean 156 (50 Hz)"
+unset multiplot
+GP
+plot "$OUT/current.png" <<'GP'
+set title "Machine A, cutting: phase current envelope |i_s| / sqrt 2 (the RMS of a sinusoidal set)"
+set xlabel "time (s)"; set ylabel "current (A RMS)"; set xrange [2.5:7.5]
+plot "OUT/trace_25Hz.csv" using 1:($5/sqrt(2)) with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:($5/sqrt(2)) with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     145 with lines dt 2 lc "black" title "[A] mean RMS 145 (50 Hz)", 440 with lines dt 3 lc "black" title "[A] RMS peaks 440 (50 Hz)"
+GP
+plot "$OUT/power.png" <<'GP'
+set title "Machine A, cutting at 50 Hz: electrical (sum u i) and mechanical power"
+set xlabel "time (s)"; set ylabel "power (kW)"; set xrange [4:5]
+plot "OUT/trace_50Hz.csv" using 1:($6/1e3) with lines title "electrical", "" using 1:($7/1e3) with lines title "mechanical", \
+     76.1 with lines dt 2 lc "black" title "[A] mean electrical 76.1", 73 with lines dt 3 lc "black" title "[A] mean mechanical 73"
+GP

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# hybrid_modes: machine B cutting rock of hardness f = 7, 8, 9 ([B] Fig. 11): head load, EM and
+# HM power, the working modes; published versus simulated for f = 7 and 8.
+. "$(dirname "$0")/common.sh"
+cols=head_load_torque,em_power,hm_power,total_power,working_mode
+step "steady cuts at f = 7, 8, 9"
+"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=7 --compare data/hybrid/targets_steady_f7.ini --report "$OUT/f7" \
+  --trace "$OUT/trace_f7.csv" --trace-columns "$cols" --trace-every 4 --quiet &
+"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=8 --compare data/hybrid/targets_steady.ini --report "$OUT/f8" \
+  --trace "$OUT/trace_f8.csv" --trace-columns "$cols" --trace-every 4 --quiet &
+wait
+"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=9 --report "$OUT/f9" \
+  --trace "$OUT/trace_f9.csv" --trace-columns "$cols" --trace-every 4 --quiet
+step plots
+plot "$OUT/head_load.png" <<'GP'
+set title "Machine B, steady cutting: head load torque by rock hardness"
+set xlabel "time (s)"; set ylabel "head load (kN m)"; set xrange [2:6]
+plot "OUT/trace_f7.csv" using 1:($2/1e3) with lines title "f = 7", "OUT/trace_f8.csv" using 1:($2/1e3) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using 1:($2/1e3) with lines title "f = 9", 60 with lines dt 2 lc "black" title "rated 60 kN m", \
+     59.2 with lines dt 3 lc "gray" title "[B] f = 7: 59.2-61", 61 with lines dt 3 lc "gray" notitle, \
+     69 with lines dt 4 lc "gray40" title "[B] f = 8: 69-71.2", 71.2 with lines dt 4 lc "gray40" notitle
+GP
+plot "$OUT/power.png" <<'GP'
+set multiplot layout 2,1 title "Machine B, steady cutting: the EM holds its rated power, the HM follows the load"
+set ylabel "EM power (kW)"; set xrange [2:6]
+plot "OUT/trace_f7.csv" using 1:($3/1e3) with lines title "f = 7", "OUT/trace_f8.csv" using 1:($3/1e3) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using 1:($3/1e3) with lines title "f = 9"
+set ylabel "HM power (kW)"; set xlabel "time (s)"
+plot "OUT/trace_f7.csv" using 1:($4/1e3) with lines title "f = 7 ([B]: 0-5 kW)", "OUT/trace_f8.csv" using 1:($4/1e3) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using 1:($4/1e3) with lines title "f = 9"
+unset multiplot
+GP
