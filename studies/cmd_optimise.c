@@ -29,7 +29,7 @@
 #define MAX_ROCKS 64
 
 typedef struct opt_args {
-    const char *kind, *study, *out;
+    const char *kind, *study, *out, *case_path;
     int threads;
 } opt_args;
 
@@ -37,13 +37,15 @@ static int parse_args(int argc, char **argv, opt_args *a)
 {
     memset(a, 0, sizeof *a);
     if (argc < 2 || (strcmp(argv[1], "speed") && strcmp(argv[1], "coupling") && strcmp(argv[1], "hybrid"))) {
-        fprintf(stderr, "usage: cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N]\n");
+        fprintf(stderr, "usage: cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n");
         return -1;
     }
     a->kind = argv[1];
     for (int i = 2; i < argc; i++) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
             a->out = argv[++i];
+        else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
+            a->case_path = argv[++i]; /* the study on another machine's data */
         else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
             a->threads = atoi(argv[++i]);
             if (a->threads < 1 || a->threads > 1024) {
@@ -58,7 +60,7 @@ static int parse_args(int argc, char **argv, opt_args *a)
         }
     }
     if (!a->study || !a->out) {
-        fprintf(stderr, "usage: cutdrive optimise %s STUDY.ini --out DIR [--threads N]\n", a->kind);
+        fprintf(stderr, "usage: cutdrive optimise %s STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n", a->kind);
         return -1;
     }
     return 0;
@@ -266,6 +268,15 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const o
         }
         for (int c = 0; c < n_cols; c++)
             cd_table_head(&t, c, c == n_cols - 1 ? "message" : cols[c]);
+        cd_table_note(&t, "cutdrive %s optimise speed, study %s, base case %s; objective %s (%s), NLopt %s, %d starts",
+                      cd_version(), s->path, base->case_path, base->objective, base->maximise ? "max" : "min",
+                      cd_opt_algorithm_name(base->algorithm), base->starts);
+        {
+            const char *fixed[CD_JOB_MAX_OVERRIDES];
+            for (int i = 0; i < base->n_fixed; i++)
+                fixed[i] = base->fixed[i];
+            cd_table_case_provenance(&t, base->case_path, base->n_fixed, fixed);
+        }
         cd_table_head(&t, 0, rock_key);
         for (int r = 0; r < n_rocks; r++) {
             int stride = variant ? 2 : 1, row = cd_table_add_row(&t);
@@ -397,6 +408,17 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const op
         return -1;
     }
     cd_table_head(&t, 0, "point");
+    cd_table_note(&t, "cutdrive %s optimise %s, study %s, base case %s; objective %s (%s), NLopt %s, %d starts", cd_version(),
+                  a->kind, s->path, pb->case_path, pb->objective, pb->maximise ? "max" : "min", cd_opt_algorithm_name(pb->algorithm),
+                  pb->starts);
+    {
+        const char *fixed[CD_JOB_MAX_OVERRIDES];
+        for (int i = 0; i < pb->n_fixed; i++) {
+            cd_table_note(&t, "fixed: %s", pb->fixed[i]);
+            fixed[i] = pb->fixed[i];
+        }
+        cd_table_case_provenance(&t, pb->case_path, pb->n_fixed, fixed);
+    }
     for (int k = 0; k < pb->n_params; k++)
         cd_table_head(&t, 1 + k, pb->params[k].key);
     cd_table_head(&t, 1 + pb->n_params, pb->objective);
@@ -458,6 +480,8 @@ int cd_cmd_optimise(int argc, char **argv)
         fprintf(stderr, "cutdrive optimise: %s\n", err);
         return 2;
     }
+    if (a.case_path)
+        snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (load_problem(&s, &pb, err, sizeof err) != 0 || check_keys(&pb, s.path, err, sizeof err) != 0 ||
         cd_make_dir(a.out, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);

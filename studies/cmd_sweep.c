@@ -15,7 +15,7 @@
 #include "study.h"
 
 typedef struct sweep_args {
-    const char *study, *out;
+    const char *study, *out, *case_path;
     int threads, fresh;
 } sweep_args;
 
@@ -25,6 +25,8 @@ static int parse_args(int argc, char **argv, sweep_args *a)
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
             a->out = argv[++i];
+        else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
+            a->case_path = argv[++i]; /* the study on another machine's data */
         else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
             a->threads = atoi(argv[++i]);
             if (a->threads < 1 || a->threads > 1024) {
@@ -41,7 +43,7 @@ static int parse_args(int argc, char **argv, sweep_args *a)
         }
     }
     if (!a->study || !a->out) {
-        fprintf(stderr, "usage: cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh]\n");
+        fprintf(stderr, "usage: cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]\n");
         return -1;
     }
     return 0;
@@ -106,6 +108,15 @@ static int write_tables(const cd_study *s, const double *points, int n, const cd
     for (int k = 0; k < s->n_metrics; k++)
         cd_table_head(&t, 2 + s->n_params + k, s->metrics[k]);
     cd_table_head(&t, cols - 1, "message");
+    cd_table_note(&t, "cutdrive %s sweep, study %s, base case %s", cd_version(), s->path, s->case_path);
+    for (int i = 0; i < s->n_fixed; i++)
+        cd_table_note(&t, "fixed: %s", s->fixed[i]);
+    {
+        const char *fixed[CD_JOB_MAX_OVERRIDES];
+        for (int i = 0; i < s->n_fixed; i++)
+            fixed[i] = s->fixed[i];
+        cd_table_case_provenance(&t, s->case_path, s->n_fixed, fixed);
+    }
     for (int c = 0; c < n; c++) {
         int r = cd_table_add_row(&t);
         if (r < 0) {
@@ -144,6 +155,8 @@ int cd_cmd_sweep(int argc, char **argv)
         fprintf(stderr, "cutdrive sweep: %s\n", err);
         return 2;
     }
+    if (a.case_path)
+        snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (cd_params_get_choice(s.p, "sweep", "mode", modes, &list, err, sizeof err) < 0 ||
         cd_params_check_unused(s.p, err, sizeof err) != 0 || (n = build_points(&s, list, &points, err, sizeof err)) < 0 ||
         cd_study_check(&s, points, err, sizeof err) != 0 || cd_make_dir(a.out, err, sizeof err) != 0)

@@ -20,8 +20,8 @@ static void usage(FILE *f)
             "                    [--compare TARGETS.ini] [--list-signals] [--quiet]\n"
             "  cutdrive bench CASE.ini [--repeat N]\n"
             "  cutdrive fit-motor MOTOR.ini | --csv FILE --out FILE\n"
-            "  cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh]\n"
-            "  cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N]\n"
+            "  cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]\n"
+            "  cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n"
             "  cutdrive version\n"
             "\n"
             "Exit status: 0 ok, 1 the run failed (solver, budget, output), 2 bad input or usage.\n",

@@ -2,6 +2,9 @@
 # Each script runs from the repository root with CUTDRIVE (the program) and OUT (its folder).
 set -euo pipefail
 : "${CUTDRIVE:=build/cutdrive}"
+# the data folders the studies read: point them at your own machine's files (same file names)
+: "${DATA_A:=data/r130}"
+: "${DATA_B:=data/hybrid}"
 : "${OUT:?OUT, the report folder of the study, is not set}"
 mkdir -p "$OUT"
 study=$(basename "$OUT")

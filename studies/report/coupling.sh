@@ -5,7 +5,7 @@
 step "Table 4 groups, steady and shock"
 cat > "$OUT/table4_steady.ini" <<INI
 [study]
-case = $PWD/data/hybrid/steady.ini
+case = $(realpath --relative-to="$OUT" "$DATA_B")/steady.ini
 set = mesh.model=tvms
 metrics = amplitude_mesh_force_stage1_sp_N, amplitude_mesh_force_stage2_sp_N, peak_mesh_force_stage2_sp_N, mean_em_power_W
 [sweep]
@@ -21,7 +21,7 @@ sed -e 's#steady.ini#shock.ini#' -e 's#mean_em_power_W#peak_em_torque_Nm#' "$OUT
 "$CUTDRIVE" sweep "$OUT/table4_steady.ini" --out "$OUT/steady" --fresh >/dev/null
 "$CUTDRIVE" sweep "$OUT/table4_shock.ini" --out "$OUT/shock" --fresh >/dev/null
 step "O2 optimum"
-"$CUTDRIVE" optimise coupling studies/coupling.ini --out "$OUT/optimum" >/dev/null
+"$CUTDRIVE" optimise coupling studies/coupling.ini --out "$OUT/optimum" --case "$DATA_B/shock.ini" >/dev/null
 step plots
 plot "$OUT/groups.png" <<'GP'
 set multiplot layout 1,2 title "Machine B, coupler 1 groups of Table 4 (time-varying mesh stiffness)"

@@ -2,15 +2,15 @@
 # cutting: [A]'s reference cut at f_ref 50 and 25 Hz ([A] Fig. 12-13): torque and speed, RMS
 # current, electrical and mechanical power over time, the A5 summary of both, and published
 # versus simulated (50 Hz). The 25-Hz run is [A]'s drive: no current limit (with the shipped
-# 376-A limit the drive stalls at 25 Hz: data/r130/cutting_25Hz.ini).
+# 376-A limit the drive stalls at 25 Hz: $DATA_A/cutting_25Hz.ini).
 . "$(dirname "$0")/common.sh"
 cols=motor_torque,rotor_speed,head_speed,current_amplitude,electrical_power,mechanical_power
 step "cuts at 50 and 25 Hz"
-"$CUTDRIVE" simulate data/r130/cutting.ini --compare data/r130/targets_cutting.ini --report "$OUT/cutting_50Hz" \
+"$CUTDRIVE" simulate $DATA_A/cutting.ini --compare $DATA_A/targets_cutting.ini --report "$OUT/cutting_50Hz" \
   --trace "$OUT/trace_50Hz.csv" --trace-columns "$cols" --quiet &
-"$CUTDRIVE" simulate data/r130/cutting_25Hz.ini --set "current limit.enabled=off" --report "$OUT/cutting_25Hz" \
+"$CUTDRIVE" simulate $DATA_A/cutting_25Hz.ini --set "current limit.enabled=off" --report "$OUT/cutting_25Hz" \
   --trace "$OUT/trace_25Hz.csv" --trace-columns "$cols" --quiet &
-"$CUTDRIVE" simulate data/r130/cutting_svpwm.ini --compare data/r130/targets_cutting.ini --report "$OUT/cutting_50Hz_svpwm" --quiet &
+"$CUTDRIVE" simulate $DATA_A/cutting_svpwm.ini --compare $DATA_A/targets_cutting.ini --report "$OUT/cutting_50Hz_svpwm" --quiet &
 wait
 step plots
 plot "$OUT/torque_speed.png" <<'GP'

@@ -4,12 +4,12 @@
 . "$(dirname "$0")/common.sh"
 cols=head_load_torque,em_power,hm_power,total_power,working_mode
 step "steady cuts at f = 7, 8, 9"
-"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=7 --compare data/hybrid/targets_steady_f7.ini --report "$OUT/f7" \
+"$CUTDRIVE" simulate $DATA_B/steady.ini --set rock.f=7 --compare $DATA_B/targets_steady_f7.ini --report "$OUT/f7" \
   --trace "$OUT/trace_f7.csv" --trace-columns "$cols" --trace-every 4 --quiet &
-"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=8 --compare data/hybrid/targets_steady.ini --report "$OUT/f8" \
+"$CUTDRIVE" simulate $DATA_B/steady.ini --set rock.f=8 --compare $DATA_B/targets_steady.ini --report "$OUT/f8" \
   --trace "$OUT/trace_f8.csv" --trace-columns "$cols" --trace-every 4 --quiet &
 wait
-"$CUTDRIVE" simulate data/hybrid/steady.ini --set rock.f=9 --report "$OUT/f9" \
+"$CUTDRIVE" simulate $DATA_B/steady.ini --set rock.f=9 --report "$OUT/f9" \
   --trace "$OUT/trace_f9.csv" --trace-columns "$cols" --trace-every 4 --quiet
 step plots
 plot "$OUT/head_load.png" <<'GP'

@@ -6,7 +6,7 @@ cols=em_speed,em_torque,hm_power,force_stage1_sp1,force_stage2_sp1
 step "shock: hybrid / traditional x mean / time-varying stiffness"
 for hm in on off; do
   for mesh in mean tvms; do
-    "$CUTDRIVE" simulate data/hybrid/shock.ini --set drive.hm=$hm --set mesh.model=$mesh --report "$OUT/hm_${hm}_${mesh}" \
+    "$CUTDRIVE" simulate $DATA_B/shock.ini --set drive.hm=$hm --set mesh.model=$mesh --report "$OUT/hm_${hm}_${mesh}" \
       --trace "$OUT/trace_hm_${hm}_${mesh}.csv" --trace-columns "$cols" --trace-every 2 --quiet &
   done
   wait

@@ -2,10 +2,10 @@
 # hybrid_sizing: O3, the HM's displacement and its control against the EM's load under the shock.
 . "$(dirname "$0")/common.sh"
 step "O3 optimisation"
-"$CUTDRIVE" optimise hybrid studies/hybrid_motor.ini --out "$OUT" >/dev/null
+"$CUTDRIVE" optimise hybrid studies/hybrid_motor.ini --out "$OUT" --case "$DATA_B/shock.ini" >/dev/null
 cat > "$OUT/displacement.ini" <<INI
 [study]
-case = $PWD/data/hybrid/shock.ini
+case = $(realpath --relative-to="$OUT" "$DATA_B")/shock.ini
 set = mesh.model=mean
 metrics = mean_em_torque_Nm, peak_em_torque_Nm, peak_hm_power_W, mean_hm_power_W
 [parameter displacement]

@@ -23,7 +23,7 @@ reports=${1:-reports}
       echo
       echo "![$s ${png#./}]($s/${png#./})"
     done
-    for txt in $(cd "$reports/$s" && find . -maxdepth 1 -name '*quality.txt' | sort); do
+    for txt in $(cd "$reports/$s" && find . -maxdepth 1 \( -name '*quality.txt' -o -name 'fit.txt' \) | sort); do
       echo
       echo '```'
       cat "$reports/$s/$txt"

@@ -3,7 +3,7 @@
 # characteristic curves), and the batch fit over the public 4,002-motor IEC set.
 . "$(dirname "$0")/common.sh"
 step "R-130 motor"
-"$CUTDRIVE" fit-motor data/r130/motor_catalogue.ini --out "$OUT/motor.ini" --json "$OUT/fit.json" --curves "$OUT/curves.csv" > "$OUT/fit.txt"
+"$CUTDRIVE" fit-motor $DATA_A/motor_catalogue.ini --out "$OUT/motor.ini" --json "$OUT/fit.json" --curves "$OUT/curves.csv" > "$OUT/fit.txt"
 iec=../shared/data/motors/iec_test_set.csv
 if [ -f "$iec" ]; then
   step "batch fit over the IEC set"

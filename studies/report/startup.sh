@@ -4,9 +4,9 @@
 . "$(dirname "$0")/common.sh"
 cols=motor_torque,rotor_speed,ia,ib,ic,ua,ub,uc,inverter_frequency
 step "50 Hz and 25 Hz start-ups"
-"$CUTDRIVE" simulate data/r130/startup.ini --compare data/r130/targets_startup.ini --report "$OUT/startup_50Hz" \
+"$CUTDRIVE" simulate $DATA_A/startup.ini --compare $DATA_A/targets_startup.ini --report "$OUT/startup_50Hz" \
   --trace "$OUT/trace_50Hz.csv" --trace-columns "$cols" --quiet &
-"$CUTDRIVE" simulate data/r130/startup_25Hz.ini --report "$OUT/startup_25Hz" --trace "$OUT/trace_25Hz.csv" \
+"$CUTDRIVE" simulate $DATA_A/startup_25Hz.ini --report "$OUT/startup_25Hz" --trace "$OUT/trace_25Hz.csv" \
   --trace-columns "$cols" --quiet &
 wait
 step plots
