@@ -30,7 +30,8 @@ awk -F, -v p_kw=132 'BEGIN { OFS = ","; print "# empirical output predictions be
 { echo "## Output rate: simulated against the empirical predictions"; echo
   echo "- Bilgin et al. (1988): ICR = 0.28 P 0.974^RMCI (P in hp; intact rock, RMCI = Rc)"
   echo "- Balci et al. (2004): ICR = k P / SE, k = 0.55, with the simulated SE at the optimal head speed"
-  echo "- simulated: the most output within the drive's limits (the O1 variant, slewing speed free)"; echo
+  echo "- simulated: the most output within the limits of the drive (the O1 variant, slewing speed free)"
+  echo "- the two empirical formulas as commonly quoted; not checked against the original papers here"; echo
   echo "| Rc (MPa) | simulated (m3/h) | Bilgin 1988 (m3/h) | Balci 2004 (m3/h) |"; echo "|---|---|---|---|"
   awk -F, '/^#/ || $1 == "rock.rc" { next } { printf "| %s | %s | %s | %s |\n", $1, $2, $3, $4 }' "$OUT/output_rates.csv"
 } > "$OUT/output_rates.md"
