@@ -76,6 +76,16 @@ int cd_runner_size(void)
 #endif
 }
 
+void cd_runner_abort(int code)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    if (cd_runner_size() > 1)
+        MPI_Abort(MPI_COMM_WORLD, code);
+#else
+    (void)code;
+#endif
+}
+
 void cd_runner_share(cd_job_result *results, int n)
 {
 #ifdef CUTDRIVE_HAVE_MPI

@@ -46,6 +46,9 @@ int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_k
  * inside each), shares every result with every rank, and calls on_done on rank 0 only. */
 int cd_runner_rank(void);
 int cd_runner_size(void);
+/* Under MPI with several processes: ends every process with this exit code (a process that
+ * stops alone would leave the others waiting for it for ever). Otherwise returns. */
+void cd_runner_abort(int code);
 /* Copies rank 0's results to every rank (a resumed journal is read on rank 0). */
 void cd_runner_share(cd_job_result *results, int n);
 

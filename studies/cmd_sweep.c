@@ -198,6 +198,8 @@ int cd_cmd_sweep(int argc, char **argv)
 done:
     if (status == 2 && err[0])
         fprintf(stderr, "cutdrive sweep: %s\n", err);
+    if (status == 2)
+        cd_runner_abort(2); /* under mpirun: the other processes must not wait for this one */
     else if (status == 1 && err[0])
         fprintf(stderr, "cutdrive sweep: %s\n", err);
     cd_journal_close(&journal);

@@ -152,7 +152,8 @@ int cd_make_dir(const char *dir, char *err, size_t errlen)
         snprintf(err, errlen, "%s: exists and is not a folder", dir);
         return -1;
     }
-    if (mkdir(dir, 0777) != 0) {
+    if (mkdir(dir, 0777) != 0 && !(errno == EEXIST && stat(dir, &st) == 0 && S_ISDIR(st.st_mode))) {
+        /* (another process of an MPI run may have made it a moment ago: that is fine) */
         snprintf(err, errlen, "%s: cannot create the output folder: %s", dir, strerror(errno));
         return -1;
     }

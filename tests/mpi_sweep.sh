@@ -7,13 +7,13 @@ out=${TMPDIR:-/tmp}/cutdrive_mpi_sweep.$$
 rm -rf "$out"
 export OMP_NUM_THREADS=1
 "$bin" sweep tests/data/mpi_sweep.ini --out "$out/single" --threads 1
-mpirun --allow-run-as-root --oversubscribe -np 2 "$bin" sweep tests/data/mpi_sweep.ini --out "$out/mpi" --threads 1
+timeout 300 mpirun --allow-run-as-root --oversubscribe -np 2 "$bin" sweep tests/data/mpi_sweep.ini --out "$out/mpi" --threads 1
 if ! cmp "$out/single/sweep.csv" "$out/mpi/sweep.csv"; then
   echo "mpi_sweep: the 2-process table differs from the 1-process table" >&2
   diff "$out/single/sweep.csv" "$out/mpi/sweep.csv" >&2 || true
   exit 1
 fi
-rows=$(($(wc -l < "$out/mpi/sweep.csv") - 1))
+rows=$(($(grep -vc "^#" "$out/mpi/sweep.csv") - 1))
 [ "$rows" -eq 6 ] || { echo "mpi_sweep: expected 6 cases, got $rows" >&2; exit 1; }
 echo "mpi_sweep: 6 cases, 2 processes, same table as 1 process"
 rm -rf "$out"
