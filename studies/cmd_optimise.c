@@ -132,8 +132,6 @@ static int load_problem(const cd_study *s, cd_opt_problem *pb, char *err, size_t
 /* The objective's and constraints' keys must be summary keys of the case. */
 static int check_keys(const cd_opt_problem *pb, const char *study, char *err, size_t errlen)
 {
-    cd_job_result r;
-    double x[CD_OPT_MAX_PARAMS];
     char why[512];
     const char *over[CD_JOB_MAX_OVERRIDES];
     cd_case *c;
@@ -141,7 +139,6 @@ static int check_keys(const cd_opt_problem *pb, const char *study, char *err, si
     for (int i = 0; i < pb->n_fixed; i++)
         over[n++] = pb->fixed[i];
     c = cd_case_load(pb->case_path, n, over, why, sizeof why);
-    (void)r, (void)x;
     if (!c) {
         snprintf(err, errlen, "%.300s: the base case refuses the study's settings: %s", study, why);
         return -1;
