@@ -474,6 +474,10 @@ int cd_drivetrain_load_without(cd_drivetrain *dt, cd_params *p, const char *with
         snprintf(err, errlen, "drivetrain too large (at most %d inertias and elements)", MAX_SECTIONS - 1);
         return -1;
     }
+    if ((int)n_in + n_planets > CD_DRIVETRAIN_MAX_DOF) {
+        snprintf(err, errlen, "drivetrain too large: %d DOFs (at most %d)", (int)n_in + n_planets, CD_DRIVETRAIN_MAX_DOF);
+        return -1;
+    }
     if (alloc_dofs(dt, (int)n_in + n_planets, (int)(n_sh + n_me + n_li) + 2 * n_planets) != 0) {
         snprintf(err, errlen, "out of memory");
         goto fail;

@@ -23,6 +23,7 @@
 #include "params.h"
 
 #define CD_NAME_LEN 32
+#define CD_DRIVETRAIN_MAX_DOF 256 /* the machines' per-DOF work arrays are sized by it */
 #define CD_ELEMENT_MAX_TERMS 6
 
 typedef enum { CD_ELEMENT_SHAFT, CD_ELEMENT_MESH, CD_ELEMENT_LINEAR } cd_element_kind;

@@ -332,7 +332,7 @@ static void evaluate(const cd_machine_a *m, double t, const double *y, double *y
         cd_drive_control_rhs(&m->control, y + m->off_control, pt->e, hypot(pt->i_s[0], pt->i_s[1]) / sqrt(2.0),
                              pt->f_unlimited - m->inv.f_min, ydot + m->off_control);
     {
-        double q_ext[256];
+        double q_ext[CD_DRIVETRAIN_MAX_DOF];
         memset(q_ext, 0, (size_t)n * sizeof(double));
         q_ext[in] = m->dt.to_physical[in] * pt->mo.torque;
         for (int h = 0; h < m->load.n_heads; h++) {

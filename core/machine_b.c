@@ -197,7 +197,7 @@ void cd_machine_b_initial_state(const cd_machine_b *m, double *y)
      * start under full load */
     int n = m->dt.n_dof;
     double load = m->pick_load ? 0.0 : cd_load_profile_torque(&m->profile, 0.0);
-    double n_head = m->dt.ratio[m->head_dof], w0 = em_speed_for(&m->em, load / n_head), q_ext[256];
+    double n_head = m->dt.ratio[m->head_dof], w0 = em_speed_for(&m->em, load / n_head), q_ext[CD_DRIVETRAIN_MAX_DOF];
     memset(y, 0, (size_t)m->n_states * sizeof(double));
     for (int k = 0; k < n; k++)
         y[n + k] = w0 / m->dt.ratio[k];
@@ -268,7 +268,7 @@ static void head_load(const cd_machine_b *m, double t, const double *y, point_b 
 static void evaluate(const cd_machine_b *m, double t, const double *y, double *ydot, point_b *pt)
 {
     int n = m->dt.n_dof;
-    double q_ext[256];
+    double q_ext[CD_DRIVETRAIN_MAX_DOF];
     pt->w_em = speed(m, y, m->em_dof);
     pt->w_head = speed(m, y, m->head_dof);
     pt->me = cd_em_static_torque(&m->em, pt->w_em, &pt->dme_dw);

@@ -96,29 +96,33 @@ void cd_runner_share(cd_job_result *results, int n)
 #endif
 }
 
-/* Across MPI ranks: every rank runs its share (i % size == rank) with its threads, then each
- * result travels from its owner to every rank; rank 0 reports them in job order. */
+/* Across MPI ranks, in rounds of size x n_threads jobs: each rank runs its jobs of the round
+ * (i % size == rank) on its threads, then every result of the round travels from its owner to
+ * every rank and rank 0 reports it, so the journal grows round by round as in one process. */
 static int run_distributed(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
                            cd_job_result *results, cd_job_done_fn on_done, void *ctx)
 {
 #ifdef CUTDRIVE_HAVE_MPI
-    int rank = cd_runner_rank(), size = cd_runner_size(), failed = 0;
+    int rank = cd_runner_rank(), size = cd_runner_size(), failed = 0, round = size * n_threads;
     char *was_done = calloc((size_t)n_jobs, 1);
     if (!was_done)
         return n_jobs;
     for (int i = 0; i < n_jobs; i++)
         was_done[i] = (char)results[i].done;
+    for (int first = 0; first < n_jobs; first += round) {
+        int last = first + round < n_jobs ? first + round : n_jobs;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads)
-    for (int i = 0; i < n_jobs; i++)
-        if (!results[i].done && i % size == rank)
-            cd_run_job(&jobs[i], keys, n_keys, &results[i]);
-    for (int i = 0; i < n_jobs; i++) {
-        if (was_done[i])
-            continue;
-        MPI_Bcast(&results[i], (int)sizeof results[i], MPI_BYTE, i % size, MPI_COMM_WORLD);
-        failed += results[i].status != CD_OK;
-        if (rank == 0 && on_done)
-            on_done(i, &results[i], ctx);
+        for (int i = first; i < last; i++)
+            if (!was_done[i] && i % size == rank)
+                cd_run_job(&jobs[i], keys, n_keys, &results[i]);
+        for (int i = first; i < last; i++) {
+            if (was_done[i])
+                continue;
+            MPI_Bcast(&results[i], (int)sizeof results[i], MPI_BYTE, i % size, MPI_COMM_WORLD);
+            failed += results[i].status != CD_OK;
+            if (rank == 0 && on_done)
+                on_done(i, &results[i], ctx);
+        }
     }
     free(was_done);
     return failed;

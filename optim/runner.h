@@ -43,7 +43,8 @@ int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_k
 
 /* MPI (built with -DCUTDRIVE_MPI=ON and run under mpirun): this process's rank and the number
  * of processes (0 and 1 otherwise). cd_run_jobs then gives job i to rank i % size (OpenMP threads
- * inside each), shares every result with every rank, and calls on_done on rank 0 only. */
+ * inside each), in rounds of size x threads jobs; after each round every result reaches every
+ * rank and on_done runs on rank 0 only. */
 int cd_runner_rank(void);
 int cd_runner_size(void);
 /* Under MPI with several processes: ends every process with this exit code (a process that

@@ -199,6 +199,11 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const o
         cd_params_error(s->p, "output variant", "max", err, errlen, "bounds reversed or empty: min = %g, max = %g", v_min, v_max);
         return -1;
     }
+    if (variant && base->n_params >= CD_OPT_MAX_PARAMS) {
+        cd_params_error(s->p, "output variant", "enabled", err, errlen,
+                        "the variant adds the slewing speed to the %d parameters: at most %d in all", base->n_params, CD_OPT_MAX_PARAMS);
+        return -1;
+    }
     if (cd_params_check_unused(s->p, err, errlen) != 0)
         return -1;
     n_prob = n_rocks * (variant ? 2 : 1);
@@ -317,7 +322,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const o
                     if (strcmp(pb[r * stride + 1].report[j], "specific_energy_kWh_m3") == 0)
                         e = w->report[j];
                 cd_table_set_number(&t, row, 13, w->feasible ? w->x[0] : NAN);
-                cd_table_set_number(&t, row, 14, w->feasible ? w->x[1] : NAN);
+                cd_table_set_number(&t, row, 14, w->feasible ? w->x[pb[r * stride + 1].n_params - 1] : NAN); /* the slewing speed: last */
                 cd_table_set_number(&t, row, 15, w->feasible ? w->objective : NAN);
                 cd_table_set_number(&t, row, 16, w->feasible ? e : NAN);
             }

@@ -169,7 +169,7 @@ int cd_cmd_sweep(int argc, char **argv)
     }
     for (int c = 0; c < n; c++)
         cd_study_job(&s, points + (size_t)c * (size_t)s.n_params, &jobs[c]);
-    if (a.fresh) {
+    if (a.fresh && cd_runner_rank() == 0) { /* rank 0 owns the journal */
         char jp[4096];
         snprintf(jp, sizeof jp, "%s/sweep.journal", a.out);
         remove(jp);

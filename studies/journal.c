@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 static unsigned long long fnv(unsigned long long h, const char *s)
 {
@@ -70,14 +71,24 @@ int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned l
     if (f) {
         unsigned long long h = 0;
         int nj = 0, nk = 0;
+        long complete = 0; /* bytes up to the last complete line */
         if (fgets(line, sizeof line, f) && sscanf(line, "cutdrive journal %llx %d %d", &h, &nj, &nk) == 3 && h == hash &&
             nj == n_jobs && nk == n_keys) {
             same = 1;
+            complete = ftell(f);
             while (fgets(line, sizeof line, f))
-                if (strchr(line, '\n')) /* a complete line */
+                if (strchr(line, '\n')) { /* a complete line */
                     restore_line(line, n_jobs, n_keys, results, n_restored);
+                    complete = ftell(f);
+                }
         }
         fclose(f);
+        /* an interruption may have cut the last line short: drop it, or the next record would be
+         * glued onto it */
+        if (same && truncate(path, complete) != 0) {
+            snprintf(err, errlen, "%s: cannot trim the journal's unfinished line: %s", path, strerror(errno));
+            return -1;
+        }
         if (!same) {
             char old[4200];
             snprintf(old, sizeof old, "%s.old", path);

@@ -114,15 +114,17 @@ static void test_sweep(void)
     first = read_file(path);
     TK_CHECK(first && strstr(first, "solver failed") && strstr(first, "CV_TOO_MUCH_WORK") && strstr(first, ",ok,"),
              "failed cases are recorded with their reason beside the good ones:\n%s", first ? first : "(no file)");
-    /* interrupt: keep the journal's header and first finished case only */
+    /* interrupt: keep the journal's header and first finished case, and a record cut short in
+     * the middle (no newline) that the resume must drop, not glue the next record onto */
     snprintf(path, sizeof path, "%s/sw/sweep.journal", dir);
     journal = read_file(path);
     if (journal) {
-        char *nl = strchr(journal, '\n');
+        char *nl = strchr(journal, '\n'), buf[8192];
         nl = nl ? strchr(nl + 1, '\n') : NULL;
         if (nl)
             nl[1] = '\0';
-        write_file("sw/sweep.journal", journal);
+        snprintf(buf, sizeof buf, "%s3\t0\t0.0", journal);
+        write_file("sw/sweep.journal", buf);
     }
     TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 1", out, sizeof out) == 1 && strstr(out, "resuming, 1 of 4"),
              "the sweep resumes where the journal stops: %s", out);
