@@ -324,8 +324,7 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
             break;
         }
         cd_machine_signals(m, t, y, sig);
-        if (k > 0) /* before the first step the integrals are 0 (CVODES has no value to give yet) */
-            cd_solver_get_quad(s, energy);
+        cd_solver_get_quad(s, energy);
         cd_metrics_add(&c->metrics, t, sig, energy);
         if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
             status = CD_ERR_IO;

@@ -265,7 +265,8 @@ static void head_load(const cd_machine_b *m, double t, const double *y, point_b 
     }
 }
 
-static void evaluate(const cd_machine_b *m, double t, const double *y, double *ydot, point_b *pt)
+/* with_load = 0 skips the head load (the Jacobian does not need the pick sum) */
+static void evaluate(const cd_machine_b *m, double t, const double *y, double *ydot, point_b *pt, int with_load)
 {
     int n = m->dt.n_dof;
     double q_ext[CD_DRIVETRAIN_MAX_DOF];
@@ -280,7 +281,10 @@ static void evaluate(const cd_machine_b *m, double t, const double *y, double *y
         else
             cd_hydraulics_outputs(&m->hyd, y + m->off_hyd, pt->w_hm, &pt->hyd);
     }
-    head_load(m, t, y, pt);
+    pt->head_load = 0.0;
+    pt->engaged = 0;
+    if (with_load)
+        head_load(m, t, y, pt);
     if (!ydot)
         return;
     memset(q_ext, 0, (size_t)n * sizeof(double));
@@ -297,7 +301,7 @@ int cd_machine_b_rhs(double t, const double *y, double *ydot, void *self)
 {
     const cd_machine_b *m = self;
     point_b pt;
-    evaluate(m, t, y, ydot, &pt);
+    evaluate(m, t, y, ydot, &pt, 1);
     for (int i = 0; i < m->n_states; i++)
         if (!isfinite(ydot[i]))
             return -1;
@@ -311,7 +315,7 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
     const cd_machine_b *m = self;
     int n = m->dt.n_dof;
     point_b pt;
-    evaluate(m, t, y, NULL, &pt);
+    evaluate(m, t, y, NULL, &pt, 0);
     cd_drivetrain_jacobian(&m->dt, y, jac, ld);
     JAC(n + m->em_dof, n + m->em_dof) += pt.dme_dw / m->dt.inertia[m->em_dof];
     if (m->pick_load) {
@@ -344,18 +348,25 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
 
 #undef JAC
 
+/* The power flows at an evaluated point; the element states (m->delta, m->rate) and the spring
+ * energy come with them. */
+static void point_powers(cd_machine_b *m, const double *y, const point_b *pt, double *p, double *spring)
+{
+    p[CD_B_Q_EM_INPUT] = cd_em_static_input_power(&m->em, pt->w_em);
+    p[CD_B_Q_EM] = pt->me * pt->w_em;
+    p[CD_B_Q_HM] = pt->hyd.hm_torque * pt->w_hm;
+    p[CD_B_Q_HEADS] = pt->head_load * pt->w_head;
+    cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
+    cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, spring, &p[CD_B_Q_DAMPING]);
+}
+
 int cd_machine_b_exact_powers(double t, const double *y, double *p, void *self)
 {
     cd_machine_b *m = self;
     point_b pt;
     double spring;
-    evaluate(m, t, y, NULL, &pt);
-    p[CD_B_Q_EM_INPUT] = cd_em_static_input_power(&m->em, pt.w_em);
-    p[CD_B_Q_EM] = pt.me * pt.w_em;
-    p[CD_B_Q_HM] = pt.hyd.hm_torque * pt.w_hm;
-    p[CD_B_Q_HEADS] = pt.head_load * pt.w_head;
-    cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
-    cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, &spring, &p[CD_B_Q_DAMPING]);
+    evaluate(m, t, y, NULL, &pt, 1);
+    point_powers(m, y, &pt, p, &spring);
     return 0;
 }
 
@@ -400,8 +411,8 @@ void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *si
 {
     point_b pt;
     double load, em_min = 0.01, q[CD_B_N_QUAD];
-    evaluate(m, t, y, NULL, &pt);
-    cd_machine_b_exact_powers(t, y, q, m);
+    evaluate(m, t, y, NULL, &pt, 1);
+    point_powers(m, y, &pt, q, &sig[CD_B_SPRING_ENERGY]);
     sig[CD_B_EM_TORQUE] = pt.me;
     sig[CD_B_EM_SPEED] = pt.w_em;
     sig[CD_B_EM_POWER] = q[CD_B_Q_EM];
@@ -426,10 +437,8 @@ void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *si
     sig[CD_B_HEAD_POWER] = q[CD_B_Q_HEADS];
     sig[CD_B_DAMPING_POWER] = q[CD_B_Q_DAMPING];
     sig[CD_B_KINETIC_ENERGY] = cd_drivetrain_kinetic_energy(&m->dt, y);
-    cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
-    cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, &sig[CD_B_SPRING_ENERGY], &load);
     sig[CD_B_ENGAGED_PICKS] = pt.engaged;
-    for (int e = 0; e < m->dt.n_elements; e++)
+    for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers */
         sig[CD_B_N_FIXED + e] = cd_drivetrain_element_stiffness(&m->dt, y, e) * m->delta[e] + m->dt.elements[e].c * m->rate[e];
     for (int k = 0; k < m->dt.n_dof; k++)
         sig[CD_B_N_FIXED + m->dt.n_elements + k] = speed(m, y, k);

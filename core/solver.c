@@ -22,6 +22,7 @@ struct cd_solver {
     SUNContext ctx;
     void *cvode;
     N_Vector y, atol, q;
+    int q_fresh; /* no step since the quadratures (re)started: s->q holds their values */
     SUNMatrix A;
     SUNLinearSolver LS;
     double *jac_work; /* dense n x n buffer for the band solver's Jacobian */
@@ -276,6 +277,7 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
             goto fail;
         }
         N_VConst(0.0, s->q);
+        s->q_fresh = 1;
         if (CVodeQuadInit(s->cvode, quad_adapter, s->q) != CV_SUCCESS) {
             snprintf(err, errlen, "CVodeQuadInit failed: %s", s->msg);
             goto fail;
@@ -307,10 +309,11 @@ int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t 
     s->before_reinit.nonlin_fails += now.nonlin_fails;
     s->before_reinit.err_fails += now.err_fails;
     memcpy(N_VGetArrayPointer(s->y), y, (size_t)s->ode.n * sizeof(double));
-    if (s->q) {
+    if (s->q && !s->q_fresh) {
         double t_q;
         CVodeGetQuad(s->cvode, &t_q, s->q); /* the integrals so far carry over */
     }
+    s->q_fresh = 1;
     if (CVodeReInit(s->cvode, t, s->y) != CV_SUCCESS || (s->q && CVodeQuadReInit(s->cvode, s->q) != CV_SUCCESS)) {
         snprintf(err, errlen, "CVodeReInit failed at t = %g s: %s", t, s->msg);
         return -1;
@@ -339,6 +342,7 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
         return -1;
     }
     memcpy(y, N_VGetArrayPointer(s->y), (size_t)s->ode.n * sizeof(double));
+    s->q_fresh = 0;
     if (s->set.step_budget > 0) {
         long steps = 0;
         CVodeGetNumSteps(s->cvode, &steps);
@@ -362,7 +366,9 @@ void cd_solver_get_quad(cd_solver *s, double *q)
     double t_q;
     if (!s->q)
         return;
-    if (CVodeGetQuad(s->cvode, &t_q, s->q) != CV_SUCCESS) /* before the first step: still 0 */
+    /* right after a (re)start CVODES has no step to interpolate in (its step size is 0): the
+     * integrals are the values it started from, kept in s->q */
+    if (!s->q_fresh && CVodeGetQuad(s->cvode, &t_q, s->q) != CV_SUCCESS)
         N_VConst(0.0, s->q);
     memcpy(q, N_VGetArrayPointer(s->q), (size_t)s->ode.n_quad * sizeof(double));
 }

@@ -69,7 +69,7 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
 /* Restarts at (t, y): for a known kink of the inputs. */
 int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t errlen);
 int cd_solver_set_hmax(cd_solver *s, double hmax);
-/* The quadratures at the time the last cd_solver_advance returned (q[n_quad]). */
+/* The quadratures at the time the last cd_solver_advance returned (q[n_quad]); 0 before any step. */
 void cd_solver_get_quad(cd_solver *s, double *q);
 void cd_solver_get_stats(const cd_solver *s, cd_solver_stats *st);
 

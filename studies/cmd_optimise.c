@@ -28,42 +28,17 @@
 
 #define MAX_ROCKS 64
 
-typedef struct opt_args {
-    const char *kind, *study, *out, *case_path;
-    int threads;
-} opt_args;
-
-static int parse_args(int argc, char **argv, opt_args *a)
+/* optimise speed|coupling|hybrid STUDY.ini ...: the sub-problem word, then study.h's arguments */
+static int parse_args(int argc, char **argv, cd_study_args *a)
 {
-    memset(a, 0, sizeof *a);
+    char usage[160];
     if (argc < 2 || (strcmp(argv[1], "speed") && strcmp(argv[1], "coupling") && strcmp(argv[1], "hybrid"))) {
         fprintf(stderr, "usage: cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n");
         return -1;
     }
     a->kind = argv[1];
-    for (int i = 2; i < argc; i++) {
-        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-            a->out = argv[++i];
-        else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
-            a->case_path = argv[++i]; /* the study on another machine's data */
-        else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-            a->threads = atoi(argv[++i]);
-            if (a->threads < 1 || a->threads > 1024) {
-                fprintf(stderr, "cutdrive optimise: --threads needs 1..1024\n");
-                return -1;
-            }
-        } else if (!a->study && argv[i][0] != '-')
-            a->study = argv[i];
-        else {
-            fprintf(stderr, "cutdrive optimise: unexpected argument '%s'\n", argv[i]);
-            return -1;
-        }
-    }
-    if (!a->study || !a->out) {
-        fprintf(stderr, "usage: cutdrive optimise %s STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n", a->kind);
-        return -1;
-    }
-    return 0;
+    snprintf(usage, sizeof usage, "cutdrive optimise %s STUDY.ini --out DIR [--threads N] [--case CASE.ini]", a->kind);
+    return cd_study_args_parse(argc, argv, 2, 0, "optimise", usage, a);
 }
 
 /* The problem the study describes (objective, constraints, optimiser; parameters from study.h). */
@@ -170,7 +145,7 @@ static void active_list(const cd_opt_problem *pb, const cd_opt_result *r, char *
 
 /* ---- O1: the head-speed schedule ---- */
 
-static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const opt_args *a, char *err, size_t errlen)
+static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const cd_study_args *a, char *err, size_t errlen)
 {
     static const char *const onoff[] = {"off", "on", NULL};
     const char *rock_key = "rock.rc", *text, *v_key = "cutting.slew_speed_m_s";
@@ -341,7 +316,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const o
 
 /* ---- O2, O3: one problem, compared with given points ---- */
 
-static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const opt_args *a, char *err, size_t errlen)
+static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd_study_args *a, char *err, size_t errlen)
 {
     const char *text;
     double pts[64 * CD_OPT_MAX_PARAMS];
@@ -471,7 +446,7 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const op
 
 int cd_cmd_optimise(int argc, char **argv)
 {
-    opt_args a;
+    cd_study_args a = {0};
     cd_study s;
     cd_opt_problem pb;
     char err[1024] = "";

@@ -14,41 +14,6 @@
 #include "runner.h"
 #include "study.h"
 
-typedef struct sweep_args {
-    const char *study, *out, *case_path;
-    int threads, fresh;
-} sweep_args;
-
-static int parse_args(int argc, char **argv, sweep_args *a)
-{
-    memset(a, 0, sizeof *a);
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-            a->out = argv[++i];
-        else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
-            a->case_path = argv[++i]; /* the study on another machine's data */
-        else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-            a->threads = atoi(argv[++i]);
-            if (a->threads < 1 || a->threads > 1024) {
-                fprintf(stderr, "cutdrive sweep: --threads needs 1..1024\n");
-                return -1;
-            }
-        } else if (strcmp(argv[i], "--fresh") == 0)
-            a->fresh = 1;
-        else if (!a->study && argv[i][0] != '-')
-            a->study = argv[i];
-        else {
-            fprintf(stderr, "cutdrive sweep: unexpected argument '%s'\n", argv[i]);
-            return -1;
-        }
-    }
-    if (!a->study || !a->out) {
-        fprintf(stderr, "usage: cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]\n");
-        return -1;
-    }
-    return 0;
-}
-
 /* The points: the grid's cartesian product (first parameter slowest), or the list's rows. */
 static int build_points(const cd_study *s, int list, double **points, char *err, size_t errlen)
 {
@@ -140,7 +105,7 @@ static int write_tables(const cd_study *s, const double *points, int n, const cd
 int cd_cmd_sweep(int argc, char **argv)
 {
     static const char *const modes[] = {"grid", "list", NULL};
-    sweep_args a;
+    cd_study_args a = {0};
     cd_study s;
     char err[1024] = "";
     double *points = NULL;
@@ -149,7 +114,8 @@ int cd_cmd_sweep(int argc, char **argv)
     cd_journal journal = {NULL, 0};
     sweep_ctx ctx = {&journal};
     int n, list = 0, failed, restored = 0, status = 2;
-    if (parse_args(argc, argv, &a) != 0)
+    if (cd_study_args_parse(argc, argv, 1, 1, "sweep", "cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]",
+                            &a) != 0)
         return 2;
     if (cd_study_load(&s, a.study, 0, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive sweep: %s\n", err);

@@ -207,23 +207,26 @@ int cd_table_write(const cd_table *t, const char *dir, const char *name, const c
     return cd_atomic_commit(&af, err, errlen);
 }
 
+void cd_table_params(cd_table *t, const cd_case *c, const char *label)
+{
+    size_t n = cd_case_dump_params(c, NULL, 0);
+    char *dump = malloc(n + 1);
+    if (!dump)
+        return;
+    cd_case_dump_params(c, dump, n + 1);
+    cd_table_provenance(t, label);
+    cd_table_provenance(t, dump);
+    free(dump);
+}
+
 void cd_table_case_provenance(cd_table *t, const char *case_path, int n_overrides, const char *const *overrides)
 {
     char err[512];
     cd_case *c = cd_case_load(case_path, n_overrides, overrides, err, sizeof err);
-    char *dump;
-    size_t n;
     if (!c) {
         cd_table_provenance(t, err);
         return;
     }
-    n = cd_case_dump_params(c, NULL, 0);
-    dump = malloc(n + 1);
-    if (dump) {
-        cd_case_dump_params(c, dump, n + 1);
-        cd_table_provenance(t, "resolved parameters of the base case:");
-        cd_table_provenance(t, dump);
-        free(dump);
-    }
+    cd_table_params(t, c, "resolved parameters of the base case:");
     cd_case_destroy(c);
 }

@@ -26,7 +26,10 @@ void cd_table_set(cd_table *t, int row, int col, const char *fmt, ...) __attribu
 void cd_table_set_number(cd_table *t, int row, int col, double v);
 /* DIR/NAME.csv and DIR/NAME.md (title as the Markdown heading). 0 or -1 with a message. */
 int cd_table_write(const cd_table *t, const char *dir, const char *name, const char *title, char *err, size_t errlen);
-/* Adds the resolved parameter set of a case (path with overrides) to the CSV header; a case that
+/* Adds the resolved parameter set of a loaded case, after a label line, to the CSV header. */
+struct cd_case;
+void cd_table_params(cd_table *t, const struct cd_case *c, const char *label);
+/* The same for a case path with overrides (loaded for the purpose); a case that
  * does not load adds its error instead. */
 void cd_table_case_provenance(cd_table *t, const char *case_path, int n_overrides, const char *const *overrides);
 /* Creates DIR (and its parents) if missing. 0 or -1 with a message. */

@@ -47,6 +47,18 @@ typedef struct cd_study {
     const char *metric_ptr[CD_STUDY_MAX_METRICS];
 } cd_study;
 
+/* The command line of sweep and optimise: [KIND] STUDY.ini --out DIR [--threads N] [--case CASE.ini]
+ * [--fresh] (kind: optimise's sub-problem, NULL for sweep; --fresh only where allow_fresh). */
+typedef struct cd_study_args {
+    const char *kind, *study, *out, *case_path;
+    int threads, fresh;
+} cd_study_args;
+
+/* Parses argv[first..]; on a bad argument prints "cutdrive COMMAND: ..." and the usage line,
+ * returns -1. */
+int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const char *command, const char *usage,
+                        cd_study_args *a);
+
 /* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);
 void cd_study_free(cd_study *s);

@@ -74,20 +74,13 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
  * (with where each came from) in the CSV. */
 static void provenance(cd_table *t, const cd_case *c, const char *case_path)
 {
-    char line[512], *dump;
-    size_t n = cd_case_dump_params(c, NULL, 0);
+    char line[512];
     cd_table_note(t, "cutdrive %s, case %s", cd_version(), case_path);
     cd_case_drive_description(c, line, sizeof line);
     cd_table_note(t, "drive: %s", line);
     cd_case_solver_description(c, line, sizeof line);
     cd_table_note(t, "solver: %s", line);
-    dump = malloc(n + 1);
-    if (dump) {
-        cd_case_dump_params(c, dump, n + 1);
-        cd_table_provenance(t, "resolved parameters:");
-        cd_table_provenance(t, dump);
-        free(dump);
-    }
+    cd_table_params(t, c, "resolved parameters:");
 }
 
 int cd_summary_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_summary *s,

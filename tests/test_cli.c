@@ -10,26 +10,13 @@
 static const char *bin;
 static char dir[256];
 
-static void write_file(const char *name, const char *text)
-{
-    char path[512];
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    f = fopen(path, "w");
-    TK_CHECK(f != NULL, "write %s", path);
-    if (f) {
-        fputs(text, f);
-        fclose(f);
-    }
-}
-
 /* A case in the temporary directory that includes the shipped machine and adds text. */
 static void write_case(const char *name, const char *extra)
 {
     char cwd[512], text[4096];
     TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
     snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n%s", cwd, extra);
-    write_file(name, text);
+    tk_write_file(dir, name, text);
 }
 
 static void expect_error(const char *args, const char *needle1, const char *needle2, const char *what)
@@ -77,9 +64,9 @@ int main(void)
     expect_error("frobnicate", "unknown command", NULL, "unknown sub-command");
 
     /* the bad-input table of the README: each gives file, line and key, and exit status 2 */
-    write_file("empty.ini", "");
+    tk_write_file(dir, "empty.ini", "");
     expect_error("simulate empty.ini", "empty.ini", NULL, "empty file");
-    write_file("garbage.ini", "\x7f" "ELF\x01\x02\x03\xff\xfe binary garbage\n");
+    tk_write_file(dir, "garbage.ini", "\x7f" "ELF\x01\x02\x03\xff\xfe binary garbage\n");
     expect_error("simulate garbage.ini", "garbage.ini:1", NULL, "binary garbage");
     {
         static char text[8192];
@@ -87,7 +74,7 @@ int main(void)
         memcpy(text, "[run]\nduration_s = 1", strlen("[run]\nduration_s = 1"));
         text[sizeof text - 2] = '\n';
         text[sizeof text - 1] = '\0';
-        write_file("long.ini", text);
+        tk_write_file(dir, "long.ini", text);
         expect_error("simulate long.ini", "long.ini:2", "long", "line longer than the parser's limit");
     }
     write_case("dup.ini", "[rock]\nrc = 50\nrc = 60\n");
@@ -112,7 +99,7 @@ int main(void)
     expect_error("simulate hmin.ini", "hmin.ini:3", "hmin_s", "hmin above hmax");
     write_case("devzero.ini", "[cutting]\nlacing = /dev/zero\n");
     expect_error("simulate devzero.ini", "/dev/zero", "not a CSV table", "a device file as lacing is refused, not read forever");
-    write_file("devzero_inc.ini", "include = /dev/zero\n");
+    tk_write_file(dir, "devzero_inc.ini", "include = /dev/zero\n");
     expect_error("simulate devzero_inc.ini", "devzero_inc.ini:1", "too large", "a device file as include is refused");
     write_case("method.ini", "[solver]\nmethod = rk4\n");
     expect_error("simulate method.ini", "method.ini:3", "bdf", "unknown solver method lists the choices");
@@ -172,8 +159,8 @@ int main(void)
     }
 
     /* an interrupted run leaves the old output files, never half-written ones */
-    write_file("old_trace.csv", "old trace\n");
-    write_file("old_summary.json", "{\"old\": true}\n");
+    tk_write_file(dir, "old_trace.csv", "old trace\n");
+    tk_write_file(dir, "old_summary.json", "{\"old\": true}\n");
     snprintf(cmd, sizeof cmd, "%s simulate data/r130/cutting.ini --set run.duration_s=600 --quiet --trace %s/old_trace.csv "
              "--summary %s/old_summary.json & pid=$!; sleep 0.3; kill -9 $pid; wait $pid 2>/dev/null; "
              "cat %s/old_trace.csv %s/old_summary.json", bin, dir, dir, dir, dir);

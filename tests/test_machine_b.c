@@ -166,13 +166,11 @@ static void test_pump_and_modes(void)
     static const char *const light[] = {"load profile.initial_Nm=40000", "load profile.final_Nm=40000", "run.duration_s=3"};
     const char *path = "data/hybrid/shock.ini";
     int ps = signal_of(path, 0, NULL, "pump_pressure"), ep = signal_of(path, 0, NULL, "pump_stroke"),
-        mode = signal_of(path, 0, NULL, "working_mode"), pf = signal_of(path, 0, NULL, "pump_flow"),
-        hm = signal_of(path, 0, NULL, "hm_power"), emt = signal_of(path, 0, NULL, "em_torque");
+        mode = signal_of(path, 0, NULL, "working_mode"), hm = signal_of(path, 0, NULL, "hm_power"), emt = signal_of(path, 0, NULL, "em_torque");
     cd_probe pr[6] = {{ps, CD_STAT_MEAN, 1.0, 1.9, 0}, {ep, CD_STAT_MAX, 1.0, 1.9, 0}, {mode, CD_STAT_MAX, 4.6, 5.0, 0},
                       {mode, CD_STAT_MIN, 2.3, 2.6, 0}, {hm, CD_STAT_MEAN, 4.6, 5.0, 0}, {emt, CD_STAT_MEAN, 4.6, 5.0, 0}};
     cd_probe pl[2] = {{mode, CD_STAT_MAX, 1.0, 3.0, 0}, {hm, CD_STAT_MAX, 1.0, 3.0, 0}};
     cd_summary s, l;
-    (void)pf;
     if (!run_probed(path, 0, NULL, pr, 6, NULL, NULL, &s) || !run_probed(path, 3, light, pl, 2, NULL, NULL, &l))
         return;
     printf("  before the shock: pump %.2f MPa at stroke %.4f; after: mode %g, HM %.1f kW, EM %.0f N m\n", pr[0].value / 1e6,

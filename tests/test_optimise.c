@@ -13,36 +13,6 @@
 static const char *bin;
 static char dir[200];
 
-static void write_file(const char *name, const char *text)
-{
-    char path[512];
-    FILE *f;
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    f = fopen(path, "w");
-    TK_CHECK(f != NULL, "write %s", path);
-    if (f) {
-        fputs(text, f);
-        fclose(f);
-    }
-}
-
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "r");
-    char *buf;
-    long n;
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    n = ftell(f);
-    rewind(f);
-    buf = calloc((size_t)n + 1, 1);
-    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n)
-        buf[0] = '\0';
-    fclose(f);
-    return buf;
-}
-
 static int run_cmd(const char *args, char *out, size_t len)
 {
     char cmd[2048];
@@ -87,7 +57,7 @@ static void test_against_grid(void)
 static void test_threads(void)
 {
     char out[8192], *a, *b, p1[512], p2[512];
-    write_file("speed.ini", "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=4; solver.step_budget=30000\n"
+    tk_write_file(dir, "speed.ini", "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=4; solver.step_budget=30000\n"
                             "metrics = mean_head_speed_rad_s, specific_energy_kWh_m3\n"
                             "[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 30, 50, 70\n"
                             "[objective]\nkey = specific_energy_kWh_m3\n[constraint current]\nkey = mean_rms_current_A\nmax = 188\n"
@@ -96,7 +66,7 @@ static void test_threads(void)
     TK_CHECK(run_cmd("optimise speed speed.ini --out o2 --threads 2", out, sizeof out) == 0, "optimise speed, 2 threads: %s", out);
     snprintf(p1, sizeof p1, "%s/o1/speed_schedule.csv", dir);
     snprintf(p2, sizeof p2, "%s/o2/speed_schedule.csv", dir);
-    a = read_file(p1), b = read_file(p2);
+    a = tk_read_file(p1), b = tk_read_file(p2);
     TK_CHECK(a && b && strcmp(a, b) == 0 && strstr(a, "specific_energy_kWh_m3"), "the same schedule with 1 and 2 threads");
     free(a), free(b);
 }
@@ -105,36 +75,36 @@ static void test_threads(void)
 static void test_sweep(void)
 {
     char out[8192], path[512], *first, *again, *journal;
-    write_file("sweep.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.5\n"
+    tk_write_file(dir, "sweep.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.5\n"
                             "metrics = mean_em_torque_Nm, peak_mesh_force_stage2_sp_N\n"
                             "[parameter k]\nkey = coupler1.k\nvalues = 1e3, 1e4\n"
                             "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000\n");
     TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 2", out, sizeof out) == 1, "a sweep with failed cases exits 1: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
-    first = read_file(path);
+    first = tk_read_file(path);
     TK_CHECK(first && strstr(first, "solver failed") && strstr(first, "CV_TOO_MUCH_WORK") && strstr(first, ",ok,"),
              "failed cases are recorded with their reason beside the good ones:\n%s", first ? first : "(no file)");
     /* interrupt: keep the journal's header and first finished case, and a record cut short in
      * the middle (no newline) that the resume must drop, not glue the next record onto */
     snprintf(path, sizeof path, "%s/sw/sweep.journal", dir);
-    journal = read_file(path);
+    journal = tk_read_file(path);
     if (journal) {
         char *nl = strchr(journal, '\n'), buf[8192];
         nl = nl ? strchr(nl + 1, '\n') : NULL;
         if (nl)
             nl[1] = '\0';
         snprintf(buf, sizeof buf, "%s3\t0\t0.0", journal);
-        write_file("sw/sweep.journal", buf);
+        tk_write_file(dir, "sw/sweep.journal", buf);
     }
     TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 1", out, sizeof out) == 1 && strstr(out, "resuming, 1 of 4"),
              "the sweep resumes where the journal stops: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
-    again = read_file(path);
+    again = tk_read_file(path);
     TK_CHECK(first && again && strcmp(first, again) == 0, "the resumed sweep gives the same table");
     TK_CHECK(run_cmd("sweep sweep.ini --out sw", out, sizeof out) == 1 && strstr(out, "resuming, 4 of 4"), "a finished sweep is not run again: %s", out);
     free(first), free(again), free(journal);
     snprintf(path, sizeof path, "%s/sw/sweep.md", dir);
-    first = read_file(path);
+    first = tk_read_file(path);
     TK_CHECK(first && strstr(first, "| case |") && strstr(first, "|---|"), "the Markdown table is written");
     free(first);
 }
@@ -157,17 +127,17 @@ static void test_bad_studies(void)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char out[8192], *table, path[512];
         int rc;
-        write_file("bad.ini", bad[i].text);
+        tk_write_file(dir, "bad.ini", bad[i].text);
         rc = run_cmd("optimise speed bad.ini --out bad", out, sizeof out);
         snprintf(path, sizeof path, "%s/bad/speed_schedule.csv", dir);
-        table = rc == 1 ? read_file(path) : NULL;
+        table = rc == 1 ? tk_read_file(path) : NULL;
         TK_CHECK(rc == bad[i].rc && (strstr(out, bad[i].expect) || (table && strstr(table, bad[i].expect))),
                  "bad study %zu: exit %d, says '%s': %s", i, rc, bad[i].expect, out);
         free(table);
     }
     {
         char out[4096];
-        write_file("bad.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nvalues = 20, x\n");
+        tk_write_file(dir, "bad.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nvalues = 20, x\n");
         TK_CHECK(run_cmd("sweep bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "values"), "a bad value list is refused: %s", out);
     }
 }

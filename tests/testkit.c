@@ -85,3 +85,33 @@ int tk_run_case(cd_case *c, const cd_run_options *opt, cd_summary *s)
     TK_CHECK(st == CD_OK, "run: %s", err);
     return st == CD_OK;
 }
+
+void tk_write_file(const char *dir, const char *name, const char *text)
+{
+    char path[1024];
+    FILE *f;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    f = fopen(path, "w");
+    TK_CHECK(f != NULL, "write %s", path);
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+char *tk_read_file(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    char *buf;
+    long n;
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    rewind(f);
+    buf = n >= 0 ? calloc((size_t)n + 1, 1) : NULL;
+    if (buf && fread(buf, 1, (size_t)n, f) != (size_t)n)
+        buf[0] = '\0';
+    fclose(f);
+    return buf;
+}

@@ -14,6 +14,11 @@ int tk_finish(void);
 /* Runs a shell command, captures stdout+stderr into buf (truncated), returns exit status. */
 int tk_run(const char *cmd, char *buf, size_t buflen);
 
+/* DIR/NAME written with text (a failed check when it cannot be); a file's whole text, owned by
+ * the caller (NULL when it cannot be read). */
+void tk_write_file(const char *dir, const char *name, const char *text);
+char *tk_read_file(const char *path);
+
 /* A case loaded through the public API (a failed load is a failed check; NULL returned). */
 struct cd_case;
 struct cd_case *tk_load_case(const char *path, int n_overrides, const char *const *overrides);
