@@ -25,6 +25,7 @@ struct cd_case {
     cd_solver_settings solver;
     double *atol;
     double duration_s, sample_dt, startup_tol, ramp_steps, metrics_from;
+    double balance_tol; /* [checks] energy_balance_tol: the largest accepted imbalance, a fraction */
     double *signal_mean; /* per-signal means of the last run */
     double *y, *sig;     /* run workspaces: state and signals */
     cd_metrics metrics;
@@ -66,11 +67,13 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     c->startup_tol = 0.01;
     c->ramp_steps = 2.0;
     c->metrics_from = NAN; /* the start of cutting, or 0 */
+    c->balance_tol = 0.01;
     if (cd_params_get_double_req(p, "run", "duration_s", CD_PARAM_POSITIVE, &c->duration_s, err, errlen) != 0 ||
         cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "startup_speed_tolerance", CD_PARAM_POSITIVE, &c->startup_tol, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0 ||
-        cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0)
+        cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0 ||
+        cd_params_get_double(p, "checks", "energy_balance_tol", CD_PARAM_POSITIVE, &c->balance_tol, err, errlen) < 0)
         return -1;
     if (c->metrics_from >= c->duration_s) {
         cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
@@ -176,6 +179,14 @@ size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
     return cd_params_dump(c->params, buf, buflen);
 }
 
+unsigned long long cd_case_inputs_hash(const cd_case *c)
+{
+    unsigned long long h = (unsigned long long)cd_params_inputs_hash(c->params);
+    for (const char *v = CUTDRIVE_VERSION; *v; v++)
+        h = (h ^ (unsigned char)*v) * 1099511628211ULL;
+    return h;
+}
+
 void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
 {
     snprintf(buf, buflen, "%s max order %d, rtol %g, %s linear solver, %s Jacobian, sample interval %g s",
@@ -258,6 +269,29 @@ static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, d
             limit_step_for_cutting(c, s, stop, y);
     }
     return 0;
+}
+
+/* The drivetrain's energy balance over the run: the work put in at the motor shaft (and by the
+ * hydraulic motor of machine B) against the work taken out at the heads, the damping losses and
+ * the changes of kinetic and spring energy. The flows are integrated exactly or on the output
+ * grid, so a grid too coarse for the dynamics (an absurd load, a tiny gear ratio) shows here. */
+static void check_energy_balance(const cd_case *c, cd_summary *out)
+{
+    double hm = 0.0, in, taken, scale, off;
+    if (cd_summary_get(out, "energy_hm_J", &hm) != 0 || !isfinite(hm))
+        hm = 0.0;
+    in = out->energy_airgap_J + hm;
+    taken = out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
+    scale = fmax(fabs(in), fabs(out->energy_heads_J) + fabs(out->energy_damping_J) + fabs(out->delta_kinetic_J) +
+                               fabs(out->delta_spring_J));
+    if (!(scale > 0.0))
+        return;
+    off = (in - taken) / scale;
+    if (!isfinite(off) || fabs(off) > c->balance_tol)
+        snprintf(out->warning, sizeof out->warning,
+                 "energy balance off by %.3g %% (shaft work %.6g J, taken out %.6g J; [checks] energy_balance_tol = %g): "
+                 "a finer [run] sample_interval_s or a plausible case",
+                 100.0 * off, in, taken, c->balance_tol);
 }
 
 static void fill_solver_stats(const cd_solver *s, cd_summary *out)
@@ -358,6 +392,8 @@ done:
         }
     }
     cd_solver_destroy(s);
+    if (status == CD_OK)
+        check_energy_balance(c, out);
     out->wall_s = now_s() - t0;
     out->status = status;
     if (status != CD_OK)

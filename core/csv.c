@@ -1,6 +1,8 @@
 /* csv: numeric tables with a header row (see csv.h). No global mutable state, no printing. */
 #include "csv.h"
 
+#include "input_file.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -340,9 +342,8 @@ int cd_csv_parse(const char *name, const char *text, cd_csv *out, char *err, siz
 
 int cd_csv_read(const char *path, cd_csv *out, char *err, size_t errlen)
 {
-    FILE *f;
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
+    char *buf = NULL, why[256];
+    size_t n = 0;
     int rc;
     if (!out)
         return -1;
@@ -351,45 +352,10 @@ int cd_csv_read(const char *path, cd_csv *out, char *err, size_t errlen)
         set_err(err, errlen, "cd_csv_read: no path");
         return -1;
     }
-    f = fopen(path, "rb");
-    if (!f) {
-        set_err(err, errlen, "%s: cannot open CSV file: %s", path, strerror(errno));
+    if (cd_read_input(path, CD_CSV_MAX_FILE, &buf, &n, why, sizeof why) != 0) {
+        set_err(err, errlen, "%s: cannot read CSV file: %s", path, why);
         return -1;
     }
-    for (;;) {
-        size_t got;
-        if (cap - n < 4096) {
-            char *nb;
-            cap = cap ? cap * 2 : 8192;
-            nb = realloc(buf, cap);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                set_err(err, errlen, "%s: out of memory", path);
-                return -1;
-            }
-            buf = nb;
-        }
-        got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-        if (n > CD_CSV_MAX_FILE) { /* /dev/zero and friends: never a table */
-            free(buf);
-            fclose(f);
-            set_err(err, errlen, "%s: larger than %u MiB: not a CSV table", path, CD_CSV_MAX_FILE >> 20);
-            return -1;
-        }
-    }
-    if (ferror(f)) {
-        int e = errno ? errno : EIO;
-        free(buf);
-        fclose(f);
-        set_err(err, errlen, "%s: cannot read CSV file: %s", path, strerror(e));
-        return -1;
-    }
-    fclose(f);
-    buf[n] = '\0';
     rc = parse_buffer(path, buf, n, out, err, errlen);
     free(buf);
     return rc;

@@ -103,6 +103,10 @@ typedef struct cd_summary {
     double wall_s, solver_wall_s;
     int status; /* cd_status of the run */
     char message[512]; /* why it failed, when it did */
+    /* a run that finished but whose figures fail a check (the energy balance of the drivetrain
+     * off by more than [checks] energy_balance_tol): which check and by how much; "" when none.
+     * Tables show such a run as "warning", never "ok". */
+    char warning[256];
 } cd_summary;
 
 /* Runs the case from rest to [run] duration_s. On failure the summary still holds what was
@@ -120,6 +124,10 @@ int cd_summary_get(const cd_summary *s, const char *key, double *value);
 int cd_case_has_summary_key(const cd_case *c, const char *key);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
+/* A 64-bit hash of everything the case was built from: the program version, the resolved
+ * parameter set and the bytes of every file it read (case, includes, lacing and load tables).
+ * A result journalled under one hash is stale under another. */
+unsigned long long cd_case_inputs_hash(const cd_case *c);
 /* Inverter, filter and control in one line ("svpwm 2500 Hz on 710 V DC, first_order filter, ..."). */
 void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen);
 /* Solver settings in one line ("bdf order 5, rtol 1e-05, dense, analytic Jacobian"). */

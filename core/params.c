@@ -4,6 +4,8 @@
 
 #include "params.h"
 
+#include "input_file.h"
+
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -44,6 +46,13 @@ typedef struct {
     int def_line;
 } pentry;
 
+/* an open-addressing index (FNV-1a, linear probing) of sections by name and of entries by
+ * (section, key): look-ups stay O(1) however many keys a file holds */
+typedef struct {
+    size_t *slot; /* index + 1; 0 is empty */
+    size_t cap;   /* a power of two, or 0 */
+} pindex;
+
 struct cd_params {
     pfile *files;
     size_t n_files, cap_files;
@@ -51,6 +60,10 @@ struct cd_params {
     size_t n_sections, cap_sections;
     pentry *entries;
     size_t n_entries, cap_entries;
+    pindex section_index, entry_index;
+    char **tables; /* files named by a key and read by a model (cd_params_get_path), resolved */
+    size_t n_tables, cap_tables;
+    size_t loaded_bytes; /* of every parameter file loaded so far */
     unsigned next_load_id;
 };
 
@@ -345,33 +358,101 @@ void cd_params_destroy(cd_params *p)
         free(p->entries[i].value);
         free(p->entries[i].where);
     }
+    for (i = 0; i < p->n_tables; i++)
+        free(p->tables[i]);
+    free(p->tables);
     free(p->files);
     free(p->sections);
     free(p->entries);
+    free(p->section_index.slot);
+    free(p->entry_index.slot);
     free(p);
+}
+
+static uint64_t fnv_bytes(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *b = data;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ b[i]) * 1099511628211ULL;
+    return h;
+}
+
+#define FNV_OFFSET 14695981039346656037ULL
+
+static uint64_t section_hash(const char *name) { return fnv_bytes(FNV_OFFSET, name, strlen(name)); }
+
+static uint64_t entry_hash(size_t section, const char *key)
+{
+    return fnv_bytes(fnv_bytes(FNV_OFFSET, &section, sizeof section), key, strlen(key));
+}
+
+static uint64_t hash_of_slot(const cd_params *p, const pindex *ix, size_t item)
+{
+    if (ix == &p->section_index)
+        return section_hash(p->sections[item].name);
+    return entry_hash(p->entries[item].section, p->entries[item].key);
+}
+
+/* Puts item (an index into sections or entries) into ix, growing it to stay under half full.
+ * 0, or -1 when out of memory. */
+static int index_add(cd_params *p, pindex *ix, size_t item, size_t n_items)
+{
+    if (2 * (n_items + 1) > ix->cap) {
+        size_t cap = ix->cap ? 2 * ix->cap : 64;
+        size_t *slot = calloc(cap, sizeof *slot);
+        if (!slot)
+            return -1;
+        for (size_t i = 0; i < ix->cap; i++)
+            if (ix->slot[i]) {
+                size_t h = (size_t)hash_of_slot(p, ix, ix->slot[i] - 1) & (cap - 1);
+                while (slot[h])
+                    h = (h + 1) & (cap - 1);
+                slot[h] = ix->slot[i];
+            }
+        free(ix->slot);
+        ix->slot = slot;
+        ix->cap = cap;
+    }
+    {
+        size_t h = (size_t)hash_of_slot(p, ix, item) & (ix->cap - 1);
+        while (ix->slot[h])
+            h = (h + 1) & (ix->cap - 1);
+        ix->slot[h] = item + 1;
+    }
+    return 0;
 }
 
 static size_t find_section(const cd_params *p, const char *name)
 {
-    size_t i;
-    for (i = 0; i < p->n_sections; i++)
-        if (strcmp(p->sections[i].name, name) == 0)
-            return i;
+    const pindex *ix = &p->section_index;
+    if (!ix->cap)
+        return NO_INDEX;
+    for (size_t h = (size_t)section_hash(name) & (ix->cap - 1); ix->slot[h]; h = (h + 1) & (ix->cap - 1))
+        if (strcmp(p->sections[ix->slot[h] - 1].name, name) == 0)
+            return ix->slot[h] - 1;
     return NO_INDEX;
+}
+
+static pentry *find_entry_in(const cd_params *p, size_t s, const char *key)
+{
+    const pindex *ix = &p->entry_index;
+    if (!ix->cap)
+        return NULL;
+    for (size_t h = (size_t)entry_hash(s, key) & (ix->cap - 1); ix->slot[h]; h = (h + 1) & (ix->cap - 1)) {
+        pentry *e = &p->entries[ix->slot[h] - 1];
+        if (e->section == s && strcmp(e->key, key) == 0)
+            return e;
+    }
+    return NULL;
 }
 
 static pentry *find_entry(const cd_params *p, const char *section, const char *key)
 {
-    size_t s, i;
+    size_t s;
     if (!section || !key)
         return NULL;
     s = find_section(p, section);
-    if (s == NO_INDEX)
-        return NULL;
-    for (i = 0; i < p->n_entries; i++)
-        if (p->entries[i].section == s && strcmp(p->entries[i].key, key) == 0)
-            return &p->entries[i];
-    return NULL;
+    return s == NO_INDEX ? NULL : find_entry_in(p, s, key);
 }
 
 static char *make_where(const cd_params *p, size_t file, int line)
@@ -405,6 +486,8 @@ static size_t get_or_add_section(cd_params *p, const char *name, size_t file, in
     psection *sec, *ns;
     if (s != NO_INDEX)
         return s;
+    if (p->n_sections >= CD_PARAMS_MAX_SECTIONS)
+        return NO_INDEX;
     ns = grow(p->sections, &p->cap_sections, p->n_sections + 1, sizeof *p->sections);
     if (!ns)
         return NO_INDEX;
@@ -412,12 +495,22 @@ static size_t get_or_add_section(cd_params *p, const char *name, size_t file, in
     sec = &p->sections[p->n_sections];
     sec->name = dup_s(name);
     sec->where = make_where(p, file, line);
-    if (!sec->name || !sec->where) {
+    if (!sec->name || !sec->where || index_add(p, &p->section_index, p->n_sections, p->n_sections) != 0) {
         free(sec->name);
         free(sec->where);
         return NO_INDEX;
     }
     return p->n_sections++;
+}
+
+/* Why get_or_add_section failed: the section limit, or memory. */
+static void section_error(const cd_params *p, char *err, size_t errlen, const char *fname, int line, const char *name)
+{
+    if (p->n_sections >= CD_PARAMS_MAX_SECTIONS)
+        set_err(err, errlen, "%s:%d: section [%.60s]: more than %d sections in the parameter set (limit)", fname, line, name,
+                CD_PARAMS_MAX_SECTIONS);
+    else
+        set_err(err, errlen, "out of memory");
 }
 
 /* Defines section.key = value from file:line (file NO_INDEX: --set). */
@@ -426,15 +519,8 @@ static int set_entry(cd_params *p, size_t section, const char *key, const char *
 {
     int is_override = file == NO_INDEX;
     const char *secname = p->sections[section].name;
-    pentry *e = NULL;
-    size_t i;
+    pentry *e = find_entry_in(p, section, key);
     char *nv, *nw;
-
-    for (i = 0; i < p->n_entries; i++)
-        if (p->entries[i].section == section && strcmp(p->entries[i].key, key) == 0) {
-            e = &p->entries[i];
-            break;
-        }
 
     if (e && !is_override && e->def_file != NO_INDEX && e->load_id == load_id) {
         set_err(err, errlen, "%s:%d: section [%s] key '%s': duplicate key (already defined at %s:%d)",
@@ -454,6 +540,13 @@ static int set_entry(cd_params *p, size_t section, const char *key, const char *
         free(nv);
         free(nw);
         set_err(err, errlen, "out of memory");
+        return -1;
+    }
+    if (!e && p->n_entries >= CD_PARAMS_MAX_KEYS) {
+        set_err(err, errlen, "%s: section [%s] key '%s': more than %d keys in the parameter set (limit)", nw, secname, key,
+                CD_PARAMS_MAX_KEYS);
+        free(nv);
+        free(nw);
         return -1;
     }
     if (!e) {
@@ -476,6 +569,15 @@ static int set_entry(cd_params *p, size_t section, const char *key, const char *
         }
         e->section = section;
         e->def_file = NO_INDEX;
+        e->value = NULL;
+        e->where = NULL;
+        if (index_add(p, &p->entry_index, p->n_entries, p->n_entries) != 0) {
+            free(e->key);
+            free(nv);
+            free(nw);
+            set_err(err, errlen, "out of memory");
+            return -1;
+        }
         p->n_entries++;
     } else {
         free(e->value);
@@ -651,7 +753,7 @@ static int load_text(cd_params *p, load_ctx *ctx, size_t file, const char *text,
             }
             section = get_or_add_section(p, name, file, lineno);
             if (section == NO_INDEX) {
-                set_err(err, errlen, "out of memory");
+                section_error(p, err, errlen, fname, lineno, name);
                 return -1;
             }
             continue;
@@ -718,75 +820,34 @@ static int load_text(cd_params *p, load_ctx *ctx, size_t file, const char *text,
     return 0;
 }
 
-/* Parameter files larger than this are refused (EFBIG), so a device file cannot exhaust memory. */
-#define CD_PARAMS_MAX_FILE (16u << 20)
-
-/* Reads a whole file. 0 ok; -1 with errno set. */
-static int read_all(const char *path, char **buf, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    char *b = NULL;
-    size_t n = 0, cap = 0;
-    int saved;
-    if (!f)
-        return -1;
-    for (;;) {
-        size_t got;
-        if (cap - n < 4096) {
-            char *nb;
-            cap = cap ? cap * 2 : 8192;
-            nb = realloc(b, cap);
-            if (!nb) {
-                free(b);
-                fclose(f);
-                errno = ENOMEM;
-                return -1;
-            }
-            b = nb;
-        }
-        got = fread(b + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-        if (n > CD_PARAMS_MAX_FILE) { /* /dev/zero and friends: never a parameter file */
-            free(b);
-            fclose(f);
-            errno = EFBIG;
-            return -1;
-        }
-    }
-    if (ferror(f)) {
-        saved = errno ? errno : EIO;
-        free(b);
-        fclose(f);
-        errno = saved;
-        return -1;
-    }
-    fclose(f);
-    b[n] = '\0';
-    *buf = b;
-    *len = n;
-    return 0;
-}
-
 static int load_path(cd_params *p, load_ctx *ctx, const char *path, int top_level,
                      const char *from_where, char *err, size_t errlen)
 {
-    char *buf = NULL;
+    char *buf = NULL, why[CD_ERR_LEN / 2];
     size_t len = 0, file;
     struct stat st;
     int has_id, i, rc;
 
-    if (read_all(path, &buf, &len)) {
-        int e = errno;
-        if (from_where)
-            set_err(err, errlen, "%s: key 'include': cannot read '%s': %s", from_where, path,
-                    strerror(e));
-        else
-            set_err(err, errlen, "%s: cannot read parameter file: %s", path, strerror(e));
+    if (p->n_files >= CD_PARAMS_MAX_FILES) {
+        set_err(err, errlen, "%s: key 'include': more than %d files loaded into one parameter set (limit; an include loop "
+                             "or bomb?)", from_where ? from_where : path, CD_PARAMS_MAX_FILES);
         return -1;
     }
-    has_id = stat(path, &st) == 0;
+    if (cd_read_input(path, CD_PARAMS_MAX_FILE, &buf, &len, why, sizeof why)) {
+        if (from_where)
+            set_err(err, errlen, "%s: key 'include': cannot read '%s': %s", from_where, path, why);
+        else
+            set_err(err, errlen, "%s: cannot read parameter file: %s", path, why);
+        return -1;
+    }
+    if (len > CD_PARAMS_MAX_TOTAL - p->loaded_bytes) {
+        set_err(err, errlen, "%s: key 'include': '%s' takes the parameter set over %d MiB in all (limit)",
+                from_where ? from_where : path, path, CD_PARAMS_MAX_TOTAL >> 20);
+        free(buf);
+        return -1;
+    }
+    p->loaded_bytes += len;
+    has_id = strcmp(path, "-") != 0 && stat(path, &st) == 0;
     for (i = 0; i < ctx->depth; i++) {
         const load_frame *fr = &ctx->stack[i];
         int same = (has_id && fr->has_id) ? (fr->dev == st.st_dev && fr->ino == st.st_ino)
@@ -921,7 +982,7 @@ int cd_params_set_override(cd_params *p, const char *assignment, char *err, size
     }
     section = get_or_add_section(p, s, NO_INDEX, 0);
     if (section == NO_INDEX) {
-        set_err(err, errlen, "out of memory");
+        section_error(p, err, errlen, "--set", 0, s);
         goto done;
     }
     rc = set_entry(p, section, k, v, NO_INDEX, 0, 0, err, errlen);
@@ -1074,6 +1135,25 @@ int cd_params_get_choice(cd_params *p, const char *section, const char *key,
     return -1;
 }
 
+/* Remembers a file a model reads through a key, for cd_params_inputs_hash. */
+static int note_table(cd_params *p, const char *path, char *err, size_t errlen)
+{
+    char **nt;
+    for (size_t i = 0; i < p->n_tables; i++)
+        if (strcmp(p->tables[i], path) == 0)
+            return 0;
+    nt = grow(p->tables, &p->cap_tables, p->n_tables + 1, sizeof *p->tables);
+    if (!nt || !(nt[p->n_tables] = dup_s(path))) {
+        if (nt)
+            p->tables = nt;
+        set_err(err, errlen, "out of memory");
+        return -1;
+    }
+    p->tables = nt;
+    p->n_tables++;
+    return 0;
+}
+
 int cd_params_get_path(cd_params *p, const char *section, const char *key, char *out,
                        size_t outlen, char *err, size_t errlen)
 {
@@ -1094,7 +1174,7 @@ int cd_params_get_path(cd_params *p, const char *section, const char *key, char 
             out[0] = '\0';
         return -1;
     }
-    return 0;
+    return note_table(p, out, err, errlen);
 }
 
 int cd_params_has_section(const cd_params *p, const char *section)
@@ -1198,22 +1278,68 @@ static void dump_put(char *buf, size_t buflen, size_t *total, const char *fmt, .
 
 size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen)
 {
-    size_t total = 0, s, i;
+    size_t total = 0, s, i, *first, *order;
     if (buf && buflen)
         buf[0] = '\0';
     if (!buf)
         buflen = 0;
     if (!p)
         return 0;
+    /* the entries of each section in load order, by a counting sort (linear in the keys) */
+    first = calloc(p->n_sections + 1, sizeof *first);
+    order = malloc((p->n_entries ? p->n_entries : 1) * sizeof *order);
+    if (!first || !order) {
+        free(first);
+        free(order);
+        return 0;
+    }
+    for (i = 0; i < p->n_entries; i++)
+        first[p->entries[i].section + 1]++;
+    for (s = 0; s < p->n_sections; s++)
+        first[s + 1] += first[s];
+    for (i = 0; i < p->n_entries; i++)
+        order[first[p->entries[i].section]++] = i;
+    for (s = p->n_sections; s > 0; s--) /* back to each section's start */
+        first[s] = first[s - 1];
+    first[0] = 0;
     for (s = 0; s < p->n_sections; s++) {
         dump_put(buf, buflen, &total, "%s[%s]\n", s ? "\n" : "", p->sections[s].name);
-        for (i = 0; i < p->n_entries; i++) {
-            const pentry *e = &p->entries[i];
-            if (e->section == s)
-                dump_put(buf, buflen, &total, "%s = %s ; from %s\n", e->key, e->value, e->where);
+        for (i = first[s]; i < first[s + 1]; i++) {
+            const pentry *e = &p->entries[order[i]];
+            dump_put(buf, buflen, &total, "%s = %s ; from %s\n", e->key, e->value, e->where);
         }
     }
+    free(first);
+    free(order);
     if (buflen && total >= buflen)
         buf[buflen - 1] = '\0';
     return total;
+}
+
+uint64_t cd_params_inputs_hash(const cd_params *p)
+{
+    uint64_t h = FNV_OFFSET;
+    size_t n = cd_params_dump(p, NULL, 0);
+    char *dump = malloc(n + 1);
+    if (dump) {
+        cd_params_dump(p, dump, n + 1);
+        h = fnv_bytes(h, dump, n);
+        free(dump);
+    } else {
+        h = fnv_bytes(h, "?", 1); /* out of memory: a hash that matches nothing journalled */
+    }
+    for (size_t k = 0; k < p->n_files + p->n_tables; k++) {
+        const char *path = k < p->n_files ? p->files[k].path : p->tables[k - p->n_files];
+        char *buf = NULL, why[256];
+        size_t len = 0;
+        h = fnv_bytes(h, path, strlen(path) + 1);
+        if (strcmp(path, "-") != 0 && cd_read_input(path, 256u << 20, &buf, &len, why, sizeof why) == 0) {
+            h = fnv_bytes(h, buf, len);
+            free(buf);
+        } else {
+            h = fnv_bytes(h, why, strlen(why)); /* unreadable now: its reason stands in for it */
+        }
+        h = fnv_bytes(h, "", 1);
+    }
+    return h;
 }

@@ -12,6 +12,7 @@
  *   include = other.ini, more.ini     only before the first section: those files are loaded
  *                                     first (paths relative to the including file), then this
  *                                     file's entries override theirs
+ * Parameter files are regular files ('-' is standard input): a FIFO or a device is refused.
  * Within one file a key may appear once per section (a duplicate is an error naming both lines);
  * a later file overrides an earlier file's entry. Lines longer than CD_PARAMS_MAX_LINE are errors.
  * Numbers are parsed with strtod in the C locale with an end-pointer check: "5 kW", "1,5",
@@ -24,9 +25,18 @@
 #define CUTDRIVE_PARAMS_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #define CD_PARAMS_MAX_LINE 4096
 #define CD_ERR_LEN 512
+/* Limits of one parameter set, each an input error naming the file and line that crosses it:
+ * a parameter file's size, the files loaded (top level and includes, counted each time one is
+ * included), their bytes in all, and the keys and sections. Include depth: 32. */
+#define CD_PARAMS_MAX_FILE (16u << 20)
+#define CD_PARAMS_MAX_FILES 256
+#define CD_PARAMS_MAX_TOTAL (64 << 20)
+#define CD_PARAMS_MAX_KEYS 1000000
+#define CD_PARAMS_MAX_SECTIONS 100000
 
 typedef struct cd_params cd_params;
 
@@ -87,5 +97,9 @@ void cd_params_mark_section_used(cd_params *p, const char *section);
 /* Writes every entry as resolved INI ("[section]\nkey = value ; from FILE:LINE"), for provenance
  * blocks in reports. Returns bytes that would be written (snprintf semantics). */
 size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen);
+/* FNV-1a over the resolved parameter set and the bytes of every file it was read from (the
+ * parameter files and includes) or names for a model (tables read through cd_params_get_path,
+ * so far): two sets with the same hash ran on the same inputs. Reads the files again. */
+uint64_t cd_params_inputs_hash(const cd_params *p);
 
 #endif

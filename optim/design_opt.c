@@ -50,8 +50,20 @@ void cd_opt_evaluate(const cd_opt_problem *pb, const double *x, cd_job_result *r
     job.case_path = pb->case_path;
     for (int i = 0; i < pb->n_fixed; i++)
         snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", pb->fixed[i]);
-    for (int i = 0; i < pb->n_params; i++)
-        snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s=%.17g", pb->params[i].key, x[i]);
+    for (int i = 0; i < pb->n_params; i++) {
+        int w = snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s=%.17g", pb->params[i].key, x[i]);
+        if (w < 0 || (size_t)w >= sizeof job.overrides[0]) { /* never run another value than the table shows */
+            memset(r, 0, sizeof *r);
+            r->done = 1;
+            r->status = CD_ERR_INPUT;
+            r->n_values = n_keys;
+            for (int k = 0; k < n_keys; k++)
+                r->values[k] = NAN;
+            snprintf(r->message, sizeof r->message, "override '%.60s...' longer than %zu characters", pb->params[i].key,
+                     sizeof job.overrides[0] - 1);
+            return;
+        }
+    }
     cd_run_job(&job, keys, n_keys, r);
 }
 
@@ -94,7 +106,7 @@ static const cd_job_result *evaluate_at(solve_ctx *cx, const double *u)
     cx->evals++;
     {
         const cd_job_result *r = &cx->last;
-        int ok = r->status == CD_OK && isfinite(r->values[0]), feasible = ok;
+        int ok = cd_job_row_status(r) == CD_ROW_OK && isfinite(r->values[0]), feasible = ok;
         for (int i = 0; ok && i < pb->n_con; i++)
             /* a limit met to 0.1 % of itself counts: COBYLA ends on the boundary, a hair outside */
             feasible = feasible && isfinite(r->values[1 + i]) && con_value(&pb->con[i], r->values[1 + i]) <= 1e-3;
@@ -120,7 +132,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
     const cd_opt_problem *pb = cx->pb;
     double f, s = cx->scale > 0.0 ? cx->scale : 1.0;
     (void)n, (void)grad;
-    if (r->status != CD_OK || !isfinite(r->values[0]))
+    if (cd_job_row_status(r) != CD_ROW_OK || !isfinite(r->values[0]))
         return 1e3; /* a failed run: far worse than any real point (the objective is normalised) */
     f = (pb->maximise ? -r->values[0] : r->values[0]) / s;
     if (cx->penalty)
@@ -142,7 +154,7 @@ static double constraint(unsigned n, const double *u, double *grad, void *data)
     con_data *cd = data;
     const cd_job_result *r = evaluate_at(cd->cx, u);
     (void)n, (void)grad;
-    if (r->status != CD_OK || !isfinite(r->values[1 + cd->index]))
+    if (cd_job_row_status(r) != CD_ROW_OK || !isfinite(r->values[1 + cd->index]))
         return 1.0; /* infeasible */
     return con_value(&cd->cx->pb->con[cd->index], r->values[1 + cd->index]);
 }
@@ -226,14 +238,24 @@ static int solve_from(const cd_opt_problem *pb, const double *u0, cd_opt_result 
         return -1;
     }
     if (!cx.have_best) {
-        snprintf(out->message, sizeof out->message,
-                 "no feasible point in %d evaluations: every run failed or broke a limit (see the constraint values)", cx.evals);
+        cd_row_status last = cd_job_row_status(&cx.last);
+        out->row = last == CD_ROW_OK ? CD_ROW_INFEASIBLE : last;
+        if (last == CD_ROW_FAILED)
+            snprintf(out->message, sizeof out->message, "no feasible point in %d evaluations; the last run failed: %s, %.300s", cx.evals,
+                     cd_status_str((cd_status)cx.last.status), cx.last.message);
+        else if (last == CD_ROW_WARNING)
+            snprintf(out->message, sizeof out->message, "no feasible point in %d evaluations; the last run's check fired: %.300s",
+                     cx.evals, cx.last.warning);
+        else
+            snprintf(out->message, sizeof out->message,
+                     "no feasible point in %d evaluations: every run failed or broke a limit (see the constraint values)", cx.evals);
         for (int i = 0; i < pb->n_con; i++)
             out->con_value[i] = cx.last.values[1 + i];
         out->objective = cx.last.values[0];
         return 0;
     }
     out->feasible = 1;
+    out->row = CD_ROW_OK;
     memcpy(out->x, cx.best_x, sizeof out->x);
     out->objective = cx.best.values[0];
     for (int i = 0; i < pb->n_con; i++) {

@@ -6,7 +6,8 @@
  * (log10 where a parameter is log-scaled), constraints normalised by their limits. Every
  * evaluation is a fresh, deterministic run of the case (the case's seed fixes the rock: common
  * random numbers across evaluations), so a problem's answer does not depend on threads. A
- * failed run counts as infeasible; a limit met to within 0.1 % of itself counts as met (COBYLA
+ * run that is not ok (any failed status, or a run whose checks fired: cd_job_row_status) counts
+ * as infeasible; a limit met to within 0.1 % of itself counts as met (COBYLA
  * ends on a constraint's boundary, a hair outside). Multistart: `starts` deterministic starting points (a
  * Halton sequence in the box; the box's centre first), the best feasible end point wins.
  */
@@ -55,6 +56,9 @@ typedef struct cd_opt_problem {
 
 typedef struct cd_opt_result {
     int feasible;       /* a feasible point was found */
+    /* the row's status: OK when feasible; else INFEASIBLE (the runs went fine but broke a limit)
+     * or, after the last evaluation, FAILED or WARNING (its reason in message) */
+    cd_row_status row;
     double x[CD_OPT_MAX_PARAMS];
     double objective;
     double con_value[CD_OPT_MAX_CON];

@@ -43,11 +43,51 @@ void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_r
     r->status = cd_case_run(c, NULL, &s, err, sizeof err);
     if (r->status != CD_OK)
         snprintf(r->message, sizeof r->message, "%s", err);
+    snprintf(r->warning, sizeof r->warning, "%s", s.warning);
     for (int k = 0; k < r->n_values; k++)
         if (cd_summary_get(&s, keys[k], &r->values[k]) != 0)
             r->values[k] = NAN;
     cd_case_destroy(c);
     r->wall_s = now_s() - t0;
+}
+
+const char *cd_row_status_str(cd_row_status s)
+{
+    switch (s) {
+    case CD_ROW_OK: return "ok";
+    case CD_ROW_WARNING: return "warning";
+    case CD_ROW_INFEASIBLE: return "infeasible";
+    case CD_ROW_FAILED: return "failed";
+    }
+    return "failed";
+}
+
+cd_row_status cd_job_row_status(const cd_job_result *r)
+{
+    if (!r->done || r->status != CD_OK)
+        return CD_ROW_FAILED;
+    return r->warning[0] ? CD_ROW_WARNING : CD_ROW_OK;
+}
+
+void cd_row_status_cell(cd_row_status s, const char *detail, char *buf, size_t len)
+{
+    if (s == CD_ROW_OK || !detail || !detail[0])
+        snprintf(buf, len, "%s", cd_row_status_str(s));
+    else
+        snprintf(buf, len, "%s: %s", cd_row_status_str(s), detail);
+}
+
+void cd_job_status_cell(const cd_job_result *r, char *buf, size_t len)
+{
+    cd_row_status s = cd_job_row_status(r);
+    char detail[700];
+    if (!r->done)
+        snprintf(detail, sizeof detail, "not run");
+    else if (s == CD_ROW_FAILED)
+        snprintf(detail, sizeof detail, "%s%s%s", cd_status_str((cd_status)r->status), r->message[0] ? ", " : "", r->message);
+    else
+        snprintf(detail, sizeof detail, "%s", r->warning);
+    cd_row_status_cell(s, detail, buf, len);
 }
 
 int cd_runner_rank(void)

@@ -25,10 +25,25 @@ typedef struct cd_job_result {
     int done;        /* 1 once evaluated (or read back from a journal) */
     int status;      /* cd_status */
     char message[512];
+    char warning[256]; /* the run's check that fired (cd_summary.warning), "" when none */
     int n_values;
     double values[CD_JOB_MAX_VALUES]; /* the figures of `keys`, NaN where absent */
     double wall_s;
 } cd_job_result;
+
+/* The status of a table row. Any run status but CD_OK is FAILED, whatever it is (the solver,
+ * a budget, a drive tripped by its inverter, a status added later): never "ok". A run that
+ * finished but whose checks fired (energy balance, stall) is WARNING. INFEASIBLE is an
+ * optimiser's verdict on rows that ran ok but break a limit. */
+typedef enum cd_row_status { CD_ROW_OK, CD_ROW_WARNING, CD_ROW_INFEASIBLE, CD_ROW_FAILED } cd_row_status;
+
+const char *cd_row_status_str(cd_row_status s); /* "ok", "warning", "infeasible", "failed" */
+cd_row_status cd_job_row_status(const cd_job_result *r);
+/* A row cell: "ok", "failed: REASON" (cd_status_str and the message), "warning: CHECK" or
+ * "infeasible: LIMITS" (detail given by the caller). */
+void cd_row_status_cell(cd_row_status s, const char *detail, char *buf, size_t len);
+/* The row of one job as a cell (not run, ok, failed with its reason, warning with its check). */
+void cd_job_status_cell(const cd_job_result *r, char *buf, size_t len);
 
 /* Called after each job, in completion order, one at a time (for streaming output). */
 typedef void (*cd_job_done_fn)(int index, const cd_job_result *r, void *ctx);

@@ -12,6 +12,7 @@
  *   coupling, hybrid: one problem; [compare] points = a b; c d; ... (parameter values, in
  *             [parameter] order) evaluated beside the optimum, e.g. Table 4's coupler groups.
  */
+#include <errno.h>
 #include <math.h>
 #include <omp.h>
 #include <stdio.h>
@@ -143,6 +144,76 @@ static void active_list(const cd_opt_problem *pb, const cd_opt_result *r, char *
         snprintf(buf, len, "none");
 }
 
+/* The output folder exists and takes a file: found before the first evaluation, not after. */
+static int writable(const char *dir, char *err, size_t errlen)
+{
+    char probe[4200];
+    FILE *f;
+    if (cd_make_dir(dir, err, errlen) != 0)
+        return -1;
+    snprintf(probe, sizeof probe, "%s/.cutdrive_write_test", dir);
+    f = fopen(probe, "w");
+    if (!f || fputs("x\n", f) < 0 || fclose(f) != 0) {
+        snprintf(err, errlen, "%s: cannot write into the output folder: %s", dir, strerror(errno ? errno : EIO));
+        remove(probe);
+        return -1;
+    }
+    remove(probe);
+    return 0;
+}
+
+/* The problem's row: ok, infeasible with the limits the last point broke, failed or warning with
+ * the reason (a run status that is not ok is never shown as ok). */
+static void result_cell(const cd_opt_problem *p, const cd_opt_result *o, char *buf, size_t len)
+{
+    char act[512] = "";
+    if (o->row == CD_ROW_INFEASIBLE) {
+        for (int i = 0; i < p->n_con; i++) {
+            double v = o->con_value[i];
+            size_t l = strlen(act);
+            if (isnan(v) || (p->con[i].upper ? v > p->con[i].limit : v < p->con[i].limit))
+                snprintf(act + l, sizeof act - l, "%s%s = %.4g %s %g", l ? "; " : "", p->con[i].key, v, p->con[i].upper ? ">" : "<",
+                         p->con[i].limit);
+        }
+        if (!act[0])
+            snprintf(act, sizeof act, "%s", o->message);
+    } else if (o->row != CD_ROW_OK)
+        snprintf(act, sizeof act, "%s", o->message);
+    cd_row_status_cell(o->row, act, buf, len);
+}
+
+/* Every rock strength with the study's settings: a case the base case accepts (bad input, exit
+ * 2, before anything runs). */
+static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char *rock_key, const double *rocks, int n_rocks,
+                       char *err, size_t errlen)
+{
+    if (strlen(rock_key) >= CD_STUDY_MAX_KEY || !strchr(rock_key, '.')) {
+        cd_params_error(s->p, "speed", "rock_key", err, errlen, "needs a key --set takes (section.key), shorter than %d characters",
+                        CD_STUDY_MAX_KEY);
+        return -1;
+    }
+    for (int i = 0; i < base->n_params; i++)
+        if (strcmp(base->params[i].key, rock_key) == 0) {
+            cd_params_error(s->p, "speed", "rock_key", err, errlen, "'%s' is also a [parameter]: a key may be varied once", rock_key);
+            return -1;
+        }
+    for (int r = 0; r < n_rocks; r++) {
+        cd_job job;
+        char why[512];
+        memset(&job, 0, sizeof job);
+        job.case_path = base->case_path;
+        for (int i = 0; i < base->n_fixed; i++)
+            snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", base->fixed[i]);
+        for (int i = 0; i < base->n_params; i++)
+            cd_job_add(&job, base->params[i].key, base->params[i].min);
+        if (cd_job_add(&job, rock_key, rocks[r]) != 0 || cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
+            cd_params_error(s->p, "speed", "rocks", err, errlen, "the base case refuses %s = %g: %s", rock_key, rocks[r], why);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 /* ---- O1: the head-speed schedule ---- */
 
 static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const cd_study_args *a, char *err, size_t errlen)
@@ -179,8 +250,14 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
                         "the variant adds the slewing speed to the %d parameters: at most %d in all", base->n_params, CD_OPT_MAX_PARAMS);
         return -1;
     }
-    if (cd_params_check_unused(s->p, err, errlen) != 0)
+    if (cd_params_check_unused(s->p, err, errlen) != 0 || check_rocks(s, base, rock_key, rocks, n_rocks, err, errlen) != 0)
         return -1;
+    if (variant && (strlen(v_key) >= CD_STUDY_MAX_KEY || !strchr(v_key, '.'))) {
+        cd_params_error(s->p, "output variant", "key", err, errlen, "needs a key --set takes, shorter than %d characters", CD_STUDY_MAX_KEY);
+        return -1;
+    }
+    if (writable(a->out, err, errlen) != 0)
+        return -2;
     n_prob = n_rocks * (variant ? 2 : 1);
     pb = calloc((size_t)n_prob, sizeof *pb);
     res = calloc((size_t)n_prob, sizeof *res);
@@ -231,7 +308,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
     {
         static const char *const cols[] = {"rock", "f_ref_Hz", "head_speed_rad_s", "specific_energy_kWh_m3",
                                            "mean_torque_Nm", "peak_torque_Nm", "torque_amplitude_Nm", "mean_rms_current_A",
-                                           "efficiency", "output_m3_h", "active_limits", "nlopt_result", "evaluations",
+                                           "efficiency", "output_m3_h", "status", "nlopt_result", "evaluations",
                                            "variant_f_ref_Hz", "variant_slew_m_s", "variant_output_m3_h", "variant_specific_energy",
                                            "message"};
         static const char *const keys[] = {"mean_head_speed_rad_s", "specific_energy_kWh_m3", "mean_motor_torque_Nm",
@@ -270,23 +347,16 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
                 if (strcmp(p->objective, keys[k]) == 0)
                     fig[k] = o->objective;
             }
-            active_list(p, o, act, sizeof act);
+            if (o->feasible) {
+                char lim[400];
+                active_list(p, o, lim, sizeof lim);
+                snprintf(act, sizeof act, "ok, active limits: %s", lim);
+            } else
+                result_cell(p, o, act, sizeof act);
             cd_table_set_number(&t, row, 0, rocks[r]);
             cd_table_set_number(&t, row, 1, o->feasible ? o->x[0] : NAN);
             for (int k = 0; k < 8; k++)
                 cd_table_set_number(&t, row, 2 + k, o->feasible ? fig[k] : NAN);
-            if (!o->feasible) { /* which limits the last point broke */
-                act[0] = '\0';
-                for (int i = 0; i < p->n_con; i++) {
-                    double v = o->con_value[i];
-                    size_t l = strlen(act);
-                    if (isnan(v) || (p->con[i].upper ? v > p->con[i].limit : v < p->con[i].limit))
-                        snprintf(act + l, sizeof act - l, "%s%s = %.4g %s %g", l ? "; " : "infeasible: ", p->con[i].key, v,
-                                 p->con[i].upper ? ">" : "<", p->con[i].limit);
-                }
-                if (!act[0])
-                    snprintf(act, sizeof act, "infeasible: the runs failed");
-            }
             cd_table_set(&t, row, 10, "%s", act);
             cd_table_set(&t, row, 11, "%d", o->nlopt_code);
             cd_table_set(&t, row, 12, "%d", o->evals);
@@ -302,19 +372,61 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
                 cd_table_set_number(&t, row, 16, w->feasible ? e : NAN);
             }
             cd_table_set(&t, row, n_cols - 1, "%s", o->message);
-            fails += !o->feasible;
-            printf("  %s = %-6g f_ref* = %-8.4g Hz  %s = %-8.5g  %s%s  (%d evaluations)\n", rock_key, rocks[r],
-                   o->feasible ? o->x[0] : NAN, p->objective, o->objective, o->feasible ? "active: " : "", act, o->evals);
+            fails += !o->feasible || (variant && !res[r * stride + 1].feasible);
+            if (o->feasible)
+                printf("  %s = %-6g f_ref* = %-8.4g Hz  %s = %-8.5g  %s  (%d evaluations)\n", rock_key, rocks[r], o->x[0], p->objective,
+                       o->objective, act, o->evals);
+            else
+                printf("  %s = %-6g no optimum: %s  (%d evaluations)\n", rock_key, rocks[r], act, o->evals);
         }
     }
     if (cd_table_write(&t, a->out, "speed_schedule", s->path, err, errlen) != 0)
-        fails = -1;
+        fails = -2; /* the output could not be written */
     cd_table_free(&t);
     free(pb), free(res);
     return fails;
 }
 
 /* ---- O2, O3: one problem, compared with given points ---- */
+
+/* [compare] points = "a b; c d; ...": n_params finite numbers per point, inside the bounds,
+ * nothing else. The count, or -1 naming the point. */
+static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char *text, double *pts, char *err, size_t errlen)
+{
+    int n = 0;
+    const char *c = text;
+    while (*c) {
+        int k = 0;
+        if (n >= 64) {
+            cd_params_error(s->p, "compare", "points", err, errlen, "at most 64 points");
+            return -1;
+        }
+        for (; k < pb->n_params; k++) {
+            char *next;
+            double v = strtod(c, &next);
+            if (next == c || !isfinite(v) || v < pb->params[k].min || v > pb->params[k].max)
+                break;
+            pts[n * CD_OPT_MAX_PARAMS + k] = v;
+            c = next;
+            if (k + 1 < pb->n_params && *c != ' ' && *c != '\t' && *c != ',')
+                break;
+            while (*c == ' ' || *c == '\t' || (*c == ',' && k + 1 < pb->n_params))
+                c++;
+        }
+        while (*c == ' ' || *c == '\t')
+            c++;
+        if (k != pb->n_params || (*c && *c != ';')) {
+            cd_params_error(s->p, "compare", "points", err, errlen,
+                            "point %d needs %d finite numbers within the [parameter] bounds, separated by spaces, points by ';'",
+                            n + 1, pb->n_params);
+            return -1;
+        }
+        n++;
+        while (*c == ';' || *c == ' ' || *c == '\t')
+            c++;
+    }
+    return n;
+}
 
 static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd_study_args *a, char *err, size_t errlen)
 {
@@ -324,29 +436,13 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
     cd_opt_result o;
     cd_job_result *cmp = NULL;
     cd_table t;
-    if (cd_params_get_string(s->p, "compare", "points", &text, err, errlen) == 0) {
-        /* "a b; c d; ..." */
-        char buf[4096], *save = NULL, *tok;
-        snprintf(buf, sizeof buf, "%s", text);
-        for (tok = strtok_r(buf, ";", &save); tok && n_pts < 64; tok = strtok_r(NULL, ";", &save)) {
-            int k = 0;
-            char *e = tok;
-            for (; k < pb->n_params; k++) {
-                char *next;
-                pts[n_pts * CD_OPT_MAX_PARAMS + k] = strtod(e, &next);
-                if (next == e)
-                    break;
-                e = next;
-            }
-            if (k != pb->n_params) {
-                cd_params_error(s->p, "compare", "points", err, errlen, "point %d needs %d numbers (one per [parameter])", n_pts + 1, pb->n_params);
-                return -1;
-            }
-            n_pts++;
-        }
-    }
+    if (cd_params_get_string(s->p, "compare", "points", &text, err, errlen) == 0 &&
+        (n_pts = parse_points(s, pb, text, pts, err, errlen)) < 0)
+        return -1;
     if (cd_params_check_unused(s->p, err, errlen) != 0)
         return -1;
+    if (writable(a->out, err, errlen) != 0)
+        return -2;
     cmp = calloc((size_t)(n_pts > 0 ? n_pts : 1), sizeof *cmp);
     if (!cmp) {
         snprintf(err, errlen, "out of memory");
@@ -412,33 +508,42 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
             cd_table_set_number(&t, row, 1 + k, pts[i * CD_OPT_MAX_PARAMS + k]);
         for (int j = 0; j < 1 + pb->n_con + pb->n_report; j++)
             cd_table_set_number(&t, row, 1 + pb->n_params + j, cmp[i].values[j]);
-        cd_table_set(&t, row, cols - 2, "%s", cd_status_str((cd_status)cmp[i].status));
-        cd_table_set(&t, row, cols - 1, "%s", cmp[i].message);
+        {
+            char cell[1024];
+            cd_job_status_cell(&cmp[i], cell, sizeof cell);
+            cd_table_set(&t, row, cols - 2, "%s", cell);
+        }
+        cd_table_set(&t, row, cols - 1, "%s", "");
     }
     row = cd_table_add_row(&t);
     cd_table_set(&t, row, 0, "optimum");
     {
         char act[512];
         active_list(pb, &o, act, sizeof act);
+        char cell[1024];
+        /* an infeasible optimum has no point and no figures: blank cells, never zeros */
         for (int k = 0; k < pb->n_params; k++)
             cd_table_set_number(&t, row, 1 + k, o.feasible ? o.x[k] : NAN);
-        cd_table_set_number(&t, row, 1 + pb->n_params, o.objective);
+        cd_table_set_number(&t, row, 1 + pb->n_params, o.feasible ? o.objective : NAN);
         for (int i = 0; i < pb->n_con; i++)
             cd_table_set_number(&t, row, 2 + pb->n_params + i, o.con_value[i]);
         for (int i = 0; i < pb->n_report; i++)
-            cd_table_set_number(&t, row, 2 + pb->n_params + pb->n_con + i, o.report[i]);
-        cd_table_set(&t, row, cols - 2, "%s", o.feasible ? "ok" : "infeasible");
+            cd_table_set_number(&t, row, 2 + pb->n_params + pb->n_con + i, o.feasible ? o.report[i] : NAN);
+        result_cell(pb, &o, cell, sizeof cell);
+        cd_table_set(&t, row, cols - 2, "%s", cell);
         cd_table_set(&t, row, cols - 1, "%s, NLopt %s result %d, %d evaluations, active limits: %s", o.message[0] ? o.message : "optimum",
                      cd_opt_algorithm_name(pb->algorithm), o.nlopt_code, o.evals, act);
-        printf("  optimum:");
-        for (int k = 0; k < pb->n_params; k++)
-            printf(" %s = %.5g", pb->params[k].key, o.x[k]);
-        printf("  %s = %.6g  (%s, %d evaluations, active limits: %s)\n", pb->objective, o.objective,
-               o.feasible ? "feasible" : "infeasible", o.evals, act);
+        if (o.feasible) {
+            printf("  optimum:");
+            for (int k = 0; k < pb->n_params; k++)
+                printf(" %s = %.5g", pb->params[k].key, o.x[k]);
+            printf("  %s = %.6g  (%d evaluations, active limits: %s)\n", pb->objective, o.objective, o.evals, act);
+        } else
+            printf("  no optimum: %s  (%d evaluations)\n", cell, o.evals);
     }
     fails = !o.feasible;
     if (cd_table_write(&t, a->out, a->kind, s->path, err, errlen) != 0)
-        fails = -1;
+        fails = -2; /* the output could not be written */
     cd_table_free(&t);
     free(cmp);
     return fails;
@@ -450,9 +555,18 @@ int cd_cmd_optimise(int argc, char **argv)
     cd_study s;
     cd_opt_problem pb;
     char err[1024] = "";
+    unsigned long long inputs;
     int rc;
     if (parse_args(argc, argv, &a) != 0)
         return 2;
+    if (cd_runner_size() > 1) {
+        /* every process would solve the whole problem and write the same files */
+        if (cd_runner_rank() == 0)
+            fprintf(stderr, "cutdrive optimise: runs in one process: start it without mpirun (--threads N spreads the "
+                            "starts over threads)\n");
+        cd_runner_abort(2);
+        return 2;
+    }
     if (cd_study_load(&s, a.study, 1, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
         return 2;
@@ -460,28 +574,18 @@ int cd_cmd_optimise(int argc, char **argv)
     if (a.case_path)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (load_problem(&s, &pb, err, sizeof err) != 0 || check_keys(&pb, s.path, err, sizeof err) != 0 ||
-        cd_make_dir(a.out, err, sizeof err) != 0) {
+        cd_study_check(&s, 1, &inputs, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
         cd_study_free(&s);
         return 2;
-    }
-    {
-        double mid[CD_OPT_MAX_PARAMS];
-        for (int i = 0; i < pb.n_params; i++)
-            mid[i] = 0.5 * (pb.params[i].min + pb.params[i].max);
-        if (cd_study_check(&s, mid, err, sizeof err) != 0) {
-            fprintf(stderr, "cutdrive optimise: %s\n", err);
-            cd_study_free(&s);
-            return 2;
-        }
     }
     rc = strcmp(a.kind, "speed") == 0 ? optimise_speed(&s, &pb, &a, err, sizeof err) : optimise_single(&s, &pb, &a, err, sizeof err);
     cd_study_free(&s);
     if (rc < 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
-        return 2;
+        return rc == -2 ? 1 : 2; /* -2: the output could not be written */
     }
     printf("cutdrive optimise %s: tables in %s/%s.csv and .md%s\n", a.kind, a.out, strcmp(a.kind, "speed") == 0 ? "speed_schedule" : a.kind,
-           rc > 0 ? " (some problems had no feasible point)" : "");
-    return rc > 0 ? 1 : 0;
+           rc > 0 ? " (some problems have no feasible point: see their status)" : "");
+    return rc > 0 ? 3 : 0;
 }

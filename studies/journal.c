@@ -1,22 +1,39 @@
-/* journal: resumable record of finished jobs (see journal.h). */
+/* journal: resumable, checked record of finished jobs (see journal.h). */
+#define _DEFAULT_SOURCE /* flock */
 #include "journal.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+
+#define FNV_PRIME 1099511628211ULL
+
+static unsigned long long fnv_n(unsigned long long h, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ (unsigned char)s[i]) * FNV_PRIME;
+    return h;
+}
 
 static unsigned long long fnv(unsigned long long h, const char *s)
 {
-    for (; *s; s++)
-        h = (h ^ (unsigned char)*s) * 1099511628211ULL;
-    return (h ^ 0xff) * 1099511628211ULL; /* a separator, so "ab"+"c" differs from "a"+"bc" */
+    h = fnv_n(h, s, strlen(s));
+    return (h ^ 0xff) * FNV_PRIME; /* a separator, so "ab"+"c" differs from "a"+"bc" */
 }
 
-unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys)
+unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys,
+                                unsigned long long inputs)
 {
+    char in[32];
     unsigned long long h = 14695981039346656037ULL;
+    snprintf(in, sizeof in, "%016llx", inputs);
+    h = fnv(h, in);
     for (int i = 0; i < n_jobs; i++) {
         h = fnv(h, jobs[i].case_path);
         for (int k = 0; k < jobs[i].n_overrides; k++)
@@ -27,111 +44,280 @@ unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *cons
     return h;
 }
 
-static void restore_line(char *line, int n_jobs, int n_keys, cd_job_result *results, int *n_restored)
+/* ---- records ---- */
+
+/* index, status, wall_s, the values, warning, message */
+static int record_fields(int n_keys) { return 3 + n_keys + 2; }
+
+/* A text field: tabs and newlines flattened, "-" for empty. */
+static void text_field(char *dst, size_t len, const char *s)
 {
-    char *save = NULL, *tok = strtok_r(line, "\t\n", &save);
-    cd_job_result r;
-    long index;
-    memset(&r, 0, sizeof r);
-    if (!tok)
-        return;
-    index = strtol(tok, NULL, 10);
-    if (index < 0 || index >= n_jobs || !(tok = strtok_r(NULL, "\t\n", &save)))
-        return;
-    r.status = (int)strtol(tok, NULL, 10);
-    if (!(tok = strtok_r(NULL, "\t\n", &save)))
-        return;
-    r.wall_s = strtod(tok, NULL);
-    r.n_values = n_keys;
-    for (int k = 0; k < n_keys; k++) {
-        if (!(tok = strtok_r(NULL, "\t\n", &save)))
-            return; /* a line cut short by the interruption: run that job again */
-        r.values[k] = strcmp(tok, "nan") == 0 ? NAN : strtod(tok, NULL);
-    }
-    tok = strtok_r(NULL, "\n", &save);
-    if (!tok) /* every line ends with its message field (possibly "-"): without it, cut short */
-        return;
-    snprintf(r.message, sizeof r.message, "%s", strcmp(tok, "-") == 0 ? "" : tok);
-    r.done = 1;
-    if (!results[index].done)
-        (*n_restored)++;
-    results[index] = r;
+    snprintf(dst, len, "%s", s[0] ? s : "-");
+    for (char *c = dst; *c; c++)
+        if (*c == '\t' || *c == '\n' || *c == '\r')
+            *c = ' ';
 }
 
-int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, int n_jobs, int n_keys,
-                    cd_job_result *results, int *n_restored, char *err, size_t errlen)
+static int write_record(cd_journal *j, int index, const cd_job_result *r)
 {
-    char path[4096], line[8192];
-    FILE *f;
-    int same = 0;
-    snprintf(path, sizeof path, "%s/%s.journal", dir, name);
-    j->n_keys = n_keys;
-    *n_restored = 0;
-    f = fopen(path, "r");
-    if (f) {
-        unsigned long long h = 0;
-        int nj = 0, nk = 0;
-        long complete = 0; /* bytes up to the last complete line */
-        if (fgets(line, sizeof line, f) && sscanf(line, "cutdrive journal %llx %d %d", &h, &nj, &nk) == 3 && h == hash &&
-            nj == n_jobs && nk == n_keys) {
-            same = 1;
-            complete = ftell(f);
-            while (fgets(line, sizeof line, f))
-                if (strchr(line, '\n')) { /* a complete line */
-                    restore_line(line, n_jobs, n_keys, results, n_restored);
-                    complete = ftell(f);
-                }
-        }
-        fclose(f);
-        /* an interruption may have cut the last line short: drop it, or the next record would be
-         * glued onto it */
-        if (same && truncate(path, complete) != 0) {
-            snprintf(err, errlen, "%s: cannot trim the journal's unfinished line: %s", path, strerror(errno));
-            return -1;
-        }
-        if (!same) {
-            char old[4200];
-            snprintf(old, sizeof old, "%s.old", path);
-            rename(path, old);
-        }
-    }
-    j->f = fopen(path, same ? "a" : "w");
-    if (!j->f) {
-        snprintf(err, errlen, "%s: cannot write the journal: %s", path, strerror(errno));
+    char body[8192], text[520];
+    size_t n;
+    int w = snprintf(body, sizeof body, "%d\t%d\t%d\t%.6g", record_fields(j->n_keys), index, r->status, r->wall_s);
+    for (int k = 0; k < j->n_keys && w > 0 && (size_t)w < sizeof body; k++)
+        w += isnan(r->values[k]) ? snprintf(body + w, sizeof body - (size_t)w, "\tnan")
+                                 : snprintf(body + w, sizeof body - (size_t)w, "\t%.17g", r->values[k]);
+    text_field(text, sizeof text, r->warning);
+    n = (size_t)w;
+    if (n < sizeof body)
+        n += (size_t)snprintf(body + n, sizeof body - n, "\t%s", text);
+    text_field(text, sizeof text, r->message);
+    if (n < sizeof body)
+        n += (size_t)snprintf(body + n, sizeof body - n, "\t%s", text);
+    if (n >= sizeof body)
+        n = sizeof body - 1; /* cannot happen with the fixed field sizes; a cut record is refused on reading */
+    if (fprintf(j->f, "%016llx\t%.*s\n", fnv_n(j->hash, body, n), (int)n, body) < 0 || fflush(j->f) != 0) {
+        snprintf(j->write_error, sizeof j->write_error, "%.400s: cannot write the journal: %s", j->path,
+                 strerror(errno ? errno : EIO));
         return -1;
-    }
-    if (!same) {
-        fprintf(j->f, "cutdrive journal %llx %d %d\n", hash, n_jobs, n_keys);
-        fflush(j->f);
     }
     return 0;
 }
 
-void cd_journal_append(cd_journal *j, int index, const cd_job_result *r)
+/* A whole-field number: strtod/strtol consumed it all. */
+static int field_double(const char *s, double *v)
 {
-    if (!j->f)
-        return;
-    fprintf(j->f, "%d\t%d\t%.6g", index, r->status, r->wall_s);
-    for (int k = 0; k < j->n_keys; k++) {
-        if (isnan(r->values[k]))
-            fprintf(j->f, "\tnan");
-        else
-            fprintf(j->f, "\t%.17g", r->values[k]);
+    char *end;
+    if (strcmp(s, "nan") == 0) {
+        *v = NAN;
+        return 0;
     }
-    {
-        char msg[512];
-        snprintf(msg, sizeof msg, "%s", r->message[0] ? r->message : "-");
-        for (char *c = msg; *c; c++)
-            if (*c == '\t' || *c == '\n')
-                *c = ' ';
-        fprintf(j->f, "\t%s\n", msg);
-    }
-    fflush(j->f);
+    *v = strtod(s, &end);
+    return end != s && *end == '\0' ? 0 : -1;
 }
 
-void cd_journal_close(cd_journal *j)
+static int field_int(const char *s, long lo, long hi, int *v)
 {
+    char *end;
+    long x = strtol(s, &end, 10);
+    if (end == s || *end || x < lo || x > hi)
+        return -1;
+    *v = (int)x;
+    return 0;
+}
+
+/* Checks and decodes one record (the line without its newline). 0 with *index and *r, or -1
+ * for a damaged record. */
+static int parse_record(const cd_journal *j, char *line, int n_jobs, int *index, cd_job_result *r)
+{
+    char *body = line + 17, *field[CD_JOB_MAX_VALUES + 8];
+    unsigned long long check;
+    int n = 0, want = record_fields(j->n_keys), count;
+    char *end;
+    if (strlen(line) < 18 || line[16] != '\t')
+        return -1;
+    check = strtoull(line, &end, 16);
+    if (end != line + 16 || check != fnv_n(j->hash, body, strlen(body)))
+        return -1;
+    for (char *p = body; n < CD_JOB_MAX_VALUES + 8;) {
+        field[n++] = p;
+        p = strchr(p, '\t');
+        if (!p)
+            break;
+        *p++ = '\0';
+    }
+    if (field_int(field[0], 0, 1000, &count) != 0 || count != want || n != want + 1)
+        return -1;
+    memset(r, 0, sizeof *r);
+    if (field_int(field[1], 0, n_jobs - 1, index) != 0 || field_int(field[2], -1000, 1000, &r->status) != 0 ||
+        field_double(field[3], &r->wall_s) != 0)
+        return -1;
+    r->n_values = j->n_keys;
+    for (int k = 0; k < j->n_keys; k++)
+        if (field_double(field[4 + k], &r->values[k]) != 0)
+            return -1;
+    snprintf(r->warning, sizeof r->warning, "%s", strcmp(field[4 + j->n_keys], "-") ? field[4 + j->n_keys] : "");
+    snprintf(r->message, sizeof r->message, "%s", strcmp(field[5 + j->n_keys], "-") ? field[5 + j->n_keys] : "");
+    r->done = 1;
+    return 0;
+}
+
+static void note_damage(cd_journal_report *rep, int line)
+{
+    if (rep->damaged < (int)(sizeof rep->first_damaged / sizeof rep->first_damaged[0]))
+        rep->first_damaged[rep->damaged] = line;
+    rep->damaged++;
+}
+
+void cd_journal_report_line(const cd_journal_report *rep, char *buf, size_t len)
+{
+    size_t used;
+    int shown = rep->damaged < 8 ? rep->damaged : 8;
+    buf[0] = '\0';
+    if (!rep->damaged)
+        return;
+    used = (size_t)snprintf(buf, len, "%d damaged journal record%s (line%s", rep->damaged, rep->damaged > 1 ? "s" : "",
+                            rep->damaged > 1 ? "s" : "");
+    for (int i = 0; i < shown && used < len; i++)
+        used += (size_t)snprintf(buf + used, len - used, "%s %d", i ? "," : "", rep->first_damaged[i]);
+    if (used < len)
+        snprintf(buf + used, len - used, "%s) ignored: those cases run again", rep->damaged > shown ? ", ..." : "");
+}
+
+/* ---- open, append, close ---- */
+
+/* The whole (regular, locked) file, NUL-terminated. */
+static int read_all(FILE *f, char **text, size_t *len)
+{
+    long n;
+    errno = 0;
+    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0)
+        return -1;
+    *text = malloc((size_t)n + 1);
+    if (!*text)
+        return -1;
+    *len = fread(*text, 1, (size_t)n, f);
+    (*text)[*len] = '\0';
+    if (ferror(f)) {
+        free(*text);
+        *text = NULL;
+        return -1;
+    }
+    return 0;
+}
+
+static int fail(cd_journal *j, char *err, size_t errlen, const char *what)
+{
+    snprintf(err, errlen, "%s: %s: %s", j->path, what, strerror(errno ? errno : EIO));
     if (j->f)
-        fclose(j->f);
+        fclose(j->f); /* releases the lock */
     j->f = NULL;
+    return -1;
+}
+
+/* Copies text to PATH.old (the records of other inputs, kept for the user). */
+static void set_aside(const cd_journal *j, const char *text, size_t n)
+{
+    char old[4200];
+    FILE *f;
+    snprintf(old, sizeof old, "%s.old", j->path);
+    f = fopen(old, "w");
+    if (f) {
+        fwrite(text, 1, n, f);
+        fclose(f);
+    }
+}
+
+/* Restores the good records of text into results[] (the header checked by the caller). */
+static void restore(const cd_journal *j, char *text, int n_jobs, cd_job_result *results, cd_journal_report *rep)
+{
+    int lineno = 1;
+    char *line = strchr(text, '\n');
+    for (line = line ? line + 1 : NULL; line && *line; lineno++) {
+        char *nl = strchr(line, '\n');
+        cd_job_result r;
+        int index;
+        if (!nl) { /* cut short by an interruption */
+            note_damage(rep, lineno + 1);
+            break;
+        }
+        *nl = '\0';
+        if (parse_record(j, line, n_jobs, &index, &r) != 0)
+            note_damage(rep, lineno + 1);
+        else {
+            if (!results[index].done)
+                rep->restored++;
+            results[index] = r;
+        }
+        line = nl + 1;
+    }
+}
+
+int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, int n_jobs, int n_keys,
+                    int fresh, cd_job_result *results, cd_journal_report *rep, char *err, size_t errlen)
+{
+    char header[128], *text = NULL;
+    size_t len = 0;
+    struct stat st;
+    int fd;
+    memset(j, 0, sizeof *j);
+    memset(rep, 0, sizeof *rep);
+    j->n_keys = n_keys;
+    j->hash = hash;
+    snprintf(j->path, sizeof j->path, "%s/%s.journal", dir, name);
+    errno = 0;
+    fd = open(j->path, O_RDWR | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return fail(j, err, errlen, "cannot open the journal");
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        snprintf(err, errlen, "%s: not a regular file: refused as a journal", j->path);
+        close(fd);
+        return -1;
+    }
+    if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+        int e = errno;
+        close(fd);
+        if (e == EWOULDBLOCK)
+            snprintf(err, errlen, "%s: locked by another cutdrive run on the same --out folder (wait for it, or use another folder)",
+                     j->path);
+        else
+            snprintf(err, errlen, "%s: cannot lock the journal: %s", j->path, strerror(e));
+        return -1;
+    }
+    fcntl(fd, F_SETFL, 0);
+    j->f = fdopen(fd, "r+");
+    if (!j->f) {
+        close(fd);
+        return fail(j, err, errlen, "cannot open the journal");
+    }
+    snprintf(header, sizeof header, "cutdrive journal 2 %016llx %d %d\n", hash, n_jobs, n_keys);
+    if (!fresh) {
+        if (read_all(j->f, &text, &len) != 0)
+            return fail(j, err, errlen, "cannot read the journal");
+        if (strncmp(text, header, strlen(header)) == 0)
+            restore(j, text, n_jobs, results, rep);
+        else if (len > 0) {
+            rep->stale = 1;
+            set_aside(j, text, len);
+        }
+        free(text);
+    }
+    /* the journal again, with its good records only: damage is reported once, and an
+     * unfinished last line can never have the next record glued onto it */
+    errno = 0;
+    if (ftruncate(fd, 0) != 0 || fseek(j->f, 0, SEEK_SET) != 0 || fputs(header, j->f) < 0 || fflush(j->f) != 0)
+        return fail(j, err, errlen, "cannot write the journal");
+    for (int i = 0; i < n_jobs; i++)
+        if (results[i].done && write_record(j, i, &results[i]) != 0) {
+            snprintf(err, errlen, "%s", j->write_error);
+            fclose(j->f);
+            j->f = NULL;
+            return -1;
+        }
+    return 0;
+}
+
+int cd_journal_append(cd_journal *j, int index, const cd_job_result *r)
+{
+    if (!j->f || j->write_error[0])
+        return -1;
+    errno = 0;
+    return write_record(j, index, r);
+}
+
+int cd_journal_close(cd_journal *j, char *err, size_t errlen)
+{
+    int rc = 0;
+    if (j->f) {
+        errno = 0;
+        if (fclose(j->f) != 0 && !j->write_error[0])
+            snprintf(j->write_error, sizeof j->write_error, "%.400s: cannot write the journal: %s", j->path,
+                     strerror(errno ? errno : EIO));
+        j->f = NULL;
+    }
+    if (j->write_error[0]) {
+        snprintf(err, errlen, "%s (the sweep cannot be resumed from it: the next run repeats the missing cases)", j->write_error);
+        rc = -1;
+        j->write_error[0] = '\0';
+    }
+    return rc;
 }

@@ -31,20 +31,28 @@ int cd_parse_list(const char *text, double *v, int max)
     return n;
 }
 
-void cd_job_add(cd_job *job, const char *key, double value)
+int cd_job_add(cd_job *job, const char *key, double value)
 {
-    if (job->n_overrides < CD_JOB_MAX_OVERRIDES)
-        snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s=%.17g", key, value);
+    int w;
+    if (job->n_overrides >= CD_JOB_MAX_OVERRIDES)
+        return -1;
+    w = snprintf(job->overrides[job->n_overrides], sizeof job->overrides[0], "%s=%.17g", key, value);
+    if (w < 0 || (size_t)w >= sizeof job->overrides[0])
+        return -1; /* a cut override would run another value than the table shows */
+    job->n_overrides++;
+    return 0;
 }
 
-void cd_study_job(const cd_study *s, const double *x, cd_job *job)
+int cd_study_job(const cd_study *s, const double *x, cd_job *job)
 {
     memset(job, 0, sizeof *job);
     job->case_path = s->case_path;
     for (int i = 0; i < s->n_fixed; i++)
         snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s", s->fixed[i]);
     for (int i = 0; i < s->n_params; i++)
-        cd_job_add(job, s->params[i].key, x[i]);
+        if (cd_job_add(job, s->params[i].key, x[i]) != 0)
+            return -1;
+    return 0;
 }
 
 static int load_values(cd_study *s, cd_study_param *pp, const char *sec, char *err, size_t errlen)
@@ -111,6 +119,18 @@ static int load_params(cd_study *s, int mode, char *err, size_t errlen)
             cd_params_error(s->p, secs[i], "key", err, errlen, "needs 'key = section.key' (a key --set takes)");
             return -1;
         }
+        if (strlen(key) >= CD_STUDY_MAX_KEY) {
+            cd_params_error(s->p, secs[i], "key", err, errlen, "longer than %d characters", CD_STUDY_MAX_KEY - 1);
+            return -1;
+        }
+        for (int k = 0; k < s->n_params - 1; k++)
+            if (strcmp(s->params[k].key, key) == 0) {
+                char first[CD_ERR_LEN];
+                snprintf(first, sizeof first, "%s", cd_params_where(s->p, secs[k], "key"));
+                cd_params_error(s->p, secs[i], "key", err, errlen, "'%s' is already varied by [%s] (%s): a key may be varied once",
+                                key, secs[k], first);
+                return -1;
+            }
         snprintf(pp->key, sizeof pp->key, "%s", key);
         if (cd_params_get_choice(s->p, secs[i], "scale", scales, &pp->log, err, errlen) < 0)
             return -1;
@@ -160,7 +180,8 @@ static int load_fixed(cd_study *s, char *err, size_t errlen)
         if (len == 0)
             break;
         if (s->n_fixed >= CD_JOB_MAX_OVERRIDES - CD_STUDY_MAX_PARAMS - 2 || len >= sizeof s->fixed[0]) {
-            cd_params_error(s->p, "study", "set", err, errlen, "too many or too long overrides");
+            cd_params_error(s->p, "study", "set", err, errlen, "too many or too long overrides (at most %d, each < %zu characters): '%.*s'",
+                            CD_JOB_MAX_OVERRIDES - CD_STUDY_MAX_PARAMS - 2, sizeof s->fixed[0], (int)(len > 60 ? 60 : len), text);
             return -1;
         }
         memcpy(s->fixed[s->n_fixed], text, len);
@@ -199,13 +220,51 @@ void cd_study_free(cd_study *s)
     s->p = NULL;
 }
 
-int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen)
+int cd_job_load_check(const cd_job *job, unsigned long long *inputs, char *why, size_t whylen)
+{
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    cd_case *c;
+    for (int i = 0; i < job->n_overrides; i++)
+        over[i] = job->overrides[i];
+    c = cd_case_load(job->case_path, job->n_overrides, over, why, whylen);
+    if (!c)
+        return -1;
+    if (inputs)
+        *inputs = cd_case_inputs_hash(c);
+    cd_case_destroy(c);
+    return 0;
+}
+
+/* The study's parameter i at value v, the others at x: a case the base case accepts? */
+static int check_value(const cd_study *s, const double *x, int i, double v, const char *key, char *err, size_t errlen)
+{
+    double y[CD_STUDY_MAX_PARAMS];
+    char why[512];
+    cd_job job;
+    memcpy(y, x, (size_t)s->n_params * sizeof *y);
+    y[i] = v;
+    if (cd_study_job(s, y, &job) != 0 || cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
+        char sec[80];
+        snprintf(sec, sizeof sec, "parameter %s", s->params[i].name);
+        cd_params_error(s->p, sec, key, err, errlen, "the base case refuses %s = %.17g: %s", s->params[i].key, v, why);
+        return -1;
+    }
+    return 0;
+}
+
+int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen)
 {
     cd_job job;
-    const char *over[CD_JOB_MAX_OVERRIDES];
     char why[512];
     cd_case *c;
-    cd_study_job(s, x, &job);
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    double x[CD_STUDY_MAX_PARAMS];
+    for (int i = 0; i < s->n_params; i++)
+        x[i] = mode == 0 ? s->params[i].values[0] : s->params[i].min;
+    if (cd_study_job(s, x, &job) != 0) {
+        snprintf(err, errlen, "%s: an override does not fit (a key of over %d characters)", s->path, CD_STUDY_MAX_KEY);
+        return -1;
+    }
     for (int i = 0; i < job.n_overrides; i++)
         over[i] = job.overrides[i];
     c = cd_case_load(job.case_path, job.n_overrides, over, why, sizeof why);
@@ -213,6 +272,7 @@ int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen)
         snprintf(err, errlen, "%s: the base case refuses the study's settings: %s", s->path, why);
         return -1;
     }
+    *inputs = cd_case_inputs_hash(c);
     for (int k = 0; k < s->n_metrics; k++)
         if (!cd_case_has_summary_key(c, s->metrics[k])) {
             snprintf(err, errlen, "%s: [study] metrics: '%s' is not a summary key of this case", s->path, s->metrics[k]);
@@ -220,6 +280,21 @@ int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen)
             return -1;
         }
     cd_case_destroy(c);
+    /* every value of every parameter, before anything runs: a value the case refuses is bad
+     * input found now, not a failed row after the sweep */
+    for (int i = 0; i < s->n_params; i++) {
+        const cd_study_param *pp = &s->params[i];
+        if (mode == 0) {
+            char sec[80];
+            const char *key;
+            snprintf(sec, sizeof sec, "parameter %s", pp->name);
+            key = cd_params_where(s->p, sec, "values")[0] != '?' ? "values" : "range";
+            for (int k = 1; k < pp->n_values; k++)
+                if (check_value(s, x, i, pp->values[k], key, err, errlen) != 0)
+                    return -1;
+        } else if (check_value(s, x, i, pp->max, "max", err, errlen) != 0)
+            return -1;
+    }
     return 0;
 }
 

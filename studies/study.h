@@ -25,6 +25,7 @@
 #define CD_STUDY_MAX_PARAMS 8
 #define CD_STUDY_MAX_VALUES 1024
 #define CD_STUDY_MAX_METRICS 32
+#define CD_STUDY_MAX_KEY 128 /* a varied key's length: its override "key=%.17g" must fit a job's 160 */
 
 typedef struct cd_study_param {
     char name[64];
@@ -62,12 +63,19 @@ int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const
 /* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);
 void cd_study_free(cd_study *s);
-/* The job of the base case with the fixed overrides and parameter values x[n_params]. */
-void cd_study_job(const cd_study *s, const double *x, cd_job *job);
-/* Adds one more override to a job ("section.key=value"). */
-void cd_job_add(cd_job *job, const char *key, double value);
-/* Checks the study's keys against the base case, loading it once with x. */
-int cd_study_check(const cd_study *s, const double *x, char *err, size_t errlen);
+/* The job of the base case with the fixed overrides and parameter values x[n_params]. 0, or -1
+ * when an override does not fit (never run a job cut short). */
+int cd_study_job(const cd_study *s, const double *x, cd_job *job);
+/* Adds one more override to a job ("section.key=value"). 0, or -1 when it does not fit. */
+int cd_job_add(cd_job *job, const char *key, double value);
+/* Loads the job's case (and destroys it): 0 with the case's cd_case_inputs_hash in *inputs
+ * (may be NULL), or -1 with the case's error in why. */
+int cd_job_load_check(const cd_job *job, unsigned long long *inputs, char *why, size_t whylen);
+/* Checks the study against the base case before anything runs: the case loads with the study's
+ * settings, the metrics are its summary keys, and it accepts every value of every parameter
+ * (mode 0, sweep) or both bounds (mode 1, optimise). *inputs: the base case's
+ * cd_case_inputs_hash (the resume key's data part). 0, or -1 naming the study's line. */
+int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen);
 /* Parses "a, b, c" into v (at most max); the count or -1. */
 int cd_parse_list(const char *text, double *v, int max);
 
