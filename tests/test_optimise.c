@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "design_opt.h"
 #include "runner.h"
@@ -17,6 +18,14 @@ static int run_cmd(const char *args, char *out, size_t len)
 {
     char cmd[2048];
     snprintf(cmd, sizeof cmd, "cd %s && %s %s 2>&1", dir, bin, args);
+    return tk_run(cmd, out, len);
+}
+
+/* A shell command in the test folder (stdout and stderr). */
+static int sh_cmd(const char *command, char *out, size_t len)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "cd %s && (%s) 2>&1", dir, command);
     return tk_run(cmd, out, len);
 }
 
@@ -79,10 +88,10 @@ static void test_sweep(void)
                             "metrics = mean_em_torque_Nm, peak_mesh_force_stage2_sp_N\n"
                             "[parameter k]\nkey = coupler1.k\nvalues = 1e3, 1e4\n"
                             "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000\n");
-    TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 2", out, sizeof out) == 1, "a sweep with failed cases exits 1: %s", out);
+    TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 2", out, sizeof out) == 3, "a sweep with failed cases exits 3: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
     first = tk_read_file(path);
-    TK_CHECK(first && strstr(first, "solver failed") && strstr(first, "CV_TOO_MUCH_WORK") && strstr(first, ",ok,"),
+    TK_CHECK(first && strstr(first, "failed: solver failed") && strstr(first, "CV_TOO_MUCH_WORK") && strstr(first, ",ok,"),
              "failed cases are recorded with their reason beside the good ones:\n%s", first ? first : "(no file)");
     /* interrupt: keep the journal's header and first finished case, and a record cut short in
      * the middle (no newline) that the resume must drop, not glue the next record onto */
@@ -96,17 +105,172 @@ static void test_sweep(void)
         snprintf(buf, sizeof buf, "%s3\t0\t0.0", journal);
         tk_write_file(dir, "sw/sweep.journal", buf);
     }
-    TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 1", out, sizeof out) == 1 && strstr(out, "resuming, 1 of 4"),
-             "the sweep resumes where the journal stops: %s", out);
+    TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 1", out, sizeof out) == 3 && strstr(out, "resuming, 1 of 4") &&
+                 strstr(out, "1 damaged journal record (line 3)"),
+             "the sweep resumes where the journal stops, reporting the cut record: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
     again = tk_read_file(path);
     TK_CHECK(first && again && strcmp(first, again) == 0, "the resumed sweep gives the same table");
-    TK_CHECK(run_cmd("sweep sweep.ini --out sw", out, sizeof out) == 1 && strstr(out, "resuming, 4 of 4"), "a finished sweep is not run again: %s", out);
+    TK_CHECK(run_cmd("sweep sweep.ini --out sw", out, sizeof out) == 3 && strstr(out, "resuming, 4 of 4") && !strstr(out, "damaged"),
+             "a finished sweep is not run again, and the cut record was dropped for good: %s", out);
     free(first), free(again), free(journal);
     snprintf(path, sizeof path, "%s/sw/sweep.md", dir);
     first = tk_read_file(path);
     TK_CHECK(first && strstr(first, "| case |") && strstr(first, "|---|"), "the Markdown table is written");
     free(first);
+}
+
+/* A fast sweep of machine A on a case of the test's own (rock and lacing copied, to be edited). */
+static void write_fast_study(void)
+{
+    char cwd[512], text[2048], cmd[1024], out[256];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(cmd, sizeof cmd, "cp %s/data/r130/lacing.csv %s/lacing.csv", cwd, dir);
+    tk_run(cmd, out, sizeof out);
+    snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[rock]\nrc = 55\n[cutting]\nstrength_cv = 0.45\nlacing = lacing.csv\n", cwd);
+    tk_write_file(dir, "fast_case.ini", text);
+    tk_write_file(dir, "fast.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=3\nmetrics = mean_motor_torque_Nm, mean_head_speed_rad_s\n"
+                                   "[parameter f]\nkey = inverter.f_ref\nvalues = 40, 45, 50, 55\n");
+}
+
+static char *read_out(const char *rel)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, rel);
+    return tk_read_file(path);
+}
+
+/* Issue 13, items 1 and 2: a resume never returns rows of other inputs, damaged records run
+ * again and are reported, a second run on the folder is refused, write errors are failures. */
+static void test_trusted_resume(void)
+{
+    char out[8192], *fresh, *again, *j, buf[16384];
+    write_fast_study();
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0, "fast sweep runs: %s", out);
+    fresh = read_out("fs/sweep.csv");
+    /* the base case edited (rock 55 -> 20 MPa): the journal is stale, every case runs again */
+    write_fast_study();
+    {
+        char *c = read_out("fast_case.ini"), *rc = c ? strstr(c, "rc = 55") : NULL;
+        if (rc)
+            memcpy(rc, "rc = 20", 7);
+        tk_write_file(dir, "fast_case.ini", c ? c : "");
+        free(c);
+    }
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && !strstr(out, "resuming") && strstr(out, "other inputs"),
+             "an edited rock strength is not resumed from the old journal: %s", out);
+    again = read_out("fs/sweep.csv");
+    TK_CHECK(fresh && again && strcmp(fresh, again) != 0 && strstr(again, "rc = 20"), "the new table has the new rows and header");
+    free(again);
+    /* strength_cv edited the same way */
+    {
+        char *c = read_out("fast_case.ini"), *cv = c ? strstr(c, "strength_cv = 0.45") : NULL;
+        if (cv)
+            memcpy(cv, "strength_cv = 0.10", 18);
+        tk_write_file(dir, "fast_case.ini", c ? c : "");
+        free(c);
+    }
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && !strstr(out, "resuming"), "an edited strength_cv is not resumed: %s", out);
+    /* a data file's content edited (the lacing table: one pick's radius), its name unchanged */
+    write_fast_study();
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0, "back to the first case: %s", out);
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && strstr(out, "resuming, 4 of 4"), "same inputs: resumed: %s", out);
+    {
+        char *l = read_out("lacing.csv"), *nl = l ? strchr(l, '\n') : NULL;
+        if (nl) { /* the first data row's first digit changed */
+            char *d = nl + 1;
+            while (*d && (*d < '1' || *d > '8'))
+                d++;
+            if (*d)
+                (*d)++;
+        }
+        tk_write_file(dir, "lacing.csv", l ? l : "");
+        free(l);
+    }
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && !strstr(out, "resuming"), "an edited lacing table is not resumed: %s",
+             out);
+    write_fast_study();
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0, "back to the first case: %s", out);
+    again = read_out("fs/sweep.csv");
+    TK_CHECK(fresh && again && strcmp(fresh, again) == 0, "the same inputs give the same table");
+    free(again);
+
+    /* damaged records: junk, a record of another study, two records glued together */
+    j = read_out("fs/sweep.journal");
+    {
+        char *l1 = j ? strchr(j, '\n') : NULL, *l2 = l1 ? strchr(l1 + 1, '\n') : NULL, *l3 = l2 ? strchr(l2 + 1, '\n') : NULL;
+        char *l4 = l3 ? strchr(l3 + 1, '\n') : NULL;
+        TK_CHECK(l4 != NULL, "the journal holds a header and four records");
+        if (l4) {
+            char *foreign = read_out("sw/sweep.journal"), *fl = foreign ? strchr(foreign, '\n') : NULL, *fe;
+            size_t used;
+            fe = fl ? strchr(fl + 1, '\n') : NULL;
+            *l2 = '\0';
+            *l4 = '\0';
+            used = (size_t)snprintf(buf, sizeof buf, "%s\njunk junk 1 2 3\n%.*s\n", j, fl && fe ? (int)(fe - fl - 1) : 0, fl ? fl + 1 : "");
+            /* records 2 and 3 glued: record 2's newline gone */
+            *l3 = '\0';
+            snprintf(buf + used, sizeof buf - used, "%s%s\n", l2 + 1, l3 + 1);
+            free(foreign);
+            tk_write_file(dir, "fs/sweep.journal", buf);
+        }
+    }
+    free(j);
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && strstr(out, "3 damaged journal records (lines 3, 4, 5)") &&
+                 strstr(out, "resuming, 1 of 4"),
+             "junk, a foreign record and a glued pair are refused, reported and run again: %s", out);
+    again = read_out("fs/sweep.csv");
+    TK_CHECK(fresh && again && strcmp(fresh, again) == 0, "the table after damaged records is the fresh one");
+    free(again);
+
+    /* a second run on the same folder: refused while the journal is locked */
+    TK_CHECK(sh_cmd("flock fs/sweep.journal sleep 1 & sleep 0.3; $CUTDRIVE_BIN sweep fast.ini --out fs; echo rc=$?; wait", out,
+                    sizeof out) >= 0 &&
+                 strstr(out, "rc=1") && strstr(out, "locked by another cutdrive run"),
+             "a sweep on a folder another run holds is refused, exit 1: %s", out);
+
+    /* a disk that fills during the sweep (a file-size limit): exit 1 naming the journal; the
+     * resume once there is room again gives the fresh table */
+    free(fresh);
+    tk_write_file(dir, "many.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=2.6\nmetrics = mean_motor_torque_Nm, mean_head_speed_rad_s\n"
+                                   "[parameter f]\nkey = inverter.f_ref\nrange = 40, 55, 24\n");
+    TK_CHECK(run_cmd("sweep many.ini --out many", out, sizeof out) == 0, "sweep into many/: %s", out);
+    fresh = read_out("many/sweep.csv");
+    TK_CHECK(sh_cmd("trap '' XFSZ; ulimit -f 1; $CUTDRIVE_BIN sweep many.ini --out full --fresh", out, sizeof out) == 1 &&
+                 strstr(out, "cannot write the journal"),
+             "a full disk during the sweep is a failure naming the journal: %s", out);
+    TK_CHECK(run_cmd("sweep many.ini --out full", out, sizeof out) == 0 && strstr(out, "resuming"), "the resume with room again: %s", out);
+    again = read_out("full/sweep.csv");
+    TK_CHECK(fresh && again && strcmp(fresh, again) == 0, "the resumed table after a full disk is the fresh one");
+    free(again);
+    free(fresh);
+}
+
+/* Issue 13, items 3 and 9: study parameters that would vary nothing or run another value than
+ * the table shows, and values the case refuses, are bad input before anything runs. */
+static void test_study_checks(void)
+{
+    static const struct { const char *text, *expect; } bad[] = {
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter.f_ref\nvalues = 45\n", "already varied by [parameter a]"},
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50, 500\n", "refuses inverter.f_ref = 500"},
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\n[parameter b]\nkey = rock.rc\nrange = 20, -20, 3\n", "refuses rock.rc = 0"},
+        {"[parameter a]\nkey = inverter.aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
+         "values = 45.678\n", "longer than 127 characters"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char text[2048], out[8192];
+        snprintf(text, sizeof text, "[study]\ncase = fast_case.ini\nset = run.duration_s=3\nmetrics = mean_motor_torque_Nm\n%s", bad[i].text);
+        tk_write_file(dir, "bad_sweep.ini", text);
+        TK_CHECK(run_cmd("sweep bad_sweep.ini --out bs --fresh", out, sizeof out) == 2 && strstr(out, bad[i].expect) &&
+                     strstr(out, "bad_sweep.ini:") && !strstr(out, "cases:"),
+                 "bad sweep %zu: exit 2 before running, names the line and says '%s': %s", i, bad[i].expect, out);
+    }
+    {
+        char out[8192];
+        tk_write_file(dir, "afile", "x\n");
+        TK_CHECK(run_cmd("sweep fast.ini --out afile/sub", out, sizeof out) == 1 && strstr(out, "afile"),
+                 "an output folder that cannot be made: exit 1 (a failed output, not bad input): %s", out);
+    }
 }
 
 static void test_bad_studies(void)
@@ -120,9 +284,15 @@ static void test_bad_studies(void)
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kwh\n", "not a summary key", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[constraint current]\nkey = mean_rms_current_A\nmax = 10\n"
-         "[optimiser]\nstarts = 1\nmax_evals = 6\n", "infeasible: mean_rms_current_A", 1},
+         "[optimiser]\nstarts = 1\nmax_evals = 6\n", "infeasible: mean_rms_current_A", 3},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[optimiser]\nalgorithm = genetic\n", "algorithm", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrock_key = rock.nosuch\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "nosuch", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc = -5", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 600\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref = 600", 2},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char out[8192], *table, path[512];
@@ -130,10 +300,41 @@ static void test_bad_studies(void)
         tk_write_file(dir, "bad.ini", bad[i].text);
         rc = run_cmd("optimise speed bad.ini --out bad", out, sizeof out);
         snprintf(path, sizeof path, "%s/bad/speed_schedule.csv", dir);
-        table = rc == 1 ? tk_read_file(path) : NULL;
+        table = rc == 3 ? tk_read_file(path) : NULL;
         TK_CHECK(rc == bad[i].rc && (strstr(out, bad[i].expect) || (table && strstr(table, bad[i].expect))),
                  "bad study %zu: exit %d, says '%s': %s", i, rc, bad[i].expect, out);
         free(table);
+    }
+    {
+        /* the optimiser's table of an infeasible rock: no zeros for a point that does not exist */
+        char *table;
+        tk_write_file(dir, "bad.ini", bad[3].text);
+        TK_CHECK(run_cmd("optimise speed bad.ini --out bad", NULL, 0) == 3, "infeasible again");
+        table = read_out("bad/speed_schedule.csv");
+        TK_CHECK(table && strstr(table, "\n50,,,,,,,,,,infeasible: mean_rms_current_A"), "an infeasible rock's cells are blank:\n%s",
+                 table ? table : "(none)");
+        free(table);
+    }
+    {
+        static const char *const points[] = {"40 x", "nan", "40; 45 50", "4000"};
+        for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
+            char text[1024], out[4096];
+            snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref\n"
+                     "min = 20\nmax = 60\n[objective]\nkey = specific_energy_kWh_m3\n[compare]\npoints = %s\n", points[i]);
+            tk_write_file(dir, "bad.ini", text);
+            TK_CHECK(run_cmd("optimise hybrid bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "bad.ini:") && strstr(out, "points") &&
+                         !strstr(out, "optimum"),
+                     "[compare] points = %s: exit 2 before evaluating: %s", points[i], out);
+        }
+    }
+    {
+        char out[4096];
+        tk_write_file(dir, "afile", "x\n");
+        tk_write_file(dir, "bad.ini", bad[0].text);
+        tk_write_file(dir, "ok.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+                                     "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n");
+        TK_CHECK(run_cmd("optimise speed ok.ini --out afile/sub", out, sizeof out) == 1 && strstr(out, "afile") && !strstr(out, "f_ref*"),
+                 "an output folder that cannot be made: exit 1 before any evaluation: %s", out);
     }
     {
         char out[4096];
@@ -157,6 +358,8 @@ int main(void)
     test_against_grid();
     test_threads();
     test_sweep();
+    test_trusted_resume();
+    test_study_checks();
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     tk_run(cmd, out, sizeof out);
     return tk_finish();
