@@ -49,8 +49,13 @@ typedef struct {
 /* an open-addressing index (FNV-1a, linear probing) of sections by name and of entries by
  * (section, key): look-ups stay O(1) however many keys a file holds */
 typedef struct {
-    size_t *slot; /* index + 1; 0 is empty */
-    size_t cap;   /* a power of two, or 0 */
+    size_t item;   /* index + 1; 0 is empty */
+    uint64_t hash; /* of the item, so that probing and growing never touch the items */
+} pslot;
+
+typedef struct {
+    pslot *slot;
+    size_t cap; /* a power of two, or 0 */
 } pindex;
 
 struct cd_params {
@@ -379,33 +384,37 @@ static uint64_t fnv_bytes(uint64_t h, const void *data, size_t n)
 
 #define FNV_OFFSET 14695981039346656037ULL
 
-static uint64_t section_hash(const char *name) { return fnv_bytes(FNV_OFFSET, name, strlen(name)); }
+/* FNV's low bits cluster on keys that differ only in their last characters ("k1", "k2", ...):
+ * a final mix spreads them over the table (the finaliser of MurmurHash3). */
+static uint64_t mix(uint64_t h)
+{
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdULL;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ULL;
+    return h ^ (h >> 33);
+}
+
+static uint64_t section_hash(const char *name) { return mix(fnv_bytes(FNV_OFFSET, name, strlen(name))); }
 
 static uint64_t entry_hash(size_t section, const char *key)
 {
-    return fnv_bytes(fnv_bytes(FNV_OFFSET, &section, sizeof section), key, strlen(key));
+    return mix(fnv_bytes(fnv_bytes(FNV_OFFSET, &section, sizeof section), key, strlen(key)));
 }
 
-static uint64_t hash_of_slot(const cd_params *p, const pindex *ix, size_t item)
-{
-    if (ix == &p->section_index)
-        return section_hash(p->sections[item].name);
-    return entry_hash(p->entries[item].section, p->entries[item].key);
-}
-
-/* Puts item (an index into sections or entries) into ix, growing it to stay under half full.
- * 0, or -1 when out of memory. */
-static int index_add(cd_params *p, pindex *ix, size_t item, size_t n_items)
+/* Puts item (an index into sections or entries) with its hash into ix, growing it to stay
+ * under half full. 0, or -1 when out of memory. */
+static int index_add(pindex *ix, size_t item, uint64_t hash, size_t n_items)
 {
     if (2 * (n_items + 1) > ix->cap) {
         size_t cap = ix->cap ? 2 * ix->cap : 64;
-        size_t *slot = calloc(cap, sizeof *slot);
+        pslot *slot = calloc(cap, sizeof *slot);
         if (!slot)
             return -1;
         for (size_t i = 0; i < ix->cap; i++)
-            if (ix->slot[i]) {
-                size_t h = (size_t)hash_of_slot(p, ix, ix->slot[i] - 1) & (cap - 1);
-                while (slot[h])
+            if (ix->slot[i].item) {
+                size_t h = (size_t)ix->slot[i].hash & (cap - 1);
+                while (slot[h].item)
                     h = (h + 1) & (cap - 1);
                 slot[h] = ix->slot[i];
             }
@@ -414,10 +423,11 @@ static int index_add(cd_params *p, pindex *ix, size_t item, size_t n_items)
         ix->cap = cap;
     }
     {
-        size_t h = (size_t)hash_of_slot(p, ix, item) & (ix->cap - 1);
-        while (ix->slot[h])
+        size_t h = (size_t)hash & (ix->cap - 1);
+        while (ix->slot[h].item)
             h = (h + 1) & (ix->cap - 1);
-        ix->slot[h] = item + 1;
+        ix->slot[h].item = item + 1;
+        ix->slot[h].hash = hash;
     }
     return 0;
 }
@@ -425,22 +435,24 @@ static int index_add(cd_params *p, pindex *ix, size_t item, size_t n_items)
 static size_t find_section(const cd_params *p, const char *name)
 {
     const pindex *ix = &p->section_index;
+    uint64_t hash = section_hash(name);
     if (!ix->cap)
         return NO_INDEX;
-    for (size_t h = (size_t)section_hash(name) & (ix->cap - 1); ix->slot[h]; h = (h + 1) & (ix->cap - 1))
-        if (strcmp(p->sections[ix->slot[h] - 1].name, name) == 0)
-            return ix->slot[h] - 1;
+    for (size_t h = (size_t)hash & (ix->cap - 1); ix->slot[h].item; h = (h + 1) & (ix->cap - 1))
+        if (ix->slot[h].hash == hash && strcmp(p->sections[ix->slot[h].item - 1].name, name) == 0)
+            return ix->slot[h].item - 1;
     return NO_INDEX;
 }
 
 static pentry *find_entry_in(const cd_params *p, size_t s, const char *key)
 {
     const pindex *ix = &p->entry_index;
+    uint64_t hash = entry_hash(s, key);
     if (!ix->cap)
         return NULL;
-    for (size_t h = (size_t)entry_hash(s, key) & (ix->cap - 1); ix->slot[h]; h = (h + 1) & (ix->cap - 1)) {
-        pentry *e = &p->entries[ix->slot[h] - 1];
-        if (e->section == s && strcmp(e->key, key) == 0)
+    for (size_t h = (size_t)hash & (ix->cap - 1); ix->slot[h].item; h = (h + 1) & (ix->cap - 1)) {
+        pentry *e = &p->entries[ix->slot[h].item - 1];
+        if (ix->slot[h].hash == hash && e->section == s && strcmp(e->key, key) == 0)
             return e;
     }
     return NULL;
@@ -495,7 +507,7 @@ static size_t get_or_add_section(cd_params *p, const char *name, size_t file, in
     sec = &p->sections[p->n_sections];
     sec->name = dup_s(name);
     sec->where = make_where(p, file, line);
-    if (!sec->name || !sec->where || index_add(p, &p->section_index, p->n_sections, p->n_sections) != 0) {
+    if (!sec->name || !sec->where || index_add(&p->section_index, p->n_sections, section_hash(name), p->n_sections) != 0) {
         free(sec->name);
         free(sec->where);
         return NO_INDEX;
@@ -571,7 +583,7 @@ static int set_entry(cd_params *p, size_t section, const char *key, const char *
         e->def_file = NO_INDEX;
         e->value = NULL;
         e->where = NULL;
-        if (index_add(p, &p->entry_index, p->n_entries, p->n_entries) != 0) {
+        if (index_add(&p->entry_index, p->n_entries, entry_hash(section, key), p->n_entries) != 0) {
             free(e->key);
             free(nv);
             free(nw);

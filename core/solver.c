@@ -337,8 +337,10 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
                           : flag == CV_TOO_MUCH_WORK ? " (raise [solver] max_steps, or loosen rtol)"
                           : flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE ? " (check [solver] hmin_s and the tolerances)"
                                                                               : "";
-        snprintf(err, errlen, "CVODE failed near t = %.6g s (%s): %s%s", t_reached, CVodeGetReturnFlagName(flag),
+        char *name = CVodeGetReturnFlagName(flag); /* malloc'd by SUNDIALS: ours to free */
+        snprintf(err, errlen, "CVODE failed near t = %.6g s (%s): %s%s", t_reached, name ? name : "?",
                  s->msg[0] ? s->msg : "no message", why);
+        free(name);
         return -1;
     }
     memcpy(y, N_VGetArrayPointer(s->y), (size_t)s->ode.n * sizeof(double));

@@ -8,10 +8,12 @@
 
 static void num(FILE *f, const char *key, double v, int last)
 {
+    fputs("  ", f);
+    cd_json_write_string(f, key); /* machine B's keys carry the drivetrain's group names */
     if (isfinite(v))
-        fprintf(f, "  \"%s\": %.10g%s\n", key, v, last ? "" : ",");
+        fprintf(f, ": %.10g%s\n", v, last ? "" : ",");
     else
-        fprintf(f, "  \"%s\": null%s\n", key, last ? "" : ",");
+        fprintf(f, ": null%s\n", last ? "" : ",");
 }
 
 void cd_json_write_string(FILE *f, const char *s)
@@ -90,6 +92,8 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
     fprintf(f, "{\n  \"cutdrive_version\": \"%s\",\n  \"status\": \"%s\",\n  \"message\": ", cd_version(),
             cd_status_str((cd_status)s->status));
     cd_json_write_string(f, s->message);
+    fprintf(f, ",\n  \"warning\": ");
+    cd_json_write_string(f, s->warning);
     cd_case_solver_description(c, solver, sizeof solver);
     fprintf(f, ",\n  \"solver\": ");
     cd_json_write_string(f, solver);
@@ -103,7 +107,11 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
     for (int i = 0; i < cd_case_n_signals(c); i++) {
         double mean = s->signal_mean ? s->signal_mean[i] : NAN;
         double mn = s->signal_min ? s->signal_min[i] : NAN, mx = s->signal_max ? s->signal_max[i] : NAN;
-        fprintf(f, "    \"%s_%s\": {", cd_case_signal_name(c, i), cd_case_signal_unit(c, i));
+        char name[128];
+        snprintf(name, sizeof name, "%s_%s", cd_case_signal_name(c, i), cd_case_signal_unit(c, i));
+        fprintf(f, "    ");
+        cd_json_write_string(f, name); /* element names may hold quotes and backslashes */
+        fprintf(f, ": {");
         if (isfinite(mean) && isfinite(mn) && isfinite(mx))
             fprintf(f, "\"mean\": %.10g, \"min\": %.10g, \"max\": %.10g, \"amplitude\": %.10g}", mean, mn, mx, mx - mn);
         else

@@ -45,7 +45,7 @@ static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*n
             if (strcmp(names[i], tok) == 0)
                 found = i;
         if (found < 0 || tr->n_cols >= n_sig) {
-            snprintf(err, errlen, "trace column '%s' is not a signal of this case (see `cutdrive signals CASE`)", tok);
+            snprintf(err, errlen, "trace column '%s' is not a signal of this case (see `cutdrive simulate CASE --list-signals`)", tok);
             free(buf);
             return -1;
         }
@@ -53,6 +53,23 @@ static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*n
     }
     free(buf);
     return 0;
+}
+
+/* A header name as one CSV field: quoted (quotes doubled) when it holds a comma, a quote or a
+ * line break, as element names may. */
+static void header_field(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\r\n")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
 }
 
 cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_sig,
@@ -74,8 +91,12 @@ cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_
     }
     tr->f = tr->out.f;
     fprintf(tr->f, "t_s");
-    for (int i = 0; i < tr->n_cols; i++)
-        fprintf(tr->f, ",%s_%s", names[tr->cols[i]], units[tr->cols[i]]);
+    for (int i = 0; i < tr->n_cols; i++) {
+        char head[128];
+        snprintf(head, sizeof head, "%s_%s", names[tr->cols[i]], units[tr->cols[i]]);
+        fputc(',', tr->f);
+        header_field(tr->f, head);
+    }
     fputc('\n', tr->f);
     return tr;
 }

@@ -353,9 +353,15 @@ static void write_json(FILE *f, const char *path, const si_catalogue *c,
         fprintf(f, "%s\"%s\": ", k ? ", " : "", pu_names[k]);
         json_number(f, pu[k]);
     }
-    fprintf(f, "},\n  \"base\": {\"u_rms_V\": %.12g, \"i_A\": %.12g, \"z_ohm\": %.12g, "
-               "\"f_Hz\": %.12g},\n",
-            c->u_rms_V, c->i_base_A, c->u_rms_V / c->i_base_A, c->freq_Hz);
+    fprintf(f, "},\n  \"base\": {\"u_rms_V\": ");
+    json_number(f, c->u_rms_V);
+    fprintf(f, ", \"i_A\": ");
+    json_number(f, c->i_base_A);
+    fprintf(f, ", \"z_ohm\": ");
+    json_number(f, c->u_rms_V / c->i_base_A);
+    fprintf(f, ", \"f_Hz\": ");
+    json_number(f, c->freq_Hz);
+    fprintf(f, "},\n");
     fprintf(f, "  \"breakdown_slip\": ");
     json_number(f, r->breakdown_slip);
     fprintf(f, ",\n  \"worst_resid_pct\": ");
@@ -523,6 +529,14 @@ static int read_table(const char *path, cd_motor_catalogue **cats, size_t *n, ch
     return 0;
 }
 
+/* ",v" in fmt, or "," alone where there is no number (not fitted, not finite). */
+static void csv_number(FILE *f, const char *fmt, double v, int present)
+{
+    fputc(',', f);
+    if (present && isfinite(v))
+        fprintf(f, fmt, v);
+}
+
 static int write_table(FILE *f, const char *path, const cd_motor_fit_options *opt, int threads,
                        const cd_motor_fit_result *res, size_t n)
 {
@@ -541,12 +555,17 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     fprintf(f, ",worst_pct,iterations,status,time_s\n");
     for (i = 0; i < n; i++) {
         const cd_motor_fit_result *r = &res[i];
-        fprintf(f, "%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", i + 1, r->rs, r->xs, r->xm,
-                r->rw1, r->xw1, r->rw2, r->xw2, r->gc);
+        /* a motor refused as bad input has no circuit and no residuals: blank cells, never the
+         * zeros of a perfect fit */
+        int fitted = r->status != CD_MOTOR_FIT_BAD_INPUT;
+        const double pu[8] = {r->rs, r->xs, r->xm, r->rw1, r->xw1, r->rw2, r->xw2, r->gc};
+        fprintf(f, "%zu", i + 1);
+        for (t = 0; t < 8; t++)
+            csv_number(f, "%.9g", pu[t], fitted);
         for (t = 0; t < CD_MOTOR_FIT_IN; t++)
-            fprintf(f, ",%.6e", 100.0 * r->resid[t]);
-        fprintf(f, ",%.6e,%d,%d,%.6f\n", isfinite(r->worst) ? 100.0 * r->worst : 1e300,
-                r->iterations, r->status, r->seconds);
+            csv_number(f, "%.6e", 100.0 * r->resid[t], fitted);
+        csv_number(f, "%.6e", 100.0 * r->worst, fitted);
+        fprintf(f, ",%d,%d,%.6f\n", r->iterations, r->status, r->seconds);
     }
     return ferror(f) ? -1 : 0;
 }

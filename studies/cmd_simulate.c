@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "cutdrive.h"
 #include "result_table.h"
+#include "signal_cleanup.h"
 #include "summary_table.h"
 
 #define MAX_OVERRIDES 256
@@ -48,6 +49,22 @@ static int write_report(const char *report, const cd_case *c, const char *case_p
         fprintf(stderr, "cutdrive: %s\n", err);
         return -1;
     }
+    return 0;
+}
+
+/* --trace-columns names signals of the case: checked before the run (bad input, exit 2). */
+static int check_columns(const cd_case *c, const char *columns)
+{
+    char buf[4096], *save = NULL;
+    if (strcmp(columns, "all") == 0)
+        return 0;
+    snprintf(buf, sizeof buf, "%s", columns);
+    for (char *tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save))
+        if (cd_case_find_signal(c, tok) < 0) {
+            fprintf(stderr, "cutdrive simulate: --trace-columns: '%s' is not a signal of this case (the names: cutdrive simulate "
+                            "CASE --list-signals)\n", tok);
+            return -1;
+        }
     return 0;
 }
 
@@ -101,7 +118,7 @@ int cd_cmd_simulate(int argc, char **argv)
             quiet = 1;
         } else if (strcmp(a, "--list-signals") == 0) {
             list = 1;
-        } else if (a[0] == '-' || case_path) {
+        } else if ((a[0] == '-' && a[1]) || case_path) { /* "-" alone: the case from standard input */
             fprintf(stderr, "cutdrive simulate: unexpected argument '%s' (see cutdrive help)\n", a);
             return 2;
         } else {
@@ -123,6 +140,10 @@ int cd_cmd_simulate(int argc, char **argv)
         cd_case_destroy(c);
         return 0;
     }
+    if (opt.trace_columns && check_columns(c, opt.trace_columns) != 0) {
+        cd_case_destroy(c);
+        return 2;
+    }
     if (compare) {
         targets = cd_targets_load(compare, c, err, sizeof err);
         if (!targets) {
@@ -133,9 +154,14 @@ int cd_cmd_simulate(int argc, char **argv)
         opt.probes = cd_targets_probes(targets, &n_probes);
         opt.n_probes = n_probes;
     }
+    cd_cleanup_on_signal(opt.trace_path);
+    cd_cleanup_on_signal(summary);
     if (cd_case_run(c, &opt, &s, err, sizeof err) != CD_OK) {
         fprintf(stderr, "cutdrive: %s: run failed: %s\n", case_path, err);
         rc = 1;
+    } else if (s.warning[0]) {
+        fprintf(stderr, "cutdrive: %s: warning: %s\n", case_path, s.warning);
+        rc = 3; /* finished, but its figures fail a check */
     }
     /* the table goes to stderr when stdout carries the JSON */
     table = summary && strcmp(summary, "-") == 0 ? stderr : stdout;

@@ -14,8 +14,9 @@ ctest --test-dir build --output-on-failure -j2
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCUTDRIVE_SANITIZE=ON
 cmake --build build-asan -j"$jobs"
-ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0 \
-UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+# any sanitizer report exits 86, a status no test expects of a failing run (tests/testkit.h)
+ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=86 \
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86 \
   ctest --test-dir build-asan --output-on-failure -j2
 
 # the MPI runner: a sweep over mpirun -np 2 gives the one-process table (Open MPI)

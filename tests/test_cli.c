@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "testkit.h"
@@ -29,6 +30,191 @@ static void expect_error(const char *args, const char *needle1, const char *need
     TK_CHECK(strstr(out, needle1) != NULL, "%s: message names '%s': %s", what, needle1, out);
     if (needle2)
         TK_CHECK(strstr(out, needle2) != NULL, "%s: message names '%s': %s", what, needle2, out);
+}
+
+/* A shell command in the test folder, stdout and stderr captured. */
+static int sh(const char *fmt, const char *arg, char *out, size_t len)
+{
+    char inner[2048], cmd[4096];
+    snprintf(inner, sizeof inner, fmt, arg, arg, arg, arg);
+    snprintf(cmd, sizeof cmd, "cd %s && (%s) 2>&1", dir, inner);
+    return tk_run(cmd, out, len);
+}
+
+/* Issue 13, items 6 and 8: inputs that are not regular files are refused at once (a FIFO would
+ * block for ever), "-" is standard input; outputs onto a device or FIFO are written straight
+ * through, never replaced by a regular file. */
+static void test_non_regular_files(void)
+{
+    char out[8192], cwd[512];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    sh("rm -f fifo && mkfifo fifo", "", out, sizeof out);
+    {
+        static const struct { const char *args, *what; } uses[] = {
+            {"simulate fifo", "a FIFO as the case file"},
+            {"simulate fifo_inc.ini", "a FIFO as an include"},
+            {"simulate fifo_lacing.ini", "a FIFO as the lacing table"},
+            {"sweep fifo_study.ini --out fs", "a FIFO as a study's case"},
+            {"fit-motor --csv fifo --out fm.csv", "a FIFO as fit-motor's table"},
+            {"simulate fifo_compare.ini --compare fifo", "a FIFO as the targets file"},
+        };
+        char text[1024];
+        tk_write_file(dir, "fifo_inc.ini", "include = fifo\n");
+        write_case("fifo_lacing.ini", "[cutting]\nlacing = fifo\n");
+        write_case("fifo_compare.ini", "");
+        snprintf(text, sizeof text, "[study]\ncase = fifo\n[parameter f]\nkey = inverter.f_ref\nvalues = 40\n");
+        tk_write_file(dir, "fifo_study.ini", text);
+        for (size_t i = 0; i < sizeof uses / sizeof uses[0]; i++) {
+            char cmd[512];
+            int rc;
+            snprintf(cmd, sizeof cmd, "timeout 20 %s %s", bin, uses[i].args);
+            rc = sh("%s", cmd, out, sizeof out);
+            TK_CHECK(rc == 2 && strstr(out, "FIFO") && strstr(out, "not a regular file"), "%s: refused with the reason, exit 2 (got %d): %s",
+                     uses[i].what, rc, out);
+        }
+    }
+    /* "-": the case from standard input */
+    {
+        char cmd[1024];
+        snprintf(cmd, sizeof cmd, "cd %s/data/r130 && %s simulate - --set run.duration_s=0.2 --quiet < startup.ini; echo rc=$?", cwd, bin);
+        tk_run(cmd, out, sizeof out);
+        TK_CHECK(strstr(out, "rc=0") != NULL, "'-' reads the case from standard input: %s", out);
+    }
+    /* outputs onto devices and FIFOs */
+    {
+        char cmd[1024];
+        snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/startup.ini --set run.duration_s=0.2 --quiet --summary /dev/null --trace /dev/null; "
+                 "echo rc=$?; test -c /dev/null && echo still-a-device; ls /dev/null.tmp 2>&1 | grep -c 'No such'", bin, cwd);
+        tk_run(cmd, out, sizeof out);
+        TK_CHECK(strstr(out, "rc=0") && strstr(out, "still-a-device") && strstr(out, "\n1\n"),
+                 "--summary /dev/null and --trace /dev/null leave the device a device, no .tmp beside it: %s", out);
+        snprintf(cmd, sizeof cmd, "cat fifo > from_fifo.json & timeout 20 %s simulate %s/data/r130/startup.ini --set run.duration_s=0.2 "
+                 "--quiet --summary fifo; echo rc=$?; wait; test -p fifo && echo still-a-fifo; grep -c mean_motor_torque_Nm from_fifo.json",
+                 bin, cwd);
+        sh("%s", cmd, out, sizeof out);
+        TK_CHECK(strstr(out, "rc=0") && strstr(out, "still-a-fifo") && strstr(out, "\n1\n"),
+                 "--summary onto a FIFO is written through to its reader: %s", out);
+    }
+}
+
+/* Issue 13, item 7: limits on includes (files, depth, bytes), keys and sections, each a clear
+ * exit 2, and a loader that stays fast on large files. */
+static void test_loader_limits(void)
+{
+    char out[8192], name[64], text[256], cmd[2048], cwd[512];
+    double t0, t1;
+    /* the include bomb: 31 files, each including the next one twice (2^30 loads) */
+    for (int i = 0; i < 31; i++) {
+        snprintf(name, sizeof name, "bomb%d.ini", i);
+        if (i < 30)
+            snprintf(text, sizeof text, "include = bomb%d.ini, bomb%d.ini\n[s%d]\nk = 1\n", i + 1, i + 1, i);
+        else
+            snprintf(text, sizeof text, "[leaf]\nk = 1\n");
+        tk_write_file(dir, name, text);
+    }
+    snprintf(cmd, sizeof cmd, "timeout 20 %s simulate bomb0.ini", bin);
+    TK_CHECK(sh("%s", cmd, out, sizeof out) == 2 && strstr(out, "more than 256 files"), "the include bomb is stopped at 256 files: %s", out);
+    /* 160k keys in one section, then 1M + 1 keys, 100k + 1 sections, 64 MiB of includes */
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(cmd, sizeof cmd, "awk 'BEGIN { print \"include = %s/data/r130/startup.ini\"; print \"[run]\"; for (i = 0; i < 160000; i++) "
+             "print \"k\" i \" = 1\" }' > keys.ini; "
+             "awk 'BEGIN { print \"[run]\"; for (i = 0; i <= 1000000; i++) print \"k\" i \" = 1\" }' > toomany.ini; "
+             "awk 'BEGIN { for (i = 0; i <= 100000; i++) print \"[s\" i \"]\" }' > sections.ini; "
+             "awk 'BEGIN { s = \";\"; for (i = 0; i < 4000; i++) s = s \"x\"; for (i = 0; i < 3900; i++) print s }' > big.ini; "
+             "echo 'include = big.ini, big.ini, big.ini, big.ini, big.ini' > huge.ini; "
+             "awk 'BEGIN { print \"include = %s/data/r130/startup.ini\"; c = \" ; \"; for (i = 0; i < 18; i++) c = c \"comment \"; "
+             "for (s = 0; s < 100; s++) { print \"[sec\" s \"]\"; for (i = 0; i < 1000; i++) print \"key\" i \" = \" i c } }' "
+             "> sixteen.ini; ls -l sixteen.ini", cwd, cwd);
+    sh("%s", cmd, out, sizeof out);
+    {
+        static const struct { const char *file, *expect; } lim[] = {
+            {"keys.ini", "unknown key"}, {"toomany.ini", "more than 1000000 keys"}, {"sections.ini", "more than 100000 sections"},
+            {"huge.ini", "over 64 MiB"}, {"sixteen.ini", "unknown key 'key0' in section [sec0]"},
+        };
+        const char *slow = getenv("CUTDRIVE_SANITIZED");
+        for (size_t i = 0; i < sizeof lim / sizeof lim[0]; i++) {
+            struct timespec a, b;
+            int rc;
+            snprintf(cmd, sizeof cmd, "timeout 60 %s simulate %s", bin, lim[i].file);
+            clock_gettime(CLOCK_MONOTONIC, &a);
+            rc = sh("%s", cmd, out, sizeof out);
+            clock_gettime(CLOCK_MONOTONIC, &b);
+            t0 = (double)a.tv_sec + 1e-9 * (double)a.tv_nsec;
+            t1 = (double)b.tv_sec + 1e-9 * (double)b.tv_nsec;
+            TK_CHECK(rc == 2 && strstr(out, lim[i].expect) && strstr(out, lim[i].file), "%s: exit 2 saying '%s' (got %d): %.300s", lim[i].file,
+                     lim[i].expect, rc, out);
+            /* a 16 MiB case (100k keys) well under a second; a million keys in a few */
+            TK_CHECK(t1 - t0 < (slow ? 30.0 : i == 1 ? 4.0 : 1.0), "%s is read and refused in %.2f s", lim[i].file, t1 - t0);
+        }
+    }
+}
+
+/* Counts the fields of one CSV line (quotes respected). */
+static int csv_fields(const char *line)
+{
+    int n = 1, quoted = 0;
+    for (; *line && (*line != '\n' || quoted); line++)
+        if (*line == '"')
+            quoted = !quoted;
+        else if (*line == ',' && !quoted)
+            n++;
+    return n;
+}
+
+/* Issue 13, item 5: element names with a quote or a backslash give a summary JSON that parses
+ * and a trace header with as many fields as its rows. */
+static void test_escaping(void)
+{
+    char out[65536], cwd[512], text[1024];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(text, sizeof text, "include = %s/data/r130/startup.ini\n[inertia X\"\\y]\nJ = 0.01\n[shaft S\"\\z]\nbetween = G2, X\"\\y\n"
+             "k = 1e5\nc = 1\n", cwd);
+    tk_write_file(dir, "escape.ini", text);
+    sh("%s simulate escape.ini --set run.duration_s=0.01 --quiet --summary esc.json --trace esc.csv && cat esc.json", bin, out, sizeof out);
+    TK_CHECK(strstr(out, "\"torque_S\\\"\\\\z_Nm\": {") != NULL, "the element's name is escaped in the JSON: %.2000s", out);
+    sh("head -2 esc.csv", "", out, sizeof out);
+    {
+        char *second = strchr(out, '\n');
+        TK_CHECK(second && csv_fields(out) == csv_fields(second + 1) && strstr(out, "\"torque_S\"\"\\z_Nm\""),
+                 "trace header quoted, as many fields as a row: %.3000s", out);
+    }
+    /* fit-motor --csv: a refused motor has blank cells, not the zeros of a perfect fit */
+    tk_write_file(dir, "motors.csv", "FL_Slip,FL_Eff,FL_PF,T_b / T_n,T_LR / T_n,I_LR / I_n,kW\n0.066666667,0.615,0.54,2.12,1.92,3,0.37\n"
+                                     "0.05,1.5,0.58,2.1,1.9,3.5,1.5\n");
+    sh("%s fit-motor --csv motors.csv --out fits.csv >/dev/null && tail -1 fits.csv", bin, out, sizeof out);
+    TK_CHECK(strncmp(out, "2,,,,,,,,,,,,,,,,", 17) == 0 && strstr(out, ",-1,"), "the refused motor's row is blank: %s", out);
+}
+
+/* Issue 13, item 11: SIGINT and SIGTERM during a traced run leave no F.tmp and the old F. */
+static void test_signals(void)
+{
+    static const char *const sigs[] = {"INT", "TERM"};
+    char out[4096], cmd[1024], cwd[512];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    for (int i = 0; i < 2; i++) {
+        tk_write_file(dir, "sig_trace.csv", "old\n");
+        snprintf(cmd, sizeof cmd, "timeout -s %s 0.5 %s simulate %s/data/r130/cutting.ini --set run.duration_s=600 --quiet --trace sig_trace.csv "
+                 "--summary sig.json; echo rc=$?; ls sig_trace.csv.tmp sig.json.tmp 2>&1 | grep -c 'No such'; cat sig_trace.csv",
+                 sigs[i], bin, cwd);
+        sh("%s", cmd, out, sizeof out);
+        TK_CHECK(strstr(out, "\n2\nold\n") != NULL && !strstr(out, "rc=0"), "SIG%s: no temporary files left, the old trace kept: %s", sigs[i], out);
+    }
+}
+
+/* Issue 13, item 4: a run whose energy balance fails is a warning (exit 3) the JSON shows;
+ * absurd values are refused with the bound named. */
+static void test_checks(void)
+{
+    char out[65536], cwd[512], cmd[1024];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --set checks.energy_balance_tol=1e-9 --quiet "
+             "--summary -; echo rc=$?", bin, cwd);
+    sh("%s", cmd, out, sizeof out);
+    TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"energy balance off by") && strstr(out, "\"status\": \"ok\""),
+             "a failed balance check: exit 3, the warning in the JSON: %.600s", out);
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --quiet --summary -; echo rc=$?", bin, cwd);
+    sh("%s", cmd, out, sizeof out);
+    TK_CHECK(strstr(out, "rc=0") && strstr(out, "\"warning\": \"\""), "the shipped case balances: %.300s", out);
 }
 
 int main(void)
@@ -98,9 +284,9 @@ int main(void)
     write_case("hmin.ini", "[solver]\nhmin_s = 1\nhmax_s = 0.1\n");
     expect_error("simulate hmin.ini", "hmin.ini:3", "hmin_s", "hmin above hmax");
     write_case("devzero.ini", "[cutting]\nlacing = /dev/zero\n");
-    expect_error("simulate devzero.ini", "/dev/zero", "not a CSV table", "a device file as lacing is refused, not read forever");
+    expect_error("simulate devzero.ini", "/dev/zero", "character device, not a regular file", "a device file as lacing is refused, not read forever");
     tk_write_file(dir, "devzero_inc.ini", "include = /dev/zero\n");
-    expect_error("simulate devzero_inc.ini", "devzero_inc.ini:1", "too large", "a device file as include is refused");
+    expect_error("simulate devzero_inc.ini", "devzero_inc.ini:1", "not a regular file", "a device file as include is refused");
     write_case("method.ini", "[solver]\nmethod = rk4\n");
     expect_error("simulate method.ini", "method.ini:3", "bdf", "unknown solver method lists the choices");
 
@@ -129,7 +315,8 @@ int main(void)
     TK_CHECK(strstr(out, "\n102") != NULL, "1001 samples, every 10th (101) plus the header = 102 lines: %s", out);
     snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --trace %s/t.csv --trace-columns nosuch 2>&1", bin, dir);
     rc = tk_run(cmd, out, sizeof out);
-    TK_CHECK(rc != 0 && strstr(out, "nosuch"), "unknown trace column named: %s", out);
+    TK_CHECK(rc == 2 && strstr(out, "nosuch") && strstr(out, "--list-signals") && !strstr(out, "cutdrive signals"),
+             "unknown trace column: bad input (2) before the run, naming the column and a command that exists: %s", out);
 
     /* a run that exhausts its step budget: exit 1, the reason in the summary, the trace kept
      * up to the failure and closed with the reason */
@@ -166,6 +353,12 @@ int main(void)
              "cat %s/old_trace.csv %s/old_summary.json", bin, dir, dir, dir, dir);
     tk_run(cmd, out, sizeof out);
     TK_CHECK(strcmp(out, "old trace\n{\"old\": true}\n") == 0, "killed mid-run: the old files are intact: '%.200s'", out);
+
+    test_non_regular_files();
+    test_loader_limits();
+    test_escaping();
+    test_signals();
+    test_checks();
 
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     tk_run(cmd, out, sizeof out);

@@ -67,7 +67,11 @@ int tk_run(const char *cmd, char *buf, size_t buflen)
     status = pclose(p);
     if (status == -1)
         return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    tk_check(status != TK_SANITIZER_EXIT && !(buflen && (strstr(buf, "ERROR: AddressSanitizer") || strstr(buf, "ERROR: LeakSanitizer") ||
+                                                         strstr(buf, "runtime error:"))),
+             __FILE__, __LINE__, "sanitizer report (exit %d) in: %s\n%s", status, cmd, buflen ? buf : "");
+    return status;
 }
 
 cd_case *tk_load_case(const char *path, int n_overrides, const char *const *overrides)

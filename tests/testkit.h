@@ -11,7 +11,11 @@ void tk_check(int ok, const char *file, int line, const char *fmt, ...);
 void tk_close(double actual, double expected, double rel_tol, double abs_tol,
               const char *what, const char *file, int line);
 int tk_finish(void);
-/* Runs a shell command, captures stdout+stderr into buf (truncated), returns exit status. */
+/* Runs a shell command, captures stdout+stderr into buf (truncated), returns exit status.
+ * A sanitizer report in the command is a failed check whatever the exit status the test
+ * expects: the sanitizer builds set ASAN_OPTIONS/UBSAN_OPTIONS exitcode=TK_SANITIZER_EXIT
+ * (tests/tests.cmake), and the captured text is searched for a report too. */
+#define TK_SANITIZER_EXIT 86
 int tk_run(const char *cmd, char *buf, size_t buflen);
 
 /* DIR/NAME written with text (a failed check when it cannot be); a file's whole text, owned by

@@ -1,5 +1,12 @@
 # One test program per module (tests/test_<module>.c); each links the core and optim libraries
 # and runs from the repository root so that data/ paths resolve.
+# Sanitizer builds: any report exits with 86 (testkit.h TK_SANITIZER_EXIT), never with a status a
+# test expects of a failing run (1, 2, 3); leaks are reports too.
+if(CUTDRIVE_SANITIZE)
+  set(CUTDRIVE_SANITIZER_ENV "ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=86;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86;CUTDRIVE_SANITIZED=1")
+else()
+  set(CUTDRIVE_SANITIZER_ENV "")
+endif()
 file(GLOB CUTDRIVE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.c)
 foreach(src ${CUTDRIVE_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -9,7 +16,7 @@ foreach(src ${CUTDRIVE_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C)
   add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES
-    ENVIRONMENT "CUTDRIVE_BIN=$<TARGET_FILE:cutdrive>;CUTDRIVE_SHARED=${PROJECT_SOURCE_DIR}/../shared")
+    ENVIRONMENT "CUTDRIVE_BIN=$<TARGET_FILE:cutdrive>;CUTDRIVE_SHARED=${PROJECT_SOURCE_DIR}/../shared;${CUTDRIVE_SANITIZER_ENV}")
 endforeach()
 
 # The library example of docs/: built against the shared library and the public header only.
