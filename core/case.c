@@ -96,6 +96,43 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     return 0;
 }
 
+/* Plausibility bounds: values the models accept as numbers but no roadheader meets. A case
+ * outside them is refused (bad input naming the bound), not run into absurd physics that the
+ * output grid cannot resolve (a 1e9-MPa rock: energy balance off by 373 %; a gear ratio of
+ * 1e-12: 56 M steps). Sections by prefix ("mesh " is every gear mesh). */
+static const struct plausible {
+    const char *section_prefix, *key;
+    double min, max;
+    const char *why;
+} plausible[] = {
+    {"rock", "rc", 0.5, 400.0, "MPa: from soft coal to the strongest quartzite (roadheaders cut up to ~150)"},
+    {"rock", "f", 0.05, 40.0, "Protodyakonov scale, Rc ~ 10 f MPa"},
+    {"mesh ", "ratio", 1e-3, 1e3, "speed ratio of one gear mesh"},
+};
+
+static int check_plausible(cd_params *p, char *err, size_t errlen)
+{
+    for (size_t i = 0; i < sizeof plausible / sizeof plausible[0]; i++) {
+        const struct plausible *b = &plausible[i];
+        const char *secs[256];
+        size_t n = cd_params_sections_with_prefix(p, b->section_prefix, secs, 256);
+        for (size_t k = 0; k < n && k < 256; k++) {
+            double v;
+            int rc;
+            /* an exact section name for a prefix without a trailing space ("rock", not "rocks") */
+            if (b->section_prefix[strlen(b->section_prefix) - 1] != ' ' && strcmp(secs[k], b->section_prefix) != 0)
+                continue;
+            if ((rc = cd_params_get_double(p, secs[k], b->key, CD_PARAM_ANY, &v, err, errlen)) < 0)
+                return -1;
+            if (rc == 0 && !(v >= b->min && v <= b->max)) {
+                cd_params_error(p, secs[k], b->key, err, errlen, "%g is outside the plausible range %g .. %g (%s)", v, b->min, b->max, b->why);
+                return -1;
+            }
+        }
+    }
+    return 0;
+}
+
 cd_case *cd_case_load(const char *path, int n_overrides, const char *const *overrides, char *err,
                       size_t errlen)
 {
@@ -116,7 +153,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
     for (int i = 0; i < n_overrides; i++)
         if (cd_params_set_override(c->params, overrides[i], err, errlen) != 0)
             goto fail;
-    if (cd_machine_build(&c->machine, c->params, err, errlen) != 0)
+    if (check_plausible(c->params, err, errlen) != 0 || cd_machine_build(&c->machine, c->params, err, errlen) != 0)
         goto fail;
     cd_solver_defaults(&c->solver);
     if (cd_solver_settings_load(&c->solver, c->params, err, errlen) != 0 || load_run_settings(c, err, errlen) != 0)

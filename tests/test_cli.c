@@ -215,6 +215,17 @@ static void test_checks(void)
     snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=0") && strstr(out, "\"warning\": \"\""), "the shipped case balances: %.300s", out);
+    {
+        static const struct { const char *set, *expect; } absurd[] = {
+            {"rock.rc=1e9", "section [rock] key 'rc': 1e+09 is outside the plausible range 0.5 .. 400"},
+            {"'mesh 12.ratio=1e-12'", "section [mesh 12] key 'ratio': 1e-12 is outside the plausible range 0.001 .. 1000"},
+        };
+        for (size_t i = 0; i < sizeof absurd / sizeof absurd[0]; i++) {
+            snprintf(cmd, sizeof cmd, "timeout 60 %s simulate %s/data/r130/cutting.ini --set %s --quiet; echo rc=$?", bin, cwd, absurd[i].set);
+            sh("%s", cmd, out, sizeof out);
+            TK_CHECK(strstr(out, "rc=2") && strstr(out, absurd[i].expect), "--set %s: refused, the bound named: %s", absurd[i].set, out);
+        }
+    }
 }
 
 int main(void)
