@@ -14,42 +14,6 @@
 #include "runner.h"
 #include "study.h"
 
-/* The points: the grid's cartesian product (first parameter slowest), or the list's rows. */
-static int build_points(const cd_study *s, int list, double **points, char *err, size_t errlen)
-{
-    long n = 1;
-    if (s->n_params == 0) {
-        snprintf(err, errlen, "%.400s: a sweep needs at least one [parameter NAME] section", s->path);
-        return -1;
-    }
-    for (int i = 0; i < s->n_params; i++) {
-        if (list && s->params[i].n_values != s->params[0].n_values) {
-            snprintf(err, errlen, "%.400s: [sweep] mode = list needs as many values for '%s' (%d) as for '%s' (%d)", s->path,
-                     s->params[i].name, s->params[i].n_values, s->params[0].name, s->params[0].n_values);
-            return -1;
-        }
-        n = list ? s->params[0].n_values : n * s->params[i].n_values;
-        if (n > 100000) {
-            snprintf(err, errlen, "%.400s: more than 100000 cases", s->path);
-            return -1;
-        }
-    }
-    *points = malloc((size_t)(unsigned)n * (size_t)(unsigned)s->n_params * sizeof(double));
-    if (!*points) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    for (long c = 0; c < n; c++) {
-        long rest = c;
-        for (int i = s->n_params - 1; i >= 0; i--) {
-            int k = list ? (int)c : (int)(rest % s->params[i].n_values);
-            rest /= list ? 1 : s->params[i].n_values;
-            (*points)[c * s->n_params + i] = s->params[i].values[k];
-        }
-    }
-    return (int)n;
-}
-
 typedef struct sweep_ctx {
     cd_journal *journal;
 } sweep_ctx;
@@ -127,7 +91,7 @@ int cd_cmd_sweep(int argc, char **argv)
     if (a.case_path)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (cd_params_get_choice(s.p, "sweep", "mode", modes, &list, err, sizeof err) < 0 ||
-        cd_params_check_unused(s.p, err, sizeof err) != 0 || (n = build_points(&s, list, &points, err, sizeof err)) < 0 ||
+        cd_params_check_unused(s.p, err, sizeof err) != 0 || (n = cd_study_points(&s, list, &points, err, sizeof err)) < 0 ||
         cd_study_check(&s, 0, &inputs, err, sizeof err) != 0)
         goto done;
     jobs = calloc((size_t)n, sizeof *jobs);

@@ -191,6 +191,42 @@ static int load_fixed(cd_study *s, char *err, size_t errlen)
     return 0;
 }
 
+/* The points: the grid's cartesian product (first parameter slowest), or the list's rows. */
+int cd_study_points(const cd_study *s, int list, double **points, char *err, size_t errlen)
+{
+    long n = 1;
+    if (s->n_params == 0) {
+        snprintf(err, errlen, "%.400s: a sweep needs at least one [parameter NAME] section", s->path);
+        return -1;
+    }
+    for (int i = 0; i < s->n_params; i++) {
+        if (list && s->params[i].n_values != s->params[0].n_values) {
+            snprintf(err, errlen, "%.400s: [sweep] mode = list needs as many values for '%s' (%d) as for '%s' (%d)", s->path,
+                     s->params[i].name, s->params[i].n_values, s->params[0].name, s->params[0].n_values);
+            return -1;
+        }
+        n = list ? s->params[0].n_values : n * s->params[i].n_values;
+        if (n > 100000) {
+            snprintf(err, errlen, "%.400s: more than 100000 cases", s->path);
+            return -1;
+        }
+    }
+    *points = malloc((size_t)(unsigned)n * (size_t)(unsigned)s->n_params * sizeof(double));
+    if (!*points) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (long c = 0; c < n; c++) {
+        long rest = c;
+        for (int i = s->n_params - 1; i >= 0; i--) {
+            int k = list ? (int)c : (int)(rest % s->params[i].n_values);
+            rest /= list ? 1 : s->params[i].n_values;
+            (*points)[c * s->n_params + i] = s->params[i].values[k];
+        }
+    }
+    return (int)n;
+}
+
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen)
 {
     memset(s, 0, sizeof *s);

@@ -63,6 +63,10 @@ int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const
 /* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);
 void cd_study_free(cd_study *s);
+/* A sweep's points (mode 0 study): the grid's cartesian product, first parameter slowest, or
+ * with list the parameters' value lists side by side (as many values each). *points: n x
+ * n_params values, the caller frees it. The count n (1..100000), or -1 with a message. */
+int cd_study_points(const cd_study *s, int list, double **points, char *err, size_t errlen);
 /* The job of the base case with the fixed overrides and parameter values x[n_params]. 0, or -1
  * when an override does not fit (never run a job cut short). */
 int cd_study_job(const cd_study *s, const double *x, cd_job *job);

@@ -2,6 +2,7 @@
 # -DCUTDRIVE_FUZZ=ON, after the core targets exist; needs clang (libFuzzer ships with it).
 #   fuzz_params: core/params.c (INI loader)    fuzz_csv: core/csv.c (CSV reader)
 #   fuzz_case:   all of core/ (cd_case_load on the shipped machine files, no simulation)
+#   fuzz_study:  studies/study.c (study loader, grid builder)   fuzz_journal: studies/journal.c
 # Each fuzzer compiles the core sources it needs again, with the fuzzer's coverage
 # instrumentation and ASan/UBSan. Run them with tests/fuzz/run.sh.
 if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
@@ -32,4 +33,14 @@ file(GLOB CUTDRIVE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cor
 cutdrive_add_fuzzer(fuzz_case ${CUTDRIVE_FUZZ_DIR}/fuzz_case.c ${CUTDRIVE_FUZZ_CORE_SOURCES})
 target_link_libraries(fuzz_case PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
 
-add_custom_target(fuzzers DEPENDS fuzz_params fuzz_csv fuzz_case)
+# the study loader and grid builder (studies/study.c, on all of core/ for its case checks) and
+# the journal's open/append/reopen (studies/journal.c)
+cutdrive_add_fuzzer(fuzz_study ${CUTDRIVE_FUZZ_DIR}/fuzz_study.c ${PROJECT_SOURCE_DIR}/studies/study.c ${CUTDRIVE_FUZZ_CORE_SOURCES})
+target_include_directories(fuzz_study PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
+target_link_libraries(fuzz_study PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
+
+cutdrive_add_fuzzer(fuzz_journal ${CUTDRIVE_FUZZ_DIR}/fuzz_journal.c ${PROJECT_SOURCE_DIR}/studies/journal.c)
+target_include_directories(fuzz_journal PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
+target_link_libraries(fuzz_journal PRIVATE m)
+
+add_custom_target(fuzzers DEPENDS fuzz_params fuzz_csv fuzz_case fuzz_study fuzz_journal)

@@ -21,6 +21,8 @@
 int cd_fuzz_params(const uint8_t *data, size_t size);
 int cd_fuzz_csv(const uint8_t *data, size_t size);
 int cd_fuzz_case(const uint8_t *data, size_t size);
+int cd_fuzz_study(const uint8_t *data, size_t size);
+int cd_fuzz_journal(const uint8_t *data, size_t size);
 
 /* Failed invariants so far (regression runner). */
 extern int cd_fuzz_failures;

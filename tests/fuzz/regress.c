@@ -1,6 +1,7 @@
 /* regress: replays the fuzz regression inputs (tests/fuzz/regressions/, or the directory given
  * as the first argument) through every fuzz target: the parameter loader (fuzz_params.c), the
- * CSV reader (fuzz_csv.c) and the case loader (fuzz_case.c), with the same invariants as under
+ * CSV reader (fuzz_csv.c), the case loader (fuzz_case.c), the study loader and grid builder
+ * (fuzz_study.c) and the journal (fuzz_journal.c), with the same invariants as under
  * libFuzzer. Built in the normal test suite (and so also under ASan/UBSan in build-asan).
  * Prints "N passed, M failed"; exit 0 only when nothing failed and at least one input ran.
  */
@@ -87,6 +88,8 @@ int main(int argc, char **argv)
             cd_fuzz_params(data, size);
             cd_fuzz_csv(data, size);
             cd_fuzz_case(data, size);
+            cd_fuzz_study(data, size);
+            cd_fuzz_journal(data, size);
             if (cd_fuzz_failures != before) {
                 fprintf(stderr, "FAIL %s\n", names[i]);
                 failed++;

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# Fuzzes the parameter loader, the CSV reader and the case loader for a bounded time.
-#   tests/fuzz/run.sh [TOTAL_SECONDS]      default 60, split evenly between the three fuzzers
+# Fuzzes the parameter loader, the CSV reader, the case loader, the study loader with the sweep's
+# grid builder, and the journal (open, append, reopen) for a bounded time.
+#   tests/fuzz/run.sh [TOTAL_SECONDS]      default 60, split evenly between the five fuzzers
 # Configures build-fuzz/ with clang and -DCUTDRIVE_FUZZ=ON, builds the fuzzers, makes the seed
 # corpus from data/ (and ../shared/data/motors/iec_test_set.csv when present) plus
 # tests/fuzz/seeds/, then runs each fuzzer. Exit 0 when nothing was found; 1 on any crash, sanitizer report, leak, timeout
 # (5 s per input) or out-of-memory (2 GB): the input is under build-fuzz/fuzz-artifacts/ (replay
 # it with build-fuzz/<fuzzer> FILE; once fixed, copy it into tests/fuzz/regressions/).
 # Environment: CUTDRIVE_FUZZ_BUILD_DIR (default build-fuzz), CUTDRIVE_FUZZ_SEED (libFuzzer -seed),
-# CUTDRIVE_FUZZ_TARGETS (default "fuzz_params fuzz_csv fuzz_case").
+# CUTDRIVE_FUZZ_TARGETS (default "fuzz_params fuzz_csv fuzz_case fuzz_study fuzz_journal").
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 total=${1:-60}
@@ -20,7 +21,7 @@ if ! command -v clang >/dev/null 2>&1; then
   exit 2
 fi
 bdir=${CUTDRIVE_FUZZ_BUILD_DIR:-$root/build-fuzz}
-read -r -a targets <<<"${CUTDRIVE_FUZZ_TARGETS:-fuzz_params fuzz_csv fuzz_case}"
+read -r -a targets <<<"${CUTDRIVE_FUZZ_TARGETS:-fuzz_params fuzz_csv fuzz_case fuzz_study fuzz_journal}"
 per=$(( total / ${#targets[@]} ))
 [ "$per" -ge 1 ] || per=1
 
@@ -30,7 +31,7 @@ cmake --build "$bdir" -j"$(nproc)" --target "${targets[@]}"
 # ---- seed corpus: regenerated every run; new inputs accumulate in fuzz-corpus/
 seeds=$bdir/fuzz-seeds
 rm -rf "$seeds" "$bdir/fuzz-tmp"
-mkdir -p "$seeds/fuzz_params" "$seeds/fuzz_csv" "$seeds/fuzz_case" "$bdir/fuzz-tmp"
+mkdir -p "$seeds/fuzz_params" "$seeds/fuzz_csv" "$seeds/fuzz_case" "$seeds/fuzz_study" "$seeds/fuzz_journal" "$bdir/fuzz-tmp"
 flat() { local rel=${1#"$root"/}; echo "${rel//\//_}"; }
 while IFS= read -r f; do
   cp "$f" "$seeds/fuzz_params/$(flat "$f")"
@@ -40,6 +41,11 @@ while IFS= read -r f; do
 done < <(find "$root/data" "$root/tests/data" -type f -name '*.csv' 2>/dev/null | sort)
 for f in "$root"/data/r130/*.ini; do
   [ -e "$f" ] && cp "$f" "$seeds/fuzz_case/$(flat "$f")"
+done
+# the shipped study files seed fuzz_study (their case paths hold '/': the harness then sees only
+# their structure, the hand-written seeds in tests/fuzz/seeds/fuzz_study/ load)
+for f in "$root"/studies/*.ini "$root"/tests/data/mpi_sweep.ini; do
+  [ -e "$f" ] && cp "$f" "$seeds/fuzz_study/$(flat "$f")"
 done
 # override-mode seeds of fuzz_case: every entry of a shipped file as "section.key=value" on top
 # of the cutting case (file-name keys left out: fuzz_case rejects them)
