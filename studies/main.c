@@ -24,7 +24,9 @@ static void usage(FILE *f)
             "  cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n"
             "  cutdrive version\n"
             "\n"
-            "Exit status: 0 ok, 1 the run failed (solver, budget, output), 2 bad input or usage.\n",
+            "Exit status: 0 ok; 1 the run failed (solver, budget, a drive trip, an output or journal that\n"
+            "cannot be written); 2 bad input or usage; 3 finished, but some cases failed, some problems\n"
+            "have no feasible point, or a run's checks fired (the tables show each row's status).\n",
             cd_version());
 }
 

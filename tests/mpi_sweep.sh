@@ -16,4 +16,15 @@ fi
 rows=$(($(grep -vc "^#" "$out/mpi/sweep.csv") - 1))
 [ "$rows" -eq 6 ] || { echo "mpi_sweep: expected 6 cases, got $rows" >&2; exit 1; }
 echo "mpi_sweep: 6 cases, 2 processes, same table as 1 process"
+# optimise is not spread over processes (issue 13, item 12): under 2 ranks it is refused, exit 2,
+# before any evaluation and without writing its tables
+rc=0
+timeout 120 mpirun --allow-run-as-root --oversubscribe -np 2 "$bin" optimise speed studies/speed_schedule.ini --out "$out/opt" \
+  >"$out/opt.log" 2>&1 || rc=$?
+if [ "$rc" -ne 2 ] || ! grep -q "runs in one process" "$out/opt.log" || [ -e "$out/opt/speed_schedule.csv" ]; then
+  echo "mpi_sweep: optimise under mpirun -np 2 should be refused with exit 2 (got $rc):" >&2
+  cat "$out/opt.log" >&2
+  exit 1
+fi
+echo "mpi_sweep: optimise under 2 processes refused (exit 2)"
 rm -rf "$out"

@@ -9,6 +9,17 @@ set -euo pipefail
 mkdir -p "$OUT"
 study=$(basename "$OUT")
 step() { printf '[%s] %s\n' "$study" "$*" >&2; }
+# finished COMMAND...: runs a sweep or optimisation whose table is the result even when some of
+# its rows failed or are infeasible (exit 3, the table shows each row's status); any other
+# failure (1 the run failed, 2 bad input) stops the report
+finished() {
+  local rc=0
+  "$@" || rc=$?
+  if [ "$rc" -ne 0 ] && [ "$rc" -ne 3 ]; then
+    printf '[%s] failed (exit %d): %s\n' "$study" "$rc" "$*" >&2
+    exit "$rc"
+  fi
+}
 # plot FILE.png <<'GP' ... GP : a gnuplot script (with "OUT/" standing for the study's folder)
 # drawn into a 1100 x 650 PNG, readable in a report
 plot() {

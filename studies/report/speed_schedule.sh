@@ -3,7 +3,7 @@
 # energy-versus-head-speed curve of each rock with its optimum marked.
 . "$(dirname "$0")/common.sh"
 step "O1 optimisation, six rocks"
-"$CUTDRIVE" optimise speed studies/speed_schedule.ini --out "$OUT" --case "$DATA_A/cutting.ini" >/dev/null || true
+finished "$CUTDRIVE" optimise speed studies/speed_schedule.ini --out "$OUT" --case "$DATA_A/cutting.ini" >/dev/null
 step "energy curves: sweep over f_ref and Rc"
 cat > "$OUT/curves.ini" <<INI
 [study]
@@ -17,7 +17,7 @@ values = 20, 40, 60, 80, 100, 120
 key = inverter.f_ref
 range = 10, 100, 19
 INI
-"$CUTDRIVE" sweep "$OUT/curves.ini" --out "$OUT/curves" --fresh >/dev/null || true
+finished "$CUTDRIVE" sweep "$OUT/curves.ini" --out "$OUT/curves" --fresh >/dev/null
 step "empirical output-rate predictions"
 # Bilgin et al. (1988): ICR = 0.28 P 0.974^RMCI (m3/h; P cutting power in hp, RMCI = Rc (RQD/100)^(2/3),
 # intact rock: RMCI = Rc). Balci et al. (2004), from the specific energy: ICR = k P / SE (P in kW,
