@@ -361,6 +361,21 @@ int cd_csv_read(const char *path, cd_csv *out, char *err, size_t errlen)
     return rc;
 }
 
+void cd_csv_write_field(FILE *f, const char *s)
+{
+    if (!strpbrk(s, ",\"\r\n")) {
+        fputs(s, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', f);
+        fputc(*s == '\n' || *s == '\r' ? ' ' : *s, f);
+    }
+    fputc('"', f);
+}
+
 int cd_csv_column(const cd_csv *t, const char *name)
 {
     size_t i;

@@ -9,6 +9,7 @@
 #define CUTDRIVE_CSV_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 typedef struct cd_csv {
     size_t n_rows, n_cols;
@@ -22,6 +23,9 @@ typedef struct cd_csv {
 int cd_csv_read(const char *path, cd_csv *out, char *err, size_t errlen);
 /* Same from memory; name is used in messages. */
 int cd_csv_parse(const char *name, const char *text, cd_csv *out, char *err, size_t errlen);
+/* Writes s as one CSV field: quoted (quotes doubled, line breaks flattened to spaces) when it
+ * holds a comma, a quote or a line break; as it is otherwise. */
+void cd_csv_write_field(FILE *f, const char *s);
 void cd_csv_free(cd_csv *t); /* frees members, leaves *t zeroed; NULL is a no-op */
 /* Index of the named column (exact match, case-sensitive), or -1. */
 int cd_csv_column(const cd_csv *t, const char *name);

@@ -2,6 +2,7 @@
 #include "trace.h"
 
 #include "atomic_file.h"
+#include "csv.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -55,23 +56,6 @@ static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*n
     return 0;
 }
 
-/* A header name as one CSV field: quoted (quotes doubled) when it holds a comma, a quote or a
- * line break, as element names may. */
-static void header_field(FILE *f, const char *s)
-{
-    if (!strpbrk(s, ",\"\r\n")) {
-        fputs(s, f);
-        return;
-    }
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"')
-            fputc('"', f);
-        fputc(*s, f);
-    }
-    fputc('"', f);
-}
-
 cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_sig,
                         char (*names)[48], const char **units, char *err, size_t errlen)
 {
@@ -95,7 +79,7 @@ cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_
         char head[128];
         snprintf(head, sizeof head, "%s_%s", names[tr->cols[i]], units[tr->cols[i]]);
         fputc(',', tr->f);
-        header_field(tr->f, head);
+        cd_csv_write_field(tr->f, head); /* element names may hold quotes and commas */
     }
     fputc('\n', tr->f);
     return tr;

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "atomic_file.h"
+#include "csv.h"
 #include "cutdrive.h"
 
 int cd_table_init(cd_table *t, int n_cols)
@@ -108,22 +109,6 @@ static const char *cell(const cd_table *t, int r, int c)
     return s ? s : "";
 }
 
-/* CSV field: quoted when it holds a comma, quote or newline */
-static void csv_field(FILE *f, const char *s)
-{
-    if (!strpbrk(s, ",\"\n")) {
-        fputs(s, f);
-        return;
-    }
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"')
-            fputc('"', f);
-        fputc(*s == '\n' ? ' ' : *s, f);
-    }
-    fputc('"', f);
-}
-
 /* Markdown cell: pipes escaped, newlines flattened */
 static void md_field(FILE *f, const char *s)
 {
@@ -170,12 +155,12 @@ int cd_table_write(const cd_table *t, const char *dir, const char *name, const c
     lines(af.f, t->notes, "# ");
     lines(af.f, t->provenance, "# ");
     for (int c = 0; c < t->n_cols; c++) {
-        csv_field(af.f, t->head[c]);
+        cd_csv_write_field(af.f, t->head[c]);
         fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
     }
     for (int r = 0; r < t->n_rows; r++)
         for (int c = 0; c < t->n_cols; c++) {
-            csv_field(af.f, cell(t, r, c));
+            cd_csv_write_field(af.f, cell(t, r, c));
             fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
         }
     if (cd_atomic_commit(&af, err, errlen) != 0)
