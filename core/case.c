@@ -26,6 +26,7 @@ struct cd_case {
     double *atol;
     double duration_s, sample_dt, startup_tol, ramp_steps, metrics_from;
     double balance_tol; /* [checks] energy_balance_tol: the largest accepted imbalance, a fraction */
+    double stall_speed; /* [checks] stall_head_speed_rad_s: a cutting head slower than this has stalled, rad/s */
     double *signal_mean; /* per-signal means of the last run */
     double *y, *sig;     /* run workspaces: state and signals */
     cd_metrics metrics;
@@ -68,12 +69,14 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     c->ramp_steps = 2.0;
     c->metrics_from = NAN; /* the start of cutting, or 0 */
     c->balance_tol = 0.01;
+    c->stall_speed = 0.2; /* where the pick forces fade out (README: a stalling head is held) */
     if (cd_params_get_double_req(p, "run", "duration_s", CD_PARAM_POSITIVE, &c->duration_s, err, errlen) != 0 ||
         cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "startup_speed_tolerance", CD_PARAM_POSITIVE, &c->startup_tol, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0 ||
-        cd_params_get_double(p, "checks", "energy_balance_tol", CD_PARAM_POSITIVE, &c->balance_tol, err, errlen) < 0)
+        cd_params_get_double(p, "checks", "energy_balance_tol", CD_PARAM_POSITIVE, &c->balance_tol, err, errlen) < 0 ||
+        cd_params_get_double(p, "checks", "stall_head_speed_rad_s", CD_PARAM_NONNEGATIVE, &c->stall_speed, err, errlen) < 0)
         return -1;
     if (c->metrics_from >= c->duration_s) {
         cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
@@ -331,6 +334,19 @@ static void check_energy_balance(const cd_case *c, cd_summary *out)
                  100.0 * off, in, taken, c->balance_tol);
 }
 
+/* A head that stalls while cutting is held by the load model, not reversed: the run finishes, but
+ * its figures are those of a stalled drive, never an ok result. */
+static void check_stall(const cd_case *c, const run_plan *pl, cd_summary *out)
+{
+    double v = out->mean_head_speed_rad_s; /* the mean: torsional ringing dips below zero in a healthy cut */
+    if (out->warning[0] || !(pl->t_cut < pl->t_end))
+        return;
+    if (isfinite(v) && v < c->stall_speed)
+        snprintf(out->warning, sizeof out->warning,
+                 "stalled: the mean head speed while cutting is %.3g rad/s (below [checks] stall_head_speed_rad_s = %g)", v,
+                 c->stall_speed);
+}
+
 static void fill_solver_stats(const cd_solver *s, cd_summary *out)
 {
     cd_solver_stats st;
@@ -429,8 +445,10 @@ done:
         }
     }
     cd_solver_destroy(s);
-    if (status == CD_OK)
+    if (status == CD_OK) {
         check_energy_balance(c, out);
+        check_stall(c, &pl, out);
+    }
     out->wall_s = now_s() - t0;
     out->status = status;
     if (status != CD_OK)

@@ -104,7 +104,8 @@ typedef struct cd_summary {
     int status; /* cd_status of the run */
     char message[512]; /* why it failed, when it did */
     /* a run that finished but whose figures fail a check (the energy balance of the drivetrain
-     * off by more than [checks] energy_balance_tol): which check and by how much; "" when none.
+     * off by more than [checks] energy_balance_tol, or a cutting head stalled: its mean speed
+     * below [checks] stall_head_speed_rad_s, 0.2): which check and by how much; "" when none.
      * Tables show such a run as "warning", never "ok". */
     char warning[256];
 } cd_summary;

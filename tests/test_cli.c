@@ -201,7 +201,8 @@ static void test_signals(void)
     }
 }
 
-/* Issue 13, item 4: a run whose energy balance fails is a warning (exit 3) the JSON shows;
+/* Issue 13, item 4: a run whose energy balance fails, or whose head stalls, is a warning (exit 3)
+ * the JSON shows;
  * absurd values are refused with the bound named. */
 static void test_checks(void)
 {
@@ -212,6 +213,11 @@ static void test_checks(void)
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"energy balance off by") && strstr(out, "\"status\": \"ok\""),
              "a failed balance check: exit 3, the warning in the JSON: %.600s", out);
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc=120 --set inverter.f_ref=5 "
+             "--set 'current limit.enabled=off' --quiet --summary -; echo rc=$?", bin, cwd);
+    sh("%s", cmd, out, sizeof out);
+    TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"stalled: the mean head speed while cutting"),
+             "a stalled head is a warning, never ok: %.600s", out);
     snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=0") && strstr(out, "\"warning\": \"\""), "the shipped case balances: %.300s", out);

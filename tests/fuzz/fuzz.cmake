@@ -23,10 +23,12 @@ function(cutdrive_add_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
 
-cutdrive_add_fuzzer(fuzz_params ${CUTDRIVE_FUZZ_DIR}/fuzz_params.c ${PROJECT_SOURCE_DIR}/core/params.c)
+cutdrive_add_fuzzer(fuzz_params ${CUTDRIVE_FUZZ_DIR}/fuzz_params.c ${PROJECT_SOURCE_DIR}/core/params.c
+  ${PROJECT_SOURCE_DIR}/core/input_file.c)
 target_link_libraries(fuzz_params PRIVATE m)
 
-cutdrive_add_fuzzer(fuzz_csv ${CUTDRIVE_FUZZ_DIR}/fuzz_csv.c ${PROJECT_SOURCE_DIR}/core/csv.c)
+cutdrive_add_fuzzer(fuzz_csv ${CUTDRIVE_FUZZ_DIR}/fuzz_csv.c ${PROJECT_SOURCE_DIR}/core/csv.c
+  ${PROJECT_SOURCE_DIR}/core/input_file.c)
 target_link_libraries(fuzz_csv PRIVATE m)
 
 file(GLOB CUTDRIVE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.c)

@@ -103,6 +103,11 @@ int cd_fuzz_journal(const uint8_t *data, size_t size)
     CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH + 1, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
     CD_FUZZ_CHECK(rep.restored == 0 && rep.stale);
     cd_journal_close(&j, err, sizeof err);
+    {
+        char old[4200];
+        snprintf(old, sizeof old, "%s/f.journal.old", dir); /* not registered with the scratch directory */
+        remove(old);
+    }
     return 0;
 }
 
