@@ -41,6 +41,7 @@ const char *cd_status_str(cd_status s)
     case CD_ERR_BUDGET: return "budget exceeded";
     case CD_ERR_MEMORY: return "out of memory";
     case CD_ERR_IO: return "output error";
+    case CD_ERR_TRIPPED: return "tripped";
     }
     return "unknown status";
 }
@@ -331,6 +332,10 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
             break;
         }
         out->t_end_s = t;
+        if (cd_machine_check_trip(m, t, sig, err, errlen)) {
+            status = CD_ERR_TRIPPED; /* the sample at the trip is the trace's last */
+            break;
+        }
     }
     fill_solver_stats(s, out);
 done:
@@ -339,7 +344,7 @@ done:
         for (int i = 0; i < m->n_signals; i++)
             c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / (double)c->metrics.n_window : NAN;
         out->signal_mean = c->signal_mean;
-        cd_machine_finish_summary(m, c->metrics.quad, c->metrics.smooth, out);
+        cd_machine_finish_summary(m, &c->metrics, out);
         if (pl.t_cut < pl.t_end && m->cut_rate_m3_s > 0.0) {
             double rate = m->cut_rate_m3_s;
             out->specific_energy_kWh_m3 = out->mean_electrical_power_W / rate / 3.6e6;

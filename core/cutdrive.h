@@ -24,7 +24,8 @@ typedef enum cd_status {
     CD_ERR_SOLVER = -2,  /* the integrator failed (convergence, error test, non-finite RHS) */
     CD_ERR_BUDGET = -3,  /* the case's step or wall-time budget ran out */
     CD_ERR_MEMORY = -4,
-    CD_ERR_IO = -5       /* an output file could not be written */
+    CD_ERR_IO = -5,      /* an output file could not be written */
+    CD_ERR_TRIPPED = -6  /* the drive stalled and its inverter tripped (machine A, MODELS.md A3) */
 } cd_status;
 
 const char *cd_status_str(cd_status s); /* static string */
@@ -87,10 +88,16 @@ typedef struct cd_summary {
     double mean_head_load_torque_Nm, mean_inverter_frequency_Hz;
     double efficiency, specific_energy_kWh_m3, output_m3_h;
     double startup_time_s, startup_peak_motor_torque_Nm, startup_peak_phase_current_A;
+    /* where each power is taken (MODELS.md A3), means over the metrics window, W: the DC link
+     * (switching inverter only), the inverter output (mean_electrical_power_W is the motor
+     * terminals, mean_mechanical_power_W the motor shaft), and the motor's losses */
+    double mean_dc_link_power_W, mean_inverter_power_W;
+    double mean_copper_losses_W, mean_core_losses_W, mean_friction_losses_W;
     /* energy bookkeeping over the whole run, J (exact integrals of the power flows; electrical
      * at the motor terminals, inverter at the inverter output) */
     double energy_electrical_J, energy_inverter_J, energy_copper_J, energy_airgap_J, energy_heads_J, energy_damping_J;
-    double delta_kinetic_J, delta_spring_J, delta_magnetic_J;
+    double energy_dc_link_J, energy_core_J, energy_friction_J, energy_filter_J;
+    double delta_kinetic_J, delta_spring_J, delta_magnetic_J, delta_filter_J;
     /* per-signal statistics over the metrics window; arrays of cd_case_n_signals() owned by
      * the case, valid until its next run */
     const double *signal_mean, *signal_min, *signal_max;

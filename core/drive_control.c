@@ -90,12 +90,35 @@ static int load_limit(cd_drive_control *c, cd_params *p, double rated_current, d
     return 0;
 }
 
+static int load_trip(cd_drive_control *c, cd_params *p, char *err, size_t errlen)
+{
+    static const char *const sec = "trip";
+    static const char *const onoff[] = {"off", "on", NULL};
+    int on = 1;
+    /* A mining drive's stall protection: a head held by the rock must not take the stall torque
+     * for long (gear, picks, motor heating), and an operator reacts within seconds. */
+    c->trip_time_s = 1.0;
+    c->trip_speed_fraction = 0.5;
+    if (cd_params_get_choice(p, sec, "enabled", onoff, &on, err, errlen) < 0 ||
+        cd_params_get_double(p, sec, "time_s", CD_PARAM_POSITIVE, &c->trip_time_s, err, errlen) < 0 ||
+        cd_params_get_double(p, sec, "speed_fraction", CD_PARAM_UNIT_INTERVAL, &c->trip_speed_fraction, err, errlen) < 0)
+        return -1;
+    c->trip_on = on;
+    if (c->trip_speed_fraction >= 1.0) {
+        cd_params_error(p, sec, "speed_fraction", err, errlen,
+                        "speed_fraction = %g would count every run below its set speed as stalled (must be < 1)",
+                        c->trip_speed_fraction);
+        return -1;
+    }
+    return 0;
+}
+
 int cd_drive_control_load(cd_drive_control *c, cd_params *p, double f_ref, double f_rated,
                           double head_speed_default_at_rated, double rated_current, double ramp_rate,
                           char *err, size_t errlen)
 {
     if (load_pid(c, p, f_ref, f_rated, head_speed_default_at_rated, err, errlen) != 0 ||
-        load_limit(c, p, rated_current, ramp_rate, err, errlen) != 0)
+        load_limit(c, p, rated_current, ramp_rate, err, errlen) != 0 || load_trip(c, p, err, errlen) != 0)
         return -1;
     c->n_states = 0;
     c->off_pid = c->off_limit = -1;

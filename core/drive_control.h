@@ -17,6 +17,8 @@
  *    recovers at the same law, never faster than recovery_Hz_s. df_limit stays in
  *    [0, f_unlimited - f_min].
  * States: [x_i, x_d] when the PID is on, then [i_filtered, df_limit] when the limit is on.
+ *  - [trip]: the stall protection's settings (the check itself is the machine's, on its
+ *    signals: machine_a.h, cd_machine_a_check_trip).
  */
 #ifndef CUTDRIVE_DRIVE_CONTROL_H
 #define CUTDRIVE_DRIVE_CONTROL_H
@@ -38,10 +40,13 @@ typedef struct cd_drive_control {
     double gain;               /* Hz/s per per-unit overcurrent */
     double t_filter;           /* s */
     double recovery;           /* Hz/s */
+    int trip_on;               /* [trip] enabled: stall protection */
+    double trip_time_s;        /* s stalled before the drive trips */
+    double trip_speed_fraction; /* stalled below this fraction of the set head speed */
     int n_states, off_pid, off_limit; /* offsets inside the control block, -1 when absent */
 } cd_drive_control;
 
-/* Reads [speed control] and [current limit]. head_speed_default: w_set at f_ref when
+/* Reads [speed control], [current limit] and [trip]. head_speed_default: w_set at f_ref when
  * head_speed_at_rated_frequency_rad_s is absent; rated_current: motor rating (A RMS) for
  * the default limit; ramp_rate: the inverter's ramp (default recovery). */
 int cd_drive_control_load(cd_drive_control *c, cd_params *p, double f_ref, double f_rated,

@@ -6,13 +6,14 @@
 #include <string.h>
 
 #include "cd_math.h"
+#include "metrics.h"
 
 static void map_a(cd_machine *m)
 {
     cd_machine_a *a = &m->a;
     cd_metric_map mp = {CD_SIG_FREQUENCY, CD_SIG_MOTOR_TORQUE, CD_SIG_ROTOR_SPEED, CD_SIG_HEAD_SPEED, CD_SIG_HEAD_LOAD,
                         CD_SIG_IA, CD_SIG_IB, CD_SIG_IC, CD_SIG_ELECTRICAL_POWER, CD_SIG_MECHANICAL_POWER,
-                        CD_SIG_KINETIC_ENERGY, CD_SIG_SPRING_ENERGY, CD_SIG_MAGNETIC_ENERGY,
+                        CD_SIG_KINETIC_ENERGY, CD_SIG_SPRING_ENERGY, CD_SIG_MAGNETIC_ENERGY, CD_SIG_FILTER_ENERGY,
                         {CD_SIG_HEAD_POWER, CD_SIG_DAMPING_POWER}, CD_POWER_ELECTRICAL};
     m->map = mp;
     m->n_states = a->n_states, m->n_signals = a->n_signals, m->n_quad = CD_N_EXACT_POWERS;
@@ -29,7 +30,7 @@ static void map_b(cd_machine *m)
 {
     cd_machine_b *b = &m->b;
     cd_metric_map mp = {-1, CD_B_COUPLER_TORQUE, CD_B_EM_SPEED, CD_B_HEAD_SPEED, CD_B_HEAD_LOAD, -1, -1, -1,
-                        CD_B_EM_INPUT_POWER, CD_B_EM_POWER, CD_B_KINETIC_ENERGY, CD_B_SPRING_ENERGY, -1,
+                        CD_B_EM_INPUT_POWER, CD_B_EM_POWER, CD_B_KINETIC_ENERGY, CD_B_SPRING_ENERGY, -1, -1,
                         {-1, -1}, CD_B_Q_EM_INPUT};
     m->map = mp;
     m->n_states = b->n_states, m->n_signals = b->n_signals, m->n_quad = CD_B_N_QUAD;
@@ -104,6 +105,11 @@ int cd_machine_quad(double t, const double *y, double *q, void *self)
 {
     cd_machine *m = self;
     return m->kind == CD_MACHINE_A ? cd_machine_a_exact_powers(t, y, q, &m->a) : cd_machine_b_exact_powers(t, y, q, &m->b);
+}
+
+int cd_machine_check_trip(cd_machine *m, double t, const double *sig, char *why, size_t whylen)
+{
+    return m->kind == CD_MACHINE_A ? cd_machine_a_check_trip(&m->a, t, sig, why, whylen) : 0;
 }
 
 void cd_machine_begin_run(cd_machine *m, const double *y0)
@@ -255,21 +261,36 @@ static void extra_b(const cd_machine *m, const double *q, cd_summary *s)
     }
 }
 
-void cd_machine_finish_summary(const cd_machine *m, const double *q, const double *smooth, cd_summary *s)
+void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s)
 {
+    const double *q = mt->quad, *smooth = mt->smooth;
     s->n_extra = 0;
     if (m->kind == CD_MACHINE_A) {
+        const cd_machine_a *a = &m->a;
+        int dc_link = a->switching && a->filter.kind != CD_FILTER_FIRST_ORDER;
         /* how far the current limit held the frequency below the set value, on average: the
          * "no stall" figure of the speed optimisation (0 when the limit never acted) */
-        add_extra(s, "frequency_shortfall_Hz", m->a.inv.f_ref - s->mean_inverter_frequency_Hz);
+        add_extra(s, "frequency_shortfall_Hz", a->inv.f_ref - s->mean_inverter_frequency_Hz);
         s->energy_electrical_J = q[CD_POWER_ELECTRICAL];
         s->energy_inverter_J = q[CD_POWER_INVERTER];
+        s->energy_dc_link_J = dc_link ? q[CD_POWER_DC_LINK] : NAN;
         s->energy_copper_J = q[CD_POWER_COPPER];
+        s->energy_core_J = q[CD_POWER_CORE];
+        s->energy_friction_J = q[CD_POWER_FRICTION];
+        s->energy_filter_J = q[CD_POWER_FILTER];
         s->energy_airgap_J = q[CD_POWER_AIRGAP];
         s->energy_heads_J = smooth[0];
         s->energy_damping_J = smooth[1];
+        s->mean_dc_link_power_W = dc_link ? cd_metrics_window_mean(mt, CD_POWER_DC_LINK) : NAN;
+        s->mean_inverter_power_W = cd_metrics_window_mean(mt, CD_POWER_INVERTER);
+        s->mean_copper_losses_W = cd_metrics_window_mean(mt, CD_POWER_COPPER);
+        s->mean_core_losses_W = cd_metrics_window_mean(mt, CD_POWER_CORE);
+        s->mean_friction_losses_W = cd_metrics_window_mean(mt, CD_POWER_FRICTION);
         return;
     }
+    s->energy_dc_link_J = s->energy_core_J = s->energy_friction_J = s->energy_filter_J = NAN;
+    s->mean_dc_link_power_W = s->mean_inverter_power_W = NAN;
+    s->mean_copper_losses_W = s->mean_core_losses_W = s->mean_friction_losses_W = NAN;
     /* machine B: the EM's input, its losses, its shaft work (in the air-gap slot), the heads */
     s->energy_electrical_J = q[CD_B_Q_EM_INPUT];
     s->energy_inverter_J = NAN;

@@ -18,7 +18,7 @@ typedef enum { CD_MACHINE_A, CD_MACHINE_B } cd_machine_kind;
  * quadrature is the electrical input. */
 typedef struct cd_metric_map {
     int frequency, motor_torque, rotor_speed, head_speed, head_load, ia, ib, ic;
-    int electrical_power, mechanical_power, kinetic, spring, magnetic;
+    int electrical_power, mechanical_power, kinetic, spring, magnetic, filter_energy;
     int smooth_power[2];   /* power signals integrated on the output grid (-1 unused) */
     int quad_electrical;   /* index of the electrical input among the exact integrals */
 } cd_metric_map;
@@ -53,6 +53,9 @@ double cd_machine_next_event(const cd_machine *m, double t);
 /* CD_EVENT_RESTART | CD_EVENT_CUT_STARTED */
 int cd_machine_event(cd_machine *m, double t, const double *y);
 void cd_machine_signals(cd_machine *m, double t, const double *y, double *sig);
+/* Stall protection, once per output sample with that sample's signals: 1 when the drive trips
+ * at t (the reason in why), else 0. */
+int cd_machine_check_trip(cd_machine *m, double t, const double *sig, char *why, size_t whylen);
 /* Marks cutting started at y (for cd_case_start_cutting). */
 void cd_machine_start_cutting(cd_machine *m, const double *y);
 /* One line naming the drive's configuration. */
@@ -61,6 +64,7 @@ void cd_machine_describe(const cd_machine *m, char *buf, size_t buflen);
 int cd_machine_has_extra_key(const cd_machine *m, const char *key);
 /* Energy fields of the summary from the exact integrals q (n_quad) and the trapezoidal
  * integrals of map.smooth_power; machine-specific keys into s->extra. */
-void cd_machine_finish_summary(const cd_machine *m, const double *q, const double *smooth, cd_summary *s);
+struct cd_metrics;
+void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s);
 
 #endif

@@ -20,7 +20,8 @@ static const struct { const char *name, *unit; } fixed_signals[CD_SIG_N_FIXED] =
     {"kinetic_energy", "J"}, {"spring_energy", "J"}, {"magnetic_energy", "J"},
     {"engaged_picks", "1"}, {"inverter_ua", "V"}, {"inverter_ub", "V"}, {"inverter_uc", "V"},
     {"inverter_power", "W"}, {"head_speed_set", "rad_s"}, {"pid_correction", "Hz"},
-    {"limit_reduction", "Hz"}, {"limit_current", "A"},
+    {"limit_reduction", "Hz"}, {"limit_current", "A"}, {"dc_link_power", "W"}, {"core_losses", "W"},
+    {"friction_losses", "W"}, {"filter_losses", "W"}, {"filter_energy", "J"}, {"stall_time", "s"},
 };
 
 void cd_machine_a_free(cd_machine_a *m)
@@ -241,7 +242,9 @@ int cd_machine_a_atol(const cd_machine_a *m, cd_params *p, double *atol, char *e
 typedef struct machine_point {
     double w_head, w_set, e, f_ramp, f_unlimited, f, u, w_frame; /* drive: speeds, frequency, voltage */
     double cos_th, sin_th;                                      /* frame angle */
-    double u_inv[2], u_m[2], i_s[2], i_inv[2];                  /* dq frame: inverter, motor */
+    double u_inv[2], u_m[2], i_s[2], i_t[2], i_inv[2];          /* dq frame: inverter, motor winding,
+                                                                   motor terminals, inverter output */
+    double w_rotor, friction;                                   /* rad/s; N m */
     double head_torque[CD_MAX_HEADS];
     int engaged;
     cd_motor_out mo;
@@ -309,10 +312,13 @@ static void evaluate(const cd_machine_a *m, double t, const double *y, double *y
     else
         pt->u_inv[0] = pt->u, pt->u_inv[1] = 0.0;
     cd_motor_stator_current(&m->motor, y + m->off_motor, pt->i_s);
-    pt->i_inv[0] = pt->i_s[0], pt->i_inv[1] = pt->i_s[1];
+    cd_motor_terminal_current(&m->motor, y + m->off_motor, pt->i_s, pt->w_frame, pt->i_t);
+    pt->i_inv[0] = pt->i_t[0], pt->i_inv[1] = pt->i_t[1];
+    pt->w_rotor = m->dt.to_physical[in] * y[n + in];
+    pt->friction = cd_motor_friction(&m->motor, pt->w_rotor, NULL);
     if (m->off_filter >= 0) {
         dfilter = ydot ? ydot + m->off_filter : filter_unused;
-        cd_output_filter_rhs(&m->filter, y + m->off_filter, pt->u_inv, pt->i_s, pt->w_frame, dfilter, pt->u_m);
+        cd_output_filter_rhs(&m->filter, y + m->off_filter, pt->u_inv, pt->i_t, pt->w_frame, dfilter, pt->u_m);
         if (m->filter.kind == CD_FILTER_LC)
             pt->i_inv[0] = y[m->off_filter], pt->i_inv[1] = y[m->off_filter + 1];
     } else if (m->analytic_filter) {
@@ -322,19 +328,19 @@ static void evaluate(const cd_machine_a *m, double t, const double *y, double *y
     } else
         pt->u_m[0] = pt->u_inv[0], pt->u_m[1] = pt->u_inv[1];
     cd_motor_rhs(&m->motor, y + m->off_motor, pt->u_m[0], pt->u_m[1], pt->w_frame,
-                 m->dt.to_physical[in] * y[n + in], ydot ? ydot + m->off_motor : dpsi_unused, &pt->mo);
+                 pt->w_rotor, ydot ? ydot + m->off_motor : dpsi_unused, &pt->mo);
     if (with_load)
         head_loads(m, t, y, pt->head_torque, &pt->engaged);
     if (!ydot)
         return;
     ydot[m->off_angle] = pt->w_frame;
     if (m->control.n_states > 0)
-        cd_drive_control_rhs(&m->control, y + m->off_control, pt->e, hypot(pt->i_s[0], pt->i_s[1]) / sqrt(2.0),
+        cd_drive_control_rhs(&m->control, y + m->off_control, pt->e, hypot(pt->i_t[0], pt->i_t[1]) / sqrt(2.0),
                              pt->f_unlimited - m->inv.f_min, ydot + m->off_control);
     {
         double q_ext[CD_DRIVETRAIN_MAX_DOF];
         memset(q_ext, 0, (size_t)n * sizeof(double));
-        q_ext[in] = m->dt.to_physical[in] * pt->mo.torque;
+        q_ext[in] = m->dt.to_physical[in] * (pt->mo.torque - pt->friction);
         for (int h = 0; h < m->load.n_heads; h++) {
             int k = m->head_dof[h];
             double w_head = m->dt.to_physical[k] * y[n + k];
@@ -459,6 +465,11 @@ int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac,
         JAC(om + i, n + in) += dw[i] * s_in;                          /* fluxes vs rotor speed */
         JAC(n + in, om + i) += s_in * dtorque[i] / m->dt.inertia[in]; /* rotor acceleration vs fluxes */
     }
+    {
+        double dfw;
+        cd_motor_friction(&m->motor, pt.w_rotor, &dfw);
+        JAC(n + in, n + in) -= s_in * s_in * dfw / m->dt.inertia[in]; /* friction and windage */
+    }
     /* The head load's dependence on angle and feed speed is left out: it is small beside the
      * drivetrain stiffness, and Newton only needs an approximate Jacobian. */
     for (int h = 0; h < m->load.n_heads; h++) {
@@ -526,6 +537,7 @@ static int pwm_next_segment(cd_machine_a *m, const double *y)
 void cd_machine_a_begin_run(cd_machine_a *m, const double *y0)
 {
     m->cutting = 0;
+    m->stall_since = NAN;
     for (int h = 0; h < m->load.n_heads; h++)
         m->theta_cut[h] = NAN;
     memset(&m->pwm, 0, sizeof m->pwm);
@@ -572,6 +584,29 @@ int cd_machine_a_event(cd_machine_a *m, double t, const double *y)
     return flags;
 }
 
+int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *why, size_t whylen)
+{
+    const cd_drive_control *c = &m->control;
+    int at_f_min = sig[CD_SIG_LIMIT_REDUCTION] > 0.0 && sig[CD_SIG_FREQUENCY] <= m->inv.f_min + 1e-6;
+    int slow = sig[CD_SIG_HEAD_SPEED] < c->trip_speed_fraction * sig[CD_SIG_HEAD_SPEED_SET];
+    if (!c->trip_on || !(at_f_min || slow)) {
+        m->stall_since = NAN;
+        return 0;
+    }
+    if (isnan(m->stall_since))
+        m->stall_since = t;
+    if (t - m->stall_since < c->trip_time_s - 1e-12)
+        return 0;
+    if (at_f_min)
+        snprintf(why, whylen, "tripped at t = %.4g s: the current limit held the inverter at f_min = %g Hz for %g s "
+                 "(stall; [trip] time_s)", t, m->inv.f_min, t - m->stall_since);
+    else
+        snprintf(why, whylen, "tripped at t = %.4g s: the head turned at %.3g rad/s, below %g of its set %.3g rad/s, "
+                 "for %g s (stall; [trip] speed_fraction, time_s)", t, sig[CD_SIG_HEAD_SPEED],
+                 c->trip_speed_fraction, sig[CD_SIG_HEAD_SPEED_SET], t - m->stall_since);
+    return 1;
+}
+
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y)
 {
     for (int h = 0; h < m->load.n_heads; h++) {
@@ -591,13 +626,45 @@ static void to_phases(const machine_point *pt, const double *dq, double *abc)
     abc[2] = -0.5 * a - 0.5 * sqrt(3.0) * b;
 }
 
+/* DC-link power of the switching inverter: u_dc times the DC current, which is the sum of the
+ * phase currents of the legs whose upper switch is on (the inverter itself is lossless). */
+static double dc_link_power(const cd_machine_a *m, const machine_point *pt)
+{
+    int state = m->pwm.plan.state[m->pwm.seg];
+    double i_abc[3];
+    to_phases(pt, pt->i_inv, i_abc);
+    return m->inv.u_dc * (((state >> 2) & 1) * i_abc[0] + ((state >> 1) & 1) * i_abc[1] + (state & 1) * i_abc[2]);
+}
+
+/* Where each power is taken (MODELS.md A3): DC link, inverter output, motor terminals, shaft.
+ * An inertial (first-order) filter is a signal smoother with no power of its own: behind it the
+ * inverter output and the DC link are the motor-terminal power. */
 static void exact_powers(const cd_machine_a *m, const double *y, const machine_point *pt, double *p)
 {
-    int n = m->dt.n_dof, in = m->dt.input_dof;
+    const cd_output_filter *f = &m->filter;
+    int smoother = f->kind == CD_FILTER_FIRST_ORDER;
     p[CD_POWER_ELECTRICAL] = pt->mo.power;
-    p[CD_POWER_INVERTER] = 1.5 * (pt->u_inv[0] * pt->i_inv[0] + pt->u_inv[1] * pt->i_inv[1]);
+    p[CD_POWER_INVERTER] = smoother ? pt->mo.power : 1.5 * (pt->u_inv[0] * pt->i_inv[0] + pt->u_inv[1] * pt->i_inv[1]);
+    p[CD_POWER_DC_LINK] = m->switching && !smoother ? dc_link_power(m, pt) : p[CD_POWER_INVERTER];
     p[CD_POWER_COPPER] = cd_motor_copper_losses(&m->motor, y + m->off_motor);
-    p[CD_POWER_AIRGAP] = pt->mo.torque * m->dt.to_physical[in] * y[n + in];
+    p[CD_POWER_CORE] = pt->mo.core_losses;
+    p[CD_POWER_FRICTION] = pt->friction * pt->w_rotor;
+    p[CD_POWER_FILTER] = 0.0;
+    if (f->kind == CD_FILTER_LC) {
+        const double *x = y + m->off_filter;
+        double dd = x[0] - pt->i_t[0], dq = x[1] - pt->i_t[1];
+        p[CD_POWER_FILTER] = 1.5 * (f->r_l * (x[0] * x[0] + x[1] * x[1]) + f->r_c * (dd * dd + dq * dq));
+    }
+    p[CD_POWER_AIRGAP] = pt->mo.torque * pt->w_rotor;
+}
+
+/* Energy stored in the LC filter's inductor and capacitor, J (3/2 of the dq form). */
+static double filter_energy(const cd_machine_a *m, const double *y)
+{
+    const double *x = y + m->off_filter;
+    if (m->filter.kind != CD_FILTER_LC)
+        return 0.0;
+    return 0.75 * (m->filter.l_H * (x[0] * x[0] + x[1] * x[1]) + m->filter.c_F * (x[2] * x[2] + x[3] * x[3]));
 }
 
 /* Power flows at an evaluated point, and the spring energy. */
@@ -626,10 +693,11 @@ int cd_machine_a_exact_powers(double t, const double *y, double *p, void *self)
 
 void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *sig)
 {
-    int n = m->dt.n_dof, in = m->dt.input_dof;
-    double w_rotor = m->dt.to_physical[in] * y[n + in], load, p[CD_N_POWERS];
+    int in = m->dt.input_dof;
+    double w_rotor, load, p[CD_N_POWERS];
     machine_point pt;
     evaluate(m, t, y, NULL, &pt, 1);
+    w_rotor = pt.w_rotor;
     point_powers(m, y, &pt, p, &sig[CD_SIG_SPRING_ENERGY]);
     sig[CD_SIG_FREQUENCY] = pt.f;
     cd_drivetrain_element_load(&m->dt, y, m->shaft_element, NULL, &load);
@@ -642,9 +710,9 @@ void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *si
     for (int h = 0; h < m->load.n_heads; h++)
         sig[CD_SIG_HEAD_LOAD] += pt.head_torque[h];
     to_phases(&pt, pt.u_m, &sig[CD_SIG_UA]);
-    to_phases(&pt, pt.i_s, &sig[CD_SIG_IA]);
+    to_phases(&pt, pt.i_t, &sig[CD_SIG_IA]);
     to_phases(&pt, pt.u_inv, &sig[CD_SIG_INV_UA]);
-    sig[CD_SIG_CURRENT_AMPLITUDE] = hypot(pt.i_s[0], pt.i_s[1]);
+    sig[CD_SIG_CURRENT_AMPLITUDE] = hypot(pt.i_t[0], pt.i_t[1]);
     sig[CD_SIG_ELECTRICAL_POWER] = p[CD_POWER_ELECTRICAL];
     sig[CD_SIG_INVERTER_POWER] = p[CD_POWER_INVERTER];
     sig[CD_SIG_MECHANICAL_POWER] = sig[CD_SIG_MOTOR_TORQUE] * w_rotor;
@@ -660,6 +728,12 @@ void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *si
     sig[CD_SIG_LIMIT_REDUCTION] = cd_drive_control_reduction(&m->control, y + m->off_control);
     sig[CD_SIG_LIMIT_CURRENT] = m->control.off_limit >= 0 ? y[m->off_control + m->control.off_limit]
                                                           : sig[CD_SIG_CURRENT_AMPLITUDE] / sqrt(2.0);
+    sig[CD_SIG_DC_LINK_POWER] = p[CD_POWER_DC_LINK];
+    sig[CD_SIG_CORE_LOSSES] = p[CD_POWER_CORE];
+    sig[CD_SIG_FRICTION_LOSSES] = p[CD_POWER_FRICTION];
+    sig[CD_SIG_FILTER_LOSSES] = p[CD_POWER_FILTER];
+    sig[CD_SIG_FILTER_ENERGY] = filter_energy(m, y);
+    sig[CD_SIG_STALL_TIME] = isnan(m->stall_since) ? 0.0 : fmax(0.0, t - m->stall_since);
     for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers */
         sig[CD_SIG_N_FIXED + e] = m->dt.elements[e].k * m->delta[e] + m->dt.elements[e].c * m->rate[e];
 }

@@ -34,10 +34,10 @@ typedef enum {
     CD_SIG_HEAD_SPEED,       /* mean of the heads, rad/s */
     CD_SIG_HEAD_LOAD,        /* sum of the head load torques, N m */
     CD_SIG_UA, CD_SIG_UB, CD_SIG_UC, /* phase voltages at the motor terminals, V */
-    CD_SIG_IA, CD_SIG_IB, CD_SIG_IC, /* phase currents, A */
-    CD_SIG_CURRENT_AMPLITUDE, /* stator current space-vector magnitude = phase current envelope, A */
+    CD_SIG_IA, CD_SIG_IB, CD_SIG_IC, /* phase currents at the motor terminals, A */
+    CD_SIG_CURRENT_AMPLITUDE, /* terminal current space-vector magnitude = phase current envelope, A */
     CD_SIG_ELECTRICAL_POWER, /* sum u i at the motor terminals, W */
-    CD_SIG_MECHANICAL_POWER, /* motor shaft torque x rotor speed, W */
+    CD_SIG_MECHANICAL_POWER, /* shaft power: motor shaft torque x rotor speed, W */
     CD_SIG_AIRGAP_POWER,     /* Me x rotor speed, W */
     CD_SIG_HEAD_POWER,       /* work rate on the heads, W */
     CD_SIG_COPPER_LOSSES,    /* W */
@@ -47,11 +47,18 @@ typedef enum {
     CD_SIG_MAGNETIC_ENERGY,  /* J */
     CD_SIG_ENGAGED_PICKS,
     CD_SIG_INV_UA, CD_SIG_INV_UB, CD_SIG_INV_UC, /* inverter output phase voltages (before the filter), V */
-    CD_SIG_INVERTER_POWER,   /* sum u i at the inverter output, W */
+    CD_SIG_INVERTER_POWER,   /* sum u i at the inverter output (the terminal power behind a
+                                first-order filter, which has no power of its own), W */
     CD_SIG_HEAD_SPEED_SET,   /* the speed loop's set value, rad/s */
     CD_SIG_PID_CORRECTION,   /* Hz added by the speed loop */
     CD_SIG_LIMIT_REDUCTION,  /* Hz taken off by the current limit */
     CD_SIG_LIMIT_CURRENT,    /* filtered RMS current the limit watches (unfiltered |i|/sqrt2 when off), A */
+    CD_SIG_DC_LINK_POWER,    /* u_dc i_dc of the switching inverter (the inverter power otherwise), W */
+    CD_SIG_CORE_LOSSES,      /* iron losses (the core-loss shunt), W */
+    CD_SIG_FRICTION_LOSSES,  /* motor friction and windage, W */
+    CD_SIG_FILTER_LOSSES,    /* LC filter resistances, W */
+    CD_SIG_FILTER_ENERGY,    /* energy stored in the LC filter, J */
+    CD_SIG_STALL_TIME,       /* how long the drive has been stalled (the trip's timer), s */
     CD_SIG_N_FIXED
 } cd_signal_id;
 
@@ -63,7 +70,11 @@ typedef enum {
 enum {
     CD_POWER_ELECTRICAL, /* motor terminals, sum u i */
     CD_POWER_INVERTER,   /* inverter output */
-    CD_POWER_COPPER,     /* motor resistive losses */
+    CD_POWER_DC_LINK,    /* DC link u_dc i_dc (switching mode; the inverter output otherwise) */
+    CD_POWER_COPPER,     /* motor resistive losses (stator, both cages; stray load in Rs) */
+    CD_POWER_CORE,       /* motor iron losses */
+    CD_POWER_FRICTION,   /* motor friction and windage */
+    CD_POWER_FILTER,     /* LC filter resistive losses */
     CD_POWER_AIRGAP,     /* Me x rotor speed */
     CD_N_EXACT_POWERS,
     CD_POWER_HEADS = CD_N_EXACT_POWERS, CD_POWER_DAMPING,
@@ -102,6 +113,7 @@ typedef struct cd_machine_a {
     int restart_on_edge;          /* the right-hand side jumps at a switching edge */
     cd_pwm_state pwm;
     int cutting;                  /* cutting has started */
+    double stall_since;           /* s, start of the present stall; NaN while not stalled */
     double theta_cut[CD_MAX_HEADS]; /* head angles when cutting began; NaN before */
     char (*state_name)[48];
     const char **state_unit;
@@ -129,6 +141,11 @@ enum { CD_EVENT_RESTART = 1, CD_EVENT_CUT_STARTED = 2 };
 void cd_machine_a_begin_run(cd_machine_a *m, const double *y0);
 double cd_machine_a_next_event(const cd_machine_a *m, double t);
 int cd_machine_a_event(cd_machine_a *m, double t, const double *y);
+/* The inverter's stall protection (MODELS.md A3), on each output sample's signals sig: the
+ * drive is stalled while the current limit holds the frequency at f_min, or while the head
+ * turns below [trip] speed_fraction of its set speed; stalled for [trip] time_s it trips.
+ * Returns 1 with the reason in why when it trips at t. */
+int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *why, size_t whylen);
 /* Marks the start of cutting at state y (records the head angles). */
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y);
 /* All signals at (t, y) into sig[n_signals]. */

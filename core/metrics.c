@@ -9,6 +9,13 @@
 /* a signal of the map, or NaN where the machine has none */
 static double at(const double *sig, int i) { return i >= 0 ? sig[i] : NAN; }
 
+double cd_metrics_window_mean(const cd_metrics *m, int quad)
+{
+    if (m->n_window < 2 || quad < 0 || quad >= m->n_quad)
+        return NAN;
+    return (m->quad[quad] - m->window_quad[quad]) / (m->t_window_last - m->t_window_first);
+}
+
 int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
                     double t_cut, double startup_speed, double f_min, cd_probe *probes, int n_probes)
 {
@@ -117,7 +124,7 @@ static void add_probe(cd_metrics *m, int i, double t, const double *sig, double 
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy)
 {
     const cd_metric_map *mp = &m->map;
-    const int energy_signal[3] = {mp->kinetic, mp->spring, mp->magnetic};
+    const int energy_signal[4] = {mp->kinetic, mp->spring, mp->magnetic, mp->filter_energy};
     double rms = rms_current(m, sig);
     double phase = mp->ia >= 0 ? fmax(fabs(sig[mp->ia]), fmax(fabs(sig[mp->ib]), fabs(sig[mp->ic]))) : NAN;
     memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
@@ -127,7 +134,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
             m->smooth[e] += 0.5 * (m->prev[e] + p) * m->dt;
         m->prev[e] = p;
     }
-    for (int e = 0; e < 3; e++) {
+    for (int e = 0; e < 4; e++) {
         if (m->n_samples == 0)
             m->first_energy[e] = at(sig, energy_signal[e]);
         m->last_energy[e] = at(sig, energy_signal[e]);
@@ -145,7 +152,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
         return;
     if (m->n_window == 0) {
         m->t_window_first = t;
-        m->window_electrical_J = energy[mp->quad_electrical];
+        memcpy(m->window_quad, energy, (size_t)m->n_quad * sizeof(double));
     }
     m->t_window_last = t;
     m->n_window++;
@@ -184,8 +191,7 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->peak_rms_current_A = m->rms_count ? m->rms_max : NAN;
     s->peak_phase_current_A = m->n_window && m->rms_count ? m->peak_phase : NAN;
     /* from the exact energy integral: in the switching mode the sampled power is a pulse train */
-    s->mean_electrical_power_W = m->n_window > 1 ? (m->quad[mp->quad_electrical] - m->window_electrical_J) /
-                                                       (m->t_window_last - m->t_window_first)
+    s->mean_electrical_power_W = m->n_window > 1 ? cd_metrics_window_mean(m, mp->quad_electrical)
                                                  : MEAN(mp->electrical_power);
     s->peak_electrical_power_W = MAXV(mp->electrical_power);
     s->mean_mechanical_power_W = MEAN(mp->mechanical_power);
@@ -202,6 +208,7 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->delta_kinetic_J = m->last_energy[0] - m->first_energy[0];
     s->delta_spring_J = m->last_energy[1] - m->first_energy[1];
     s->delta_magnetic_J = m->last_energy[2] - m->first_energy[2];
+    s->delta_filter_J = mp->filter_energy >= 0 ? m->last_energy[3] - m->first_energy[3] : NAN;
     s->signal_mean = m->sum; /* finished into means by the caller (case.c) */
     s->signal_min = m->min;
     s->signal_max = m->max;

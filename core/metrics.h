@@ -24,8 +24,8 @@ typedef struct cd_metrics {
     /* energy integrals: the run's exact quadratures (latest values), and the map's smooth
      * power flows integrated trapezoidally on the output grid */
     double quad[16], smooth[2], prev[2];
-    double t_window_first, t_window_last, window_electrical_J;
-    double first_energy[3], last_energy[3];
+    double t_window_first, t_window_last, window_quad[16]; /* the quadratures at the window's start */
+    double first_energy[4], last_energy[4]; /* kinetic, spring, magnetic, filter */
     long n_samples;
     cd_probe *probes;
     int n_probes;
@@ -39,6 +39,8 @@ typedef struct cd_metrics {
 int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
                     double t_cut, double startup_speed, double f_min, cd_probe *probes, int n_probes);
 void cd_metrics_free(cd_metrics *m);
+/* Mean over the metrics window of exact integral quad's power (NaN with < 2 window samples). */
+double cd_metrics_window_mean(const cd_metrics *m, int quad);
 /* sig: the signals at t; energy[n_quad]: the machine's exact integrals from 0 to t. */
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy);
 /* Fills the metric fields of s (not the solver fields). */

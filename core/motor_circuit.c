@@ -34,7 +34,46 @@ int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen)
         snprintf(err, errlen, "motor circuit: gc = %g, must be finite and >= 0", c->gc);
         return -1;
     }
+    if (!(c->core_ref_Hz >= 0.0 && isfinite(c->core_ref_Hz)) ||
+        !(c->core_hysteresis_share >= 0.0 && c->core_hysteresis_share <= 1.0)) {
+        snprintf(err, errlen, "motor circuit: core_ref_Hz = %g, core_hysteresis_share = %g: must be "
+                 ">= 0 and in [0, 1]", c->core_ref_Hz, c->core_hysteresis_share);
+        return -1;
+    }
+    if (!(c->friction_torque_Nm >= 0.0 && isfinite(c->friction_torque_Nm)) ||
+        !(c->windage_share >= 0.0 && c->windage_share <= 1.0) ||
+        (c->friction_torque_Nm > 0.0 && !(c->friction_ref_speed_rad_s > 0.0 && isfinite(c->friction_ref_speed_rad_s)))) {
+        snprintf(err, errlen, "motor circuit: friction_torque_Nm = %g, windage_share = %g, reference speed "
+                 "%g rad/s: must be >= 0, in [0, 1] and > 0", c->friction_torque_Nm, c->windage_share,
+                 c->friction_ref_speed_rad_s);
+        return -1;
+    }
     return 0;
+}
+
+double cd_motor_core_conductance(const cd_motor_circuit *c, double f_hz)
+{
+    double a = c->core_hysteresis_share, f = fabs(f_hz);
+    if (c->core_ref_Hz <= 0.0)
+        return c->gc;
+    /* hysteresis loss ~ f Psi^2 and eddy loss ~ f^2 Psi^2, with U ~ f Psi at the terminals */
+    f = fmax(f, 1e-3 * c->core_ref_Hz);
+    return c->gc * (a * c->core_ref_Hz / f + (1.0 - a));
+}
+
+double cd_motor_friction_torque(const cd_motor_circuit *c, double w, double *dtorque_dw)
+{
+    double b = c->windage_share, x;
+    if (!(c->friction_torque_Nm > 0.0)) {
+        if (dtorque_dw)
+            *dtorque_dw = 0.0;
+        return 0.0;
+    }
+    /* bearing friction ~ w (viscous, vanishing at rest), windage ~ w^2 */
+    x = w / c->friction_ref_speed_rad_s;
+    if (dtorque_dw)
+        *dtorque_dw = c->friction_torque_Nm * ((1.0 - b) + 2.0 * b * fabs(x)) / c->friction_ref_speed_rad_s;
+    return c->friction_torque_Nm * ((1.0 - b) * x + b * x * fabs(x));
 }
 
 /* Rotor-side admittance (magnetising branch and both cages in parallel) and the cage
@@ -52,7 +91,7 @@ void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz,
 {
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, z, is, e, iw1, iw2, it;
-    double s_abs;
+    double s_abs, g = cd_motor_core_conductance(c, f_hz), t_fw;
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
@@ -61,7 +100,7 @@ void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz,
     e = is / yr;            /* air-gap (magnetising) voltage */
     iw1 = e * y1;
     iw2 = e * y2;
-    it = is + c->gc * u_rms;
+    it = is + g * u_rms;
 
     out->slip = slip;
     out->z_re = creal(z);
@@ -81,12 +120,15 @@ void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz,
     out->p_airgap = 3.0 * creal(e * conj(iw1 + iw2));
     out->torque = out->p_airgap * c->pole_pairs / w;
     out->speed = w * (1.0 - slip) / c->pole_pairs;
-    out->p_mech = out->p_airgap * (1.0 - slip);
+    t_fw = cd_motor_friction_torque(c, out->speed, NULL);
+    out->shaft_torque = out->torque - t_fw;
+    out->p_friction = t_fw * out->speed;
+    out->p_mech = out->p_airgap * (1.0 - slip) - out->p_friction;
     out->p_in = 3.0 * u_rms * creal(it);
     out->q_in = -3.0 * u_rms * cimag(it);
     out->p_cu_stator = 3.0 * c->rs * creal(is * conj(is));
     out->p_cu_rotor = 3.0 * (c->rw1 * creal(iw1 * conj(iw1)) + c->rw2 * creal(iw2 * conj(iw2)));
-    out->p_core = 3.0 * c->gc * u_rms * u_rms;
+    out->p_core = 3.0 * g * u_rms * u_rms;
     s_abs = 3.0 * u_rms * out->i_terminal;
     out->power_factor = s_abs > 0.0 ? out->p_in / s_abs : 0.0;
     out->efficiency = (out->p_in > 0.0 && out->p_mech > 0.0) ? out->p_mech / out->p_in : 0.0;

@@ -8,14 +8,20 @@
  * equals the steady state of A2's dq model, Me = 3/2 p (Psi_sd i_sq - Psi_sq i_sd), whose
  * amplitude-invariant dq quantities are phase peak values (peak = sqrt(2) * RMS).
  *
- * Optional core-loss conductance gc (S per phase) across the terminals: the asm_toolkit /
- * Pedra convention of lumping iron and mechanical losses into one shunt element at the stator
- * terminals (asm_toolkit calc_pqt.m, "Rc"). It adds a current gc*U in phase with the voltage
- * and the loss 3 gc U^2 to the input; it does not change the torque. A2's dq model has no such
- * branch: leave gc = 0 to describe exactly the seven-parameter circuit that model uses.
- * Mechanical (friction, windage) losses are not subtracted from the shaft here: the shaft
- * power of this circuit is the air-gap power times (1 - s). Where a fit charges them to gc,
- * they show up as electrical input, which is what the catalogue efficiency counts.
+ * Losses where they are (MODELS.md A2, "Losses where they are"); the dq model (motor_dq.h)
+ * has the same three elements, so the two agree in steady state:
+ *   - iron: a core-loss conductance g(f) across the stator terminals (the "simpler" placement
+ *     of A2, and the asm_toolkit / Pedra shunt "Rc" that the fit of O4 uses). It adds a current
+ *     g U in phase with the voltage and the loss 3 g U^2; it does not change the torque. With
+ *     core_ref_Hz > 0 the conductance follows A2's iron-loss law at constant flux,
+ *       g(f) = gc [a f_n / f + (1 - a)],  so  P_fe = 3 g U^2 ~ Psi^2 [a f/f_n + (1 - a)(f/f_n)^2]
+ *     (a = core_hysteresis_share, f_n = core_ref_Hz, U ~ f Psi); core_ref_Hz = 0 keeps g = gc at
+ *     every frequency (the fit's per-unit circuits, evaluated at one frequency only).
+ *   - friction and windage: a torque on the rotor, T_fw(w) = T_fw,n [(1 - b) w/w_n +
+ *     b (w/w_n)|w/w_n|] (b = windage_share, w_n = friction_ref_speed_rad_s), taken off the shaft:
+ *     p_mech = p_airgap (1 - s) - T_fw w. Zero at standstill, so it never moves the locked rotor.
+ *   - stray-load loss: a current-squared loss, left in Rs (said in each motor's data file).
+ * With gc = 0 and friction_torque_Nm = 0 the circuit is exactly A2's seven-parameter one.
  *
  * Slip may be 0 (no cage current) or negative (generating); s = 1 is locked rotor. Written
  * with Yw = s / (Rw + j s w Lw) so that no 1/s appears. SI units throughout. No allocation,
@@ -36,8 +42,20 @@ typedef struct cd_motor_circuit {
     double lw1; /* cage 1 leakage inductance, H */
     double rw2; /* cage 2 (outer, high resistance, low leakage) resistance, ohm */
     double lw2; /* cage 2 leakage inductance, H */
-    double gc;  /* core-loss conductance across the terminals, S per phase; 0 = none */
+    double gc;  /* core-loss conductance across the terminals at core_ref_Hz, S per phase; 0 = none */
+    double core_ref_Hz;           /* f_n of the iron-loss law; 0 = gc at every frequency */
+    double core_hysteresis_share; /* a: hysteresis part of the iron loss at f_n, [0, 1] */
+    double friction_torque_Nm;    /* T_fw,n: friction and windage torque at w_n, N m; 0 = none */
+    double friction_ref_speed_rad_s; /* w_n of the friction law, rad/s (> 0 when T_fw,n > 0) */
+    double windage_share;         /* b: part of T_fw,n growing with speed squared, [0, 1] */
 } cd_motor_circuit;
+
+/* The loss laws shared by the circuit and the dq model (see above). g(f) in S per phase for
+ * f in Hz (|f| below 1e-3 f_n is taken at 1e-3 f_n: no division by zero at standstill). */
+double cd_motor_core_conductance(const cd_motor_circuit *c, double f_hz);
+/* T_fw(w) in N m at mechanical rotor speed w (rad/s), odd in w; *dtorque_dw (may be NULL)
+ * gets its derivative, N m s/rad. */
+double cd_motor_friction_torque(const cd_motor_circuit *c, double w, double *dtorque_dw);
 
 /* One operating point. Currents are RMS phasors (real, imaginary parts) relative to the
  * phase voltage on the real axis; powers are three-phase totals. */
@@ -55,16 +73,19 @@ typedef struct cd_motor_point {
     double p_in;              /* electrical input power, W (3 Re(U conj(I_terminal))) */
     double q_in;              /* reactive input power, var (> 0 when drawing lagging current) */
     double p_airgap;          /* air-gap power, W = torque * w / p */
-    double p_mech;            /* shaft power, W = p_airgap (1 - s) */
+    double p_mech;            /* shaft power, W = p_airgap (1 - s) - friction and windage */
     double p_cu_stator;       /* 3 Rs |Is|^2, W */
     double p_cu_rotor;        /* 3 sum Rw |Iw|^2, W = s p_airgap */
-    double p_core;            /* 3 gc U^2, W */
+    double p_core;            /* 3 g(f) U^2, W */
+    double p_friction;        /* friction and windage, T_fw x speed, W */
+    double shaft_torque;      /* torque - T_fw, N m */
     double power_factor;      /* p_in / |S|; 0 when no current */
     double efficiency;        /* p_mech / p_in when both are positive (motoring), else 0 */
 } cd_motor_point;
 
-/* 0 when every parameter is finite, rs..lw2 > 0, gc >= 0 and pole_pairs >= 1; otherwise -1
- * with a message naming the first bad parameter. c borrowed. */
+/* 0 when every parameter is finite, rs..lw2 > 0, gc >= 0, the loss laws' shares in [0, 1] and
+ * their references >= 0 (> 0 where used), pole_pairs >= 1; otherwise -1 with a message naming
+ * the first bad parameter. c borrowed. */
 int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen);
 
 /* Full operating point at phase voltage u_rms (V RMS), supply frequency f_hz (> 0) and slip.

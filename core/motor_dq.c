@@ -7,6 +7,10 @@
 
 int cd_motor_prepare(cd_motor_params *mp)
 {
+    cd_motor_circuit *c = &mp->circuit;
+    c->pole_pairs = mp->pole_pairs;
+    c->rs = mp->rs, c->ls = mp->ls, c->m = mp->m;
+    c->rw1 = mp->rw1, c->lw1 = mp->lw1, c->rw2 = mp->rw2, c->lw2 = mp->lw2;
     /* L = M*ones + diag(Ls, Lw1, Lw2); invert the symmetric 3x3 by cofactors. */
     double a[3][3], det;
     double lk[3] = {mp->ls, mp->lw1, mp->lw2};
@@ -38,7 +42,10 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
         {"rated_phase_voltage_peak_V", &mp->rated_phase_voltage_peak_V},
         {"rated_frequency_Hz", &mp->rated_frequency_Hz}, {"breakdown_torque_Nm", &mp->breakdown_torque_Nm},
     };
+    cd_motor_circuit *c = &mp->circuit;
     memset(mp, 0, sizeof *mp);
+    c->core_hysteresis_share = 0.7; /* A2: 0.6-0.8 at 50 Hz */
+    c->windage_share = 0.5;
     if (cd_params_get_int(p, "motor", "pole_pairs", 1, 50, &mp->pole_pairs, err, errlen) != 0) {
         if (!err[0])
             snprintf(err, errlen, "missing key 'pole_pairs' in section [motor]");
@@ -50,6 +57,20 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
     for (size_t i = 0; i < sizeof rating / sizeof rating[0]; i++)
         if (cd_params_get_double_req(p, "motor rating", rating[i].key, CD_PARAM_POSITIVE, rating[i].dst, err, errlen) != 0)
             return -1;
+    /* losses where they are (A2): absent keys leave the seven-parameter motor */
+    if (cd_params_get_double(p, "motor", "gc", CD_PARAM_NONNEGATIVE, &c->gc, err, errlen) < 0 ||
+        cd_params_get_double(p, "motor", "core_hysteresis_share", CD_PARAM_UNIT_INTERVAL, &c->core_hysteresis_share, err, errlen) < 0 ||
+        cd_params_get_double(p, "motor", "friction_torque_Nm", CD_PARAM_NONNEGATIVE, &c->friction_torque_Nm, err, errlen) < 0 ||
+        cd_params_get_double(p, "motor", "windage_share", CD_PARAM_UNIT_INTERVAL, &c->windage_share, err, errlen) < 0)
+        return -1;
+    c->core_ref_Hz = mp->rated_frequency_Hz;
+    c->friction_ref_speed_rad_s = mp->rated_speed_rad_s;
+    if (c->friction_torque_Nm > 0.05 * mp->rated_torque_Nm) {
+        cd_params_error(p, "motor", "friction_torque_Nm", err, errlen,
+                        "%g N m is above 5 %% of the rated torque (%g N m): friction and windage are a "
+                        "few per cent of the losses, not of the output", c->friction_torque_Nm, mp->rated_torque_Nm);
+        return -1;
+    }
     if (cd_motor_prepare(mp) != 0) {
         cd_params_error(p, "motor", "m", err, errlen, "the flux-linkage matrix is singular");
         return -1;
@@ -63,6 +84,30 @@ static void axis_currents(const cd_motor_params *mp, const double *psi, int axis
     double x[3] = {psi[axis], psi[2 + axis], psi[4 + axis]};
     for (int r = 0; r < 3; r++)
         i[r] = mp->l_inv[r][0] * x[0] + mp->l_inv[r][1] * x[1] + mp->l_inv[r][2] * x[2];
+}
+
+/* Core-loss current g(f) u1 with u1 = Rs i_s + j w_k Psi_s (motor_dq.h) */
+static void core_current(const cd_motor_params *mp, const double *psi, const double *i_s,
+                         double w_frame, double *i_fe)
+{
+    double g = cd_motor_core_conductance(&mp->circuit, w_frame / (2.0 * 3.14159265358979323846));
+    i_fe[0] = g * (mp->rs * i_s[0] - w_frame * psi[1]);
+    i_fe[1] = g * (mp->rs * i_s[1] + w_frame * psi[0]);
+}
+
+void cd_motor_terminal_current(const cd_motor_params *mp, const double *psi, const double *i_s,
+                               double w_frame, double *i_t)
+{
+    double i_fe[2] = {0.0, 0.0};
+    if (mp->circuit.gc > 0.0)
+        core_current(mp, psi, i_s, w_frame, i_fe);
+    i_t[0] = i_s[0] + i_fe[0];
+    i_t[1] = i_s[1] + i_fe[1];
+}
+
+double cd_motor_friction(const cd_motor_params *mp, double w_rotor, double *dtorque_dw)
+{
+    return cd_motor_friction_torque(&mp->circuit, w_rotor, dtorque_dw);
 }
 
 void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, double u_q,
@@ -81,10 +126,15 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
     dpsi[4] = -mp->rw2 * id[2] + w_slip * psi[5];
     dpsi[5] = -mp->rw2 * iq[2] - w_slip * psi[4];
     if (out) {
+        double i_s[2] = {id[0], iq[0]}, i_t[2];
+        cd_motor_terminal_current(mp, psi, i_s, w_frame, i_t);
         out->i_sd = id[0];
         out->i_sq = iq[0];
+        out->i_td = i_t[0];
+        out->i_tq = i_t[1];
         out->torque = 1.5 * mp->pole_pairs * (psi[0] * iq[0] - psi[1] * id[0]);
-        out->power = 1.5 * (u_d * id[0] + u_q * iq[0]);
+        out->power = 1.5 * (u_d * i_t[0] + u_q * i_t[1]);
+        out->core_losses = 1.5 * (u_d * (i_t[0] - id[0]) + u_q * (i_t[1] - iq[0]));
     }
 }
 

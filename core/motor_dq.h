@@ -3,12 +3,25 @@
  * currents follow from the flux-linkage matrix [[M+Ls, M, M], [M, M+Lw1, M], [M, M, M+Lw2]]
  * per axis. Amplitude-invariant transform: dq quantities are phase peak values, so
  * Me = 3/2 p (Psi_sd i_sq - Psi_sq i_sd) and the terminal power is 3/2 (u_d i_d + u_q i_q).
+ *
+ * Losses where they are (MODELS.md A2), the elements of the steady-state circuit
+ * (motor_circuit.h), so that the two agree in steady state:
+ *   - iron: a core-loss current i_fe = g(f) u1 drawn at the terminals beside the winding
+ *     current, f the frame (supply) frequency. u1 = Rs i_s + j w_k Psi_s is the terminal voltage
+ *     the stator flux implies: equal to the terminal voltage in steady state (the circuit's
+ *     3 g U^2), and free of the PWM carrier's ripple, which the flux integrates (a conductance on
+ *     the switched voltage would charge the carrier's harmonics the fundamental's hysteresis
+ *     loss). The core-loss power is what the shunt draws, 3/2 u . i_fe.
+ *   - friction and windage: a torque on the rotor (cd_motor_friction_torque), applied by the
+ *     machine that owns the rotor's motion.
+ *   - stray-load loss: in Rs, said in the motor's data file.
  */
 #ifndef CUTDRIVE_MOTOR_DQ_H
 #define CUTDRIVE_MOTOR_DQ_H
 
 #include <stddef.h>
 
+#include "motor_circuit.h"
 #include "params.h"
 
 #define CD_MOTOR_N_STATES 6
@@ -17,6 +30,9 @@ typedef struct cd_motor_params {
     int pole_pairs;
     double rs, ls, m, rw1, lw1, rw2, lw2; /* ohm, H: the seven circuit parameters */
     double l_inv[3][3];                   /* inverse flux-linkage matrix, 1/H */
+    /* the same motor as a steady-state circuit, with its loss laws (gc, core_ref_Hz = the rated
+     * frequency, core_hysteresis_share, friction_torque_Nm, windage_share) */
+    cd_motor_circuit circuit;
     /* rating (for limits and reports) */
     double rated_power_W, rated_torque_Nm, rated_speed_rad_s, rated_current_A;
     double rated_phase_voltage_peak_V, rated_frequency_Hz, breakdown_torque_Nm;
@@ -24,14 +40,19 @@ typedef struct cd_motor_params {
 
 /* What the motor does at one instant (derived from state and inputs). */
 typedef struct cd_motor_out {
-    double i_sd, i_sq;      /* stator current, A (peak, dq frame) */
+    double i_sd, i_sq;      /* stator winding current, A (peak, dq frame) */
+    double i_td, i_tq;      /* terminal current = winding + core-loss current, A (peak) */
     double torque;          /* electromagnetic torque Me, N m */
-    double power;           /* terminal electrical power, W */
+    double power;           /* terminal electrical power 3/2 u . i_t, W */
+    double core_losses;     /* power the core-loss shunt draws, 3/2 u . i_fe, W */
 } cd_motor_out;
 
-/* Reads sections [motor] and [motor rating]. 0 or -1 with a message naming file and line. */
+/* Reads sections [motor] and [motor rating]: the seven circuit parameters, and optionally the
+ * losses (gc S per phase, core_hysteresis_share, friction_torque_Nm at the rated speed,
+ * windage_share; none by default). 0 or -1 with a message naming file and line. */
 int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen);
-/* Computes l_inv from the seven parameters (for programs that fill the struct themselves). */
+/* Computes l_inv and the circuit from the parameters (for programs that fill the struct
+ * themselves; the loss fields of mp->circuit are kept). */
 int cd_motor_prepare(cd_motor_params *mp);
 
 /* Flux derivatives for stator voltage (u_d, u_q) in the frame rotating at w_frame (electrical
@@ -42,8 +63,15 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
  * d(dpsi)/d(w_rotor) into dw[6], and dMe/dpsi into dtorque[6]. */
 void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_frame,
                        double w_rotor, double *jpsi, int ld, double *dw, double *dtorque);
-/* Stator current (i_sd, i_sq), A, at state psi: the first row of L^-1 per axis. */
+/* Stator winding current (i_sd, i_sq), A, at state psi: the first row of L^-1 per axis. */
 void cd_motor_stator_current(const cd_motor_params *mp, const double *psi, double *i_s);
+/* Terminal current (winding + core-loss shunt), A, at state psi in the frame at w_frame
+ * (electrical rad/s); i_s is the winding current at psi. */
+void cd_motor_terminal_current(const cd_motor_params *mp, const double *psi, const double *i_s,
+                               double w_frame, double *i_t);
+/* Friction and windage torque on the rotor at mechanical speed w_rotor, N m (its derivative
+ * into *dtorque_dw when not NULL). */
+double cd_motor_friction(const cd_motor_params *mp, double w_rotor, double *dtorque_dw);
 /* Resistive (copper) losses at state psi, W. */
 double cd_motor_copper_losses(const cd_motor_params *mp, const double *psi);
 /* Magnetic energy stored in the winding inductances, J (3/2 factor of the amplitude-invariant

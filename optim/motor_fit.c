@@ -131,6 +131,7 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     int k;
     for (k = 0; k < pb->np; k++)
         t[k] = clampd(th[k], THETA_MIN, THETA_MAX);
+    memset(c, 0, sizeof *c); /* no iron-loss law, no friction: the per-unit circuit at f_n */
     c->pole_pairs = 1;
     c->rs = exp(t[0]);
     c->ls = exp(t[1]);
@@ -426,6 +427,7 @@ static void typical_circuit(const problem *pb, const start_knobs *kn, double cor
     const double tb = pb->target[CD_MOTOR_FIT_TB], tlr = pb->target[CD_MOTOR_FIT_TLR];
     const double ilr = pb->target[CD_MOTOR_FIT_ILR];
     double pc = core_share * rem, rs, half, x_b, x_lr, r_lr, z2, g1;
+    memset(c, 0, sizeof *c);
 
     rs = fmax(rem - pc, 0.05 * rem);
     c->pole_pairs = 1;
@@ -808,6 +810,7 @@ static int family_circuit(double s, double pf, double tn, double tlr, double ilr
     k2 = kk - k1;
     if (!(k1 > 0.0 && k2 > 0.0 && s1 > 0.0))
         return -1;
+    memset(c, 0, sizeof *c);
     c->pole_pairs = 1;
     c->rs = rs;
     c->ls = xs;
@@ -1120,6 +1123,7 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
                         int pole_pairs, cd_motor_circuit *c)
 {
     const double zb = u_rms / i_base, lb = zb / (6.283185307179586476925286766559 * f_hz);
+    memset(c, 0, sizeof *c);
     c->pole_pairs = pole_pairs;
     c->rs = res->rs * zb;
     c->ls = res->xs * lb;
