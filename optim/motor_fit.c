@@ -103,6 +103,7 @@ const char *cd_motor_fit_status_str(int status)
 void cd_motor_fit_options_default(cd_motor_fit_options *opt)
 {
     opt->core_loss_share = -1.0;
+    opt->friction_share = 0.0;
     opt->tolerance = 0.01;
     opt->max_iterations = 200;
     opt->diagnose = 1;
@@ -928,13 +929,29 @@ static void diagnose(problem *pb, cd_motor_fit_ws *ws, double core_share, double
                 100.0 * best_rest, 0.0);
 }
 
-int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_in,
+/* The catalogue as the circuit must meet it when friction and windage take share fs of the
+ * rated losses at the shaft (motor_fit.h, "Loss shares"): the air gap then delivers
+ * Pn + P_fw, i.e. efficiency eff + fs (1 - eff) at the same input, and every torque is the
+ * shaft torque plus T_fw, taken at the rated speed for the breakdown torque (T_fw changes by
+ * the breakdown slip's fraction of itself, ~1e-4 of T_b) and zero at standstill. */
+static void air_gap_catalogue(const cd_motor_catalogue *shaft, double fs, cd_motor_catalogue *air, double *x)
+{
+    *air = *shaft;
+    *x = fs * (1.0 / shaft->eff - 1.0); /* P_fw / Pn = T_fw,n / T_n */
+    air->eff = shaft->eff + fs * (1.0 - shaft->eff);
+    air->tb_ratio = (shaft->tb_ratio + *x) / (1.0 + *x);
+    air->tlr_ratio = shaft->tlr_ratio / (1.0 + *x);
+}
+
+int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options *opt_in,
                  cd_motor_fit_ws *ws, cd_motor_fit_result *res)
 {
     cd_motor_fit_options opt;
+    cd_motor_catalogue air;
+    const cd_motor_catalogue *cat = &air;
     problem pb;
     best_fit best;
-    double t0 = omp_get_wtime(), tn, core_share, rem;
+    double t0 = omp_get_wtime(), tn, core_share, rem, fw_ratio;
     int t;
 
     if (opt_in)
@@ -943,11 +960,21 @@ int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_
         cd_motor_fit_options_default(&opt);
     memset(res, 0, sizeof *res);
     memset(&pb, 0, sizeof pb);
-    if (check_catalogue(cat, res->message, sizeof res->message) != 0) {
+    if (check_catalogue(shaft_cat, res->message, sizeof res->message) != 0) {
         res->status = CD_MOTOR_FIT_BAD_INPUT;
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
+    if (!(opt.friction_share >= 0.0 && opt.friction_share < 1.0 && opt.core_loss_share < 1.0 &&
+          (opt.core_loss_share < 0.0 || opt.core_loss_share + opt.friction_share < 1.0))) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message,
+                 "loss shares core_loss_share = %g, friction_share = %g: each must be in [0, 1) and "
+                 "together below 1 (core_loss_share < 0 = fitted)", opt.core_loss_share, opt.friction_share);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
+    air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
     pb.target[CD_MOTOR_FIT_PN] = cat->eff * cat->pf;
@@ -977,21 +1004,27 @@ int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
-    if (opt.core_loss_share >= 1.0) {
-        res->status = CD_MOTOR_FIT_BAD_INPUT;
-        snprintf(res->message, sizeof res->message,
-                 "core_loss_share = %g, must be < 1 (or < 0 = fitted)", opt.core_loss_share);
-        res->seconds = omp_get_wtime() - t0;
-        return res->status;
-    }
     pb.gc_ref = rem;
+    res->friction_torque = fw_ratio * tn; /* pu of the torque base, at the rated speed */
     if (opt.core_loss_share < 0.0) {
         pb.np = MAXP;
         core_share = CD_MOTOR_FIT_CORE_PRIOR;
     } else {
+        /* the share is of the total rated losses, pf (1 - eff) at the shaft */
         pb.np = MAXP - 1;
-        core_share = opt.core_loss_share;
-        pb.gc_fixed = core_share * rem;
+        pb.gc_fixed = opt.core_loss_share * shaft_cat->pf * (1.0 - shaft_cat->eff);
+        core_share = pb.gc_fixed / rem; /* of the stator copper + core losses: the starts' split */
+        if (core_share >= 1.0) {
+            res->status = CD_MOTOR_FIT_INCONSISTENT;
+            res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
+            res->worst = INFINITY;
+            snprintf(res->message, sizeof res->message,
+                     "core_loss_share = %g of the rated losses leaves nothing for the stator copper: the "
+                     "rotor copper loss (slip %.4g) already takes %.3g of them",
+                     opt.core_loss_share, cat->slip, 1.0 - rem / (shaft_cat->pf * (1.0 - shaft_cat->eff)));
+            res->seconds = omp_get_wtime() - t0;
+            return res->status;
+        }
     }
 
     /* aim at 1e-3 of the tolerance: a start that only meets the tolerance does not stop the
@@ -1133,4 +1166,8 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
     c->rw2 = res->rw2 * zb;
     c->lw2 = res->xw2 * lb;
     c->gc = res->gc / zb;
+    /* torque base 3 U_b I_b p / w_n; the speed references of the loss laws are the caller's */
+    c->friction_torque_Nm = res->friction_torque * 3.0 * u_rms * i_base * pole_pairs /
+                            (6.283185307179586476925286766559 * f_hz);
+    c->core_ref_Hz = f_hz;
 }

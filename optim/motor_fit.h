@@ -120,7 +120,16 @@ typedef enum cd_motor_fit_status {
 } cd_motor_fit_status;
 const char *cd_motor_fit_status_str(int status); /* "ok", "bad-input", ... */
 
-/* Fraction of the non-rotor-copper rated losses given to gc when it is fitted (prior only). */
+/* Loss shares (MODELS.md A2, "Losses where they are"). The options give the iron and the
+ * friction-and-windage shares of the total rated losses Pn (1/eff - 1); the stray-load loss
+ * stays in Rs with the stator copper loss. Iron: gc = core_loss_share x the losses (a fixed
+ * share; < 0 fits gc, as asm_toolkit does). Friction and windage: a torque T_fw,n at the shaft,
+ * so the circuit's air gap must deliver Pn + P_fw: the fit meets the air-gap catalogue (eff +
+ * fs (1 - eff), torques + T_fw; air_gap_catalogue in motor_fit.c) and its targets and residuals
+ * are those of the air gap. cd_motor_fit_to_si gives the circuit its T_fw,n, and the circuit
+ * evaluated with it meets the shaft catalogue.
+ *
+ * Fraction of the non-rotor-copper rated losses given to gc when it is fitted (prior only). */
 #define CD_MOTOR_FIT_CORE_PRIOR 0.3
 /* Cages count as distinct when Rw2/Rw1 and Xw1/Xw2 both exceed this. */
 #define CD_MOTOR_FIT_MIN_CAGE_RATIO 1.05
@@ -137,7 +146,10 @@ typedef struct cd_motor_catalogue {
 } cd_motor_catalogue;
 
 typedef struct cd_motor_fit_options {
-    double core_loss_share; /* see above; < 0 = fitted (default -1) */
+    double core_loss_share; /* iron losses' share of the total rated losses, held by gc; < 0 =
+                               gc fitted (default -1; see "Loss shares") */
+    double friction_share;  /* friction and windage's share of the total rated losses, a torque
+                               at the shaft (default 0: asm_toolkit's convention) */
     double tolerance;       /* acceptance on every |residual|, relative (default 0.01) */
     int max_iterations;     /* Levenberg-Marquardt iterations per start (default 200) */
     int diagnose;           /* on failure, refit leaving each target out (default 1) */
@@ -150,6 +162,8 @@ typedef struct cd_motor_fit_result {
     int status;                          /* cd_motor_fit_status */
     double rs, xs, xm, rw1, xw1, rw2, xw2; /* the seven parameters, pu (reactances at f_n) */
     double gc;                           /* core-loss conductance, pu (0 when share = 0) */
+    double friction_torque;              /* friction and windage torque at the rated speed, pu of
+                                            the torque base (0 when friction_share = 0) */
     double target[CD_MOTOR_FIT_N_TARGETS]; /* catalogue values, pu (0 = inactive) */
     double value[CD_MOTOR_FIT_N_TARGETS];  /* the circuit's values, pu */
     double resid[CD_MOTOR_FIT_N_TARGETS];  /* signed relative residuals (0 = inactive) */

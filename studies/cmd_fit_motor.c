@@ -43,7 +43,18 @@ typedef struct si_catalogue {
     double eff, pf, tb_ratio, tlr_ratio, ilr_ratio;
     double current_A;   /* catalogue rated current, 0 = not given */
     double i_base_A;    /* Pn / (3 U eff pf) */
+    /* losses where they are (MODELS.md A2): shares of the total rated losses, and the laws'
+     * shapes; stray_share is stated only (the stray-load loss stays in Rs) */
+    double core_share, friction_share, stray_share, hysteresis_share, windage_share;
 } si_catalogue;
+
+/* A2's defaults for a motor of this size: iron 15-25 %, friction and windage 5-15 %, stray
+ * 10-15 % (IEC 60034-2-1) of the total losses; hysteresis 0.6-0.8 of the iron loss at 50 Hz. */
+#define DEFAULT_CORE_SHARE 0.20
+#define DEFAULT_FRICTION_SHARE 0.10
+#define DEFAULT_STRAY_SHARE 0.12
+#define DEFAULT_HYSTERESIS_SHARE 0.7
+#define DEFAULT_WINDAGE_SHARE 0.5
 
 static void usage(FILE *f)
 {
@@ -162,17 +173,24 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
     c->i_base_A = c->power_W / (3.0 * c->u_rms_V * c->eff * c->pf);
 
     cd_motor_fit_options_default(opt);
+    c->core_share = DEFAULT_CORE_SHARE;
+    c->friction_share = DEFAULT_FRICTION_SHARE;
+    c->stray_share = DEFAULT_STRAY_SHARE;
+    c->hysteresis_share = DEFAULT_HYSTERESIS_SHARE;
+    c->windage_share = DEFAULT_WINDAGE_SHARE;
     if (cd_params_has_section(p, "fit")) {
-        rc = cd_params_get_double(p, "fit", "core_loss_share", CD_PARAM_NONNEGATIVE, &v, err, errlen);
-        if (rc < 0)
+        if (cd_params_get_double(p, "fit", "core_loss_share", CD_PARAM_UNIT_INTERVAL, &c->core_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "friction_share", CD_PARAM_UNIT_INTERVAL, &c->friction_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "stray_load_share", CD_PARAM_UNIT_INTERVAL, &c->stray_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "core_hysteresis_share", CD_PARAM_UNIT_INTERVAL, &c->hysteresis_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "windage_share", CD_PARAM_UNIT_INTERVAL, &c->windage_share, err, errlen) < 0)
             goto done;
-        if (rc == 0) {
-            if (v >= 1.0) {
-                cd_params_error(p, "fit", "core_loss_share", err, errlen, "must be below 1");
-                rc = -1;
-                goto done;
-            }
-            opt->core_loss_share = v;
+        if (c->core_share + c->friction_share + c->stray_share >= 1.0) {
+            cd_params_error(p, "fit", "core_loss_share", err, errlen,
+                            "core_loss_share + friction_share + stray_load_share = %g: the shares of the rated "
+                            "losses must leave some for the stator and rotor copper (sum below 1)",
+                            c->core_share + c->friction_share + c->stray_share);
+            goto done;
         }
         rc = cd_params_get_double(p, "fit", "tolerance_pct", CD_PARAM_POSITIVE, &tol_pct, err, errlen);
         if (rc < 0)
@@ -181,6 +199,8 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
             opt->tolerance = tol_pct / 100.0;
         rc = -1;
     }
+    opt->core_loss_share = c->core_share;
+    opt->friction_share = c->friction_share;
     if (cd_params_check_unused(p, err, errlen) != 0)
         goto done;
     rc = 0;
@@ -272,8 +292,26 @@ static void print_report(FILE *f, const char *path, const si_catalogue *c,
     fprintf(f, "%-6s %14.6g %14.6g %s\n", "lw1", r->xw1, mc->lw1, "H");
     fprintf(f, "%-6s %14.6g %14.6g %s\n", "rw2", r->rw2, mc->rw2, "ohm");
     fprintf(f, "%-6s %14.6g %14.6g %s\n", "lw2", r->xw2, mc->lw2, "H");
-    fprintf(f, "%-6s %14.6g %14.6g %s  (core-loss conductance, not in A2's model)\n", "gc", r->gc,
+    fprintf(f, "%-6s %14.6g %14.6g %s  (core-loss conductance at the terminals, iron)\n", "gc", r->gc,
             mc->gc, "S");
+}
+
+/* Where the fitted motor's rated losses sit (MODELS.md A2), as comment lines. */
+static void write_loss_notes(FILE *f, const si_catalogue *c, const cd_motor_circuit *mc)
+{
+    cd_motor_point pt;
+    double loss;
+    cd_motor_circuit_eval(mc, c->u_rms_V, c->freq_Hz, c->slip, &pt);
+    loss = pt.p_in - pt.p_mech;
+    fprintf(f, "; losses where they are (MODELS.md A2), at the rated point of this circuit: %.6g W in all\n", loss);
+    fprintf(f, ";   stator copper %.5g W (%.1f %%), of which stray-load loss (in Rs, shares %.2f) %.5g W\n",
+            pt.p_cu_stator, 100.0 * pt.p_cu_stator / loss, c->stray_share, c->stray_share * loss);
+    fprintf(f, ";   rotor copper %.5g W (%.1f %%); iron %.5g W (%.1f %%, core_loss_share %.2f);\n",
+            pt.p_cu_rotor, 100.0 * pt.p_cu_rotor / loss, pt.p_core, 100.0 * pt.p_core / loss, c->core_share);
+    fprintf(f, ";   friction and windage %.5g W (%.1f %%, friction_share %.2f)\n", pt.p_friction,
+            100.0 * pt.p_friction / loss, c->friction_share);
+    fprintf(f, ";   shaft output %.6g W, efficiency %.6g (catalogue %.6g W, %.6g)\n", pt.p_mech, pt.efficiency,
+            c->power_W, c->eff);
 }
 
 /* The INI block of A2's loader ([motor] and [motor rating]). */
@@ -288,13 +326,7 @@ static void write_ini(FILE *f, const char *path, const si_catalogue *c,
     fprintf(f, "; cage 1 = inner cage (low resistance, high leakage), cage 2 = outer cage.\n");
     fprintf(f, "; per-unit base: U %.6g V RMS phase, I %.6g A, Z %.6g ohm.\n", c->u_rms_V,
             c->i_base_A, c->u_rms_V / c->i_base_A);
-    if (mc->gc > 0.0)
-        fprintf(f, "; NOT in this block: core-loss conductance gc = %.6g S per phase (%.6g W at "
-                   "rated voltage), which A2's model lacks; its efficiency is higher by that loss.\n",
-                mc->gc, 3.0 * mc->gc * c->u_rms_V * c->u_rms_V);
-    else
-        fprintf(f, "; core_loss_share = 0: these seven parameters carry every rated loss (Rs\n"
-                   "; includes iron, friction and stray losses), so A2's model has the catalogue efficiency.\n");
+    write_loss_notes(f, c, mc);
     fprintf(f, "[motor]\n");
     fprintf(f, "pole_pairs = %d\n", mc->pole_pairs);
     fprintf(f, "rs = %.9g    ; ohm, stator resistance\n", mc->rs);
@@ -304,6 +336,13 @@ static void write_ini(FILE *f, const char *path, const si_catalogue *c,
     fprintf(f, "lw1 = %.9g    ; H, cage 1 leakage inductance\n", mc->lw1);
     fprintf(f, "rw2 = %.9g    ; ohm, cage 2 resistance\n", mc->rw2);
     fprintf(f, "lw2 = %.9g    ; H, cage 2 leakage inductance\n", mc->lw2);
+    fprintf(f, "gc = %.9g    ; S per phase, core-loss conductance at the terminals at %g Hz (iron)\n", mc->gc,
+            c->freq_Hz);
+    fprintf(f, "core_hysteresis_share = %.6g    ; hysteresis part of the iron loss at %g Hz\n",
+            mc->core_hysteresis_share, c->freq_Hz);
+    fprintf(f, "friction_torque_Nm = %.9g    ; N m, friction and windage at the rated speed\n",
+            mc->friction_torque_Nm);
+    fprintf(f, "windage_share = %.6g    ; part of it growing with speed squared (windage)\n", mc->windage_share);
     fprintf(f, "\n[motor rating]\n");
     fprintf(f, "rated_power_W = %.9g\n", c->power_W);
     fprintf(f, "rated_torque_Nm = %.9g    ; N m\n", c->torque_Nm);
@@ -456,6 +495,9 @@ static int fit_one(const char *path, const char *out_ini, const char *out_json,
         return 2;
     }
     cd_motor_fit_to_si(&r, c.u_rms_V, c.i_base_A, c.freq_Hz, c.pole_pairs, &mc);
+    mc.core_hysteresis_share = c.hysteresis_share;
+    mc.friction_ref_speed_rad_s = c.speed_rad_s;
+    mc.windage_share = c.windage_share;
     rc = r.status > 0 ? 0 : 1;
     if (!quiet) {
         print_report(stdout, path, &c, &r, &mc);

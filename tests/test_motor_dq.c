@@ -1,6 +1,8 @@
 /* test_motor_dq: the double-cage dq model (MODELS.md A2) — its steady state at a fixed slip
- * equals the equivalent circuit's torque and current (core/motor_circuit), over the whole
- * torque-slip curve; its analytic Jacobian equals difference quotients. */
+ * equals the equivalent circuit's (core/motor_circuit) torque, terminal current, input power
+ * and every loss (stator and rotor copper, iron, friction and windage) over the whole
+ * torque-slip curve at 10, 25 and 50 Hz; the iron loss follows A2's law in frequency; the
+ * analytic Jacobian equals difference quotients. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -71,15 +73,9 @@ int main(void)
     const double freqs[] = {10.0, 25.0, 50.0};
     TK_CHECK(cd_params_load_file(p, "data/r130/motor.ini", err, sizeof err) == 0, "load: %s", err);
     TK_CHECK(cd_motor_load(&mp, p, err, sizeof err) == 0, "motor: %s", err);
-    memset(&circ, 0, sizeof circ);
-    circ.pole_pairs = mp.pole_pairs;
-    circ.rs = mp.rs;
-    circ.ls = mp.ls;
-    circ.m = mp.m;
-    circ.rw1 = mp.rw1;
-    circ.lw1 = mp.lw1;
-    circ.rw2 = mp.rw2;
-    circ.lw2 = mp.lw2;
+    circ = mp.circuit; /* the same motor and loss laws, as the data file gives them */
+    TK_CHECK(circ.gc > 0.0 && circ.friction_torque_Nm > 0.0, "the R-130 motor has its iron and friction losses");
+    TK_CHECK(cd_motor_circuit_check(&circ, err, sizeof err) == 0, "circuit: %s", err);
     for (size_t fi = 0; fi < sizeof freqs / sizeof freqs[0]; fi++)
         for (size_t si = 0; si < sizeof slips / sizeof slips[0]; si++) {
             double f = freqs[fi], s = slips[si], w = 2.0 * 3.14159265358979323846 * f;
@@ -95,15 +91,39 @@ int main(void)
             TK_CLOSE(out.torque, pt.torque, 1e-9, 1e-9, what);
             snprintf(what, sizeof what, "stator current at %g Hz, slip %g (A RMS)", f, s);
             TK_CLOSE(hypot(out.i_sd, out.i_sq) / sqrt(2.0), pt.i_stator, 1e-9, 1e-9, what);
+            snprintf(what, sizeof what, "terminal current at %g Hz, slip %g (A RMS)", f, s);
+            TK_CLOSE(hypot(out.i_td, out.i_tq) / sqrt(2.0), pt.i_terminal, 1e-9, 1e-9, what);
             snprintf(what, sizeof what, "input power at %g Hz, slip %g (W)", f, s);
             TK_CLOSE(out.power, pt.p_in, 1e-9, 1e-6, what);
+            snprintf(what, sizeof what, "copper losses at %g Hz, slip %g (W)", f, s);
+            TK_CLOSE(cd_motor_copper_losses(&mp, psi), pt.p_cu_stator + pt.p_cu_rotor, 1e-9, 1e-6, what);
+            snprintf(what, sizeof what, "iron losses at %g Hz, slip %g (W)", f, s);
+            TK_CLOSE(out.core_losses, pt.p_core, 1e-9, 1e-9, what);
+            snprintf(what, sizeof what, "friction and windage at %g Hz, slip %g (W)", f, s);
+            TK_CLOSE(cd_motor_friction(&mp, w_rotor, NULL) * w_rotor, pt.p_friction, 1e-12, 1e-12, what);
+            snprintf(what, sizeof what, "power balance of the circuit at %g Hz, slip %g (W)", f, s);
+            TK_CLOSE(pt.p_in, pt.p_cu_stator + pt.p_cu_rotor + pt.p_core + pt.p_friction + pt.p_mech, 1e-9, 1e-6, what);
+            /* A2's law at constant flux (U/f constant): P_fe(f) / P_fe(50) = a f/50 + (1 - a) (f/50)^2 */
+            if (f < 50.0) {
+                double a = circ.core_hysteresis_share, x = f / 50.0;
+                cd_motor_point p50;
+                cd_motor_circuit_eval(&circ, mp.rated_phase_voltage_peak_V / sqrt(2.0), 50.0, s, &p50);
+                snprintf(what, sizeof what, "iron loss law at %g Hz, slip %g", f, s);
+                TK_CLOSE(pt.p_core / p50.p_core, a * x + (1.0 - a) * x * x, 1e-12, 0, what);
+            }
         }
+    /* friction and windage: odd in speed, zero at rest, T_fw,n at the rated speed */
+    TK_CLOSE(cd_motor_friction(&mp, mp.rated_speed_rad_s, NULL), mp.circuit.friction_torque_Nm, 1e-12, 0,
+             "friction torque at the rated speed (N m)");
+    TK_CHECK(cd_motor_friction(&mp, 0.0, NULL) == 0.0, "no friction torque at rest");
+    TK_CLOSE(cd_motor_friction(&mp, -50.0, NULL), -cd_motor_friction(&mp, 50.0, NULL), 1e-12, 0, "friction is odd in speed");
     /* rated point of the data file: rated torque near rated speed */
     {
         double w = 2.0 * 3.14159265358979323846 * 50.0, s = 1.0 - mp.rated_speed_rad_s * mp.pole_pairs / w;
         cd_motor_point pt;
         cd_motor_circuit_eval(&circ, mp.rated_phase_voltage_peak_V / sqrt(2.0), 50.0, s, &pt);
-        TK_CLOSE(pt.torque, mp.rated_torque_Nm, 0.05, 0, "circuit torque at the rated speed vs rating (N m)");
+        TK_CLOSE(pt.shaft_torque, mp.rated_torque_Nm, 1e-3, 0, "circuit shaft torque at the rated speed vs rating (N m)");
+        TK_CLOSE(pt.p_mech, mp.rated_power_W, 1e-3, 0, "circuit shaft power at the rated speed vs rating (W)");
     }
     /* analytic Jacobian against central differences */
     {

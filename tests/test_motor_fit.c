@@ -29,7 +29,8 @@
 #define SUBSET_SHARE_1PCT_MIN 0.385
 #define SUBSET_SHARE_01PCT_MIN 0.305
 
-static const cd_motor_circuit EXAMPLE = {2, 0.036, 55e-6, 11.4e-3, 0.0217, 674e-6, 0.63, 117e-6, 0.0};
+static const cd_motor_circuit EXAMPLE = {.pole_pairs = 2, .rs = 0.036, .ls = 55e-6, .m = 11.4e-3, .rw1 = 0.0217,
+                                         .lw1 = 674e-6, .rw2 = 0.63, .lw2 = 117e-6};
 
 static void test_power_balance(void)
 {
@@ -79,7 +80,7 @@ static void test_power_balance(void)
 static void test_breakdown_oracle(void)
 {
     const double u = 230.0, f = 50.0, w = TWO_PI * f;
-    cd_motor_circuit c = {3, 0.5, 4e-3, 1e6, 0.8, 12e-3, 0.8, 12e-3, 0.0};
+    cd_motor_circuit c = {.pole_pairs = 3, .rs = 0.5, .ls = 4e-3, .m = 1e6, .rw1 = 0.8, .lw1 = 12e-3, .rw2 = 0.8, .lw2 = 12e-3};
     double rr = c.rw1 / 2, x = w * (c.ls + c.lw1 / 2), sb, tb, s_at;
     double t_exact = 3.0 * c.pole_pairs * u * u / (2.0 * w * (c.rs + hypot(c.rs, x)));
     TK_CHECK(cd_motor_circuit_breakdown(&c, u, f, 0.01, &sb, &tb) == 0, "breakdown search ran");
