@@ -366,6 +366,19 @@ int cd_machine_a_rhs(double t, const double *y, double *ydot, void *self)
 
 #define JAC(r, c) jac[(size_t)(c) * (size_t)ld + (size_t)(r)]
 
+/* d i_t[axis] / d psi_j (j over the six fluxes) for the terminal current of motor_dq.h:
+ * i_t = (1 + g Rs) i_s(psi) + g w J psi_s, J psi = (-psi_q, psi_d). */
+static void terminal_current_gradient(const cd_machine_a *m, const machine_point *pt, int axis, double *grad)
+{
+    const cd_motor_params *mp = &m->motor;
+    double g = mp->circuit.gc > 0.0 ? cd_motor_core_conductance(&mp->circuit, pt->w_frame / CD_TWO_PI) : 0.0;
+    for (int j = 0; j < 6; j++)
+        grad[j] = 0.0;
+    for (int b = 0; b < 3; b++)
+        grad[2 * b + axis] = (1.0 + g * mp->rs) * mp->l_inv[0][b];
+    grad[1 - axis] += axis == 0 ? -g * pt->w_frame : g * pt->w_frame;
+}
+
 /* Output filter and frame-angle terms, and the motor's dependence on the filter. */
 static void filter_jacobian(const cd_machine_a *m, const machine_point *pt, double *jac, int ld)
 {
@@ -400,13 +413,14 @@ static void filter_jacobian(const cd_machine_a *m, const machine_point *pt, doub
             JAC(iL, iL) -= (f->r_l + f->r_c) / f->l_H;
             JAC(iL, uC) -= 1.0 / f->l_H;
             JAC(uC, iL) += 1.0 / f->c_F;
+            double di[6];
             JAC(om + a, iL) += f->r_c;
             JAC(om + a, uC) += 1.0;
-            for (int b = 0; b < 3; b++) {
-                double di = m->motor.l_inv[0][b]; /* d i_s / d psi of this axis */
-                JAC(iL, om + 2 * b + a) += f->r_c / f->l_H * di;
-                JAC(uC, om + 2 * b + a) -= di / f->c_F;
-                JAC(om + a, om + 2 * b + a) -= f->r_c * di;
+            terminal_current_gradient(m, pt, a, di); /* the motor draws i_t from the capacitor */
+            for (int j = 0; j < 6; j++) {
+                JAC(iL, om + j) += f->r_c / f->l_H * di[j];
+                JAC(uC, om + j) -= di[j] / f->c_F;
+                JAC(om + a, om + j) -= f->r_c * di[j];
             }
         }
         JAC(of, of + 1) += w;
@@ -479,12 +493,14 @@ int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac,
     }
     filter_jacobian(m, &pt, jac, ld);
     if (m->control.off_limit >= 0) {
-        /* the limit's current filter: d|i_s| / d psi = (i_s / |i_s|) d i_s / d psi */
+        /* the limit's current filter: d|i_t| / d psi = (i_t / |i_t|) d i_t / d psi */
         int r = m->off_control + m->control.off_limit;
-        double amp = hypot(pt.i_s[0], pt.i_s[1]);
-        for (int a = 0; amp > 0.0 && a < 2; a++)
-            for (int b = 0; b < 3; b++)
-                JAC(r, om + 2 * b + a) += pt.i_s[a] / amp * m->motor.l_inv[0][b] / (sqrt(2.0) * m->control.t_filter);
+        double amp = hypot(pt.i_t[0], pt.i_t[1]), di[6];
+        for (int a = 0; amp > 0.0 && a < 2; a++) {
+            terminal_current_gradient(m, &pt, a, di);
+            for (int j = 0; j < 6; j++)
+                JAC(r, om + j) += pt.i_t[a] / amp * di[j] / (sqrt(2.0) * m->control.t_filter);
+        }
     }
     return m->control.n_states > 0 ? control_columns(m, t, y, ydot, jac, ld) : 0;
 }

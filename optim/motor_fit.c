@@ -1005,7 +1005,7 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         return res->status;
     }
     pb.gc_ref = rem;
-    res->friction_torque = fw_ratio * tn; /* pu of the torque base, at the rated speed */
+    res->friction_torque = fw_ratio * shaft_cat->eff * shaft_cat->pf / (1.0 - shaft_cat->slip); /* x T_n, pu */
     if (opt.core_loss_share < 0.0) {
         pb.np = MAXP;
         core_share = CD_MOTOR_FIT_CORE_PRIOR;

@@ -47,10 +47,10 @@ static void test_modes_agree(void)
     /* the switching model carries the pulse losses: a little more power, never less */
     TK_CHECK(s.mean_electrical_power_W > a.mean_electrical_power_W, "PWM ripple adds losses");
     /* electrical energy: terminal = copper + air gap + stored, whatever the inverter */
-    TK_CLOSE(s.energy_electrical_J, s.energy_copper_J + s.energy_airgap_J + s.delta_magnetic_J, 5e-4, 0,
+    TK_CLOSE(s.energy_electrical_J, s.energy_copper_J + s.energy_core_J + s.energy_airgap_J + s.delta_magnetic_J, 5e-4, 0,
              "svpwm: electrical energy balance (J)");
-    TK_CLOSE(s.energy_airgap_J, s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J, 2e-3, 0,
-             "svpwm: mechanical energy balance (J)");
+    TK_CLOSE(s.energy_airgap_J, s.energy_friction_J + s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J +
+             s.delta_spring_J, 2e-3, 0, "svpwm: mechanical energy balance (J)");
 }
 
 /* Idle at 50 Hz: the inverter's phase voltage only takes the five levels of a two-level
@@ -159,6 +159,84 @@ static void test_current_limit(void)
      * current: stall prevention trades speed, not current) */
     TK_CLOSE(pl[1].value, 50.0, 0, 1e-6, "the frequency recovers to f_ref after the overload (Hz)");
     TK_CHECK(s.mean_inverter_frequency_Hz < n.mean_inverter_frequency_Hz, "the summary's mean inverter frequency shows the reduction");
+    TK_CHECK(pl[0].value > 0.6 * 50.0, "the drive carries the overload at reduced frequency, not run down (%.2f Hz)", pl[0].value);
+}
+
+/* A load no drive can carry: an 80 kN m head step (4.8 kN m at the motor, 1.6 times the
+ * breakdown torque) stalls the drive; its stall protection trips it (MODELS.md A3). The run ends
+ * with status tripped, the reason, and the summary up to the trip. */
+static void test_trip(void)
+{
+    static const char *const over[] = {"load step.head_torque_Nm=80000", "load step.end_s=6"};
+    static const char *const off[] = {"load step.head_torque_Nm=80000", "load step.end_s=6", "trip.enabled=off"};
+    char err[1024];
+    cd_summary s, n;
+    cd_case *c = tk_load_case("data/r130/speed_loop_step.ini", 2, over);
+    cd_status st;
+    if (!c)
+        return;
+    st = cd_case_run(c, NULL, &s, err, sizeof err);
+    printf("  80 kN m step: status %s, t_end %.3f s: %s\n", cd_status_str(st), s.t_end_s, err);
+    TK_CHECK(st == CD_ERR_TRIPPED && s.status == CD_ERR_TRIPPED, "an unbearable load trips the drive (status %d)", (int)st);
+    TK_CHECK(strstr(err, "tripped at t =") != NULL && strstr(s.message, "stall") != NULL, "the reason is given: %s", err);
+    /* the step comes at 3 s, the drive needs a moment to stall, then 1 s of stall to trip */
+    TK_CHECK(s.t_end_s > 4.0 && s.t_end_s < 5.0, "it trips 1 s after stalling, not at once and not never (t = %.3f s)", s.t_end_s);
+    TK_CHECK(isfinite(s.mean_motor_torque_Nm), "the summary up to the trip is kept");
+    cd_case_destroy(c);
+    c = tk_load_case("data/r130/speed_loop_step.ini", 3, off);
+    if (c && tk_run_case(c, NULL, &n))
+        TK_CHECK(n.mean_head_speed_rad_s < 0.3 * 9.24, "without the trip the same load holds the head stalled (%.3f rad/s)",
+                 n.mean_head_speed_rad_s);
+    cd_case_destroy(c);
+}
+
+/* Where each power is taken (MODELS.md A3): DC link, inverter output, motor terminals, shaft,
+ * with the losses between them closing every balance, in both inverter modes and for each
+ * output-filter kind. A start-up (0.6 s) has the largest transients. */
+static void test_power_balance(void)
+{
+    static const char *const modes[] = {"averaged", "svpwm"};
+    static const char *const filters[] = {"none", "first_order", "lc"};
+    for (int mo = 0; mo < 2; mo++)
+        for (int fi = 0; fi < 3; fi++) {
+            char mode[64], filter[64], what[160];
+            /* The switching mode's balances close to the quadratures' accuracy (5e-4, as in
+             * test_modes_agree), except with no filter at all: there the terminal energy exceeds
+             * its parts by 0.36 % (0.5 % before the motor's losses were added: not from them),
+             * whatever the rtol: a known defect of that mode's exact integrals, not yet found. */
+            double tol = mo == 0 ? 1e-4 : fi == 0 ? 5e-3 : 5e-4;
+            const char *over[] = {mode, filter, "run.duration_s=0.6", "solver.rtol=1e-7"};
+            cd_summary s;
+            cd_case *c;
+            snprintf(mode, sizeof mode, "inverter.mode=%s", modes[mo]);
+            snprintf(filter, sizeof filter, "output filter.kind=%s", filters[fi]);
+            c = tk_load_case("data/r130/startup.ini", 4, over);
+            if (!c || !tk_run_case(c, NULL, &s)) {
+                cd_case_destroy(c);
+                continue;
+            }
+            printf("  %s, %s: DC link %.1f J, inverter %.1f J, filter %.1f + %.1f J, terminals %.1f J = copper %.1f + "
+                   "iron %.1f + magnetic %.1f + air gap %.1f; friction %.1f J\n", modes[mo], filters[fi],
+                   s.energy_dc_link_J, s.energy_inverter_J, s.energy_filter_J, s.delta_filter_J, s.energy_electrical_J,
+                   s.energy_copper_J, s.energy_core_J, s.delta_magnetic_J, s.energy_airgap_J, s.energy_friction_J);
+            snprintf(what, sizeof what, "%s, %s: inverter output = terminals + filter losses + filter energy (J)", modes[mo], filters[fi]);
+            TK_CLOSE(s.energy_inverter_J, s.energy_electrical_J + s.energy_filter_J + s.delta_filter_J, tol, 1e-3, what);
+            snprintf(what, sizeof what, "%s, %s: terminals = copper + iron + magnetic + air gap (J)", modes[mo], filters[fi]);
+            TK_CLOSE(s.energy_electrical_J, s.energy_copper_J + s.energy_core_J + s.delta_magnetic_J + s.energy_airgap_J, tol, 0, what);
+            snprintf(what, sizeof what, "%s, %s: air gap = friction + damping + kinetic + spring + heads (J)", modes[mo], filters[fi]);
+            TK_CLOSE(s.energy_airgap_J, s.energy_friction_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J +
+                     s.energy_heads_J, 2e-3, 0, what);
+            if (mo == 1 && fi != 1) {
+                snprintf(what, sizeof what, "svpwm, %s: DC link u_dc i_dc = inverter output (a lossless inverter, J)", filters[fi]);
+                TK_CLOSE(s.energy_dc_link_J, s.energy_inverter_J, 1e-9, 1e-6, what);
+            } else
+                TK_CHECK(isnan(s.energy_dc_link_J), "%s, %s: no DC link figure where the model has no DC link", modes[mo], filters[fi]);
+            if (fi == 1)
+                TK_CHECK(s.energy_inverter_J == s.energy_electrical_J, "%s: the first-order smoother has no power of its own", modes[mo]);
+            if (fi == 2)
+                TK_CHECK(s.energy_filter_J > 0.0, "%s: the LC filter's resistors take power", modes[mo]);
+            cd_case_destroy(c);
+        }
 }
 
 /* Any set frequency: start-up to 25 Hz is shorter and reaches half the head speed; 60 Hz runs
@@ -183,9 +261,10 @@ static void test_set_frequencies(void)
     TK_CLOSE(p60[1].value, p50[1].value, 1e-3, 0, "60 Hz: phase voltage held at the rated peak (field weakening, V)");
 }
 
-/* [A]'s reference rock at half the head speed: the dynamic load rises (TARGETS.md); with the
- * drive's current limit the overload is met by stall prevention, and the head is never driven
- * backwards. */
+/* [A]'s reference rock at half the head speed (not a calibration case): the dynamic load rises
+ * a lot and the specific energy falls (TARGETS.md, qualitative); with the drive's current
+ * limit, under a load that rises as the speed falls, the frequency settles near f_ref instead
+ * of running down, and the drive does not trip. */
 static void test_cutting_25Hz(void)
 {
     static const char *const no_limit[] = {"current limit.enabled=off"};
@@ -204,10 +283,11 @@ static void test_cutting_25Hz(void)
     TK_CHECK(s25n.amplitude_motor_torque_Nm > 1.5 * s50.amplitude_motor_torque_Nm &&
                  s25n.amplitude_rotor_speed_rad_s > 2.0 * s50.amplitude_rotor_speed_rad_s,
              "25 Hz cut: the dynamic load rises a lot (TARGETS.md, qualitative)");
-    TK_CHECK(s25.mean_inverter_frequency_Hz < 25.0, "25 Hz cut with the 376-A limit: stall prevention lowers the frequency");
-    /* stalled at f_min, the elastic drivetrain rings around the held head (the rotor swings
-     * through zero); before the pick forces faded at stall, the rock spun it back at -11 rad/s */
-    TK_CHECK(pw[0].value > -0.5, "a stalling head is held, not driven backwards (mean head speed %.4f rad/s)", pw[0].value);
+    TK_CHECK(s25.mean_inverter_frequency_Hz > 0.85 * 25.0, "25 Hz cut with the 376-A limit: the frequency settles near "
+             "f_ref (mean %.2f Hz), not at f_min", s25.mean_inverter_frequency_Hz);
+    TK_CHECK(pw[0].value > 0.8 * 0.5 * s50.mean_head_speed_rad_s, "25 Hz cut: the head keeps cutting to the end (%.3f rad/s)", pw[0].value);
+    TK_CHECK(s25.specific_energy_kWh_m3 < s50.specific_energy_kWh_m3, "25 Hz cut: lower specific energy (%.2f vs %.2f kWh/m3)",
+             s25.specific_energy_kWh_m3, s50.specific_energy_kWh_m3);
 }
 
 /* Inputs that make no sense are refused at load time, the key named. */
@@ -270,6 +350,8 @@ int main(void)
     test_anti_windup();
     test_current_limit();
     test_cutting_25Hz();
+    test_trip();
+    test_power_balance();
     test_switching_waveforms();
     test_modes_agree();
     return tk_finish();

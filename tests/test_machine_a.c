@@ -167,12 +167,14 @@ static void test_energy_balance(void)
     cd_case *c = tk_load_case("data/r130/cutting.ini", 6, over);
     cd_summary s;
     if (c && tk_run_case(c, NULL, &s)) {
-        double el_out = s.energy_copper_J + s.delta_magnetic_J + s.energy_airgap_J;
-        double mech_out = s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J;
-        printf("  electrical in %.1f J = copper %.1f + magnetic %.1f + air gap %.1f\n", s.energy_electrical_J,
-               s.energy_copper_J, s.delta_magnetic_J, s.energy_airgap_J);
-        printf("  air gap %.1f J = heads %.1f + damping %.1f + kinetic %.1f + spring %.1f\n", s.energy_airgap_J,
-               s.energy_heads_J, s.energy_damping_J, s.delta_kinetic_J, s.delta_spring_J);
+        double el_out = s.energy_copper_J + s.energy_core_J + s.delta_magnetic_J + s.energy_airgap_J;
+        double mech_out = s.energy_friction_J + s.energy_heads_J + s.energy_damping_J + s.delta_kinetic_J + s.delta_spring_J;
+        printf("  electrical in %.1f J = copper %.1f + iron %.1f + magnetic %.1f + air gap %.1f\n", s.energy_electrical_J,
+               s.energy_copper_J, s.energy_core_J, s.delta_magnetic_J, s.energy_airgap_J);
+        printf("  air gap %.1f J = friction and windage %.1f + heads %.1f + damping %.1f + kinetic %.1f + spring %.1f\n",
+               s.energy_airgap_J, s.energy_friction_J, s.energy_heads_J, s.energy_damping_J, s.delta_kinetic_J,
+               s.delta_spring_J);
+        TK_CHECK(s.energy_core_J > 0.0 && s.energy_friction_J > 0.0, "the motor's iron and friction losses are drawn");
         TK_CLOSE(el_out, s.energy_electrical_J, 1e-4, 0, "electrical energy balance (J)");
         TK_CLOSE(mech_out, s.energy_airgap_J, 1e-4, 0, "mechanical energy balance (J)");
         TK_CHECK(s.energy_heads_J > 0.5 * s.energy_airgap_J, "the heads take most of the work");

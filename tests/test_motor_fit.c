@@ -17,6 +17,7 @@
 #include "csv.h"
 #include "motor_circuit.h"
 #include "motor_fit.h"
+#include "motor_dq.h"
 #include "params.h"
 #include "testkit.h"
 
@@ -328,20 +329,15 @@ static void test_certificate(void)
 static void test_r130_file(void)
 {
     cd_params *p = cd_params_create();
+    cd_motor_params mp;
     cd_motor_circuit c;
     cd_motor_point rated, lr;
     char err[512];
     double u_pk, f, w_n, t_n, i_n, p_n, sb, tb, s;
     int ok;
+    /* the motor with its loss laws, as machine A loads it (motor_dq.c) */
     ok = cd_params_load_file(p, "data/r130/motor.ini", err, sizeof err) == 0 &&
-         cd_params_get_int(p, "motor", "pole_pairs", 1, 64, &c.pole_pairs, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "rs", CD_PARAM_POSITIVE, &c.rs, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "ls", CD_PARAM_POSITIVE, &c.ls, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "m", CD_PARAM_POSITIVE, &c.m, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "rw1", CD_PARAM_POSITIVE, &c.rw1, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "lw1", CD_PARAM_POSITIVE, &c.lw1, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "rw2", CD_PARAM_POSITIVE, &c.rw2, err, sizeof err) == 0 &&
-         cd_params_get_double_req(p, "motor", "lw2", CD_PARAM_POSITIVE, &c.lw2, err, sizeof err) == 0 &&
+         cd_motor_load(&mp, p, err, sizeof err) == 0 &&
          cd_params_get_double_req(p, "motor rating", "rated_phase_voltage_peak_V", CD_PARAM_POSITIVE, &u_pk, err, sizeof err) == 0 &&
          cd_params_get_double_req(p, "motor rating", "rated_frequency_Hz", CD_PARAM_POSITIVE, &f, err, sizeof err) == 0 &&
          cd_params_get_double_req(p, "motor rating", "rated_speed_rad_s", CD_PARAM_POSITIVE, &w_n, err, sizeof err) == 0 &&
@@ -352,18 +348,21 @@ static void test_r130_file(void)
     TK_CHECK(ok, "data/r130/motor.ini loads: %s", ok ? "" : err);
     if (!ok)
         return;
-    c.gc = 0.0;
+    c = mp.circuit;
     s = 1.0 - w_n * c.pole_pairs / (TWO_PI * f);
     cd_motor_circuit_eval(&c, u_pk / sqrt(2.0), f, s, &rated);
     cd_motor_circuit_eval(&c, u_pk / sqrt(2.0), f, 1.0, &lr);
     cd_motor_circuit_breakdown(&c, u_pk / sqrt(2.0), f, s, &sb, &tb);
     /* the catalogue (data/r130/motor_catalogue.ini) */
-    TK_CLOSE(rated.torque, 851.0, 1e-3, 0.0, "R-130 rated torque, N m");
+    TK_CLOSE(rated.shaft_torque, 851.0, 1e-3, 0.0, "R-130 rated torque, N m");
+    TK_CLOSE(rated.p_core, 0.20 * (rated.p_in - rated.p_mech), 1e-3, 0.0, "R-130 iron loss: 20 % of the rated losses");
+    TK_CLOSE(rated.p_friction, 0.10 * (rated.p_in - rated.p_mech), 1e-3, 0.0, "R-130 friction and windage: 10 %");
     TK_CLOSE(rated.p_mech, 132000.0, 1e-3, 0.0, "R-130 rated power, W");
     TK_CLOSE(rated.i_terminal, 188.0, 1e-3, 0.0, "R-130 rated current, A");
     TK_CLOSE(rated.efficiency, 0.96, 1e-3, 0.0, "R-130 rated efficiency");
     TK_CLOSE(rated.power_factor, 0.862, 1e-3, 0.0, "R-130 rated power factor");
-    TK_CLOSE(tb, 3.5 * 851.0, 1e-3, 0.0, "R-130 breakdown torque, N m");
+    TK_CLOSE(tb - cd_motor_friction_torque(&c, TWO_PI * f * (1.0 - sb) / c.pole_pairs, NULL), 3.5 * 851.0, 1e-3, 0.0,
+             "R-130 breakdown torque at the shaft, N m");
     TK_CLOSE(lr.torque, 2.7 * 851.0, 1e-3, 0.0, "R-130 locked-rotor torque, N m");
     TK_CLOSE(lr.i_terminal, 7.0 * 188.0, 1e-3, 0.0, "R-130 locked-rotor current, A");
     TK_CHECK(c.rw2 / c.rw1 >= CD_MOTOR_FIT_MIN_CAGE_RATIO && c.lw1 / c.lw2 >= CD_MOTOR_FIT_MIN_CAGE_RATIO,
