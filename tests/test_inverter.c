@@ -314,6 +314,13 @@ static void test_bad_inputs(void)
         {"current limit.limit_A=20", "limit_A"},
         {"current limit.gain_Hz_s=0", "gain_Hz_s"},
         {"current limit.enabled=maybe", "enabled"},
+        {"trip.speed_fraction=1", "speed_fraction"},
+        {"trip.time_s=0", "time_s"},
+        {"trip.enabled=sometimes", "enabled"},
+        {"motor.gc=-1", "gc"},
+        {"motor.core_hysteresis_share=1.5", "core_hysteresis_share"},
+        {"motor.friction_torque_Nm=100", "friction_torque_Nm"},
+        {"motor.windage_share=-0.1", "windage_share"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char err[1024] = "";
