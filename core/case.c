@@ -25,6 +25,7 @@ struct cd_case {
     cd_solver_settings solver;
     double *atol;
     double duration_s, sample_dt, startup_tol, ramp_steps, metrics_from;
+    double balance_tol; /* [checks] energy_balance_tol: the largest accepted imbalance, a fraction */
     double *signal_mean; /* per-signal means of the last run */
     double *y, *sig;     /* run workspaces: state and signals */
     cd_metrics metrics;
@@ -67,11 +68,13 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     c->startup_tol = 0.01;
     c->ramp_steps = 2.0;
     c->metrics_from = NAN; /* the start of cutting, or 0 */
+    c->balance_tol = 0.01;
     if (cd_params_get_double_req(p, "run", "duration_s", CD_PARAM_POSITIVE, &c->duration_s, err, errlen) != 0 ||
         cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "startup_speed_tolerance", CD_PARAM_POSITIVE, &c->startup_tol, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0 ||
-        cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0)
+        cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0 ||
+        cd_params_get_double(p, "checks", "energy_balance_tol", CD_PARAM_POSITIVE, &c->balance_tol, err, errlen) < 0)
         return -1;
     if (c->metrics_from >= c->duration_s) {
         cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
@@ -90,6 +93,43 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     if (c->startup_tol >= 0.5) {
         cd_params_error(p, "run", "startup_speed_tolerance", err, errlen, "must be below 0.5 (a fraction of the set speed)");
         return -1;
+    }
+    return 0;
+}
+
+/* Plausibility bounds: values the models accept as numbers but no roadheader meets. A case
+ * outside them is refused (bad input naming the bound), not run into absurd physics that the
+ * output grid cannot resolve (a 1e9-MPa rock: energy balance off by 373 %; a gear ratio of
+ * 1e-12: 56 M steps). Sections by prefix ("mesh " is every gear mesh). */
+static const struct plausible {
+    const char *section_prefix, *key;
+    double min, max;
+    const char *why;
+} plausible[] = {
+    {"rock", "rc", 0.5, 400.0, "MPa: from soft coal to the strongest quartzite (roadheaders cut up to ~150)"},
+    {"rock", "f", 0.05, 40.0, "Protodyakonov scale, Rc ~ 10 f MPa"},
+    {"mesh ", "ratio", 1e-3, 1e3, "speed ratio of one gear mesh"},
+};
+
+static int check_plausible(cd_params *p, char *err, size_t errlen)
+{
+    for (size_t i = 0; i < sizeof plausible / sizeof plausible[0]; i++) {
+        const struct plausible *b = &plausible[i];
+        const char *secs[256];
+        size_t n = cd_params_sections_with_prefix(p, b->section_prefix, secs, 256);
+        for (size_t k = 0; k < n && k < 256; k++) {
+            double v;
+            int rc;
+            /* an exact section name for a prefix without a trailing space ("rock", not "rocks") */
+            if (b->section_prefix[strlen(b->section_prefix) - 1] != ' ' && strcmp(secs[k], b->section_prefix) != 0)
+                continue;
+            if ((rc = cd_params_get_double(p, secs[k], b->key, CD_PARAM_ANY, &v, err, errlen)) < 0)
+                return -1;
+            if (rc == 0 && !(v >= b->min && v <= b->max)) {
+                cd_params_error(p, secs[k], b->key, err, errlen, "%g is outside the plausible range %g .. %g (%s)", v, b->min, b->max, b->why);
+                return -1;
+            }
+        }
     }
     return 0;
 }
@@ -114,7 +154,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
     for (int i = 0; i < n_overrides; i++)
         if (cd_params_set_override(c->params, overrides[i], err, errlen) != 0)
             goto fail;
-    if (cd_machine_build(&c->machine, c->params, err, errlen) != 0)
+    if (check_plausible(c->params, err, errlen) != 0 || cd_machine_build(&c->machine, c->params, err, errlen) != 0)
         goto fail;
     cd_solver_defaults(&c->solver);
     if (cd_solver_settings_load(&c->solver, c->params, err, errlen) != 0 || load_run_settings(c, err, errlen) != 0)
@@ -175,6 +215,14 @@ void cd_case_signals(cd_case *c, double t, const double *y, double *sig)
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 {
     return cd_params_dump(c->params, buf, buflen);
+}
+
+unsigned long long cd_case_inputs_hash(const cd_case *c)
+{
+    unsigned long long h = (unsigned long long)cd_params_inputs_hash(c->params);
+    for (const char *v = CUTDRIVE_VERSION; *v; v++)
+        h = (h ^ (unsigned char)*v) * 1099511628211ULL;
+    return h;
 }
 
 void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
@@ -259,6 +307,29 @@ static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, d
             limit_step_for_cutting(c, s, stop, y);
     }
     return 0;
+}
+
+/* The drivetrain's energy balance over the run: the work put in at the motor shaft (and by the
+ * hydraulic motor of machine B) against the work taken out at the heads, the damping losses and
+ * the changes of kinetic and spring energy. The flows are integrated exactly or on the output
+ * grid, so a grid too coarse for the dynamics (an absurd load, a tiny gear ratio) shows here. */
+static void check_energy_balance(const cd_case *c, cd_summary *out)
+{
+    double hm = 0.0, in, taken, scale, off;
+    if (cd_summary_get(out, "energy_hm_J", &hm) != 0 || !isfinite(hm))
+        hm = 0.0;
+    in = out->energy_airgap_J + hm;
+    taken = out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
+    scale = fmax(fabs(in), fabs(out->energy_heads_J) + fabs(out->energy_damping_J) + fabs(out->delta_kinetic_J) +
+                               fabs(out->delta_spring_J));
+    if (!(scale > 0.0))
+        return;
+    off = (in - taken) / scale;
+    if (!isfinite(off) || fabs(off) > c->balance_tol)
+        snprintf(out->warning, sizeof out->warning,
+                 "energy balance off by %.3g %% (shaft work %.6g J, taken out %.6g J; [checks] energy_balance_tol = %g): "
+                 "a finer [run] sample_interval_s or a plausible case",
+                 100.0 * off, in, taken, c->balance_tol);
 }
 
 static void fill_solver_stats(const cd_solver *s, cd_summary *out)
@@ -363,6 +434,8 @@ done:
         }
     }
     cd_solver_destroy(s);
+    if (status == CD_OK)
+        check_energy_balance(c, out);
     out->wall_s = now_s() - t0;
     out->status = status;
     if (status != CD_OK)

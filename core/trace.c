@@ -2,6 +2,7 @@
 #include "trace.h"
 
 #include "atomic_file.h"
+#include "csv.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -45,7 +46,7 @@ static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*n
             if (strcmp(names[i], tok) == 0)
                 found = i;
         if (found < 0 || tr->n_cols >= n_sig) {
-            snprintf(err, errlen, "trace column '%s' is not a signal of this case (see `cutdrive signals CASE`)", tok);
+            snprintf(err, errlen, "trace column '%s' is not a signal of this case (see `cutdrive simulate CASE --list-signals`)", tok);
             free(buf);
             return -1;
         }
@@ -74,8 +75,12 @@ cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_
     }
     tr->f = tr->out.f;
     fprintf(tr->f, "t_s");
-    for (int i = 0; i < tr->n_cols; i++)
-        fprintf(tr->f, ",%s_%s", names[tr->cols[i]], units[tr->cols[i]]);
+    for (int i = 0; i < tr->n_cols; i++) {
+        char head[128];
+        snprintf(head, sizeof head, "%s_%s", names[tr->cols[i]], units[tr->cols[i]]);
+        fputc(',', tr->f);
+        cd_csv_write_field(tr->f, head); /* element names may hold quotes and commas */
+    }
     fputc('\n', tr->f);
     return tr;
 }
