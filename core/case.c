@@ -319,9 +319,11 @@ static void check_energy_balance(const cd_case *c, cd_summary *out)
     if (cd_summary_get(out, "energy_hm_J", &hm) != 0 || !isfinite(hm))
         hm = 0.0;
     in = out->energy_airgap_J + hm;
-    taken = out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
-    scale = fmax(fabs(in), fabs(out->energy_heads_J) + fabs(out->energy_damping_J) + fabs(out->delta_kinetic_J) +
-                               fabs(out->delta_spring_J));
+    /* machine A's motor friction and windage act on the rotor, inside the air gap's work */
+    double friction = isfinite(out->energy_friction_J) ? out->energy_friction_J : 0.0;
+    taken = friction + out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
+    scale = fmax(fabs(in), fabs(friction) + fabs(out->energy_heads_J) + fabs(out->energy_damping_J) +
+                               fabs(out->delta_kinetic_J) + fabs(out->delta_spring_J));
     if (!(scale > 0.0))
         return;
     off = (in - taken) / scale;
