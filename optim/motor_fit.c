@@ -943,6 +943,16 @@ static void air_gap_catalogue(const cd_motor_catalogue *shaft, double fs, cd_mot
     air->tlr_ratio = shaft->tlr_ratio / (1.0 + *x);
 }
 
+/* The rated losses cannot be split as asked (message already in res): eff conflicts with pn. */
+static int losses_conflict(cd_motor_fit_result *res, double t0)
+{
+    res->status = CD_MOTOR_FIT_INCONSISTENT;
+    res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
+    res->worst = INFINITY;
+    res->seconds = omp_get_wtime() - t0;
+    return res->status;
+}
+
 int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options *opt_in,
                  cd_motor_fit_ws *ws, cd_motor_fit_result *res)
 {
@@ -994,15 +1004,11 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     /* Rotor copper loss is s times the air-gap power, so eff < 1 - s for any circuit. */
     rem = cat->pf * (1.0 - cat->eff / (1.0 - cat->slip)); /* stator copper + core, pu */
     if (!(rem > 0.0)) {
-        res->status = CD_MOTOR_FIT_INCONSISTENT;
-        res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
-        res->worst = INFINITY;
         snprintf(res->message, sizeof res->message,
                  "conflicting targets: eff, pn (efficiency %.4g with rated slip %.4g: the rotor "
                  "copper loss alone keeps any circuit below 1 - s = %.4g)",
                  cat->eff, cat->slip, 1.0 - cat->slip);
-        res->seconds = omp_get_wtime() - t0;
-        return res->status;
+        return losses_conflict(res, t0);
     }
     pb.gc_ref = rem;
     res->friction_torque = fw_ratio * shaft_cat->eff * shaft_cat->pf / (1.0 - shaft_cat->slip); /* x T_n, pu */
@@ -1015,15 +1021,11 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         pb.gc_fixed = opt.core_loss_share * shaft_cat->pf * (1.0 - shaft_cat->eff);
         core_share = pb.gc_fixed / rem; /* of the stator copper + core losses: the starts' split */
         if (core_share >= 1.0) {
-            res->status = CD_MOTOR_FIT_INCONSISTENT;
-            res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
-            res->worst = INFINITY;
             snprintf(res->message, sizeof res->message,
                      "core_loss_share = %g of the rated losses leaves nothing for the stator copper: the "
                      "rotor copper loss (slip %.4g) already takes %.3g of them",
                      opt.core_loss_share, cat->slip, 1.0 - rem / (shaft_cat->pf * (1.0 - shaft_cat->eff)));
-            res->seconds = omp_get_wtime() - t0;
-            return res->status;
+            return losses_conflict(res, t0);
         }
     }
 

@@ -404,7 +404,7 @@ static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char 
         for (; k < pb->n_params; k++) {
             char *next;
             double v = strtod(c, &next);
-            if (next == c || !isfinite(v) || v < pb->params[k].min || v > pb->params[k].max)
+            if (next == c || !isfinite(v)) /* published points may lie outside the search bounds (Table 4's c = 0) */
                 break;
             pts[n * CD_OPT_MAX_PARAMS + k] = v;
             c = next;
@@ -417,7 +417,7 @@ static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char 
             c++;
         if (k != pb->n_params || (*c && *c != ';')) {
             cd_params_error(s->p, "compare", "points", err, errlen,
-                            "point %d needs %d finite numbers within the [parameter] bounds, separated by spaces, points by ';'",
+                            "point %d needs %d finite numbers, separated by spaces, points by ';'",
                             n + 1, pb->n_params);
             return -1;
         }

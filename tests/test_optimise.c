@@ -316,7 +316,7 @@ static void test_bad_studies(void)
         free(table);
     }
     {
-        static const char *const points[] = {"40 x", "nan", "40; 45 50", "4000"};
+        static const char *const points[] = {"40 x", "nan", "40; 45 50"}; /* outside the bounds is allowed: Table 4 */
         for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
             char text[1024], out[4096];
             snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref\n"
