@@ -43,6 +43,7 @@ const char *cd_status_str(cd_status s)
     case CD_ERR_BUDGET: return "budget exceeded";
     case CD_ERR_MEMORY: return "out of memory";
     case CD_ERR_IO: return "output error";
+    case CD_ERR_TRIPPED: return "tripped";
     }
     return "unknown status";
 }
@@ -321,9 +322,11 @@ static void check_energy_balance(const cd_case *c, cd_summary *out)
     if (cd_summary_get(out, "energy_hm_J", &hm) != 0 || !isfinite(hm))
         hm = 0.0;
     in = out->energy_airgap_J + hm;
-    taken = out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
-    scale = fmax(fabs(in), fabs(out->energy_heads_J) + fabs(out->energy_damping_J) + fabs(out->delta_kinetic_J) +
-                               fabs(out->delta_spring_J));
+    /* machine A's motor friction and windage act on the rotor, inside the air gap's work */
+    double friction = isfinite(out->energy_friction_J) ? out->energy_friction_J : 0.0;
+    taken = friction + out->energy_heads_J + out->energy_damping_J + out->delta_kinetic_J + out->delta_spring_J;
+    scale = fmax(fabs(in), fabs(friction) + fabs(out->energy_heads_J) + fabs(out->energy_damping_J) +
+                               fabs(out->delta_kinetic_J) + fabs(out->delta_spring_J));
     if (!(scale > 0.0))
         return;
     off = (in - taken) / scale;
@@ -418,6 +421,10 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
             break;
         }
         out->t_end_s = t;
+        if (cd_machine_check_trip(m, t, sig, err, errlen)) {
+            status = CD_ERR_TRIPPED; /* the sample at the trip is the trace's last */
+            break;
+        }
     }
     fill_solver_stats(s, out);
 done:
@@ -426,7 +433,7 @@ done:
         for (int i = 0; i < m->n_signals; i++)
             c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / (double)c->metrics.n_window : NAN;
         out->signal_mean = c->signal_mean;
-        cd_machine_finish_summary(m, c->metrics.quad, c->metrics.smooth, out);
+        cd_machine_finish_summary(m, &c->metrics, out);
         if (pl.t_cut < pl.t_end && m->cut_rate_m3_s > 0.0) {
             double rate = m->cut_rate_m3_s;
             out->specific_energy_kWh_m3 = out->mean_electrical_power_W / rate / 3.6e6;

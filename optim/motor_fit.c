@@ -103,6 +103,7 @@ const char *cd_motor_fit_status_str(int status)
 void cd_motor_fit_options_default(cd_motor_fit_options *opt)
 {
     opt->core_loss_share = -1.0;
+    opt->friction_share = 0.0;
     opt->tolerance = 0.01;
     opt->max_iterations = 200;
     opt->diagnose = 1;
@@ -131,6 +132,7 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     int k;
     for (k = 0; k < pb->np; k++)
         t[k] = clampd(th[k], THETA_MIN, THETA_MAX);
+    memset(c, 0, sizeof *c); /* no iron-loss law, no friction: the per-unit circuit at f_n */
     c->pole_pairs = 1;
     c->rs = exp(t[0]);
     c->ls = exp(t[1]);
@@ -426,6 +428,7 @@ static void typical_circuit(const problem *pb, const start_knobs *kn, double cor
     const double tb = pb->target[CD_MOTOR_FIT_TB], tlr = pb->target[CD_MOTOR_FIT_TLR];
     const double ilr = pb->target[CD_MOTOR_FIT_ILR];
     double pc = core_share * rem, rs, half, x_b, x_lr, r_lr, z2, g1;
+    memset(c, 0, sizeof *c);
 
     rs = fmax(rem - pc, 0.05 * rem);
     c->pole_pairs = 1;
@@ -808,6 +811,7 @@ static int family_circuit(double s, double pf, double tn, double tlr, double ilr
     k2 = kk - k1;
     if (!(k1 > 0.0 && k2 > 0.0 && s1 > 0.0))
         return -1;
+    memset(c, 0, sizeof *c);
     c->pole_pairs = 1;
     c->rs = rs;
     c->ls = xs;
@@ -925,13 +929,39 @@ static void diagnose(problem *pb, cd_motor_fit_ws *ws, double core_share, double
                 100.0 * best_rest, 0.0);
 }
 
-int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_in,
+/* The catalogue as the circuit must meet it when friction and windage take share fs of the
+ * rated losses at the shaft (motor_fit.h, "Loss shares"): the air gap then delivers
+ * Pn + P_fw, i.e. efficiency eff + fs (1 - eff) at the same input, and every torque is the
+ * shaft torque plus T_fw, taken at the rated speed for the breakdown torque (T_fw changes by
+ * the breakdown slip's fraction of itself, ~1e-4 of T_b) and zero at standstill. */
+static void air_gap_catalogue(const cd_motor_catalogue *shaft, double fs, cd_motor_catalogue *air, double *x)
+{
+    *air = *shaft;
+    *x = fs * (1.0 / shaft->eff - 1.0); /* P_fw / Pn = T_fw,n / T_n */
+    air->eff = shaft->eff + fs * (1.0 - shaft->eff);
+    air->tb_ratio = (shaft->tb_ratio + *x) / (1.0 + *x);
+    air->tlr_ratio = shaft->tlr_ratio / (1.0 + *x);
+}
+
+/* The rated losses cannot be split as asked (message already in res): eff conflicts with pn. */
+static int losses_conflict(cd_motor_fit_result *res, double t0)
+{
+    res->status = CD_MOTOR_FIT_INCONSISTENT;
+    res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
+    res->worst = INFINITY;
+    res->seconds = omp_get_wtime() - t0;
+    return res->status;
+}
+
+int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options *opt_in,
                  cd_motor_fit_ws *ws, cd_motor_fit_result *res)
 {
     cd_motor_fit_options opt;
+    cd_motor_catalogue air;
+    const cd_motor_catalogue *cat = &air;
     problem pb;
     best_fit best;
-    double t0 = omp_get_wtime(), tn, core_share, rem;
+    double t0 = omp_get_wtime(), tn, core_share, rem, fw_ratio;
     int t;
 
     if (opt_in)
@@ -940,11 +970,21 @@ int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_
         cd_motor_fit_options_default(&opt);
     memset(res, 0, sizeof *res);
     memset(&pb, 0, sizeof pb);
-    if (check_catalogue(cat, res->message, sizeof res->message) != 0) {
+    if (check_catalogue(shaft_cat, res->message, sizeof res->message) != 0) {
         res->status = CD_MOTOR_FIT_BAD_INPUT;
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
+    if (!(opt.friction_share >= 0.0 && opt.friction_share < 1.0 && opt.core_loss_share < 1.0 &&
+          (opt.core_loss_share < 0.0 || opt.core_loss_share + opt.friction_share < 1.0))) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message,
+                 "loss shares core_loss_share = %g, friction_share = %g: each must be in [0, 1) and "
+                 "together below 1 (core_loss_share < 0 = fitted)", opt.core_loss_share, opt.friction_share);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
+    air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
     pb.target[CD_MOTOR_FIT_PN] = cat->eff * cat->pf;
@@ -964,31 +1004,29 @@ int cd_motor_fit(const cd_motor_catalogue *cat, const cd_motor_fit_options *opt_
     /* Rotor copper loss is s times the air-gap power, so eff < 1 - s for any circuit. */
     rem = cat->pf * (1.0 - cat->eff / (1.0 - cat->slip)); /* stator copper + core, pu */
     if (!(rem > 0.0)) {
-        res->status = CD_MOTOR_FIT_INCONSISTENT;
-        res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
-        res->worst = INFINITY;
         snprintf(res->message, sizeof res->message,
                  "conflicting targets: eff, pn (efficiency %.4g with rated slip %.4g: the rotor "
                  "copper loss alone keeps any circuit below 1 - s = %.4g)",
                  cat->eff, cat->slip, 1.0 - cat->slip);
-        res->seconds = omp_get_wtime() - t0;
-        return res->status;
-    }
-    if (opt.core_loss_share >= 1.0) {
-        res->status = CD_MOTOR_FIT_BAD_INPUT;
-        snprintf(res->message, sizeof res->message,
-                 "core_loss_share = %g, must be < 1 (or < 0 = fitted)", opt.core_loss_share);
-        res->seconds = omp_get_wtime() - t0;
-        return res->status;
+        return losses_conflict(res, t0);
     }
     pb.gc_ref = rem;
+    res->friction_torque = fw_ratio * shaft_cat->eff * shaft_cat->pf / (1.0 - shaft_cat->slip); /* x T_n, pu */
     if (opt.core_loss_share < 0.0) {
         pb.np = MAXP;
         core_share = CD_MOTOR_FIT_CORE_PRIOR;
     } else {
+        /* the share is of the total rated losses, pf (1 - eff) at the shaft */
         pb.np = MAXP - 1;
-        core_share = opt.core_loss_share;
-        pb.gc_fixed = core_share * rem;
+        pb.gc_fixed = opt.core_loss_share * shaft_cat->pf * (1.0 - shaft_cat->eff);
+        core_share = pb.gc_fixed / rem; /* of the stator copper + core losses: the starts' split */
+        if (core_share >= 1.0) {
+            snprintf(res->message, sizeof res->message,
+                     "core_loss_share = %g of the rated losses leaves nothing for the stator copper: the "
+                     "rotor copper loss (slip %.4g) already takes %.3g of them",
+                     opt.core_loss_share, cat->slip, 1.0 - rem / (shaft_cat->pf * (1.0 - shaft_cat->eff)));
+            return losses_conflict(res, t0);
+        }
     }
 
     /* aim at 1e-3 of the tolerance: a start that only meets the tolerance does not stop the
@@ -1120,6 +1158,7 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
                         int pole_pairs, cd_motor_circuit *c)
 {
     const double zb = u_rms / i_base, lb = zb / (6.283185307179586476925286766559 * f_hz);
+    memset(c, 0, sizeof *c);
     c->pole_pairs = pole_pairs;
     c->rs = res->rs * zb;
     c->ls = res->xs * lb;
@@ -1129,4 +1168,8 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
     c->rw2 = res->rw2 * zb;
     c->lw2 = res->xw2 * lb;
     c->gc = res->gc / zb;
+    /* torque base 3 U_b I_b p / w_n; the speed references of the loss laws are the caller's */
+    c->friction_torque_Nm = res->friction_torque * 3.0 * u_rms * i_base * pole_pairs /
+                            (6.283185307179586476925286766559 * f_hz);
+    c->core_ref_Hz = f_hz;
 }
