@@ -213,11 +213,16 @@ static void test_checks(void)
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"energy balance off by") && strstr(out, "\"status\": \"ok\""),
              "a failed balance check: exit 3, the warning in the JSON: %.600s", out);
+    /* a stalled head: tripped by its inverter (a failed run, 1), or with the trip off a warning */
     snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc=120 --set inverter.f_ref=5 "
              "--set 'current limit.enabled=off' --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
+    TK_CHECK(strstr(out, "rc=1") && strstr(out, "tripped"), "a stalled drive trips: a failed run, never ok: %.600s", out);
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc=120 --set inverter.f_ref=5 "
+             "--set 'current limit.enabled=off' --set trip.enabled=off --quiet --summary -; echo rc=$?", bin, cwd);
+    sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"stalled: the mean head speed while cutting"),
-             "a stalled head is a warning, never ok: %.600s", out);
+             "a stalled head without the trip is a warning, never ok: %.600s", out);
     snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=0") && strstr(out, "\"warning\": \"\""), "the shipped case balances: %.300s", out);

@@ -266,6 +266,17 @@ static void test_study_checks(void)
                  "bad sweep %zu: exit 2 before running, names the line and says '%s': %s", i, bad[i].expect, out);
     }
     {
+        /* a tripped (stalled) drive is a failed row with its reason, never ok; the sweep exits 3 */
+        char out[8192], *table;
+        tk_write_file(dir, "trip.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=4; rock.rc=120; current limit.enabled=off\n"
+                                       "metrics = mean_head_speed_rad_s\n[parameter f]\nkey = inverter.f_ref\nvalues = 5\n");
+        TK_CHECK(run_cmd("sweep trip.ini --out trip --fresh", out, sizeof out) == 3, "a sweep with a tripped case exits 3: %s", out);
+        table = read_out("trip/sweep.csv");
+        TK_CHECK(table && strstr(table, "\n0,5,\"failed: tripped, tripped at t =") && !strstr(table, ",ok,"), "the tripped row says failed: tripped:\n%s",
+                 table ? table : "(none)");
+        free(table);
+    }
+    {
         char out[8192];
         tk_write_file(dir, "afile", "x\n");
         TK_CHECK(run_cmd("sweep fast.ini --out afile/sub", out, sizeof out) == 1 && strstr(out, "afile"),
