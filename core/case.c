@@ -369,7 +369,7 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     cd_machine *m = &c->machine;
     static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
     run_plan pl = plan_run(c);
-    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m};
+    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m, m->quad_jumps};
     cd_solver *s = NULL;
     cd_trace *tr = NULL;
     double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[16] = {0};

@@ -24,6 +24,10 @@ static void map_a(cd_machine *m)
     m->w_startup = CD_TWO_PI * a->inv.f_ref / a->motor.pole_pairs;
     m->cut_rate_m3_s = a->load.slew_speed_m_s > 0.0 ? a->load.layer_height_m * a->load.web_m * a->load.slew_speed_m_s : NAN;
     m->min_ramp_rad = a->load.min_ramp_rad;
+    /* a switching inverter's pulse-train voltage reaches the power integrands unsmoothed
+     * wherever the run restarts at its edges (no filter, LC); behind the exact first-order
+     * filter the terminal power is continuous */
+    m->quad_jumps = a->restart_on_edge;
 }
 
 static void map_b(cd_machine *m)

@@ -38,6 +38,7 @@ typedef struct cd_machine {
     double w_startup;      /* rotor speed that counts as "set speed reached", before tolerance */
     double cut_rate_m3_s;  /* rock volume cut per second (NaN: no cutting) */
     double min_ramp_rad;   /* shortest pick ramp (INFINITY: no pick load) */
+    int quad_jumps;        /* the exact integrals' integrands jump between steps (cd_ode) */
 } cd_machine;
 
 int cd_machine_build(cd_machine *m, cd_params *p, char *err, size_t errlen);

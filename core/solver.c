@@ -45,6 +45,7 @@ void cd_solver_defaults(cd_solver_settings *s)
     s->method = CD_METHOD_BDF;
     s->max_order = 3; /* measured on machine A: see data/r130/machine.ini */
     s->rtol = 1e-5;
+    s->atol_energy = 1e-3; /* measured: no-filter PWM start-up balance 2e-4 (1e-2 J: 9e-3) */
     s->linear_solver = CD_LINSOL_FAST_DENSE;
     s->analytic_jacobian = 1;
     s->max_steps = 20000;
@@ -94,6 +95,8 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
         cd_params_error(p, "solver", "rtol", err, errlen, "rtol = %g is outside the sensible range 1e-12 .. 1e-1", s->rtol);
         return -1;
     }
+    if (cd_params_get_double(p, "solver", "atol_energy_J", CD_PARAM_POSITIVE, &s->atol_energy, err, errlen) < 0)
+        return -1;
     if ((rc = cd_params_get_choice(p, "solver", "linear_solver", linsols, &idx, err, errlen)) < 0)
         return -1;
     if (rc == 0)
@@ -278,7 +281,9 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
         }
         N_VConst(0.0, s->q);
         s->q_fresh = 1;
-        if (CVodeQuadInit(s->cvode, quad_adapter, s->q) != CV_SUCCESS) {
+        if (CVodeQuadInit(s->cvode, quad_adapter, s->q) != CV_SUCCESS ||
+            (ode->quad_error_control && (CVodeSetQuadErrCon(s->cvode, SUNTRUE) != CV_SUCCESS ||
+                                         CVodeQuadSStolerances(s->cvode, 0.0, set->atol_energy) != CV_SUCCESS))) {
             snprintf(err, errlen, "CVodeQuadInit failed: %s", s->msg);
             goto fail;
         }

@@ -19,11 +19,18 @@ typedef struct cd_ode {
      * NULL: CVODE's difference quotients. */
     int (*jac)(double t, const double *y, const double *ydot, double *jac, int ld, void *user);
     /* Optional quadratures q' = quad(t, y) (n_quad of them, from 0 at t0): integrals such as
-     * energies, integrated with the steps of y but outside the Newton system and the error
-     * test. n_quad = 0 for none. */
+     * energies, integrated with the steps of y but outside the Newton system. n_quad = 0 for
+     * none. */
     int n_quad;
     int (*quad)(double t, const double *y, double *qdot, void *user);
     void *user; /* borrowed */
+    /* 1: the quadratures join the error test with an absolute tolerance per step
+     * ([solver] atol_energy_J) and no relative one. For integrands that the states' steps do
+     * not resolve (a switching inverter's pulse-train power with no smoothing filter): a
+     * relative tolerance is relative to the integral so far, which lets each step's error
+     * grow with it (the no-filter PWM start-up's terminal energy came out 3.5 % high at rtol
+     * 1e-5). 0: outside the error test (smooth integrands: the steps of y suffice). */
+    int quad_error_control;
 } cd_ode;
 
 typedef enum { CD_METHOD_BDF, CD_METHOD_ADAMS } cd_method;
@@ -33,6 +40,7 @@ typedef struct cd_solver_settings {
     cd_method method;
     int max_order;
     double rtol;
+    double atol_energy;    /* J per step, for quadratures under error control (cd_ode) */
     cd_linsol linear_solver;
     int analytic_jacobian; /* use cd_ode.jac when given */
     long max_steps;        /* per output interval, CVODE's mxstep */
@@ -51,7 +59,7 @@ typedef struct cd_solver_stats {
 
 typedef struct cd_solver cd_solver;
 
-/* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, linear_solver =
+/* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, atol_energy_J, linear_solver =
  * dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
  * wall_budget_s, hmax_s, hmin_s, band_width. */
 void cd_solver_defaults(cd_solver_settings *s);

@@ -201,10 +201,10 @@ static void test_power_balance(void)
         for (int fi = 0; fi < 3; fi++) {
             char mode[64], filter[64], what[160];
             /* The switching mode's balances close to the quadratures' accuracy (5e-4, as in
-             * test_modes_agree), except with no filter at all: there the terminal energy exceeds
-             * its parts by 0.36 % (0.5 % before the motor's losses were added: not from them),
-             * whatever the rtol: a known defect of that mode's exact integrals, not yet found. */
-            double tol = mo == 0 ? 1e-4 : fi == 0 ? 5e-3 : 5e-4;
+             * test_modes_agree). With no filter or the LC filter its power integrands are pulse
+             * trains: they are under absolute error control (cd_ode.quad_error_control; before,
+             * the no-filter terminal energy came out 0.36 % high here and 3.5 % at rtol 1e-5). */
+            double tol = mo == 0 ? 1e-4 : 5e-4;
             const char *over[] = {mode, filter, "run.duration_s=0.6", "solver.rtol=1e-7"};
             cd_summary s;
             cd_case *c;
@@ -237,6 +237,19 @@ static void test_power_balance(void)
                 TK_CHECK(s.energy_filter_J > 0.0, "%s: the LC filter's resistors take power", modes[mo]);
             cd_case_destroy(c);
         }
+}
+
+/* The pulse-train power integrands at the default rtol: before they were under error control
+ * the no-filter terminal energy came out 3.5 % above its parts here. */
+static void test_power_balance_default_rtol(void)
+{
+    static const char *const over[] = {"inverter.mode=svpwm", "output filter.kind=none", "run.duration_s=0.6"};
+    cd_summary s;
+    cd_case *c = tk_load_case("data/r130/startup.ini", 3, over);
+    if (c && tk_run_case(c, NULL, &s))
+        TK_CLOSE(s.energy_electrical_J, s.energy_copper_J + s.energy_core_J + s.delta_magnetic_J + s.energy_airgap_J, 1e-3, 0,
+                 "svpwm, no filter, rtol 1e-5: terminals = copper + iron + magnetic + air gap (J)");
+    cd_case_destroy(c);
 }
 
 /* Any set frequency: start-up to 25 Hz is shorter and reaches half the head speed; 60 Hz runs
@@ -359,6 +372,7 @@ int main(void)
     test_cutting_25Hz();
     test_trip();
     test_power_balance();
+    test_power_balance_default_rtol();
     test_switching_waveforms();
     test_modes_agree();
     return tk_finish();
