@@ -112,6 +112,20 @@ static const struct plausible {
     {"rock", "rc", 0.5, 400.0, "MPa: from soft coal to the strongest quartzite (roadheaders cut up to ~150)"},
     {"rock", "f", 0.05, 40.0, "Protodyakonov scale, Rc ~ 10 f MPa"},
     {"mesh ", "ratio", 1e-3, 1e3, "speed ratio of one gear mesh"},
+    {"inertia ", "J", 1e-5, 1e5, "kg m^2: from a small pinion to a heavy cutting head"},
+    {"inertia ", "c_ground", 0.0, 1e4, "N m s/rad of bearing and churning loss to ground"},
+    {"shaft ", "k", 1.0, 1e12, "N m/rad: from the softest flexible coupling to a stiff gear shaft"},
+    {"shaft ", "c", 0.0, 1e8, "N m s/rad of a shaft or coupling damper"},
+    {"mesh ", "k", 1.0, 1e12, "N m/rad of a gear mesh referred to its driving wheel"},
+    {"mesh ", "c", 0.0, 1e8, "N m s/rad of a gear mesh"},
+    {"coupler1", "k", 1.0, 1e12, "N m/rad of machine B's EM coupler ([B] Table 4: 1e3 .. 1e6)"},
+    {"coupler1", "c", 0.0, 1e8, "N m s/rad of machine B's EM coupler ([B] Table 4: 0 .. 1e3)"},
+    {"cutting", "slew_speed_m_s", 0.0, 1.0, "m/s of boom slewing (roadheaders: 0.01 .. 0.3)"},
+    {"cutting", "web_m", 1e-3, 2.0, "m of web, at most about a head diameter"},
+    {"cutting", "layer_height_m", 1e-3, 3.0, "m of cut layer, at most about a head length"},
+    {"cutting", "strength_cv", 0.0, 2.0, "coefficient of variation of the rock strength"},
+    {"cutting", "contact_strength_per_rc", 1.0, 200.0, "contact over compressive strength (20-40 usual)"},
+    {"run", "duration_s", 0.0, 3600.0, "s: one run is a cutting cycle, a study runs many"},
 };
 
 static int check_plausible(cd_params *p, char *err, size_t errlen)

@@ -355,7 +355,8 @@ int main(void)
         static const struct { const char *set, *needle; } fails[] = {
             {"solver.max_steps=10", "CV_TOO_MUCH_WORK"},
             {"solver.hmin_s=2e-3", "CV_ERR_FAILURE"},
-            {"'inertia W1.J=1e-300'", "not finite"},
+            /* (an absurd inertia, J = 1e-300, is now refused by the plausibility bounds) */
+            {"'load step.head_torque_Nm=1e308' --set 'load step.start_s=0.1'", "not finite"},
             {"solver.wall_budget_s=0.002", "wall-time budget"},
         };
         for (size_t i = 0; i < sizeof fails / sizeof fails[0]; i++) {

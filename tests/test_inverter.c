@@ -334,6 +334,11 @@ static void test_bad_inputs(void)
         {"motor.core_hysteresis_share=1.5", "core_hysteresis_share"},
         {"motor.friction_torque_Nm=100", "friction_torque_Nm"},
         {"motor.windage_share=-0.1", "windage_share"},
+        {"inertia M.J=1e-9", "plausible range"},
+        {"shaft K1c.k=1e15", "plausible range"},
+        {"cutting.slew_speed_m_s=5", "plausible range"},
+        {"cutting.strength_cv=10", "plausible range"},
+        {"run.duration_s=1e5", "plausible range"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char err[1024] = "";
