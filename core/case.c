@@ -79,6 +79,15 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
         cd_params_get_double(p, "checks", "energy_balance_tol", CD_PARAM_POSITIVE, &c->balance_tol, err, errlen) < 0 ||
         cd_params_get_double(p, "checks", "stall_head_speed_rad_s", CD_PARAM_NONNEGATIVE, &c->stall_speed, err, errlen) < 0)
         return -1;
+    {
+        /* A default step budget, far above any sound run (machine A's switching LC cut takes
+         * ~1.5e5 steps per simulated second, the averaged one ~1e3): a case whose physics the
+         * bounds let through but no step size resolves stops, deterministically, instead of
+         * running for hours. [solver] step_budget = 0 removes it. */
+        double given;
+        if (cd_params_get_double(p, "solver", "step_budget", CD_PARAM_NONNEGATIVE, &given, err, errlen) == 1)
+            c->solver.step_budget = (long)fmax(2e6, 2e6 * c->duration_s);
+    }
     if (c->metrics_from >= c->duration_s) {
         cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
                         c->metrics_from, c->duration_s);
