@@ -467,6 +467,25 @@ static void test_cli(void)
     rc = tk_run(cmd, out, sizeof out);
     TK_CHECK(rc == 2 && strstr(out, ":12:") && strstr(out, "breakdown_torque_ration"),
              "unknown key: exit 2 naming line 12 and the key (got %d): %s", rc, out);
+    /* loss shares that leave nothing for the copper, and one out of [0, 1] */
+    {
+        static const char *const shares[] = {"core_loss_share = 0.6\nfriction_share = 0.3\nstray_load_share = 0.2\n",
+                                             "friction_share = 1.5\n"};
+        for (int k = 0; k < 2; k++) {
+            f = fopen(ini_bad, "w");
+            if (f) {
+                fprintf(f, "[motor catalogue]\npole_pairs = 2\nrated_power_W = 55000\nrated_frequency_Hz = 50\n"
+                           "rated_line_voltage_V = 400\nrated_slip = 0.02\nefficiency = 0.92\npower_factor = 0.85\n"
+                           "breakdown_torque_ratio = 2.6\nlocked_rotor_torque_ratio = 2.2\n"
+                           "locked_rotor_current_ratio = 6.5\n[fit]\n%s", shares[k]);
+                fclose(f);
+            }
+            snprintf(cmd, sizeof cmd, "'%s' fit-motor '%s' 2>&1", bin, ini_bad);
+            rc = tk_run(cmd, out, sizeof out);
+            TK_CHECK(rc == 2 && strstr(out, "[fit]") && strstr(out, k == 0 ? "core_loss_share" : "friction_share"),
+                     "bad loss shares %d: exit 2 naming the key (got %d): %s", k, rc, out);
+        }
+    }
     remove(ini_bad);
 
     /* batch: the subset, output rows in input order */
