@@ -227,6 +227,13 @@ const char *cd_case_signal_unit(const cd_case *c, int i)
 {
     return i >= 0 && i < c->machine.n_signals ? c->machine.signal_unit[i] : NULL;
 }
+int cd_case_find_state(const cd_case *c, const char *name)
+{
+    for (int i = 0; name && i < c->machine.n_states; i++)
+        if (strcmp(c->machine.state_name[i], name) == 0)
+            return i;
+    return -1;
+}
 int cd_case_find_signal(const cd_case *c, const char *name)
 {
     for (int i = 0; i < c->machine.n_signals; i++)

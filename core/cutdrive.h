@@ -18,6 +18,14 @@
 extern "C" {
 #endif
 
+/* The library's surface: only what this header declares is exported from libcutdrive.so (the
+ * core is compiled with hidden visibility; CMakeLists.txt). */
+#if defined(__GNUC__)
+#define CD_API __attribute__((visibility("default")))
+#else
+#define CD_API
+#endif
+
 typedef enum cd_status {
     CD_OK = 0,
     CD_ERR_INPUT = -1,   /* bad parameter file, key, value or data file */
@@ -28,33 +36,35 @@ typedef enum cd_status {
     CD_ERR_TRIPPED = -6  /* the drive stalled and its inverter tripped (machine A, MODELS.md A3) */
 } cd_status;
 
-const char *cd_status_str(cd_status s); /* static string */
-const char *cd_version(void);
+CD_API const char *cd_status_str(cd_status s); /* static string */
+CD_API const char *cd_version(void);
 
 typedef struct cd_case cd_case;
 
 /* Loads the case file at path and applies overrides ("section.key=value", copied).
  * Returns a new case (caller owns it: cd_case_destroy) or NULL with a message in err. */
-cd_case *cd_case_load(const char *path, int n_overrides, const char *const *overrides, char *err,
+CD_API cd_case *cd_case_load(const char *path, int n_overrides, const char *const *overrides, char *err,
                       size_t errlen);
-void cd_case_destroy(cd_case *c); /* NULL is a no-op */
+CD_API void cd_case_destroy(cd_case *c); /* NULL is a no-op */
 
 /* State layout: names and units are borrowed strings valid while the case lives. */
-int cd_case_n_states(const cd_case *c);
-const char *cd_case_state_name(const cd_case *c, int i);
-const char *cd_case_state_unit(const cd_case *c, int i);
-void cd_case_initial_state(const cd_case *c, double *y);
+CD_API int cd_case_n_states(const cd_case *c);
+CD_API const char *cd_case_state_name(const cd_case *c, int i);
+CD_API const char *cd_case_state_unit(const cd_case *c, int i);
+CD_API void cd_case_initial_state(const cd_case *c, double *y);
+/* Index of the state called name (cd_case_state_name), or -1. */
+CD_API int cd_case_find_state(const cd_case *c, const char *name);
 /* dy/dt at (t, y) for the model exactly as cd_case_run integrates it; 0 ok, < 0 non-finite.
  * Cutting is active only after cd_case_start_cutting (cd_case_run calls it at [cutting] start_s). */
-int cd_case_rhs(cd_case *c, double t, const double *y, double *ydot);
-void cd_case_start_cutting(cd_case *c, const double *y);
+CD_API int cd_case_rhs(cd_case *c, double t, const double *y, double *ydot);
+CD_API void cd_case_start_cutting(cd_case *c, const double *y);
 
 /* Output signals (motor torque, speeds, phase quantities, powers, element torques...). */
-int cd_case_n_signals(const cd_case *c);
-const char *cd_case_signal_name(const cd_case *c, int i);
-const char *cd_case_signal_unit(const cd_case *c, int i);
-int cd_case_find_signal(const cd_case *c, const char *name); /* index or -1 */
-void cd_case_signals(cd_case *c, double t, const double *y, double *sig);
+CD_API int cd_case_n_signals(const cd_case *c);
+CD_API const char *cd_case_signal_name(const cd_case *c, int i);
+CD_API const char *cd_case_signal_unit(const cd_case *c, int i);
+CD_API int cd_case_find_signal(const cd_case *c, const char *name); /* index or -1 */
+CD_API void cd_case_signals(cd_case *c, double t, const double *y, double *sig);
 
 /* Windowed statistics of a signal, evaluated during a run. */
 typedef enum { CD_STAT_MEAN, CD_STAT_MAX, CD_STAT_MIN, CD_STAT_AMPLITUDE, CD_STAT_ABSMAX } cd_stat;
@@ -119,27 +129,27 @@ typedef struct cd_summary {
 
 /* Runs the case from rest to [run] duration_s. On failure the summary still holds what was
  * measured up to the failure and the trace file has every sample up to it. */
-cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen);
+CD_API cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen);
 
 /* Writes the summary as one JSON object (keys as the struct fields, plus the solver settings
  * and per-signal statistics). */
-int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f);
+CD_API int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f);
 /* Writes s as a JSON string literal (quotes and escapes included). */
-void cd_json_write_string(FILE *f, const char *s);
+CD_API void cd_json_write_string(FILE *f, const char *s);
 /* A summary figure by its JSON key (e.g. "mean_motor_torque_Nm"): 0, or -1 for an unknown key. */
-int cd_summary_get(const cd_summary *s, const char *key, double *value);
+CD_API int cd_summary_get(const cd_summary *s, const char *key, double *value);
 /* 1 when a run of case c reports key (the fixed keys, and the machine's own figures). */
-int cd_case_has_summary_key(const cd_case *c, const char *key);
+CD_API int cd_case_has_summary_key(const cd_case *c, const char *key);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
-size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
+CD_API size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
 /* A 64-bit hash of everything the case was built from: the program version, the resolved
  * parameter set and the bytes of every file it read (case, includes, lacing and load tables).
  * A result journalled under one hash is stale under another. */
-unsigned long long cd_case_inputs_hash(const cd_case *c);
+CD_API unsigned long long cd_case_inputs_hash(const cd_case *c);
 /* Inverter, filter and control in one line ("svpwm 2500 Hz on 710 V DC, first_order filter, ..."). */
-void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen);
+CD_API void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen);
 /* Solver settings in one line ("bdf order 5, rtol 1e-05, dense, analytic Jacobian"). */
-void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen);
+CD_API void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen);
 
 #ifdef __cplusplus
 }

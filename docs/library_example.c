@@ -1,7 +1,9 @@
 /* Driving the cutdrive model from another program through the shared library (libcutdrive.so,
  * header core/cutdrive.h): load a case, read its state layout, evaluate the right-hand side,
- * run it. Build: cc -Icore docs/library_example.c -Lbuild -lcutdrive -Wl,-rpath,build
- * The test suite builds and runs this file (tests/tests.cmake). */
+ * run it. Build against an installed copy (cmake --install build --prefix P):
+ *   PKG_CONFIG_PATH=P/lib/pkgconfig cc docs/library_example.c $(pkg-config --cflags --libs cutdrive)
+ * or against the build tree: cc -Icore docs/library_example.c -Lbuild -lcutdrive -Wl,-rpath,build
+ * The test suite does both (tests/tests.cmake, tests/install_check.sh). */
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -30,8 +32,12 @@ int main(int argc, char **argv)
     cd_case_initial_state(c, y);
     if (cd_case_rhs(c, 0.0, y, ydot) != 0)
         return 1;
-    printf("at rest, t = 0: d(psi_sd)/dt = %g Wb/s (the inverter's 80 V at switch-on)\n",
-           ydot[cd_case_n_states(c) - 8]);
+    {
+        int k = cd_case_find_state(c, "psi_sd");
+        if (k < 0)
+            return 1;
+        printf("at rest, t = 0: d(psi_sd)/dt = %g Wb/s (the inverter's 80 V at switch-on)\n", ydot[k]);
+    }
     if (cd_case_run(c, NULL, &s, err, sizeof err) != CD_OK) {
         fprintf(stderr, "run failed: %s\n", err);
         return 1;

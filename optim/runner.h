@@ -1,6 +1,6 @@
 /* runner: evaluates many cases in parallel on one machine (OpenMP), optionally spread over MPI
- * processes (runner_mpi.c). Every job loads its own case (its own parameter set, solver,
- * workspace and random stream, keyed by the case's seed), so a job's result is the same whatever
+ * processes (built with -DCUTDRIVE_MPI=ON: the CUTDRIVE_HAVE_MPI parts of runner.c). Every job
+ * loads its own case (its own parameter set, solver, workspace and random stream, keyed by the case's seed), so a job's result is the same whatever
  * the thread count or the order in which jobs finish. A failed job is recorded with its status
  * and reason and does not stop the others.
  */

@@ -26,6 +26,11 @@ target_link_libraries(library_example PRIVATE cutdrive_shared)
 add_test(NAME library_example COMMAND library_example WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(library_example PROPERTIES PASS_REGULAR_EXPRESSION "mean motor torque [0-9.]+ N m")
 
+# The installed library: pkg-config, the example against it, and no internal symbol exported.
+add_test(NAME install_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_check.sh ${PROJECT_BINARY_DIR}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_check PROPERTIES ENVIRONMENT "${CUTDRIVE_SANITIZER_ENV}")
+
 # Every input that once crashed a fuzz target, replayed in the normal suite.
 include(${PROJECT_SOURCE_DIR}/tests/fuzz/regress.cmake)
 

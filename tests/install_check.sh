@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The library's surface (MODELS-independent; issue "one seam per idea", item 6): installs the
+# build into a fresh prefix, builds docs/library_example.c against the installed copy with
+# pkg-config only, runs it, and checks that libcutdrive.so exports exactly the functions that
+# core/cutdrive.h declares (CD_API), nothing internal.
+# usage: install_check.sh BUILD_DIR   (from the repository root)
+set -euo pipefail
+build=$1
+prefix=$(mktemp -d)
+trap 'rm -rf "$prefix"' EXIT
+cmake --install "$build" --prefix "$prefix" >/dev/null
+libdir=$(dirname "$(find "$prefix" -name 'libcutdrive.so' | head -1)")
+pcdir=$(dirname "$(find "$prefix" -name cutdrive.pc | head -1)")
+test -x "$prefix/bin/cutdrive" || { echo "FAILED: no program installed"; exit 1; }
+test -f "$prefix/include/cutdrive.h" || { echo "FAILED: no header installed"; exit 1; }
+flags=$(PKG_CONFIG_PATH=$pcdir pkg-config --cflags --libs cutdrive)
+cc -std=c11 -Wall -Wextra -o "$prefix/example" docs/library_example.c $flags
+out=$(LD_LIBRARY_PATH=$libdir "$prefix/example")
+echo "$out" | tail -2
+echo "$out" | grep -Eq "mean motor torque [0-9.]+ N m" || { echo "FAILED: the installed example did not run"; exit 1; }
+# exported functions against the header's declarations
+exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
+declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)
+if [ "$exported" != "$declared" ]; then
+  echo "FAILED: libcutdrive.so exports differ from core/cutdrive.h's declarations:"
+  diff <(echo "$declared") <(echo "$exported") || true
+  exit 1
+fi
+echo "install check: $(echo "$declared" | wc -l) functions exported, all declared in cutdrive.h; 1 passed, 0 failed"
