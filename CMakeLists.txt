@@ -38,9 +38,22 @@ if(CUTDRIVE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ---- the build's identity: a hash of every source (studies/tools/build_id.cmake), in the
+# sweep journal's resume key, so no build resumes rows another build computed
+file(GLOB CUTDRIVE_ALL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.[ch]
+     ${PROJECT_SOURCE_DIR}/optim/*.[ch] ${PROJECT_SOURCE_DIR}/studies/*.[ch])
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/cutdrive_build_id.h
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/cutdrive_build_id.h
+          -P ${PROJECT_SOURCE_DIR}/studies/tools/build_id.cmake
+  DEPENDS ${CUTDRIVE_ALL_SOURCES} ${PROJECT_SOURCE_DIR}/CMakeLists.txt ${PROJECT_SOURCE_DIR}/studies/tools/build_id.cmake
+  COMMENT "build id")
+add_custom_target(cutdrive_build_id DEPENDS ${PROJECT_BINARY_DIR}/generated/cutdrive_build_id.h)
+
 # ---- core: models and the simulation engine (no OpenMP, no NLopt, no printing)
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.c)
 add_library(cutdrive_core_obj OBJECT ${CORE_SOURCES})
+add_dependencies(cutdrive_core_obj cutdrive_build_id)
+target_include_directories(cutdrive_core_obj PRIVATE ${PROJECT_BINARY_DIR}/generated)
 # the shared library exports only the public API (CD_API in core/cutdrive.h)
 set_target_properties(cutdrive_core_obj PROPERTIES C_VISIBILITY_PRESET hidden)
 target_include_directories(cutdrive_core_obj PUBLIC ${PROJECT_SOURCE_DIR}/core)

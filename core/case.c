@@ -2,6 +2,8 @@
  * (breakpoints, output grid, metrics, trace) and the summary. */
 #include "cutdrive.h"
 
+#include "cutdrive_build_id.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -33,6 +35,7 @@ struct cd_case {
 };
 
 const char *cd_version(void) { return CUTDRIVE_VERSION; }
+const char *cd_build_id(void) { return CUTDRIVE_BUILD_ID; }
 
 const char *cd_status_str(cd_status s)
 {
@@ -253,7 +256,8 @@ size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 unsigned long long cd_case_inputs_hash(const cd_case *c)
 {
     unsigned long long h = (unsigned long long)cd_params_inputs_hash(c->params);
-    for (const char *v = CUTDRIVE_VERSION; *v; v++)
+    /* the version stays 0.1.0 across commits: the build id (a hash of the sources) does not */
+    for (const char *v = CUTDRIVE_VERSION "+" CUTDRIVE_BUILD_ID; *v; v++)
         h = (h ^ (unsigned char)*v) * 1099511628211ULL;
     return h;
 }

@@ -38,6 +38,9 @@ typedef enum cd_status {
 
 CD_API const char *cd_status_str(cd_status s); /* static string */
 CD_API const char *cd_version(void);
+/* Hash of the sources this library was built from (16 hex digits): builds that may compute
+ * different numbers have different ids. Static string. */
+CD_API const char *cd_build_id(void);
 
 typedef struct cd_case cd_case;
 
@@ -142,7 +145,7 @@ CD_API int cd_summary_get(const cd_summary *s, const char *key, double *value);
 CD_API int cd_case_has_summary_key(const cd_case *c, const char *key);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 CD_API size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
-/* A 64-bit hash of everything the case was built from: the program version, the resolved
+/* A 64-bit hash of everything the case was built from: the program version and build id, the resolved
  * parameter set and the bytes of every file it read (case, includes, lacing and load tables).
  * A result journalled under one hash is stale under another. */
 CD_API unsigned long long cd_case_inputs_hash(const cd_case *c);

@@ -939,6 +939,24 @@ int cd_params_load_string(cd_params *p, const char *name, const char *text, char
     return load_text(p, &ctx, file, text, strlen(text), err, errlen);
 }
 
+int cd_params_normalise_key(const char *dotted, char *out, size_t outlen)
+{
+    const char *dot = strrchr(dotted, '.');
+    char sec[CD_PARAMS_MAX_LINE], key[CD_PARAMS_MAX_LINE];
+    char *s, *k;
+    size_t ls;
+    if (!dot || (ls = (size_t)(dot - dotted)) >= sizeof sec || strlen(dot + 1) >= sizeof key)
+        return -1;
+    memcpy(sec, dotted, ls);
+    sec[ls] = '\0';
+    snprintf(key, sizeof key, "%s", dot + 1);
+    s = trim(sec);
+    k = trim(key);
+    if (!*s || !*k || (size_t)snprintf(out, outlen, "%s.%s", s, k) >= outlen)
+        return -1;
+    return 0;
+}
+
 int cd_params_set_override(cd_params *p, const char *assignment, char *err, size_t errlen)
 {
     const char *eq, *dot, *c;

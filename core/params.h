@@ -58,6 +58,10 @@ int cd_params_load_string(cd_params *p, const char *name, const char *text, char
 /* Applies "section.key=value" (the section is everything before the LAST '.' of the part before
  * '='; e.g. "element MK.k=1e6"). Provenance is "--set". Overrides any earlier entry. */
 int cd_params_set_override(cd_params *p, const char *assignment, char *err, size_t errlen);
+/* "section . key" as --set reads it: split at the last '.', both sides trimmed, written to out
+ * as "section.key" (so that two spellings of one key compare equal). 0, or -1 when there is no
+ * '.', a side is empty, or out is too small. */
+int cd_params_normalise_key(const char *dotted, char *out, size_t outlen);
 
 /* Typed look-ups. A missing key returns 1 (not an error) and leaves *out untouched, so callers
  * can apply a default; use the _req forms when the key is mandatory. */

@@ -15,7 +15,8 @@
  * per input motor in input order, then the quality report.
  *
  * Exit status: 0 fitted (every target within the tolerance), 1 no circuit matches the data (the
- * message names the conflicting targets), 2 bad input or usage.
+ * message names the conflicting targets), 2 bad input or usage; --csv: 0 every motor fitted,
+ * 3 the table is complete but some motors did not fit or were refused (their status column).
  */
 #include <errno.h>
 #include <math.h>
@@ -64,7 +65,8 @@ static void usage(FILE *f)
             "       cutdrive fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT]\n"
             "                          [--core-loss-share X] [--diagnose]\n"
             "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4)\n"
-            "to catalogue data. Exit status: 0 fitted, 1 no circuit matches the data, 2 bad input.\n");
+            "to catalogue data. Exit status: 0 fitted, 1 no circuit matches the data, 2 bad input;\n"
+            "--csv: 0 every motor fitted, 3 the table is written but some motors did not fit.\n");
 }
 
 /* ---- reading MOTOR.ini ------------------------------------------------------------------- */
@@ -733,8 +735,13 @@ static int fit_table(const char *path, const char *out, int threads, double tol_
             rc = 1;
         }
     }
-    if (rc == 0)
+    if (rc == 0) {
         print_quality(report, path, res, n, threads, wall, &opt);
+        /* finished, but not every motor fits: the table says which (README: exit 3) */
+        for (size_t i = 0; i < n && rc == 0; i++)
+            if (res[i].status < 0)
+                rc = 3;
+    }
     free(res);
     free(cats);
     return rc;

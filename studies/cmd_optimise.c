@@ -164,17 +164,28 @@ static int writable(const char *dir, char *err, size_t errlen)
 
 /* The problem's row: ok, infeasible with the limits the last point broke, failed or warning with
  * the reason (a run status that is not ok is never shown as ok). */
+/* The limits that the constraint values v[n_con] break, as "key = value > limit; ..." (empty
+ * when none). Returns the number broken. */
+static int broken_limits(const cd_opt_problem *p, const double *v, char *act, size_t len)
+{
+    int n = 0;
+    act[0] = '\0';
+    for (int i = 0; i < p->n_con; i++) {
+        size_t l = strlen(act);
+        if (isnan(v[i]) || (p->con[i].upper ? v[i] > p->con[i].limit : v[i] < p->con[i].limit)) {
+            snprintf(act + l, len - l, "%s%s = %.4g %s %g", l ? "; " : "", p->con[i].key, v[i], p->con[i].upper ? ">" : "<",
+                     p->con[i].limit);
+            n++;
+        }
+    }
+    return n;
+}
+
 static void result_cell(const cd_opt_problem *p, const cd_opt_result *o, char *buf, size_t len)
 {
     char act[512] = "";
     if (o->row == CD_ROW_INFEASIBLE) {
-        for (int i = 0; i < p->n_con; i++) {
-            double v = o->con_value[i];
-            size_t l = strlen(act);
-            if (isnan(v) || (p->con[i].upper ? v > p->con[i].limit : v < p->con[i].limit))
-                snprintf(act + l, sizeof act - l, "%s%s = %.4g %s %g", l ? "; " : "", p->con[i].key, v, p->con[i].upper ? ">" : "<",
-                         p->con[i].limit);
-        }
+        broken_limits(p, o->con_value, act, sizeof act);
         if (!act[0])
             snprintf(act, sizeof act, "%s", o->message);
     } else if (o->row != CD_ROW_OK)
@@ -184,10 +195,11 @@ static void result_cell(const cd_opt_problem *p, const cd_opt_result *o, char *b
 
 /* Every rock strength with the study's settings: a case the base case accepts (bad input, exit
  * 2, before anything runs). */
-static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char *rock_key, const double *rocks, int n_rocks,
+static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char *raw_key, const double *rocks, int n_rocks,
                        char *err, size_t errlen)
 {
-    if (strlen(rock_key) >= CD_STUDY_MAX_KEY || !strchr(rock_key, '.')) {
+    char rock_key[CD_STUDY_MAX_KEY];
+    if (strlen(raw_key) >= CD_STUDY_MAX_KEY || cd_params_normalise_key(raw_key, rock_key, sizeof rock_key) != 0) {
         cd_params_error(s->p, "speed", "rock_key", err, errlen, "needs a key --set takes (section.key), shorter than %d characters",
                         CD_STUDY_MAX_KEY);
         return -1;
@@ -207,7 +219,10 @@ static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char
         for (int i = 0; i < base->n_params; i++)
             cd_job_add(&job, base->params[i].key, base->params[i].min);
         if (cd_job_add(&job, rock_key, rocks[r]) != 0 || cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
-            cd_params_error(s->p, "speed", "rocks", err, errlen, "the base case refuses %s = %g: %s", rock_key, rocks[r], why);
+            /* a key the case does not have is the rock_key's fault, a value it refuses the rock's */
+            int bad_key = strstr(why, "unknown key") || strstr(why, "unknown section") || strstr(why, "no section");
+            cd_params_error(s->p, "speed", bad_key ? "rock_key" : "rocks", err, errlen, "the base case refuses %s = %g: %s",
+                            rock_key, rocks[r], why);
             return -1;
         }
     }
@@ -509,8 +524,12 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
         for (int j = 0; j < 1 + pb->n_con + pb->n_report; j++)
             cd_table_set_number(&t, row, 1 + pb->n_params + j, cmp[i].values[j]);
         {
-            char cell[1024];
-            cd_job_status_cell(&cmp[i], cell, sizeof cell);
+            char cell[1024], act[512];
+            /* a comparison point that ran ok but breaks a limit is infeasible, as an optimum would be */
+            if (cd_job_row_status(&cmp[i]) == CD_ROW_OK && broken_limits(pb, cmp[i].values + 1, act, sizeof act) > 0)
+                cd_row_status_cell(CD_ROW_INFEASIBLE, act, cell, sizeof cell);
+            else
+                cd_job_status_cell(&cmp[i], cell, sizeof cell);
             cd_table_set(&t, row, cols - 2, "%s", cell);
         }
         cd_table_set(&t, row, cols - 1, "%s", "");

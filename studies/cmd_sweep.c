@@ -139,8 +139,7 @@ int cd_cmd_sweep(int argc, char **argv)
         status = 1;
     }
     if (write_tables(&s, points, n, res, a.out, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive sweep: %s\n", err);
-        status = 1;
+        status = 1; /* the message is printed once, below */
         goto done;
     }
     printf("cutdrive sweep: %d cases: %d ok, %d warning, %d failed%s; %s/sweep.csv, %s/sweep.md\n", n, counts[CD_ROW_OK],

@@ -63,7 +63,7 @@ static int dispatch(int argc, char **argv)
     if (strcmp(argv[1], "optimise") == 0 || strcmp(argv[1], "optimize") == 0)
         return cd_cmd_optimise(argc - 1, argv + 1);
     if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0) {
-        printf("cutdrive %s\n", cd_version());
+        printf("cutdrive %s (build %s)\n", cd_version(), cd_build_id());
         return 0;
     }
     if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {

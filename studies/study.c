@@ -112,15 +112,22 @@ static int load_params(cd_study *s, int mode, char *err, size_t errlen)
     }
     for (size_t i = 0; i < n; i++) {
         cd_study_param *pp = &s->params[s->n_params++];
-        const char *key;
+        const char *raw;
+        char key[CD_STUDY_MAX_KEY];
         memset(pp, 0, sizeof *pp);
         snprintf(pp->name, sizeof pp->name, "%s", secs[i] + strlen("parameter "));
-        if (cd_params_get_string(s->p, secs[i], "key", &key, err, errlen) != 0 || !strchr(key, '.')) {
+        if (cd_params_get_string(s->p, secs[i], "key", &raw, err, errlen) != 0 || !strchr(raw, '.')) {
             cd_params_error(s->p, secs[i], "key", err, errlen, "needs 'key = section.key' (a key --set takes)");
             return -1;
         }
-        if (strlen(key) >= CD_STUDY_MAX_KEY) {
+        if (strlen(raw) >= CD_STUDY_MAX_KEY) {
             cd_params_error(s->p, secs[i], "key", err, errlen, "longer than %d characters", CD_STUDY_MAX_KEY - 1);
+            return -1;
+        }
+        /* compared and stored as --set reads it: "inverter. f_ref" is "inverter.f_ref" */
+        if (cd_params_normalise_key(raw, key, sizeof key) != 0) {
+            cd_params_error(s->p, secs[i], "key", err, errlen, "'%s': needs a section and a key around the '.', shorter "
+                            "than %d characters", raw, CD_STUDY_MAX_KEY);
             return -1;
         }
         for (int k = 0; k < s->n_params - 1; k++)

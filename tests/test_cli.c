@@ -181,7 +181,9 @@ static void test_escaping(void)
     /* fit-motor --csv: a refused motor has blank cells, not the zeros of a perfect fit */
     tk_write_file(dir, "motors.csv", "FL_Slip,FL_Eff,FL_PF,T_b / T_n,T_LR / T_n,I_LR / I_n,kW\n0.066666667,0.615,0.54,2.12,1.92,3,0.37\n"
                                      "0.05,1.5,0.58,2.1,1.9,3.5,1.5\n");
-    sh("%s fit-motor --csv motors.csv --out fits.csv >/dev/null && tail -1 fits.csv", bin, out, sizeof out);
+    sh("%s fit-motor --csv motors.csv --out fits.csv >/dev/null; echo rc=$?; tail -1 fits.csv", bin, out, sizeof out);
+    TK_CHECK(strncmp(out, "rc=3\n", 5) == 0, "a batch with a refused motor exits 3: %s", out);
+    memmove(out, out + 5, strlen(out + 5) + 1);
     TK_CHECK(strncmp(out, "2,,,,,,,,,,,,,,,,", 17) == 0 && strstr(out, ",-1,"), "the refused motor's row is blank: %s", out);
 }
 

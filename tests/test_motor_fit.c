@@ -492,7 +492,8 @@ static void test_cli(void)
     snprintf(block, sizeof block, "%s/test_motor_fit_%d_batch.csv", tmpdir, (int)getpid());
     snprintf(cmd, sizeof cmd, "'%s' fit-motor --csv tests/data/iec_subset.csv --out '%s' --threads 2 2>&1", bin, block);
     rc = tk_run(cmd, out, sizeof out);
-    TK_CHECK(rc == 0 && strstr(out, "within 1 %"), "batch exits 0 and prints the quality report: %s", out);
+    /* the subset holds motors no double-cage circuit fits: finished, not every row ok */
+    TK_CHECK(rc == 3 && strstr(out, "within 1 %"), "batch exits 3 and prints the quality report (got %d): %s", rc, out);
     {
         cd_csv t;
         char err[512];

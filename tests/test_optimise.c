@@ -252,6 +252,9 @@ static void test_study_checks(void)
 {
     static const struct { const char *text, *expect; } bad[] = {
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter.f_ref\nvalues = 45\n", "already varied by [parameter a]"},
+        /* the same key spelt as --set also reads it: one key */
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter. f_ref\nvalues = 45\n", "already varied by [parameter a]"},
+        {"[parameter a]\nkey = inverter .\nvalues = 40\n", "needs a section and a key"},
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50, 500\n", "refuses inverter.f_ref = 500"},
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\n[parameter b]\nkey = rock.rc\nrange = 20, -20, 3\n", "refuses rock.rc = 0"},
         {"[parameter a]\nkey = inverter.aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
@@ -264,6 +267,20 @@ static void test_study_checks(void)
         TK_CHECK(run_cmd("sweep bad_sweep.ini --out bs --fresh", out, sizeof out) == 2 && strstr(out, bad[i].expect) &&
                      strstr(out, "bad_sweep.ini:") && !strstr(out, "cases:"),
                  "bad sweep %zu: exit 2 before running, names the line and says '%s': %s", i, bad[i].expect, out);
+    }
+    {
+        /* a comparison point that runs but breaks a limit is infeasible, never ok */
+        char out[8192], *table;
+        tk_write_file(dir, "cmp.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.3\n"
+                                      "[parameter k]\nkey = coupler1.k\nmin = 1e3\nmax = 1e7\nscale = log\n"
+                                      "[parameter c]\nkey = coupler1.c\nmin = 1\nmax = 1e4\nscale = log\n"
+                                      "[objective]\nkey = peak_mesh_force_stage2_sp_N\n[constraint t]\nkey = peak_em_torque_Nm\nmax = 1\n"
+                                      "[optimiser]\nstarts = 1\nmax_evals = 4\n[compare]\npoints = 1e4 100\n");
+        TK_CHECK(run_cmd("optimise coupling cmp.ini --out cmp", out, sizeof out) == 3, "an infeasible coupling problem exits 3: %s", out);
+        table = read_out("cmp/coupling.csv");
+        TK_CHECK(table && strstr(table, "\ncompare 1,") && strstr(table, ",infeasible: peak_em_torque_Nm = ") && !strstr(table, ",ok,"),
+                 "the comparison row breaking the limit says infeasible:\n%s", table ? table : "(no table)");
+        free(table);
     }
     {
         /* a tripped (stalled) drive is a failed row with its reason, never ok; the sweep exits 3 */
@@ -299,7 +316,10 @@ static void test_bad_studies(void)
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[optimiser]\nalgorithm = genetic\n", "algorithm", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
-         "[speed]\nrock_key = rock.nosuch\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "nosuch", 2},
+         "[speed]\nrock_key = rock.nosuch\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "key 'rock_key': the base case refuses rock.nosuch", 2},
+        /* the rock key spelt with spaces is still the varied f_ref's twin: caught */
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrock_key = inverter . f_ref\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "is also a [parameter]", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc = -5", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 600\n"

@@ -7,7 +7,7 @@ step "R-130 motor"
 iec=../shared/data/motors/iec_test_set.csv
 if [ -f "$iec" ]; then
   step "batch fit over the IEC set"
-  "$CUTDRIVE" fit-motor --csv "$iec" --out "$OUT/iec_fits.csv" > "$OUT/iec_quality.txt" 2>&1
+  finished "$CUTDRIVE" fit-motor --csv "$iec" --out "$OUT/iec_fits.csv" > "$OUT/iec_quality.txt" 2>&1
 fi
 head -1 "$OUT/curves.csv" > "$OUT/curves_head.txt"
 plot "$OUT/curves.png" <<'GP'

@@ -22,11 +22,17 @@ step "empirical output-rate predictions"
 # Bilgin et al. (1988): ICR = 0.28 P 0.974^RMCI (m3/h; P cutting power in hp, RMCI = Rc (RQD/100)^(2/3),
 # intact rock: RMCI = Rc). Balci et al. (2004), from the specific energy: ICR = k P / SE (P in kW,
 # SE in kWh/m3, k = 0.55 the energy transfer ratio of roadheaders), with the simulated optimum SE.
-awk -F, -v p_kw=132 'BEGIN { OFS = ","; print "# empirical output predictions beside the simulated most output (studies/report/speed_schedule.sh)";
+# (tables are read by column name through columns.py: a quoted status cell holds commas)
+python3 "$(dirname "$0")/columns.py" "$OUT/speed_schedule.csv" rock.rc,variant_output_m3_h,specific_energy_kWh_m3 |
+  awk -v p_kw=132 'BEGIN { OFS = ","; print "# empirical output predictions beside the simulated most output (studies/report/speed_schedule.sh)";
        print "rock.rc,simulated_most_output_m3_h,bilgin_1988_m3_h,balci_2004_m3_h" }
-     /^#/ || $1 == "rock.rc" { next }
-     { bil = 0.28 * p_kw / 0.7457 * exp($1 * log(0.974)); bal = ($4 != "" ? 0.55 * p_kw / $4 : "");
-       print $1, $16, sprintf("%.3g", bil), (bal == "" ? "" : sprintf("%.3g", bal)) }' "$OUT/speed_schedule.csv" > "$OUT/output_rates.csv"
+     /^#/ { next }
+     { bil = 0.28 * p_kw / 0.7457 * exp($1 * log(0.974)); bal = ($3 != "NaN" ? 0.55 * p_kw / $3 : "");
+       print $1, ($2 == "NaN" ? "" : $2), sprintf("%.3g", bil), (bal == "" ? "" : sprintf("%.3g", bal)) }' > "$OUT/output_rates.csv"
+python3 "$(dirname "$0")/columns.py" "$OUT/curves/sweep.csv" rock.rc,mean_head_speed_rad_s,specific_energy_kWh_m3 \
+  --limits studies/speed_schedule.ini > "$OUT/curves.dat"
+python3 "$(dirname "$0")/columns.py" "$OUT/speed_schedule.csv" rock.rc,head_speed_rad_s,specific_energy_kWh_m3,variant_output_m3_h \
+  > "$OUT/schedule.dat"
 { echo "## Output rate: simulated against the empirical predictions"; echo
   echo "- Bilgin et al. (1988): ICR = 0.28 P 0.974^RMCI (P in hp; intact rock, RMCI = Rc)"
   echo "- Balci et al. (2004): ICR = k P / SE, k = 0.55, with the simulated SE at the optimal head speed"
@@ -39,10 +45,11 @@ step plots
 plot "$OUT/energy_curves.png" <<'GP'
 set title "Machine A: specific energy against head speed (v_OW 0.05 m/s); filled: within the drive's limits"
 set xlabel "head speed (rad/s)"; set ylabel "specific energy (kWh/m3)"; set logscale y
-ok(t, i) = (column(7) <= 2383 && column(8) <= 188 && column(9) <= 0.25) ? column(i) : 1/0
-plot for [r in "20 40 60 80 100 120"] "OUT/curves/sweep.csv" using (column(2) == r+0 ? column(5) : 1/0):6 with lines title sprintf("Rc %s MPa", r), \
-     for [r in "20 40 60 80 100 120"] "" using (column(2) == r+0 ? column(5) : 1/0):(ok(0, 6)) with points pt 7 ps 0.8 notitle, \
-     "OUT/speed_schedule.csv" using 3:4 with points pt 9 ps 3 lc "black" title "optimum (O1)"
+# curves.dat: rock.rc head_speed specific_energy within_limits (columns.py, limits of studies/speed_schedule.ini)
+set datafile separator whitespace
+plot for [r in "20 40 60 80 100 120"] "OUT/curves.dat" using ($1 == r+0 ? $2 : 1/0):3 with lines title sprintf("Rc %s MPa", r), \
+     for [r in "20 40 60 80 100 120"] "" using ($1 == r+0 && $4 == 1 ? $2 : 1/0):3 with points pt 7 ps 0.8 notitle, \
+     "OUT/schedule.dat" using 2:3 with points pt 9 ps 3 lc "black" title "optimum (O1)"
 GP
 plot "$OUT/output_rates.png" <<'GP'
 set title "Machine A (132 kW): output rate against rock strength"
@@ -54,6 +61,7 @@ plot "$OUT/schedule.png" <<'GP'
 set title "Machine A (O1): head speed of least specific energy within the limits (none at 80-120 MPa for v_OW 0.05 m/s)"
 set xlabel "rock compressive strength Rc (MPa)"; set ylabel "optimal head speed (rad/s)"; set y2label "output at the optimal slewing speed (m3/h)"
 set y2tics; set ytics nomirror
-plot "OUT/speed_schedule.csv" using 1:3 with linespoints pt 7 title "head speed at v_OW 0.05 m/s", \
-     "" using 1:16 axes x1y2 with linespoints pt 5 title "most output (variant), m3/h"
+set datafile separator whitespace
+plot "OUT/schedule.dat" using 1:2 with linespoints pt 7 title "head speed at v_OW 0.05 m/s", \
+     "" using 1:4 axes x1y2 with linespoints pt 5 title "most output (variant), m3/h"
 GP

@@ -16,7 +16,9 @@ set(CUTDRIVE_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recove
 
 function(cutdrive_add_fuzzer name)
   add_executable(${name} ${ARGN} ${CUTDRIVE_FUZZ_DIR}/fuzz_common.c)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/core ${CUTDRIVE_FUZZ_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/core ${CUTDRIVE_FUZZ_DIR}
+    ${PROJECT_BINARY_DIR}/generated)
+  add_dependencies(${name} cutdrive_build_id)
   target_compile_options(${name} PRIVATE ${CUTDRIVE_FUZZ_FLAGS})
   target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L
     CUTDRIVE_VERSION="${PROJECT_VERSION}" CD_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data/r130")
