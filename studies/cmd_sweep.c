@@ -58,8 +58,10 @@ static int write_tables(const cd_study *s, const double *points, int n, const cd
             cd_table_set_number(&t, r, 1 + i, points[c * s->n_params + i]);
         cd_job_status_cell(&res[c], status, sizeof status);
         cd_table_set(&t, r, 1 + s->n_params, "%s", status);
+        /* a failed run's figures are those of a run cut short (a trip, a budget): blank, never
+         * a number a reader could take for the case's */
         for (int k = 0; k < s->n_metrics; k++)
-            cd_table_set_number(&t, r, 2 + s->n_params + k, res[c].values[k]);
+            cd_table_set_number(&t, r, 2 + s->n_params + k, cd_job_row_status(&res[c]) == CD_ROW_FAILED ? NAN : res[c].values[k]);
     }
     rc = cd_table_write(&t, out, "sweep", s->path, err, errlen);
     cd_table_free(&t);

@@ -291,6 +291,11 @@ static void test_study_checks(void)
         table = read_out("trip/sweep.csv");
         TK_CHECK(table && strstr(table, "\n0,5,\"failed: tripped, tripped at t =") && !strstr(table, ",ok,"), "the tripped row says failed: tripped:\n%s",
                  table ? table : "(none)");
+        {
+            const char *row = table ? strstr(table, "\n0,5,\"failed") : NULL, *eol = row ? strchr(row + 1, '\n') : NULL;
+            TK_CHECK(eol && eol[-1] == ',' && eol[-2] == '"', "the tripped row's figures are blank, not the cut-short run's:\n%s",
+                     table ? table : "(none)");
+        }
         free(table);
     }
     {
