@@ -1,6 +1,9 @@
-/* machine: the one interface the run loop (case.c) and the metrics see, over the two machines
- * of MODELS.md: [machine] kind = inverter (machine A, the R-130's inverter-fed drive; the
- * default) | hybrid (machine B, the electro-hydraulic hybrid drive).
+/* machine: the one interface the run loop (case.c) and the metrics see, over the machines of
+ * MODELS.md. A machine is a table of operations (cd_machine_ops) registered under its
+ * [machine] kind in machine.c: inverter (machine A, the R-130's inverter-fed drive; the
+ * default; machine_a_ops.c) | hybrid (machine B, the electro-hydraulic hybrid drive;
+ * machine_b_ops.c). Nothing here branches on the kind: a third machine adds its own files and
+ * one line of the registry.
  */
 #ifndef CUTDRIVE_MACHINE_H
 #define CUTDRIVE_MACHINE_H
@@ -8,11 +11,13 @@
 #include <stddef.h>
 
 #include "cutdrive.h"
-#include "machine_a.h"
-#include "machine_b.h"
 #include "params.h"
 
-typedef enum { CD_MACHINE_A, CD_MACHINE_B } cd_machine_kind;
+struct cd_metrics;
+
+/* What a machine's event handler returns (bit flags): the inputs jump or kink (the solver
+ * restarts), cutting started (the step limit of the pick load applies). */
+enum { CD_EVENT_RESTART = 1, CD_EVENT_CUT_STARTED = 2 };
 
 /* Where the run's metrics find their signals (-1: the machine has no such signal) and which
  * quadrature is the electrical input. */
@@ -23,10 +28,41 @@ typedef struct cd_metric_map {
     int quad_electrical;   /* index of the electrical input among the exact integrals */
 } cd_metric_map;
 
-typedef struct cd_machine {
-    cd_machine_kind kind;
-    cd_machine_a a;
-    cd_machine_b b;
+typedef struct cd_machine cd_machine;
+
+/* The operations of one kind of machine. impl is the machine's own struct (ops->size bytes,
+ * zeroed, owned by the cd_machine). Callbacks follow cd_ode's return rule (0 ok, < 0 fatal). */
+typedef struct cd_machine_ops {
+    const char *kind;   /* its [machine] kind */
+    size_t size;        /* sizeof its struct */
+    int (*build)(void *impl, cd_params *p, char *err, size_t errlen);
+    /* fills the run loop's view of it (cd_machine's fields below ops and impl) */
+    void (*publish)(void *impl, cd_machine *view);
+    void (*free)(void *impl);
+    void (*initial_state)(const void *impl, double *y);
+    int (*atol)(const void *impl, cd_params *p, double *atol, char *err, size_t errlen);
+    int (*rhs)(double t, const double *y, double *ydot, void *impl);
+    int (*jac)(double t, const double *y, const double *ydot, double *jac, int ld, void *impl);
+    int (*quad)(double t, const double *y, double *q, void *impl);
+    void (*begin_run)(void *impl, const double *y0);
+    double (*next_event)(const void *impl, double t);
+    int (*event)(void *impl, double t, const double *y);           /* CD_EVENT_* */
+    void (*signals)(void *impl, double t, const double *y, double *sig);
+    /* stall protection on each output sample's signals: 1 = tripped (reason in why); NULL: none */
+    int (*check_trip)(void *impl, double t, const double *sig, char *why, size_t whylen);
+    void (*start_cutting)(void *impl, const double *y);
+    void (*describe)(const void *impl, char *buf, size_t buflen);
+    int (*has_extra_key)(const void *impl, const char *key);
+    /* the summary's energy fields and the machine's own figures (cd_summary_add_extra) */
+    void (*finish_summary)(const void *impl, const struct cd_metrics *mt, cd_summary *s);
+} cd_machine_ops;
+
+extern const cd_machine_ops cd_machine_a_ops, cd_machine_b_ops;
+
+struct cd_machine {
+    const cd_machine_ops *ops;
+    void *impl;
+    /* the view the run loop and the metrics read (published by the machine) */
     int n_states, n_signals, n_quad;
     char (*state_name)[48];
     const char **state_unit;
@@ -39,7 +75,7 @@ typedef struct cd_machine {
     double cut_rate_m3_s;  /* rock volume cut per second (NaN: no cutting) */
     double min_ramp_rad;   /* shortest pick ramp (INFINITY: no pick load) */
     int quad_jumps;        /* the exact integrals' integrands jump between steps (cd_ode) */
-} cd_machine;
+};
 
 int cd_machine_build(cd_machine *m, cd_params *p, char *err, size_t errlen);
 void cd_machine_free(cd_machine *m);
@@ -63,9 +99,12 @@ void cd_machine_start_cutting(cd_machine *m, const double *y);
 void cd_machine_describe(const cd_machine *m, char *buf, size_t buflen);
 /* 1 when key is one of the machine's own summary figures (cd_summary.extra). */
 int cd_machine_has_extra_key(const cd_machine *m, const char *key);
-/* Energy fields of the summary from the exact integrals q (n_quad) and the trapezoidal
- * integrals of map.smooth_power; machine-specific keys into s->extra. */
-struct cd_metrics;
+/* The summary's energy fields from the exact integrals and the grid integrals of the metrics,
+ * and the machine's own figures into s->extra. */
 void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s);
+
+/* For the machines' finish_summary: appends a machine figure to s->extra. 0, or -1 when the
+ * summary already holds CD_SUMMARY_MAX_EXTRA of them (the caller's machine lists too many). */
+int cd_summary_add_extra(cd_summary *s, const char *key, double v);
 
 #endif

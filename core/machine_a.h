@@ -20,6 +20,7 @@
 #include "drive_control.h"
 #include "drivetrain.h"
 #include "inverter.h"
+#include "machine.h"
 #include "motor_dq.h"
 #include "output_filter.h"
 #include "params.h"
@@ -137,7 +138,6 @@ int cd_machine_a_exact_powers(double t, const double *y, double *p, void *self);
 /* Run bookkeeping: begin_run at t = 0 with the initial state; next_event gives the next input
  * event after t (INFINITY when none); event handles every event at t (within 1e-12 s) and
  * returns CD_EVENT_* flags. */
-enum { CD_EVENT_RESTART = 1, CD_EVENT_CUT_STARTED = 2 };
 void cd_machine_a_begin_run(cd_machine_a *m, const double *y0);
 double cd_machine_a_next_event(const cd_machine_a *m, double t);
 int cd_machine_a_event(cd_machine_a *m, double t, const double *y);

@@ -392,15 +392,20 @@ double cd_machine_b_next_event(const cd_machine_b *m, double t)
     return best;
 }
 
+void cd_machine_b_start_cutting(cd_machine_b *m, const double *y)
+{
+    m->theta_cut = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+    m->cutting = 1;
+}
+
 int cd_machine_b_event(cd_machine_b *m, double t, const double *y)
 {
     int flags = 0;
     if (!m->pick_load && fabs(cd_load_profile_jump_time(&m->profile) - t) <= EVENT_EPS_S)
-        flags |= 1; /* the load jumps: restart */
+        flags |= CD_EVENT_RESTART; /* the load jumps */
     if (m->pick_load && !m->cutting && fabs(m->load.start_s - t) <= EVENT_EPS_S) {
-        m->theta_cut = cd_drivetrain_angle(&m->dt, y, m->head_dof);
-        m->cutting = 1;
-        flags |= 2;
+        cd_machine_b_start_cutting(m, y);
+        flags |= CD_EVENT_CUT_STARTED;
     }
     return flags;
 }

@@ -20,6 +20,7 @@
 #include "em_static.h"
 #include "hydraulics.h"
 #include "load_profile.h"
+#include "machine.h"
 #include "params.h"
 
 typedef enum {
@@ -62,6 +63,8 @@ int cd_machine_b_exact_powers(double t, const double *y, double *p, void *self);
 void cd_machine_b_begin_run(cd_machine_b *m, const double *y0);
 double cd_machine_b_next_event(const cd_machine_b *m, double t);
 int cd_machine_b_event(cd_machine_b *m, double t, const double *y);
+/* Marks the start of cutting at state y (records the head angle). */
+void cd_machine_b_start_cutting(cd_machine_b *m, const double *y);
 void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *sig);
 
 #endif

@@ -1,0 +1,160 @@
+/* machine_b_ops: machine B (the electro-hydraulic hybrid drive, machine_b.h) as a
+ * cd_machine_ops table: its view for the run loop, its description, its summary figures
+ * (MODELS.md B: EM and HM figures, the peak and amplitude of each mesh group's force). */
+#include "machine.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "machine_b.h"
+#include "metrics.h"
+
+static int build(void *impl, cd_params *p, char *err, size_t errlen) { return cd_machine_b_build(impl, p, err, errlen); }
+static void release(void *impl) { cd_machine_b_free(impl); }
+static void initial_state(const void *impl, double *y) { cd_machine_b_initial_state(impl, y); }
+static int atol_of(const void *impl, cd_params *p, double *atol, char *err, size_t errlen)
+{
+    return cd_machine_b_atol(impl, p, atol, err, errlen);
+}
+static void begin_run(void *impl, const double *y0) { cd_machine_b_begin_run(impl, y0); }
+static double next_event(const void *impl, double t) { return cd_machine_b_next_event(impl, t); }
+static int event(void *impl, double t, const double *y) { return cd_machine_b_event(impl, t, y); }
+static void signals(void *impl, double t, const double *y, double *sig) { cd_machine_b_signals(impl, t, y, sig); }
+static void start_cutting(void *impl, const double *y) { cd_machine_b_start_cutting(impl, y); }
+
+static void publish(void *impl, cd_machine *m)
+{
+    cd_machine_b *b = impl;
+    cd_metric_map mp = {-1, CD_B_COUPLER_TORQUE, CD_B_EM_SPEED, CD_B_HEAD_SPEED, CD_B_HEAD_LOAD, -1, -1, -1,
+                        CD_B_EM_INPUT_POWER, CD_B_EM_POWER, CD_B_KINETIC_ENERGY, CD_B_SPRING_ENERGY, -1, -1,
+                        {-1, -1}, CD_B_Q_EM_INPUT};
+    m->map = mp;
+    m->n_states = b->n_states, m->n_signals = b->n_signals, m->n_quad = CD_B_N_QUAD;
+    m->state_name = b->state_name, m->state_unit = b->state_unit;
+    m->signal_name = b->signal_name, m->signal_unit = b->signal_unit;
+    m->t_cut = b->pick_load ? b->load.start_s : INFINITY;
+    m->f_min_Hz = b->em.f_hz;
+    m->w_startup = b->em.w_sync;
+    m->cut_rate_m3_s = b->pick_load && b->load.slew_speed_m_s > 0.0
+                           ? b->load.layer_height_m * b->load.web_m * b->load.slew_speed_m_s
+                           : NAN;
+    m->min_ramp_rad = b->pick_load ? b->load.min_ramp_rad : INFINITY;
+    m->quad_jumps = 0;
+}
+
+static void describe(const void *impl, char *buf, size_t buflen)
+{
+    const cd_machine_b *b = impl;
+    int tvms = 0;
+    for (int e = 0; e < b->dt.n_elements; e++)
+        tvms |= b->dt.elements[e].tvms.on;
+    snprintf(buf, buflen, "machine B: %s drive, %s mesh stiffness, coupler 1 k %g N m/rad c %g N m s/rad, %s",
+             b->hybrid ? "hybrid (EM + HM)" : "traditional (EM only)", tvms ? "time-varying" : "mean",
+             b->dt.elements[b->coupler_element].k, b->dt.elements[b->coupler_element].c,
+             b->pick_load ? "pick-by-pick load" : "prescribed load profile");
+}
+
+static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
+                                     "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
+                                     "energy_hm_J", "peak_hm_speed_rad_s", NULL};
+
+static int has_extra_key(const void *impl, const char *key)
+{
+    const cd_machine_b *b = impl;
+    char name[64];
+    for (int i = 0; b_keys[i]; i++)
+        if (strcmp(b_keys[i], key) == 0)
+            return 1;
+    for (int e = 0; e < b->dt.n_elements; e++) {
+        const char *g = b->dt.elements[e].group;
+        if (!g[0])
+            continue;
+        snprintf(name, sizeof name, "peak_mesh_force_%.31s_N", g);
+        if (strcmp(name, key) == 0)
+            return 1;
+        snprintf(name, sizeof name, "amplitude_mesh_force_%.31s_N", g);
+        if (strcmp(name, key) == 0)
+            return 1;
+    }
+    return 0;
+}
+
+/* Machine B's figures, from the per-signal statistics. */
+static void extra_figures(const cd_machine_b *b, const double *q, cd_summary *s)
+{
+    const double *mean = s->signal_mean, *mn = s->signal_min, *mx = s->signal_max;
+    char groups[16][CD_NAME_LEN];
+    int n_groups = 0;
+    if (!mean || !mn || !mx)
+        return;
+    {
+        const double v[] = {mean[CD_B_EM_TORQUE], mx[CD_B_EM_TORQUE], mn[CD_B_EM_SPEED], mean[CD_B_EM_POWER],
+                            mean[CD_B_HM_POWER], mx[CD_B_HM_POWER], mx[CD_B_TOTAL_POWER], mean[CD_B_HEAD_LOAD],
+                            q[CD_B_Q_HM], mx[CD_B_HM_SPEED]};
+        for (int i = 0; b_keys[i]; i++) /* in b_keys' order */
+            cd_summary_add_extra(s, b_keys[i], v[i]);
+    }
+    for (int e = 0; e < b->dt.n_elements; e++) {
+        const char *g = b->dt.elements[e].group;
+        int known = 0;
+        for (int i = 0; i < n_groups; i++)
+            known |= strcmp(groups[i], g) == 0;
+        if (g[0] && !known && n_groups < 16)
+            snprintf(groups[n_groups++], CD_NAME_LEN, "%s", g);
+    }
+    for (int i = 0; i < n_groups; i++) {
+        double peak = -INFINITY, amp = -INFINITY;
+        char key[64];
+        for (int e = 0; e < b->dt.n_elements; e++) {
+            int sg = CD_B_N_FIXED + e;
+            if (strcmp(b->dt.elements[e].group, groups[i]) != 0)
+                continue;
+            peak = fmax(peak, fmax(fabs(mx[sg]), fabs(mn[sg])));
+            amp = fmax(amp, mx[sg] - mn[sg]);
+        }
+        snprintf(key, sizeof key, "peak_mesh_force_%.31s_N", groups[i]);
+        cd_summary_add_extra(s, key, peak);
+        snprintf(key, sizeof key, "amplitude_mesh_force_%.31s_N", groups[i]);
+        cd_summary_add_extra(s, key, amp);
+    }
+}
+
+static void finish_summary(const void *impl, const struct cd_metrics *mt, cd_summary *s)
+{
+    const double *q = mt->quad;
+    s->energy_dc_link_J = s->energy_core_J = s->energy_friction_J = s->energy_filter_J = NAN;
+    s->mean_dc_link_power_W = s->mean_inverter_power_W = NAN;
+    s->mean_copper_losses_W = s->mean_core_losses_W = s->mean_friction_losses_W = NAN;
+    /* the EM's input, its losses, its shaft work (in the air-gap slot), the heads */
+    s->energy_electrical_J = q[CD_B_Q_EM_INPUT];
+    s->energy_inverter_J = NAN;
+    s->energy_copper_J = q[CD_B_Q_EM_INPUT] - q[CD_B_Q_EM];
+    s->energy_airgap_J = q[CD_B_Q_EM];
+    s->energy_heads_J = q[CD_B_Q_HEADS];
+    s->energy_damping_J = q[CD_B_Q_DAMPING];
+    s->delta_magnetic_J = NAN;
+    extra_figures(impl, q, s);
+}
+
+const cd_machine_ops cd_machine_b_ops = {
+    .kind = "hybrid",
+    .size = sizeof(cd_machine_b),
+    .build = build,
+    .publish = publish,
+    .free = release,
+    .initial_state = initial_state,
+    .atol = atol_of,
+    .rhs = cd_machine_b_rhs,
+    .jac = cd_machine_b_jac,
+    .quad = cd_machine_b_exact_powers,
+    .begin_run = begin_run,
+    .next_event = next_event,
+    .event = event,
+    .signals = signals,
+    .check_trip = NULL, /* the EM runs on the mains, no inverter to trip */
+    .start_cutting = start_cutting,
+    .describe = describe,
+    .has_extra_key = has_extra_key,
+    .finish_summary = finish_summary,
+};
