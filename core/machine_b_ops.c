@@ -10,7 +10,49 @@
 #include "machine_b.h"
 #include "metrics.h"
 
-static int build(void *impl, cd_params *p, char *err, size_t errlen) { return cd_machine_b_build(impl, p, err, errlen); }
+#define MAX_GROUPS 16
+
+static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
+                                     "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
+                                     "energy_hm_J", "peak_hm_speed_rad_s", NULL};
+#define N_B_KEYS (sizeof b_keys / sizeof b_keys[0] - 1)
+
+/* The distinct mesh groups of the drivetrain (a planetary stage's sun-planet meshes, ...), in
+ * element order, into groups (at most max); returns how many there are, even beyond max. */
+static int mesh_groups(const cd_machine_b *b, char (*groups)[CD_NAME_LEN], int max)
+{
+    int n = 0;
+    for (int e = 0; e < b->dt.n_elements; e++) {
+        const char *g = b->dt.elements[e].group;
+        int known = 0;
+        for (int i = 0; i < n && i < max; i++)
+            known |= strcmp(groups[i], g) == 0;
+        if (!g[0] || known)
+            continue;
+        if (n < max)
+            snprintf(groups[n], CD_NAME_LEN, "%s", g);
+        n++;
+    }
+    return n;
+}
+
+static int build(void *impl, cd_params *p, char *err, size_t errlen)
+{
+    char groups[MAX_GROUPS][CD_NAME_LEN];
+    int n;
+    if (cd_machine_b_build(impl, p, err, errlen) != 0)
+        return -1;
+    /* every figure is reported or the case is refused: none is dropped silently */
+    n = mesh_groups(impl, groups, MAX_GROUPS);
+    if (n > MAX_GROUPS || N_B_KEYS + 2 * (size_t)n > CD_SUMMARY_MAX_EXTRA) {
+        snprintf(err, errlen, "machine B: %d mesh groups give %zu summary figures, more than the %d a summary holds "
+                 "(at most %d groups)", n, N_B_KEYS + 2 * (size_t)n, CD_SUMMARY_MAX_EXTRA,
+                 (int)((CD_SUMMARY_MAX_EXTRA - N_B_KEYS) / 2) < MAX_GROUPS ? (int)((CD_SUMMARY_MAX_EXTRA - N_B_KEYS) / 2) : MAX_GROUPS);
+        cd_machine_b_free(impl);
+        return -1;
+    }
+    return 0;
+}
 static void release(void *impl) { cd_machine_b_free(impl); }
 static void initial_state(const void *impl, double *y) { cd_machine_b_initial_state(impl, y); }
 static int atol_of(const void *impl, cd_params *p, double *atol, char *err, size_t errlen)
@@ -55,10 +97,6 @@ static void describe(const void *impl, char *buf, size_t buflen)
              b->pick_load ? "pick-by-pick load" : "prescribed load profile");
 }
 
-static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
-                                     "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
-                                     "energy_hm_J", "peak_hm_speed_rad_s", NULL};
-
 static int has_extra_key(const void *impl, const char *key)
 {
     const cd_machine_b *b = impl;
@@ -84,8 +122,8 @@ static int has_extra_key(const void *impl, const char *key)
 static void extra_figures(const cd_machine_b *b, const double *q, cd_summary *s)
 {
     const double *mean = s->signal_mean, *mn = s->signal_min, *mx = s->signal_max;
-    char groups[16][CD_NAME_LEN];
-    int n_groups = 0;
+    char groups[MAX_GROUPS][CD_NAME_LEN];
+    int n_groups = mesh_groups(b, groups, MAX_GROUPS); /* within the bounds: checked at build */
     if (!mean || !mn || !mx)
         return;
     {
@@ -94,14 +132,6 @@ static void extra_figures(const cd_machine_b *b, const double *q, cd_summary *s)
                             q[CD_B_Q_HM], mx[CD_B_HM_SPEED]};
         for (int i = 0; b_keys[i]; i++) /* in b_keys' order */
             cd_summary_add_extra(s, b_keys[i], v[i]);
-    }
-    for (int e = 0; e < b->dt.n_elements; e++) {
-        const char *g = b->dt.elements[e].group;
-        int known = 0;
-        for (int i = 0; i < n_groups; i++)
-            known |= strcmp(groups[i], g) == 0;
-        if (g[0] && !known && n_groups < 16)
-            snprintf(groups[n_groups++], CD_NAME_LEN, "%s", g);
     }
     for (int i = 0; i < n_groups; i++) {
         double peak = -INFINITY, amp = -INFINITY;

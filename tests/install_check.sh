@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The library's surface (MODELS-independent; issue "one seam per idea", item 6): installs the
+# The library's surface (the architecture issue, item 6): installs the
 # build into a fresh prefix, builds docs/library_example.c against the installed copy with
 # pkg-config only, runs it, and checks that libcutdrive.so exports exactly the functions that
 # core/cutdrive.h declares (CD_API), nothing internal.
@@ -14,7 +14,10 @@ pcdir=$(dirname "$(find "$prefix" -name cutdrive.pc | head -1)")
 test -x "$prefix/bin/cutdrive" || { echo "FAILED: no program installed"; exit 1; }
 test -f "$prefix/include/cutdrive.h" || { echo "FAILED: no header installed"; exit 1; }
 flags=$(PKG_CONFIG_PATH=$pcdir pkg-config --cflags --libs cutdrive)
-cc -std=c11 -Wall -Wextra -o "$prefix/example" docs/library_example.c $flags
+# a sanitizer build's library needs its runtime in the program too
+san=""
+[ -n "${CUTDRIVE_SANITIZED:-}" ] && san="-fsanitize=address,undefined"
+cc -std=c11 -Wall -Wextra $san -o "$prefix/example" docs/library_example.c $flags
 out=$(LD_LIBRARY_PATH=$libdir "$prefix/example")
 echo "$out" | tail -2
 echo "$out" | grep -Eq "mean motor torque [0-9.]+ N m" || { echo "FAILED: the installed example did not run"; exit 1; }
