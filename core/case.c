@@ -1,5 +1,6 @@
 /* case: the public API of cutdrive.h — a parameter set built into machine A, its run loop
  * (breakpoints, output grid, metrics, trace) and the summary. */
+#include "wall_clock.h"
 #include "cutdrive.h"
 
 #include "cutdrive_build_id.h"
@@ -283,12 +284,7 @@ void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
     cd_machine_describe(&c->machine, buf, buflen);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+static double now_s(void) { return cd_wall_clock_s(); }
 
 /* The run's output grid. */
 typedef struct run_plan {

@@ -91,26 +91,61 @@ typedef struct cd_run_options {
  * run cuts, else the whole run; start-up figures over the time before cutting starts. */
 #define CD_SUMMARY_MAX_EXTRA 32
 
+/* The summary's figures, defined once: X(key, label, unit, scale, format, shown). The struct's
+ * fields, the JSON's keys, cd_summary_get and the text table (studies/summary_table.c: `shown`
+ * ones, value x scale in unit with format) are all generated from this list. Means, peaks and
+ * amplitudes are over the metrics window; the energies over the whole run (exact integrals:
+ * electrical at the motor terminals, inverter at its output, DC link of a switching inverter
+ * only); NaN where a figure does not apply. */
+#define CD_SUMMARY_FIGURES(X) \
+    X(t_end_s, "end of the run", "s", 1, "%10.3f", 0) \
+    X(metrics_from_s, "start of the metrics window", "s", 1, "%10.3f", 0) \
+    X(mean_motor_torque_Nm, "mean motor shaft torque", "N m", 1, "%10.1f", 1) \
+    X(peak_motor_torque_Nm, "peak motor shaft torque", "N m", 1, "%10.1f", 1) \
+    X(min_motor_torque_Nm, "min motor shaft torque", "N m", 1, "%10.1f", 1) \
+    X(amplitude_motor_torque_Nm, "torque amplitude (max - min)", "N m", 1, "%10.1f", 1) \
+    X(mean_rotor_speed_rad_s, "mean rotor speed", "rad/s", 1, "%10.2f", 1) \
+    X(amplitude_rotor_speed_rad_s, "rotor speed amplitude", "rad/s", 1, "%10.2f", 1) \
+    X(mean_head_speed_rad_s, "mean head speed", "rad/s", 1, "%10.3f", 1) \
+    X(mean_rms_current_A, "mean RMS phase current", "A", 1, "%10.1f", 1) \
+    X(peak_rms_current_A, "peak RMS phase current", "A", 1, "%10.1f", 1) \
+    X(peak_phase_current_A, "peak phase current", "A", 1, "%10.1f", 1) \
+    X(mean_electrical_power_W, "mean electrical power", "kW", 1e-3, "%10.2f", 1) \
+    X(peak_electrical_power_W, "peak electrical power", "kW", 1e-3, "%10.1f", 1) \
+    X(mean_mechanical_power_W, "mean mechanical power", "kW", 1e-3, "%10.2f", 1) \
+    X(peak_mechanical_power_W, "peak mechanical power", "kW", 1e-3, "%10.1f", 1) \
+    X(mean_head_load_torque_Nm, "mean head load torque", "N m", 1, "%10.1f", 0) \
+    X(mean_inverter_frequency_Hz, "mean inverter frequency", "Hz", 1, "%10.2f", 1) \
+    X(efficiency, "motor efficiency", "%", 100, "%10.2f", 1) \
+    X(specific_energy_kWh_m3, "specific energy of cutting", "kWh/m3", 1, "%10.2f", 1) \
+    X(output_m3_h, "output", "m3/h", 1, "%10.2f", 1) \
+    X(startup_time_s, "start-up time (set speed reached)", "s", 1, "%10.3f", 1) \
+    X(startup_peak_motor_torque_Nm, "start-up peak motor torque", "N m", 1, "%10.1f", 1) \
+    X(startup_peak_phase_current_A, "start-up peak phase current", "A", 1, "%10.1f", 1) \
+    X(mean_dc_link_power_W, "mean DC-link power", "kW", 1e-3, "%10.2f", 0) \
+    X(mean_inverter_power_W, "mean inverter output power", "kW", 1e-3, "%10.2f", 0) \
+    X(mean_copper_losses_W, "mean motor copper losses", "kW", 1e-3, "%10.3f", 0) \
+    X(mean_core_losses_W, "mean motor iron losses", "kW", 1e-3, "%10.3f", 0) \
+    X(mean_friction_losses_W, "mean motor friction and windage", "kW", 1e-3, "%10.3f", 0) \
+    X(energy_electrical_J, "electrical energy (motor terminals)", "J", 1, "%10.5g", 0) \
+    X(energy_inverter_J, "inverter output energy", "J", 1, "%10.5g", 0) \
+    X(energy_copper_J, "copper losses", "J", 1, "%10.5g", 0) \
+    X(energy_airgap_J, "air-gap work", "J", 1, "%10.5g", 0) \
+    X(energy_heads_J, "work on the heads", "J", 1, "%10.5g", 0) \
+    X(energy_damping_J, "drivetrain damping losses", "J", 1, "%10.5g", 0) \
+    X(delta_kinetic_J, "change of kinetic energy", "J", 1, "%10.5g", 0) \
+    X(delta_spring_J, "change of spring energy", "J", 1, "%10.5g", 0) \
+    X(delta_magnetic_J, "change of magnetic energy", "J", 1, "%10.5g", 0) \
+    X(energy_dc_link_J, "DC-link energy", "J", 1, "%10.5g", 0) \
+    X(energy_core_J, "iron losses", "J", 1, "%10.5g", 0) \
+    X(energy_friction_J, "friction and windage losses", "J", 1, "%10.5g", 0) \
+    X(energy_filter_J, "output filter losses", "J", 1, "%10.5g", 0) \
+    X(delta_filter_J, "change of filter energy", "J", 1, "%10.5g", 0)
+
+#define CD_SUMMARY_FIELD_(key, label, unit, scale, fmt, shown) double key;
+
 typedef struct cd_summary {
-    double t_end_s, metrics_from_s;
-    double mean_motor_torque_Nm, peak_motor_torque_Nm, min_motor_torque_Nm, amplitude_motor_torque_Nm;
-    double mean_rotor_speed_rad_s, amplitude_rotor_speed_rad_s, mean_head_speed_rad_s;
-    double mean_rms_current_A, peak_rms_current_A, peak_phase_current_A;
-    double mean_electrical_power_W, peak_electrical_power_W;
-    double mean_mechanical_power_W, peak_mechanical_power_W;
-    double mean_head_load_torque_Nm, mean_inverter_frequency_Hz;
-    double efficiency, specific_energy_kWh_m3, output_m3_h;
-    double startup_time_s, startup_peak_motor_torque_Nm, startup_peak_phase_current_A;
-    /* where each power is taken (MODELS.md A3), means over the metrics window, W: the DC link
-     * (switching inverter only), the inverter output (mean_electrical_power_W is the motor
-     * terminals, mean_mechanical_power_W the motor shaft), and the motor's losses */
-    double mean_dc_link_power_W, mean_inverter_power_W;
-    double mean_copper_losses_W, mean_core_losses_W, mean_friction_losses_W;
-    /* energy bookkeeping over the whole run, J (exact integrals of the power flows; electrical
-     * at the motor terminals, inverter at the inverter output) */
-    double energy_electrical_J, energy_inverter_J, energy_copper_J, energy_airgap_J, energy_heads_J, energy_damping_J;
-    double energy_dc_link_J, energy_core_J, energy_friction_J, energy_filter_J;
-    double delta_kinetic_J, delta_spring_J, delta_magnetic_J, delta_filter_J;
+    CD_SUMMARY_FIGURES(CD_SUMMARY_FIELD_)
     /* per-signal statistics over the metrics window; arrays of cd_case_n_signals() owned by
      * the case, valid until its next run */
     const double *signal_mean, *signal_min, *signal_max;

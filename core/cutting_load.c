@@ -64,15 +64,6 @@ double cd_strength_factor(const cd_cutting_load *cl, int pick, int64_t pass)
     return exp(cl->strength_sigma * z - 0.5 * cl->strength_sigma * cl->strength_sigma);
 }
 
-static double smoothstep(double x)
-{
-    if (x <= 0.0)
-        return 0.0;
-    if (x >= 1.0)
-        return 1.0;
-    return x * x * (3.0 - 2.0 * x);
-}
-
 void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w,
                              const double *w_feed, const double *theta_cut, double *torque, int *engaged)
 {
@@ -83,7 +74,7 @@ void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, con
         torque[h] = 0.0;
         /* picks cut only while the head turns into the rock: a stalled head is held, not
          * driven backwards (C1 fade over stall_speed) */
-        moving[h] = smoothstep(w[h] / cl->stall_speed_rad_s);
+        moving[h] = cd_smoothstep(w[h] / cl->stall_speed_rad_s);
         /* feed per revolution and line, before dividing by m; a head that has (nearly)
          * stopped meets the rock with the whole reach of its picks, not an infinite chip */
         feed_mm[h] = n_rev * 1e5 > cl->slew_speed_m_s ? 1000.0 * cl->slew_speed_m_s / n_rev : 1e8;
@@ -102,7 +93,7 @@ void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, con
         /* the face this pass meets was only there if the pass began after cutting started */
         if (CD_TWO_PI * (double)pass - pk->angle < theta_cut[pk->head])
             continue;
-        weight = moving[pk->head] * smoothstep(phi / pk->ramp_in) * smoothstep((pk->arc - phi) / pk->ramp_out);
+        weight = moving[pk->head] * cd_smoothstep(phi / pk->ramp_in) * cd_smoothstep((pk->arc - phi) / pk->ramp_out);
         if (weight <= 0.0)
             continue;
         h_mm = fmin(feed_mm[pk->head] / (double)pk->per_line * sin(phi), cl->max_chip_mm);

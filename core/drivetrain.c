@@ -596,8 +596,6 @@ double cd_drivetrain_angle(const cd_drivetrain *dt, const double *y, int k)
 }
 
 /* C1 step from 0 to 1 over [0, 1] */
-static double smoothstep(double x) { return x <= 0.0 ? 0.0 : x >= 1.0 ? 1.0 : x * x * (3.0 - 2.0 * x); }
-
 static double pair_stiffness(const cd_tvms *tv, double x)
 {
     double d = tv->k1 - tv->k2;
@@ -613,11 +611,11 @@ double cd_tvms_stiffness(const cd_tvms *tv, double x)
     double w = tv->smoothing, x1 = tv->eps - 1.0;
     x -= floor(x);
     if (fabs(x - x1) < 0.5 * w) { /* a pair leaves: two -> one */
-        double s = smoothstep((x - x1) / w + 0.5);
+        double s = cd_smoothstep((x - x1) / w + 0.5);
         return (1.0 - s) * two_pairs(tv, x) + s * pair_stiffness(tv, x);
     }
     if (x < 0.5 * w || x > 1.0 - 0.5 * w) { /* a pair enters at the cycle start: one -> two */
-        double u = x < 0.5 ? x : x - 1.0, s = smoothstep(u / w + 0.5);
+        double u = x < 0.5 ? x : x - 1.0, s = cd_smoothstep(u / w + 0.5);
         return (1.0 - s) * pair_stiffness(tv, u + 1.0) + s * two_pairs(tv, u);
     }
     return x <= x1 ? two_pairs(tv, x) : pair_stiffness(tv, x);

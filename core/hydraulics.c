@@ -84,8 +84,6 @@ void cd_hydraulics_initial_state(const cd_hydraulics *h, double *x)
     x[CD_HYD_EP] = 1.0;
 }
 
-static double smoothstep(double u) { return u <= 0.0 ? 0.0 : u >= 1.0 ? 1.0 : u * u * (3.0 - 2.0 * u); }
-
 /* signed square root, smoothed over +-1 bar so the valve law has a finite slope at zero */
 static double orifice(double dp) { return dp / sqrt(sqrt(dp * dp + 1e10)); }
 
@@ -94,7 +92,7 @@ void cd_hydraulics_outputs(const cd_hydraulics *h, const double *x, double w_m, 
     double ps = x[CD_HYD_PS], pl = x[CD_HYD_PL], em = fmin(1.0, fmax(0.0, x[CD_HYD_EM]));
     out->q_pump = fmin(1.0, fmax(h->e_min, x[CD_HYD_EP])) * h->v_gmax * h->n_pump;
     out->q_load = h->k_q * orifice(ps - pl);
-    out->q_relief = h->k_relief * h->dp_cut * smoothstep((ps - h->p_relief) / h->dp_cut + 0.5) +
+    out->q_relief = h->k_relief * h->dp_cut * cd_smoothstep((ps - h->p_relief) / h->dp_cut + 0.5) +
                     (ps > h->p_relief + 0.5 * h->dp_cut ? h->k_relief * (ps - h->p_relief - 0.5 * h->dp_cut) : 0.0);
     out->displacement = em * h->d_max;
     out->hm_flow = out->displacement * w_m;
@@ -118,7 +116,7 @@ void cd_hydraulics_rhs(const cd_hydraulics *h, const double *x, double w_m, doub
     /* swash plate: the servo follows the spool (rate-limited); above the cut-off pressure the
      * cut-off valve takes over and strokes the pump back */
     rate = -fmax(-1.0, fmin(1.0, x[CD_HYD_XV] / h->x_sat)) / h->t_stroke_p;
-    cut = smoothstep((x[CD_HYD_PS] - h->p_cut) / h->dp_cut + 0.5);
+    cut = cd_smoothstep((x[CD_HYD_PS] - h->p_cut) / h->dp_cut + 0.5);
     rate = (1.0 - cut) * rate - cut / h->t_stroke_p;
     if ((ep >= 1.0 && rate > 0.0) || (ep <= h->e_min && rate < 0.0))
         rate = 0.0;

@@ -1,4 +1,5 @@
 /* solver: CVODE driver (see solver.h). The only file of the core that sees SUNDIALS types. */
+#include "wall_clock.h"
 #include "solver.h"
 
 #include <math.h>
@@ -32,12 +33,7 @@ struct cd_solver {
     char msg[256]; /* last CVODE error message */
 };
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+static double now_s(void) { return cd_wall_clock_s(); }
 
 void cd_solver_defaults(cd_solver_settings *s)
 {

@@ -35,39 +35,20 @@ typedef struct summary_field {
     double v;
 } summary_field;
 
-#define MAX_FIELDS (64 + CD_SUMMARY_MAX_EXTRA)
+#define FIELD_COUNT_(key, label, unit, scale, fmt, shown) +1
+#define MAX_FIELDS (10 CD_SUMMARY_FIGURES(FIELD_COUNT_) + CD_SUMMARY_MAX_EXTRA) /* figures, solver, machine */
 
 static size_t summary_fields(const cd_summary *s, summary_field *out)
 {
+#define FIELD_(key, label, unit, scale, fmt, shown) {#key, s->key},
     const summary_field fields[] = {
-        {"t_end_s", s->t_end_s}, {"metrics_from_s", s->metrics_from_s},
-        {"mean_motor_torque_Nm", s->mean_motor_torque_Nm}, {"peak_motor_torque_Nm", s->peak_motor_torque_Nm},
-        {"min_motor_torque_Nm", s->min_motor_torque_Nm}, {"amplitude_motor_torque_Nm", s->amplitude_motor_torque_Nm},
-        {"mean_rotor_speed_rad_s", s->mean_rotor_speed_rad_s}, {"amplitude_rotor_speed_rad_s", s->amplitude_rotor_speed_rad_s},
-        {"mean_head_speed_rad_s", s->mean_head_speed_rad_s}, {"mean_rms_current_A", s->mean_rms_current_A},
-        {"peak_rms_current_A", s->peak_rms_current_A}, {"peak_phase_current_A", s->peak_phase_current_A},
-        {"mean_electrical_power_W", s->mean_electrical_power_W}, {"peak_electrical_power_W", s->peak_electrical_power_W},
-        {"mean_mechanical_power_W", s->mean_mechanical_power_W}, {"peak_mechanical_power_W", s->peak_mechanical_power_W},
-        {"mean_head_load_torque_Nm", s->mean_head_load_torque_Nm}, {"mean_inverter_frequency_Hz", s->mean_inverter_frequency_Hz},
-        {"efficiency", s->efficiency}, {"specific_energy_kWh_m3", s->specific_energy_kWh_m3}, {"output_m3_h", s->output_m3_h},
-        {"startup_time_s", s->startup_time_s}, {"startup_peak_motor_torque_Nm", s->startup_peak_motor_torque_Nm},
-        {"startup_peak_phase_current_A", s->startup_peak_phase_current_A},
-        {"mean_dc_link_power_W", s->mean_dc_link_power_W}, {"mean_inverter_power_W", s->mean_inverter_power_W},
-        {"mean_copper_losses_W", s->mean_copper_losses_W}, {"mean_core_losses_W", s->mean_core_losses_W},
-        {"mean_friction_losses_W", s->mean_friction_losses_W},
-        {"energy_electrical_J", s->energy_electrical_J}, {"energy_inverter_J", s->energy_inverter_J},
-        {"energy_copper_J", s->energy_copper_J},
-        {"energy_airgap_J", s->energy_airgap_J}, {"energy_heads_J", s->energy_heads_J},
-        {"energy_damping_J", s->energy_damping_J}, {"delta_kinetic_J", s->delta_kinetic_J},
-        {"delta_spring_J", s->delta_spring_J}, {"delta_magnetic_J", s->delta_magnetic_J},
-        {"energy_dc_link_J", s->energy_dc_link_J}, {"energy_core_J", s->energy_core_J},
-        {"energy_friction_J", s->energy_friction_J}, {"energy_filter_J", s->energy_filter_J},
-        {"delta_filter_J", s->delta_filter_J},
+        CD_SUMMARY_FIGURES(FIELD_) /* cutdrive.h: the one list of the figures */
         {"steps", (double)s->steps}, {"rhs_evals", (double)s->rhs_evals}, {"lin_setups", (double)s->lin_setups},
         {"jac_evals", (double)s->jac_evals}, {"nonlin_iters", (double)s->nonlin_iters},
         {"nonlin_fails", (double)s->nonlin_fails}, {"err_test_fails", (double)s->err_test_fails},
         {"samples", (double)s->samples}, {"wall_s", s->wall_s}, {"solver_wall_s", s->solver_wall_s},
     };
+#undef FIELD_
     size_t n = sizeof fields / sizeof fields[0];
     for (size_t i = 0; i < n; i++)
         out[i] = fields[i];

@@ -1,4 +1,5 @@
 /* runner: parallel case evaluation (see runner.h). */
+#include "wall_clock.h"
 #include "runner.h"
 
 #include <math.h>
@@ -12,12 +13,7 @@
 #include <mpi.h>
 #endif
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+static double now_s(void) { return cd_wall_clock_s(); }
 
 void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_result *r)
 {

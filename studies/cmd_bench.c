@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
 #include "commands.h"
 #include "cutdrive.h"
 
@@ -128,8 +129,7 @@ int cd_cmd_bench(int argc, char **argv)
     };
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
-            repeat = atoi(argv[++i]);
-            if (repeat < 1 || repeat > 1000) {
+            if (cd_text_int(argv[++i], 1, 1000, &repeat) != 0) {
                 fprintf(stderr, "cutdrive bench: --repeat needs 1..1000\n");
                 return 2;
             }

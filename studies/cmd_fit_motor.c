@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
 #include "atomic_file.h"
 #include "commands.h"
 #include "csv.h"
@@ -749,17 +750,7 @@ static int fit_table(const char *path, const char *out, int threads, double tol_
 
 /* ---- arguments --------------------------------------------------------------------------- */
 
-static int parse_number(const char *s, double *out)
-{
-    char *end;
-    double v;
-    errno = 0;
-    v = strtod(s, &end);
-    if (end == s || *end || errno || !isfinite(v))
-        return -1;
-    *out = v;
-    return 0;
-}
+static int parse_number(const char *s, double *out) { return cd_text_double(s, out); }
 
 int cd_cmd_fit_motor(int argc, char **argv)
 {

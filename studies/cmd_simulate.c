@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "text.h"
 #include "atomic_file.h"
 #include "commands.h"
 #include "cutdrive.h"
@@ -68,15 +69,7 @@ static int check_columns(const cd_case *c, const char *columns)
     return 0;
 }
 
-static int parse_int(const char *s, int *out)
-{
-    char *end;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || v < 1 || v > 1000000)
-        return -1;
-    *out = (int)v;
-    return 0;
-}
+static int parse_int(const char *s, int *out) { return cd_text_int(s, 1, 1000000, out); }
 
 int cd_cmd_simulate(int argc, char **argv)
 {

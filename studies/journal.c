@@ -1,5 +1,6 @@
 /* journal: resumable, checked record of finished jobs (see journal.h). */
 #define _DEFAULT_SOURCE /* flock */
+#include "text.h"
 #include "journal.h"
 
 #include <errno.h>
@@ -83,26 +84,19 @@ static int write_record(cd_journal *j, int index, const cd_job_result *r)
     return 0;
 }
 
-/* A whole-field number: strtod/strtol consumed it all. */
+/* A whole-field number, or "nan" (a figure the run did not have). */
 static int field_double(const char *s, double *v)
 {
-    char *end;
     if (strcmp(s, "nan") == 0) {
         *v = NAN;
         return 0;
     }
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' ? 0 : -1;
+    return cd_text_double_any(s, v);
 }
 
 static int field_int(const char *s, long lo, long hi, int *v)
 {
-    char *end;
-    long x = strtol(s, &end, 10);
-    if (end == s || *end || x < lo || x > hi)
-        return -1;
-    *v = (int)x;
-    return 0;
+    return cd_text_int(s, (int)lo, (int)hi, v);
 }
 
 /* Checks and decodes one record (the line without its newline). 0 with *index and *r, or -1

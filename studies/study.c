@@ -1,4 +1,5 @@
 /* study: study-file reader shared by sweep and optimise (see study.h). */
+#include "text.h"
 #include "study.h"
 
 #include <math.h>
@@ -353,8 +354,7 @@ int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const
         else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
             a->case_path = argv[++i]; /* the study on another machine's data */
         else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-            a->threads = atoi(argv[++i]);
-            if (a->threads < 1 || a->threads > 1024) {
+            if (cd_text_int(argv[++i], 1, 1024, &a->threads) != 0) {
                 fprintf(stderr, "cutdrive %s: --threads needs 1..1024\n", command);
                 return -1;
             }

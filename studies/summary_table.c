@@ -9,29 +9,11 @@
 #include "params.h"
 #include "result_table.h"
 
-/* The A5 figures as the tables show them: label, summary key, unit, scale, text format. */
-static const struct { const char *label, *key, *unit; double scale; const char *fmt; } figures[] = {
-    {"mean motor shaft torque", "mean_motor_torque_Nm", "N m", 1, "%10.1f"},
-    {"peak motor shaft torque", "peak_motor_torque_Nm", "N m", 1, "%10.1f"},
-    {"min motor shaft torque", "min_motor_torque_Nm", "N m", 1, "%10.1f"},
-    {"torque amplitude (max - min)", "amplitude_motor_torque_Nm", "N m", 1, "%10.1f"},
-    {"mean rotor speed", "mean_rotor_speed_rad_s", "rad/s", 1, "%10.2f"},
-    {"rotor speed amplitude", "amplitude_rotor_speed_rad_s", "rad/s", 1, "%10.2f"},
-    {"mean head speed", "mean_head_speed_rad_s", "rad/s", 1, "%10.3f"},
-    {"mean RMS phase current", "mean_rms_current_A", "A", 1, "%10.1f"},
-    {"peak RMS phase current", "peak_rms_current_A", "A", 1, "%10.1f"},
-    {"peak phase current", "peak_phase_current_A", "A", 1, "%10.1f"},
-    {"mean electrical power", "mean_electrical_power_W", "kW", 1e-3, "%10.2f"},
-    {"peak electrical power", "peak_electrical_power_W", "kW", 1e-3, "%10.1f"},
-    {"mean mechanical power", "mean_mechanical_power_W", "kW", 1e-3, "%10.2f"},
-    {"peak mechanical power", "peak_mechanical_power_W", "kW", 1e-3, "%10.1f"},
-    {"mean inverter frequency", "mean_inverter_frequency_Hz", "Hz", 1, "%10.2f"},
-    {"motor efficiency", "efficiency", "%", 100, "%10.2f"},
-    {"specific energy of cutting", "specific_energy_kWh_m3", "kWh/m3", 1, "%10.2f"},
-    {"output", "output_m3_h", "m3/h", 1, "%10.2f"},
-    {"start-up time (set speed reached)", "startup_time_s", "s", 1, "%10.3f"},
-    {"start-up peak motor torque", "startup_peak_motor_torque_Nm", "N m", 1, "%10.1f"},
-    {"start-up peak phase current", "startup_peak_phase_current_A", "A", 1, "%10.1f"},
+/* The figures as the tables show them: the `shown` ones of cutdrive.h's one list, in its order. */
+static const struct { const char *label, *key, *unit; double scale; const char *fmt; int shown; } figures[] = {
+#define FIGURE_(key, label, unit, scale, fmt, shown) {label, #key, unit, scale, fmt, shown},
+    CD_SUMMARY_FIGURES(FIGURE_)
+#undef FIGURE_
 };
 #define N_FIGURES (sizeof figures / sizeof figures[0])
 
@@ -54,6 +36,8 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
         fprintf(f, "  reason: %s\n", s->message);
     for (size_t i = 0; i < N_FIGURES; i++) {
         double v = figure(s, i);
+        if (!figures[i].shown)
+            continue;
         fprintf(f, "  %-34s ", figures[i].label);
         if (isfinite(v))
             fprintf(f, figures[i].fmt, v);
@@ -95,7 +79,10 @@ int cd_summary_report(const char *dir, const char *name, const cd_case *c, const
     cd_table_head(&t, 2, "unit");
     provenance(&t, c, case_path);
     for (size_t i = 0; i < N_FIGURES; i++) {
-        int r = cd_table_add_row(&t);
+        int r;
+        if (!figures[i].shown)
+            continue;
+        r = cd_table_add_row(&t);
         cd_table_set(&t, r, 0, "%s", figures[i].label);
         cd_table_set_number(&t, r, 1, figure(s, i));
         cd_table_set(&t, r, 2, "%s", figures[i].unit);

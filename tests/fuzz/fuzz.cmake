@@ -43,7 +43,8 @@ cutdrive_add_fuzzer(fuzz_study ${CUTDRIVE_FUZZ_DIR}/fuzz_study.c ${PROJECT_SOURC
 target_include_directories(fuzz_study PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
 target_link_libraries(fuzz_study PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
 
-cutdrive_add_fuzzer(fuzz_journal ${CUTDRIVE_FUZZ_DIR}/fuzz_journal.c ${PROJECT_SOURCE_DIR}/studies/journal.c)
+cutdrive_add_fuzzer(fuzz_journal ${CUTDRIVE_FUZZ_DIR}/fuzz_journal.c ${PROJECT_SOURCE_DIR}/studies/journal.c
+  ${PROJECT_SOURCE_DIR}/core/text.c)
 target_include_directories(fuzz_journal PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
 target_link_libraries(fuzz_journal PRIVATE m)
 
