@@ -20,13 +20,15 @@ finished() {
     exit "$rc"
   fi
 }
-# plot FILE.png <<'GP' ... GP : a gnuplot script (with "OUT/" standing for the study's folder)
-# drawn into a 1100 x 650 PNG, readable in a report
+# plot FILE.png <<'GP' ... GP : a gnuplot script drawn into a 1100 x 650 PNG, readable in a
+# report. "OUT/" stands for the study's folder; {{A/targets_cutting:mean torque}} for a published
+# figure of the data's targets files (fill_targets.py: never typed in here). Tables and traces
+# have a header line: plot their columns by name, using "t_s":"motor_torque_Nm".
 plot() {
   local png=$1
   { printf 'set terminal pngcairo noenhanced size 1100,650 font "DejaVu Sans,12" linewidth 1.5\n'
     printf 'set output "%s"\nset datafile separator ","\nset datafile commentschars "#"\n' "$png"
     printf 'set key outside right top box\nset grid\nset border lw 1\n'
-    sed "s#OUT/#$OUT/#g"
+    sed "s#OUT/#$OUT/#g" | python3 "$(dirname "${BASH_SOURCE[0]}")/fill_targets.py" "$DATA_A" "$DATA_B"
   } | gnuplot
 }

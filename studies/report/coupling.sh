@@ -23,13 +23,17 @@ sed -e 's#steady.ini#shock.ini#' -e 's#mean_em_power_W#peak_em_torque_Nm#' "$OUT
 step "O2 optimum"
 "$CUTDRIVE" optimise coupling studies/coupling.ini --out "$OUT/optimum" --case "$DATA_B/shock.ini" >/dev/null
 step plots
+# the sweep tables by column name (columns.py: a quoted status cell may hold commas)
+python3 "$(dirname "$0")/columns.py" "$OUT/steady/sweep.csv" case,amplitude_mesh_force_stage1_sp_N,amplitude_mesh_force_stage2_sp_N > "$OUT/steady.dat"
+python3 "$(dirname "$0")/columns.py" "$OUT/shock/sweep.csv" case,peak_mesh_force_stage2_sp_N > "$OUT/shock.dat"
 plot "$OUT/groups.png" <<'GP'
 set multiplot layout 1,2 title "Machine B, coupler 1 groups of Table 4 (time-varying mesh stiffness)"
 set style data linespoints
 set xlabel "Table 4 group"; set xtics 1; set xrange [0.5:7.5]
 set ylabel "meshing-force amplitude, steady f = 8 (kN)"
-plot "OUT/steady/sweep.csv" using ($1+1):($5/1e3) pt 7 title "stage 1 sun-planet", "" using ($1+1):($6/1e3) pt 5 title "stage 2 sun-planet"
+set datafile separator whitespace
+plot "OUT/steady.dat" using ($1+1):($2/1e3) pt 7 title "stage 1 sun-planet", "" using ($1+1):($3/1e3) pt 5 title "stage 2 sun-planet"
 set ylabel "meshing-force peak, shock (kN)"
-plot "OUT/shock/sweep.csv" using ($1+1):($7/1e3) pt 7 title "stage 2 sun-planet"
+plot "OUT/shock.dat" using ($1+1):($2/1e3) pt 7 title "stage 2 sun-planet"
 unset multiplot
 GP

@@ -26,22 +26,22 @@ step plots
 plot "$OUT/torque_speed.png" <<'GP'
 set multiplot layout 2,1 title "Machine A, cutting Rc 55 MPa (h 0.15 m, z 0.14 m, v_OW 0.05 m/s) from 2.5 s"
 set ylabel "motor shaft torque (N m)"; set xrange [2.5:7.5]
-plot "OUT/trace_25Hz.csv" using 1:2 with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:2 with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
-     468 with lines dt 2 lc "black" title "[A] mean 468 (50 Hz)", 1635 with lines dt 3 lc "black" title "[A] peak 1635 (50 Hz)"
+plot "OUT/trace_25Hz.csv" using "t_s":"motor_torque_Nm" with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using "t_s":"motor_torque_Nm" with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     {{A/targets_cutting:mean torque}} with lines dt 2 lc "black" title "[A] mean {{A/targets_cutting:mean torque}} (50 Hz)", {{A/targets_cutting:peak torque}} with lines dt 3 lc "black" title "[A] peak {{A/targets_cutting:peak torque}} (50 Hz)"
 set ylabel "rotor speed (rad/s)"; set xlabel "time (s)"
-plot "OUT/trace_25Hz.csv" using 1:3 with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:3 with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
-     156 with lines dt 2 lc "black" title "[A] mean 156 (50 Hz)"
+plot "OUT/trace_25Hz.csv" using "t_s":"rotor_speed_rad_s" with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using "t_s":"rotor_speed_rad_s" with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     {{A/targets_cutting:rotor speed}} with lines dt 2 lc "black" title "[A] mean {{A/targets_cutting:rotor speed}} (50 Hz)"
 unset multiplot
 GP
 plot "$OUT/current.png" <<'GP'
 set title "Machine A, cutting: phase current envelope |i_s| / sqrt 2 (the RMS of a sinusoidal set)"
 set xlabel "time (s)"; set ylabel "current (A RMS)"; set xrange [2.5:7.5]
-plot "OUT/trace_25Hz.csv" using 1:($5/sqrt(2)) with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using 1:($5/sqrt(2)) with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
-     145 with lines dt 2 lc "black" title "[A] mean RMS 145 (50 Hz)", 440 with lines dt 3 lc "black" title "[A] RMS peaks 440 (50 Hz)"
+plot "OUT/trace_25Hz.csv" using "t_s":(column("current_amplitude_A")/sqrt(2)) with lines lc rgb "#d95f02" title "f_ref 25 Hz", "OUT/trace_50Hz.csv" using "t_s":(column("current_amplitude_A")/sqrt(2)) with lines lc rgb "#1b9e77" title "f_ref 50 Hz", \
+     {{A/targets_cutting:mean RMS current}} with lines dt 2 lc "black" title "[A] mean RMS {{A/targets_cutting:mean RMS current}} (50 Hz)", {{A/targets_cutting:peak RMS current}} with lines dt 3 lc "black" title "[A] RMS peaks {{A/targets_cutting:peak RMS current}} (50 Hz)"
 GP
 plot "$OUT/power.png" <<'GP'
 set title "Machine A, cutting at 50 Hz: electrical (sum u i) and mechanical power"
 set xlabel "time (s)"; set ylabel "power (kW)"; set xrange [4:5]
-plot "OUT/trace_50Hz.csv" using 1:($6/1e3) with lines title "electrical", "" using 1:($7/1e3) with lines title "mechanical", \
-     76.1 with lines dt 2 lc "black" title "[A] mean electrical 76.1", 73 with lines dt 3 lc "black" title "[A] mean mechanical 73"
+plot "OUT/trace_50Hz.csv" using "t_s":(column("electrical_power_W")/1e3) with lines title "electrical", "" using "t_s":(column("mechanical_power_W")/1e3) with lines title "mechanical", \
+     {{A/targets_cutting:electrical power}}/1e3 with lines dt 2 lc "black" title "[A] mean electrical {{A/targets_cutting:electrical power}} W", {{A/targets_cutting:mechanical power}}/1e3 with lines dt 3 lc "black" title "[A] mean mechanical {{A/targets_cutting:mechanical power}} W"
 GP

@@ -15,18 +15,19 @@ step plots
 plot "$OUT/head_load.png" <<'GP'
 set title "Machine B, steady cutting: head load torque by rock hardness"
 set xlabel "time (s)"; set ylabel "head load (kN m)"; set xrange [2:6]
-plot "OUT/trace_f7.csv" using 1:($2/1e3) with lines title "f = 7", "OUT/trace_f8.csv" using 1:($2/1e3) with lines title "f = 8", \
-     "OUT/trace_f9.csv" using 1:($2/1e3) with lines title "f = 9", 60 with lines dt 2 lc "black" title "rated 60 kN m", \
-     59.2 with lines dt 3 lc "gray" title "[B] f = 7: 59.2-61", 61 with lines dt 3 lc "gray" notitle, \
-     69 with lines dt 4 lc "gray40" title "[B] f = 8: 69-71.2", 71.2 with lines dt 4 lc "gray40" notitle
+load(f) = column("head_load_torque_Nm") / 1e3
+plot "OUT/trace_f7.csv" using "t_s":(load(0)) with lines title "f = 7", "OUT/trace_f8.csv" using "t_s":(load(0)) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using "t_s":(load(0)) with lines title "f = 9", 60 with lines dt 2 lc "black" title "rated 60 kN m", \
+     {{B/targets_steady_f7:head load low}}/1e3 with lines dt 3 lc "gray" title "[B] f = 7: {{B/targets_steady_f7:head load low}}-{{B/targets_steady_f7:head load high}} N m", {{B/targets_steady_f7:head load high}}/1e3 with lines dt 3 lc "gray" notitle, \
+     {{B/targets_steady:head load low}}/1e3 with lines dt 4 lc "gray40" title "[B] f = 8: {{B/targets_steady:head load low}}-{{B/targets_steady:head load high}} N m", {{B/targets_steady:head load high}}/1e3 with lines dt 4 lc "gray40" notitle
 GP
 plot "$OUT/power.png" <<'GP'
 set multiplot layout 2,1 title "Machine B, steady cutting: the EM holds its rated power, the HM follows the load"
 set ylabel "EM power (kW)"; set xrange [2:6]
-plot "OUT/trace_f7.csv" using 1:($3/1e3) with lines title "f = 7", "OUT/trace_f8.csv" using 1:($3/1e3) with lines title "f = 8", \
-     "OUT/trace_f9.csv" using 1:($3/1e3) with lines title "f = 9"
+plot "OUT/trace_f7.csv" using "t_s":(column("em_power_W")/1e3) with lines title "f = 7", "OUT/trace_f8.csv" using "t_s":(column("em_power_W")/1e3) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using "t_s":(column("em_power_W")/1e3) with lines title "f = 9"
 set ylabel "HM power (kW)"; set xlabel "time (s)"
-plot "OUT/trace_f7.csv" using 1:($4/1e3) with lines title "f = 7 ([B]: 0-5 kW)", "OUT/trace_f8.csv" using 1:($4/1e3) with lines title "f = 8", \
-     "OUT/trace_f9.csv" using 1:($4/1e3) with lines title "f = 9"
+plot "OUT/trace_f7.csv" using "t_s":(column("hm_power_W")/1e3) with lines title "f = 7 ([B]: 0-5 kW)", "OUT/trace_f8.csv" using "t_s":(column("hm_power_W")/1e3) with lines title "f = 8", \
+     "OUT/trace_f9.csv" using "t_s":(column("hm_power_W")/1e3) with lines title "f = 9"
 unset multiplot
 GP

@@ -15,19 +15,19 @@ step plots
 plot "$OUT/em.png" <<'GP'
 set multiplot layout 2,1 title "Machine B, 60 -> 80 kN m shock at 2 s (time-varying mesh stiffness)"
 set ylabel "EM speed (rad/s)"; set xrange [1.8:4]
-plot "OUT/trace_hm_on_tvms.csv" using 1:2 with lines title "hybrid", "OUT/trace_hm_off_tvms.csv" using 1:2 with lines title "traditional"
+plot "OUT/trace_hm_on_tvms.csv" using "t_s":"em_speed_rad_s" with lines title "hybrid", "OUT/trace_hm_off_tvms.csv" using "t_s":"em_speed_rad_s" with lines title "traditional"
 set ylabel "EM torque (N m)"; set xlabel "time (s)"
-plot "OUT/trace_hm_on_tvms.csv" using 1:3 with lines title "hybrid", "OUT/trace_hm_off_tvms.csv" using 1:3 with lines title "traditional", \
+plot "OUT/trace_hm_on_tvms.csv" using "t_s":"em_torque_Nm" with lines title "hybrid", "OUT/trace_hm_off_tvms.csv" using "t_s":"em_torque_Nm" with lines title "traditional", \
      2184 with lines dt 2 lc "black" title "EM rated torque"
 unset multiplot
 GP
 plot "$OUT/mesh_forces.png" <<'GP'
 set multiplot layout 2,1 title "Machine B, shock: sun-planet meshing force of planet 1"
 set ylabel "stage 1 (kN)"; set xrange [1.9:2.4]
-plot "OUT/trace_hm_on_tvms.csv" using 1:($5/1e3) with lines title "hybrid, time-varying", "OUT/trace_hm_off_tvms.csv" using 1:($5/1e3) with lines title "traditional, time-varying", \
-     "OUT/trace_hm_on_mean.csv" using 1:($5/1e3) with lines lw 2 title "hybrid, mean stiffness"
+plot "OUT/trace_hm_on_tvms.csv" using "t_s":(column("force_stage1_sp1_N")/1e3) with lines title "hybrid, time-varying", "OUT/trace_hm_off_tvms.csv" using "t_s":(column("force_stage1_sp1_N")/1e3) with lines title "traditional, time-varying", \
+     "OUT/trace_hm_on_mean.csv" using "t_s":(column("force_stage1_sp1_N")/1e3) with lines lw 2 title "hybrid, mean stiffness"
 set ylabel "stage 2 (kN)"; set xlabel "time (s)"
-plot "OUT/trace_hm_on_tvms.csv" using 1:($6/1e3) with lines title "hybrid, time-varying", "OUT/trace_hm_off_tvms.csv" using 1:($6/1e3) with lines title "traditional, time-varying", \
-     "OUT/trace_hm_on_mean.csv" using 1:($6/1e3) with lines lw 2 title "hybrid, mean stiffness"
+plot "OUT/trace_hm_on_tvms.csv" using "t_s":(column("force_stage2_sp1_N")/1e3) with lines title "hybrid, time-varying", "OUT/trace_hm_off_tvms.csv" using "t_s":(column("force_stage2_sp1_N")/1e3) with lines title "traditional, time-varying", \
+     "OUT/trace_hm_on_mean.csv" using "t_s":(column("force_stage2_sp1_N")/1e3) with lines lw 2 title "hybrid, mean stiffness"
 unset multiplot
 GP

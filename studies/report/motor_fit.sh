@@ -11,8 +11,9 @@ if [ -f "$iec" ]; then
 fi
 head -1 "$OUT/curves.csv" > "$OUT/curves_head.txt"
 plot "$OUT/curves.png" <<'GP'
-set title "R-130 motor (132 kW): torque and current of the fitted double-cage circuit at 50 Hz"
+set title "Machine A's motor ({{A/motor:motor rating:rated_power_W}} W): torque and current of the fitted double-cage circuit at {{A/motor:motor rating:rated_frequency_Hz}} Hz"
 set xlabel "speed (rad/s)"; set ylabel "torque (N m)"; set y2label "current (A RMS)"; set y2tics; set ytics nomirror
-plot "OUT/curves.csv" using 1:4 with lines title "torque", "" using 1:5 axes x1y2 with lines title "current", \
-     851 with lines dt 2 lc "black" title "rated 851 N m", 2978.5 with lines dt 3 lc "black" title "breakdown 2978.5 N m"
+plot "OUT/curves.csv" using "speed_rad_s":"torque_Nm" with lines title "torque", "" using "speed_rad_s":"current_A" axes x1y2 with lines title "current", \
+     {{A/motor:motor rating:rated_torque_Nm}} with lines dt 2 lc "black" title "rated {{A/motor:motor rating:rated_torque_Nm}} N m", \
+     {{A/motor:motor rating:breakdown_torque_Nm}} with lines dt 3 lc "black" title "breakdown {{A/motor:motor rating:breakdown_torque_Nm}} N m"
 GP

@@ -24,7 +24,7 @@ step "empirical output-rate predictions"
 # SE in kWh/m3, k = 0.55 the energy transfer ratio of roadheaders), with the simulated optimum SE.
 # (tables are read by column name through columns.py: a quoted status cell holds commas)
 python3 "$(dirname "$0")/columns.py" "$OUT/speed_schedule.csv" rock.rc,variant_output_m3_h,specific_energy_kWh_m3 |
-  awk -v p_kw=132 'BEGIN { OFS = ","; print "# empirical output predictions beside the simulated most output (studies/report/speed_schedule.sh)";
+  awk -v p_kw="$(echo '{{A/motor:motor rating:rated_power_W}}' | python3 "$(dirname "$0")/fill_targets.py" "$DATA_A" "$DATA_B" | awk '{ print $1 / 1e3 }')" 'BEGIN { OFS = ","; print "# empirical output predictions beside the simulated most output (studies/report/speed_schedule.sh)";
        print "rock.rc,simulated_most_output_m3_h,bilgin_1988_m3_h,balci_2004_m3_h" }
      /^#/ { next }
      { bil = 0.28 * p_kw / 0.7457 * exp($1 * log(0.974)); bal = ($3 != "NaN" ? 0.55 * p_kw / $3 : "");
@@ -52,7 +52,7 @@ plot for [r in "20 40 60 80 100 120"] "OUT/curves.dat" using ($1 == r+0 ? $2 : 1
      "OUT/schedule.dat" using 2:3 with points pt 9 ps 3 lc "black" title "optimum (O1)"
 GP
 plot "$OUT/output_rates.png" <<'GP'
-set title "Machine A (132 kW): output rate against rock strength"
+set title "Machine A ({{A/motor:motor rating:rated_power_W}} W): output rate against rock strength"
 set xlabel "rock compressive strength Rc (MPa)"; set ylabel "output rate (m3/h)"; set logscale y
 plot "OUT/output_rates.csv" using 1:2 with linespoints pt 7 title "simulated, most output within the limits", \
      "" using 1:3 with linespoints pt 5 title "Bilgin et al. (1988)", "" using 1:4 with linespoints pt 9 title "Balci et al. (2004), k = 0.55"

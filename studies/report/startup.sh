@@ -14,28 +14,27 @@ plot "$OUT/torque_speed.png" <<'GP'
 set multiplot layout 2,1 title "Machine A, idle start-up (U/f ramp from 10 Hz)"
 set ylabel "motor shaft torque (N m)"
 set xrange [0:2.5]
-plot "OUT/trace_50Hz.csv" using 1:2 with lines title "f_ref 50 Hz", "OUT/trace_25Hz.csv" using 1:2 with lines title "f_ref 25 Hz", \
-     "-" using 1:2 with points pt 7 ps 1.5 title "[A]: peak ~900, ~90 at 0.8 s"
-0.02,900
-0.8,90
+plot "OUT/trace_50Hz.csv" using "t_s":"motor_torque_Nm" with lines title "f_ref 50 Hz", "OUT/trace_25Hz.csv" using "t_s":"motor_torque_Nm" with lines title "f_ref 25 Hz", \
+     "-" using 1:2 with points pt 7 ps 1.5 title "[A]: peak ~{{A/targets_startup:torque peak}}, ~{{A/targets_startup:ramp torque}} at 0.8 s"
+0.02,{{A/targets_startup:torque peak}}
+0.8,{{A/targets_startup:ramp torque}}
 e
 set ylabel "rotor speed (rad/s)"
 set xlabel "time (s)"
-plot "OUT/trace_50Hz.csv" using 1:3 with lines title "f_ref 50 Hz", "OUT/trace_25Hz.csv" using 1:3 with lines title "f_ref 25 Hz", \
-     "-" using 1:2 with points pt 7 ps 1.5 title "[A]: set speed at ~1.7 s"
-1.7,155
-e
+set arrow 1 from {{A/targets_startup:set speed reached}}, graph 0 to {{A/targets_startup:set speed reached}}, graph 1 nohead dt 2 lc "black"
+plot "OUT/trace_50Hz.csv" using "t_s":"rotor_speed_rad_s" with lines title "f_ref 50 Hz", "OUT/trace_25Hz.csv" using "t_s":"rotor_speed_rad_s" with lines title "f_ref 25 Hz", \
+     NaN with lines dt 2 lc "black" title "[A]: set speed at ~{{A/targets_startup:set speed reached}} s"
 unset multiplot
 GP
 plot "$OUT/currents.png" <<'GP'
-set title "Machine A, start-up to 50 Hz: phase currents ([A]: peaks up to ~1200 A at switch-on, ~125 A by 0.6 s)"
+set title "Machine A, start-up to 50 Hz: phase currents ([A]: peaks up to ~{{A/targets_startup:current peak}} A at switch-on, ~{{A/targets_startup:current at 0.6 s}} A by 0.6 s)"
 set xlabel "time (s)"; set ylabel "phase current (A)"; set xrange [0:0.8]
-plot "OUT/trace_50Hz.csv" using 1:4 with lines title "i_a", "" using 1:5 with lines title "i_b", "" using 1:6 with lines title "i_c", \
-     1200 with lines dt 2 lc "black" title "[A] peak", -1200 with lines dt 2 lc "black" notitle
+plot "OUT/trace_50Hz.csv" using "t_s":"ia_A" with lines title "i_a", "" using "t_s":"ib_A" with lines title "i_b", "" using "t_s":"ic_A" with lines title "i_c", \
+     {{A/targets_startup:current peak}} with lines dt 2 lc "black" title "[A] peak", -{{A/targets_startup:current peak}} with lines dt 2 lc "black" notitle
 GP
 plot "$OUT/voltages.png" <<'GP'
-set title "Machine A, start-up to 50 Hz: phase voltages ([A]: peaks from ~80 V to ~400 V, U/f constant)"
+set title "Machine A, start-up to 50 Hz: phase voltages ([A]: peaks from ~{{A/targets_startup:voltage at start}} V to ~{{A/targets_startup:voltage at end}} V, U/f constant)"
 set xlabel "time (s)"; set ylabel "phase voltage (V)"; set xrange [0:2.5]
-plot "OUT/trace_50Hz.csv" using 1:7 with lines title "u_a", "" using 1:8 with lines title "u_b", "" using 1:9 with lines title "u_c", \
-     400 with lines dt 2 lc "black" title "[A] 400 V", 80 with lines dt 3 lc "black" title "[A] 80 V at switch-on"
+plot "OUT/trace_50Hz.csv" using "t_s":"ua_V" with lines title "u_a", "" using "t_s":"ub_V" with lines title "u_b", "" using "t_s":"uc_V" with lines title "u_c", \
+     {{A/targets_startup:voltage at end}} with lines dt 2 lc "black" title "[A] {{A/targets_startup:voltage at end}} V", {{A/targets_startup:voltage at start}} with lines dt 3 lc "black" title "[A] {{A/targets_startup:voltage at start}} V at switch-on"
 GP
