@@ -36,7 +36,6 @@ struct cd_case {
 };
 
 const char *cd_version(void) { return CUTDRIVE_VERSION; }
-const char *cd_build_id(void) { return CUTDRIVE_BUILD_ID; }
 
 const char *cd_status_str(cd_status s)
 {

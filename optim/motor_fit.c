@@ -943,6 +943,34 @@ static void air_gap_catalogue(const cd_motor_catalogue *shaft, double fs, cd_mot
     air->tlr_ratio = shaft->tlr_ratio / (1.0 + *x);
 }
 
+/* The result's targets and values at the shaft, as the user's catalogue states them: the fit
+ * met the air-gap catalogue (air_gap_catalogue), which differs by the friction and windage
+ * x = P_fw / Pn. Power: minus P_fw; efficiency: minus P_fw over the circuit's input; breakdown
+ * torque: minus T_fw, as a ratio to the shaft's rated torque; locked rotor: T_fw = 0 there. */
+static void report_at_shaft(const cd_motor_catalogue *shaft, double x, cd_motor_fit_result *res)
+{
+    /* per unit: power and torque of the rated input's base; T_n at the shaft */
+    double tn = shaft->eff * shaft->pf / (1.0 - shaft->slip), pfw = x * shaft->eff * shaft->pf, *v = res->value;
+    double p_in = v[CD_MOTOR_FIT_EFF] > 0.0 ? v[CD_MOTOR_FIT_PN] / v[CD_MOTOR_FIT_EFF] : NAN;
+    if (!(x > 0.0))
+        return;
+    v[CD_MOTOR_FIT_PN] -= pfw;
+    v[CD_MOTOR_FIT_EFF] -= pfw / p_in;
+    v[CD_MOTOR_FIT_TB] -= x * tn; /* T_fw at the rated speed (air_gap_catalogue) */
+    res->target[CD_MOTOR_FIT_PN] = shaft->eff * shaft->pf;
+    res->target[CD_MOTOR_FIT_EFF] = shaft->eff;
+    res->target[CD_MOTOR_FIT_TB] = shaft->tb_ratio * tn;
+    res->target[CD_MOTOR_FIT_TLR] = shaft->tlr_ratio * tn;
+    res->worst = 0.0;
+    for (int t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
+        if (!(res->active & (1u << t)))
+            continue;
+        res->resid[t] = (v[t] - res->target[t]) / res->target[t];
+        if (!(fabs(res->resid[t]) <= res->worst))
+            res->worst = fabs(res->resid[t]);
+    }
+}
+
 /* The rated losses cannot be split as asked (message already in res): eff conflicts with pn. */
 static int losses_conflict(cd_motor_fit_result *res, double t0)
 {
@@ -1072,6 +1100,7 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
             msg_add_conflicts(res);
         }
     }
+    report_at_shaft(shaft_cat, fw_ratio, res);
     res->seconds = omp_get_wtime() - t0;
     return res->status;
 }

@@ -125,9 +125,10 @@ const char *cd_motor_fit_status_str(int status); /* "ok", "bad-input", ... */
  * stays in Rs with the stator copper loss. Iron: gc = core_loss_share x the losses (a fixed
  * share; < 0 fits gc, as asm_toolkit does). Friction and windage: a torque T_fw,n at the shaft,
  * so the circuit's air gap must deliver Pn + P_fw: the fit meets the air-gap catalogue (eff +
- * fs (1 - eff), torques + T_fw; air_gap_catalogue in motor_fit.c) and its targets and residuals
- * are those of the air gap. cd_motor_fit_to_si gives the circuit its T_fw,n, and the circuit
- * evaluated with it meets the shaft catalogue.
+ * fs (1 - eff), torques + T_fw; air_gap_catalogue in motor_fit.c); the result reports the
+ * targets, values and residuals at the shaft again, as the catalogue states them.
+ * cd_motor_fit_to_si gives the circuit its T_fw,n, and the circuit evaluated with it meets the
+ * shaft catalogue.
  *
  * Fraction of the non-rotor-copper rated losses given to gc when it is fitted (prior only). */
 #define CD_MOTOR_FIT_CORE_PRIOR 0.3

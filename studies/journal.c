@@ -263,7 +263,9 @@ int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned l
         close(fd);
         return fail(j, err, errlen, "cannot open the journal");
     }
-    snprintf(header, sizeof header, "cutdrive journal 2 %016llx %d %d\n", hash, n_jobs, n_keys);
+    /* the build id is in the hash already; written out too, so that a journal says which
+     * build made it (and a test can see that another build's journal is not resumed) */
+    snprintf(header, sizeof header, "cutdrive journal 2 %016llx %d %d build %s\n", hash, n_jobs, n_keys, cd_build_id());
     if (!fresh) {
         if (read_all(j->f, &text, &len) != 0)
             return fail(j, err, errlen, "cannot read the journal");

@@ -1,9 +1,9 @@
 /* journal: the append-only record of a study's finished jobs, so that an interrupted sweep
  * resumes where it stopped, and only on exactly the inputs that made the records.
  *
- * DIR/NAME.journal starts with a header naming the study's hash (over the program version, the
- * base case's resolved parameter set, the bytes of every data file it read, every job's
- * overrides and the figure keys), then holds one line per finished job, flushed as it finishes:
+ * DIR/NAME.journal starts with a header naming the study's hash (over the program version and
+ * build id, the base case's resolved parameter set, the bytes of every data file it read, every job's
+ * overrides and the figure keys) and the build id, then holds one line per finished job, flushed as it finishes:
  *   CHECK  N  index  status  wall_s  value...  warning  message
  * tab-separated, N the number of fields from index on, CHECK sixteen hex digits of FNV-1a over
  * the rest of the line seeded with the study's hash. A record whose check, field count or any

@@ -412,6 +412,11 @@ static void test_cli(void)
         fclose(f);
         TK_CHECK(strstr(out, "\"status\": \"ok\"") && strstr(out, "\"resid_pct\"") && strstr(out, "\"rs_ohm\""),
                  "JSON has status, residuals and parameters");
+        /* the targets at the shaft, as the catalogue states them (the fit met the air gap's,
+         * which friction and windage move: 0.96 would read 0.964) */
+        TK_CHECK(strstr(out, "\"eff\": {\"catalogue\": 0.96,") && strstr(out, "\"pn\": {\"catalogue\": 132000,") &&
+                     strstr(out, "\"tb\": {\"catalogue\": 2978.5,"),
+                 "JSON reports the shaft catalogue: %.600s", strstr(out, "\"targets\"") ? strstr(out, "\"targets\"") : out);
     } else {
         TK_CHECK(0, "JSON written to %s", json);
     }

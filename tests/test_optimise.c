@@ -194,6 +194,18 @@ static void test_trusted_resume(void)
     again = read_out("fs/sweep.csv");
     TK_CHECK(fresh && again && strcmp(fresh, again) == 0, "the same inputs give the same table");
     free(again);
+    /* a journal of another build (the program's version stays 0.1.0 across commits) */
+    {
+        char *jt = read_out("fs/sweep.journal"), *b = jt ? strstr(jt, " build ") : NULL;
+        TK_CHECK(b != NULL, "the journal names the build that wrote it");
+        if (b)
+            for (char *d = b + 7; *d && *d != '\n'; d++)
+                *d = '0';
+        tk_write_file(dir, "fs/sweep.journal", jt ? jt : "");
+        free(jt);
+    }
+    TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && !strstr(out, "resuming") && strstr(out, "other inputs"),
+             "another build's journal is not resumed: %s", out);
 
     /* damaged records: junk, a record of another study, two records glued together */
     j = read_out("fs/sweep.journal");

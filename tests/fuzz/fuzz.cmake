@@ -44,7 +44,7 @@ target_include_directories(fuzz_study PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PR
 target_link_libraries(fuzz_study PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
 
 cutdrive_add_fuzzer(fuzz_journal ${CUTDRIVE_FUZZ_DIR}/fuzz_journal.c ${PROJECT_SOURCE_DIR}/studies/journal.c
-  ${PROJECT_SOURCE_DIR}/core/text.c)
+  ${PROJECT_SOURCE_DIR}/core/text.c ${PROJECT_SOURCE_DIR}/core/build_id.c)
 target_include_directories(fuzz_journal PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
 target_link_libraries(fuzz_journal PRIVATE m)
 
