@@ -1,6 +1,8 @@
 /* csv: numeric tables with a header row (see csv.h). No global mutable state, no printing. */
 #include "csv.h"
 
+#include "text.h"
+
 #include "input_file.h"
 
 #include <errno.h>
@@ -31,101 +33,30 @@ static char *dup_n(const char *s, size_t n)
 }
 
 static int is_blank(char c) { return c == ' ' || c == '\t'; }
-static int is_digit(char c) { return c >= '0' && c <= '9'; }
-static int is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-static int lower(char c) { return (c >= 'A' && c <= 'Z') ? c - 'A' + 'a' : c; }
 
-static int starts_with_ci(const char *s, const char *prefix)
-{
-    for (; *prefix; s++, prefix++)
-        if (lower(*s) != *prefix)
-            return 0;
-    return 1;
-}
 
-/* Length of the longest prefix of s matching [+-]?(D+(.D*)?|.D+)([eE][+-]?D+)? */
-static size_t number_prefix(const char *s)
-{
-    size_t i = 0, mant = 0, j;
-    if (s[i] == '+' || s[i] == '-')
-        i++;
-    while (is_digit(s[i])) {
-        i++;
-        mant++;
-    }
-    if (s[i] == '.') {
-        size_t frac = 0;
-        j = i + 1;
-        while (is_digit(s[j])) {
-            j++;
-            frac++;
-        }
-        if (mant + frac == 0)
-            return 0;
-        i = j;
-    } else if (mant == 0) {
-        return 0;
-    }
-    if (s[i] == 'e' || s[i] == 'E') {
-        j = i + 1;
-        if (s[j] == '+' || s[j] == '-')
-            j++;
-        if (is_digit(s[j])) {
-            while (is_digit(s[j]))
-                j++;
-            i = j;
-        }
-    }
-    return i;
-}
-
-/* Parses a trimmed field as a finite double. 0 ok, -1 with reason in why. */
+/* Parses a trimmed field as a finite double (text.h's one rule, in a table's words). 0 ok, -1
+ * with reason in why. */
 static int parse_field(const char *s, double *out, char *why, size_t whylen)
 {
-    size_t n, len = strlen(s);
-    const char *t = s;
-    char *end;
-    double v;
-    if (len == 0) {
-        set_err(why, whylen, "empty field");
-        return -1;
+    cd_num_parse r = cd_text_plain_number(s);
+    switch (r.verdict) {
+    case CD_NUM_OK:
+        *out = r.value;
+        return 0;
+    case CD_NUM_EMPTY: set_err(why, whylen, "empty field"); break;
+    case CD_NUM_NAN_INF: set_err(why, whylen, "'%.40s': NaN and Inf are not allowed", s); break;
+    case CD_NUM_UNIT:
+        set_err(why, whylen, "'%.40s': units are not accepted; put the unit in the column name or a '#' comment", s);
+        break;
+    case CD_NUM_LOCALE: set_err(why, whylen, "'%.40s' could not be converted (non-C locale?)", s); break;
+    case CD_NUM_RANGE: set_err(why, whylen, "'%.40s' is out of the range of a double", s); break;
+    case CD_NUM_HEX:
+    case CD_NUM_NONE:
+    case CD_NUM_DECIMAL_COMMA:
+    case CD_NUM_TRAILING: set_err(why, whylen, "'%.40s' is not a number", s); break;
     }
-    if (*t == '+' || *t == '-')
-        t++;
-    if (starts_with_ci(t, "nan") || starts_with_ci(t, "inf")) {
-        set_err(why, whylen, "'%.40s': NaN and Inf are not allowed", s);
-        return -1;
-    }
-    n = number_prefix(s);
-    if (n != len) {
-        const char *rest = s + n;
-        if (n == 0 || (t[0] == '0' && (t[1] == 'x' || t[1] == 'X')))
-            set_err(why, whylen, "'%.40s' is not a number", s);
-        else {
-            while (is_blank(*rest))
-                rest++;
-            if (is_alpha(*rest) || (unsigned char)*rest >= 0x80 || *rest == '%')
-                set_err(why, whylen,
-                        "'%.40s': units are not accepted; put the unit in the column name or a "
-                        "'#' comment",
-                        s);
-            else
-                set_err(why, whylen, "'%.40s' is not a number", s);
-        }
-        return -1;
-    }
-    errno = 0;
-    v = strtod(s, &end);
-    if (end != s + len) {
-        set_err(why, whylen, "'%.40s' could not be converted (non-C locale?)", s);
-        return -1;
-    }
-    if (!isfinite(v)) {
-        set_err(why, whylen, "'%.40s' is out of the range of a double", s);
-        return -1;
-    }
-    *out = v;
-    return 0;
+    return -1;
 }
 
 /* Splits line (modified in place) at commas into trimmed fields; returns the count, or stores at

@@ -4,6 +4,8 @@
 
 #include "params.h"
 
+#include "text.h"
+
 #include "input_file.h"
 
 #include <errno.h>
@@ -162,15 +164,7 @@ static char *trim(char *s)
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 static int is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
-static int lower(char c) { return (c >= 'A' && c <= 'Z') ? c - 'A' + 'a' : c; }
 
-static int starts_with_ci(const char *s, const char *prefix)
-{
-    for (; *prefix; s++, prefix++)
-        if (lower(*s) != *prefix)
-            return 0;
-    return 1;
-}
 
 static int valid_key(const char *k)
 {
@@ -182,105 +176,45 @@ static int valid_key(const char *k)
     return 1;
 }
 
-/* Length of the longest prefix of s matching [+-]?(D+(.D*)?|.D+)([eE][+-]?D+)? */
-static size_t number_prefix(const char *s)
+/* The reader's words for why s (trimmed) is not a plain number (text.h's one rule). */
+static void explain_verdict(const char *s, const cd_num_parse *r, char *why, size_t whylen)
 {
-    size_t i = 0, mant = 0, j;
-    if (s[i] == '+' || s[i] == '-')
-        i++;
-    while (is_digit(s[i])) {
-        i++;
-        mant++;
-    }
-    if (s[i] == '.') {
-        size_t frac = 0;
-        j = i + 1;
-        while (is_digit(s[j])) {
-            j++;
-            frac++;
-        }
-        if (mant + frac == 0)
-            return 0;
-        i = j;
-    } else if (mant == 0) {
-        return 0;
-    }
-    if (s[i] == 'e' || s[i] == 'E') {
-        j = i + 1;
-        if (s[j] == '+' || s[j] == '-')
-            j++;
-        if (is_digit(s[j])) {
-            while (is_digit(s[j]))
-                j++;
-            i = j;
-        }
-    }
-    return i;
-}
-
-/* Explains why s (trimmed, non-empty) is not a plain number; writes into why. */
-static void explain_not_number(const char *s, char *why, size_t whylen)
-{
-    const char *t = s;
-    size_t n;
-    if (*t == '+' || *t == '-')
-        t++;
-    if (starts_with_ci(t, "nan") || starts_with_ci(t, "inf")) {
-        set_err(why, whylen, "'%.40s': NaN and Inf are not allowed, give a finite number", s);
-        return;
-    }
-    if (t[0] == '0' && (t[1] == 'x' || t[1] == 'X')) {
-        set_err(why, whylen, "'%.40s': hexadecimal numbers are not accepted", s);
-        return;
-    }
-    n = number_prefix(s);
-    if (n == 0) {
-        set_err(why, whylen, "'%.40s' is not a number", s);
-        return;
-    }
-    t = s + n;
-    if (t[0] == ',' && is_digit(t[1])) {
-        set_err(why, whylen, "'%.40s': decimal comma; use '.' as the decimal separator", s);
-        return;
-    }
-    while (is_blank(*t))
-        t++;
-    if (is_alpha(*t) || (unsigned char)*t >= 0x80 || *t == '%' || *t == '/' || *t == '*') {
+    size_t n = r->prefix;
+    const char *t = s + r->rest;
+    switch (r->verdict) {
+    case CD_NUM_EMPTY: set_err(why, whylen, "empty value"); return;
+    case CD_NUM_NAN_INF: set_err(why, whylen, "'%.40s': NaN and Inf are not allowed, give a finite number", s); return;
+    case CD_NUM_HEX: set_err(why, whylen, "'%.40s': hexadecimal numbers are not accepted", s); return;
+    case CD_NUM_NONE: set_err(why, whylen, "'%.40s' is not a number", s); return;
+    case CD_NUM_DECIMAL_COMMA: set_err(why, whylen, "'%.40s': decimal comma; use '.' as the decimal separator", s); return;
+    case CD_NUM_UNIT:
         set_err(why, whylen,
                 "'%.40s': units are not accepted ('%.20s'); write the bare number and put the unit "
                 "in the comment, e.g. 'key = %.*s ; %.20s'",
                 s, t, (int)(n > 30 ? 30 : n), s, t);
         return;
+    case CD_NUM_TRAILING: set_err(why, whylen, "'%.40s' is not a number (unexpected '%.20s')", s, s + n); return;
+    case CD_NUM_LOCALE: set_err(why, whylen, "'%.40s' could not be converted (non-C locale?)", s); return;
+    case CD_NUM_RANGE: set_err(why, whylen, "'%.40s' is out of the range of a double", s); return;
+    case CD_NUM_OK: break;
     }
-    set_err(why, whylen, "'%.40s' is not a number (unexpected '%.20s')", s, s + n);
+}
+
+static void explain_not_number(const char *s, char *why, size_t whylen)
+{
+    cd_num_parse r = cd_text_plain_number(s);
+    explain_verdict(s, &r, why, whylen);
 }
 
 /* Parses a finite double with a full-string check. 0 ok, -1 with reason in why. */
 static int parse_double(const char *s, double *out, char *why, size_t whylen)
 {
-    size_t n, len = strlen(s);
-    char *end;
-    double v;
-    if (len == 0) {
-        set_err(why, whylen, "empty value");
+    cd_num_parse r = cd_text_plain_number(s);
+    if (r.verdict != CD_NUM_OK) {
+        explain_verdict(s, &r, why, whylen);
         return -1;
     }
-    n = number_prefix(s);
-    if (n != len) {
-        explain_not_number(s, why, whylen);
-        return -1;
-    }
-    errno = 0;
-    v = strtod(s, &end);
-    if (end != s + len) {
-        set_err(why, whylen, "'%.40s' could not be converted (non-C locale?)", s);
-        return -1;
-    }
-    if (!isfinite(v)) {
-        set_err(why, whylen, "'%.40s' is out of the range of a double", s);
-        return -1;
-    }
-    *out = v;
+    *out = r.value;
     return 0;
 }
 
@@ -303,7 +237,7 @@ static int parse_int(const char *s, int *out, char *why, size_t whylen)
     while (is_digit(s[i]))
         i++;
     if (i != len) {
-        if (number_prefix(s) == len)
+        if (cd_text_plain_number(s).verdict == CD_NUM_OK)
             set_err(why, whylen, "'%.40s' is not an integer (write whole numbers without '.' or exponent)", s);
         else
             explain_not_number(s, why, whylen);

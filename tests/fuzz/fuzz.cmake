@@ -26,11 +26,11 @@ function(cutdrive_add_fuzzer name)
 endfunction()
 
 cutdrive_add_fuzzer(fuzz_params ${CUTDRIVE_FUZZ_DIR}/fuzz_params.c ${PROJECT_SOURCE_DIR}/core/params.c
-  ${PROJECT_SOURCE_DIR}/core/input_file.c)
+  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c)
 target_link_libraries(fuzz_params PRIVATE m)
 
 cutdrive_add_fuzzer(fuzz_csv ${CUTDRIVE_FUZZ_DIR}/fuzz_csv.c ${PROJECT_SOURCE_DIR}/core/csv.c
-  ${PROJECT_SOURCE_DIR}/core/input_file.c)
+  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c)
 target_link_libraries(fuzz_csv PRIVATE m)
 
 file(GLOB CUTDRIVE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.c)
