@@ -11,7 +11,7 @@ static void num(FILE *f, const char *key, double v, int last)
     fputs("  ", f);
     cd_json_write_string(f, key); /* machine B's keys carry the drivetrain's group names */
     if (isfinite(v))
-        fprintf(f, ": %.10g%s\n", v, last ? "" : ",");
+        fprintf(f, ": %.17g%s\n", v, last ? "" : ","); /* round-trips a double */
     else
         fprintf(f, ": null%s\n", last ? "" : ",");
 }
@@ -100,7 +100,7 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
         cd_json_write_string(f, name); /* element names may hold quotes and backslashes */
         fprintf(f, ": {");
         if (isfinite(mean) && isfinite(mn) && isfinite(mx))
-            fprintf(f, "\"mean\": %.10g, \"min\": %.10g, \"max\": %.10g, \"amplitude\": %.10g}", mean, mn, mx, mx - mn);
+            fprintf(f, "\"mean\": %.17g, \"min\": %.17g, \"max\": %.17g, \"amplitude\": %.17g}", mean, mn, mx, mx - mn);
         else
             fprintf(f, "\"mean\": null, \"min\": null, \"max\": null, \"amplitude\": null}");
         fprintf(f, "%s\n", i + 1 < cd_case_n_signals(c) ? "," : "");

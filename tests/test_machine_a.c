@@ -270,8 +270,44 @@ static void test_targets(void)
     cd_case_destroy(st);
 }
 
+/* The summary JSON's numbers read back to the very doubles of the summary (%.17g). */
+static void test_json_round_trip(void)
+{
+    static const char *const over[] = {"run.duration_s=2.6"};
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 1, over);
+    cd_summary s;
+    if (c && tk_run_case(c, NULL, &s)) {
+        FILE *f = tmpfile();
+        char text[65536];
+        size_t n = 0;
+        if (f && cd_summary_write_json(c, &s, f) == 0) {
+            rewind(f);
+            n = fread(text, 1, sizeof text - 1, f);
+        }
+        text[n] = '\0';
+        {
+            static const char *const keys[] = {"mean_motor_torque_Nm", "energy_electrical_J", "efficiency", "mean_copper_losses_W"};
+            for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+                char pat[96];
+                const char *at;
+                double want = NAN, got = NAN;
+                snprintf(pat, sizeof pat, "\"%s\": ", keys[k]);
+                at = strstr(text, pat);
+                cd_summary_get(&s, keys[k], &want);
+                if (at)
+                    got = strtod(at + strlen(pat), NULL);
+                TK_CHECK(at && got == want, "JSON %s reads back exactly: %.17g vs %.17g", keys[k], got, want);
+            }
+        }
+        if (f)
+            fclose(f);
+    }
+    cd_case_destroy(c);
+}
+
 int main(void)
 {
+    test_json_round_trip();
     test_switching_events();
     test_kinematics();
     test_strength_scatter();
