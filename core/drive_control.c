@@ -69,13 +69,20 @@ static int load_limit(cd_drive_control *c, cd_params *p, double rated_current, d
     c->gain = 100.0;                  /* 10 % over the limit: 10 Hz/s */
     c->t_filter = 0.1;                /* five 50-Hz periods: switch-on transients and single pick impacts pass */
     c->recovery = ramp_rate;
+    c->max_reduction = 0.5; /* a stall prevention that trades at most half the speed */
     if (cd_params_get_choice(p, sec, "enabled", onoff, &on, err, errlen) < 0 ||
+        cd_params_get_double(p, sec, "max_reduction", CD_PARAM_POSITIVE, &c->max_reduction, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "limit_A", CD_PARAM_POSITIVE, &c->i_limit, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "gain_Hz_s", CD_PARAM_POSITIVE, &c->gain, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "filter_s", CD_PARAM_POSITIVE, &c->t_filter, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "recovery_Hz_s", CD_PARAM_POSITIVE, &c->recovery, err, errlen) < 0)
         return -1;
     c->limit_on = on;
+    if (c->max_reduction > 1.0) {
+        cd_params_error(p, sec, "max_reduction", err, errlen, "max_reduction = %g: a fraction of the frequency, at most 1",
+                        c->max_reduction);
+        return -1;
+    }
     if (c->limit_on && c->i_limit < 0.5 * rated_current) {
         cd_params_error(p, sec, "limit_A", err, errlen,
                         "limit_A = %g A is below half the motor's rated current (%g A): the drive could not carry its "
@@ -146,9 +153,14 @@ double cd_drive_control_pid(const cd_drive_control *c, const double *x, double e
     return fmin(c->out_max, fmax(c->out_min, pid_unsaturated(c, x, e)));
 }
 
-double cd_drive_control_reduction(const cd_drive_control *c, const double *x)
+double cd_drive_control_reduction(const cd_drive_control *c, const double *x, double f_unlimited)
 {
-    return c->limit_on ? fmax(0.0, x[c->off_limit + 1]) : 0.0;
+    return c->limit_on ? fmin(fmax(0.0, x[c->off_limit + 1]), c->max_reduction * fmax(f_unlimited, 0.0)) : 0.0;
+}
+
+double cd_drive_control_headroom(const cd_drive_control *c, double f_unlimited, double f_min)
+{
+    return fmin(f_unlimited - f_min, c->max_reduction * f_unlimited);
 }
 
 void cd_drive_control_rhs(const cd_drive_control *c, const double *x, double e, double i_rms,

@@ -15,7 +15,10 @@
  *    real drives do it): the RMS current i = |i_s| / sqrt2, filtered over filter_s, above
  *    limit_A lowers the frequency at gain_Hz_s per per-unit overcurrent; below it the reduction
  *    recovers at the same law, never faster than recovery_Hz_s. df_limit stays in
- *    [0, f_unlimited - f_min].
+ *    [0, min(f_unlimited - f_min, max_reduction f_unlimited)]: under a load that rises as the
+ *    speed falls (a cutting head: thicker chips, and less breakdown torque at low frequency)
+ *    lowering the frequency raises the current, and an unbounded limit would run the drive down
+ *    to f_min (MODELS.md A3). At its bound it holds; a drive that still stalls trips.
  * States: [x_i, x_d] when the PID is on, then [i_filtered, df_limit] when the limit is on.
  *  - [trip]: the stall protection's settings (the check itself is the machine's, on its
  *    signals: machine_a.h, cd_machine_a_check_trip).
@@ -40,6 +43,7 @@ typedef struct cd_drive_control {
     double gain;               /* Hz/s per per-unit overcurrent */
     double t_filter;           /* s */
     double recovery;           /* Hz/s */
+    double max_reduction;      /* the most the limit takes off, as a fraction of the unlimited frequency */
     int trip_on;               /* [trip] enabled: stall protection */
     double trip_time_s;        /* s stalled before the drive trips */
     double trip_speed_fraction; /* stalled below this fraction of the set head speed */
@@ -54,8 +58,12 @@ int cd_drive_control_load(cd_drive_control *c, cd_params *p, double f_ref, doubl
                           char *err, size_t errlen);
 /* The PID's saturated correction (Hz) for error e at control states x. */
 double cd_drive_control_pid(const cd_drive_control *c, const double *x, double e);
-/* The current limit's frequency reduction (Hz, >= 0). */
-double cd_drive_control_reduction(const cd_drive_control *c, const double *x);
+/* The current limit's frequency reduction (Hz, >= 0) at unlimited frequency f_unlimited: at
+ * most max_reduction of it. */
+double cd_drive_control_reduction(const cd_drive_control *c, const double *x, double f_unlimited);
+/* How far the reduction may go (Hz) at unlimited frequency f_unlimited: to f_min, and at most
+ * max_reduction of f_unlimited. */
+double cd_drive_control_headroom(const cd_drive_control *c, double f_unlimited, double f_min);
 /* Derivatives of the control states: e speed error (rad/s), i_rms motor current (A),
  * headroom = f_unlimited - f_min (Hz). */
 void cd_drive_control_rhs(const cd_drive_control *c, const double *x, double e, double i_rms,

@@ -287,7 +287,7 @@ static void drive_frequency(const cd_machine_a *m, double t, const double *y, ma
      * drive's encoder measures: collocated with the torque it sets) */
     pt->e = pt->w_set - (m->control.motor_feedback ? m->head_per_rotor * y[m->dt.n_dof + m->dt.input_dof] : w);
     pt->f_unlimited = pt->f_ramp + cd_drive_control_pid(&m->control, xc, pt->e);
-    pt->f = fmin(m->inv.f_max, fmax(m->inv.f_min, pt->f_unlimited - cd_drive_control_reduction(&m->control, xc)));
+    pt->f = fmin(m->inv.f_max, fmax(m->inv.f_min, pt->f_unlimited - cd_drive_control_reduction(&m->control, xc, pt->f_unlimited)));
     pt->u = cd_inverter_voltage(&m->inv, pt->f);
     pt->w_frame = CD_TWO_PI * pt->f;
 }
@@ -336,7 +336,7 @@ static void evaluate(const cd_machine_a *m, double t, const double *y, double *y
     ydot[m->off_angle] = pt->w_frame;
     if (m->control.n_states > 0)
         cd_drive_control_rhs(&m->control, y + m->off_control, pt->e, hypot(pt->i_t[0], pt->i_t[1]) / sqrt(2.0),
-                             pt->f_unlimited - m->inv.f_min, ydot + m->off_control);
+                             cd_drive_control_headroom(&m->control, pt->f_unlimited, m->inv.f_min), ydot + m->off_control);
     {
         double q_ext[CD_DRIVETRAIN_MAX_DOF];
         memset(q_ext, 0, (size_t)n * sizeof(double));
@@ -553,7 +553,7 @@ static int pwm_next_segment(cd_machine_a *m, const double *y)
 void cd_machine_a_begin_run(cd_machine_a *m, const double *y0)
 {
     m->cutting = 0;
-    m->stall_since = NAN;
+    m->slow_since = m->fmin_since = NAN;
     for (int h = 0; h < m->load.n_heads; h++)
         m->theta_cut[h] = NAN;
     memset(&m->pwm, 0, sizeof m->pwm);
@@ -600,27 +600,39 @@ int cd_machine_a_event(cd_machine_a *m, double t, const double *y)
     return flags;
 }
 
+/* Since when a stall condition holds: *since is set when it begins and cleared when it ends;
+ * returns how long it has held at t (0 when it does not). */
+static double held_for(double *since, int holds, double t)
+{
+    if (!holds) {
+        *since = NAN;
+        return 0.0;
+    }
+    if (isnan(*since))
+        *since = t;
+    return t - *since;
+}
+
 int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *why, size_t whylen)
 {
     const cd_drive_control *c = &m->control;
     int at_f_min = sig[CD_SIG_LIMIT_REDUCTION] > 0.0 && sig[CD_SIG_FREQUENCY] <= m->inv.f_min + 1e-6;
     int slow = sig[CD_SIG_HEAD_SPEED] < c->trip_speed_fraction * sig[CD_SIG_HEAD_SPEED_SET];
-    if (!c->trip_on || !(at_f_min || slow)) {
-        m->stall_since = NAN;
-        return 0;
-    }
-    if (isnan(m->stall_since))
-        m->stall_since = t;
-    if (t - m->stall_since < c->trip_time_s - 1e-12)
-        return 0;
-    if (at_f_min)
+    /* each condition has its own timer, so the reason given is the one that held for time_s */
+    double at_f_min_s = held_for(&m->fmin_since, c->trip_on && at_f_min, t);
+    double slow_s = held_for(&m->slow_since, c->trip_on && slow, t);
+    if (at_f_min_s >= c->trip_time_s - 1e-12) {
         snprintf(why, whylen, "tripped at t = %.4g s: the current limit held the inverter at f_min = %g Hz for %g s "
-                 "(stall; [trip] time_s)", t, m->inv.f_min, t - m->stall_since);
-    else
-        snprintf(why, whylen, "tripped at t = %.4g s: the head turned at %.3g rad/s, below %g of its set %.3g rad/s, "
-                 "for %g s (stall; [trip] speed_fraction, time_s)", t, sig[CD_SIG_HEAD_SPEED],
-                 c->trip_speed_fraction, sig[CD_SIG_HEAD_SPEED_SET], t - m->stall_since);
-    return 1;
+                 "(stall; [trip] time_s)", t, m->inv.f_min, at_f_min_s);
+        return 1;
+    }
+    if (slow_s >= c->trip_time_s - 1e-12) {
+        snprintf(why, whylen, "tripped at t = %.4g s: the head turned below %g of its set speed for %g s (now %.3g of "
+                 "%.3g rad/s; stall; [trip] speed_fraction, time_s)", t, c->trip_speed_fraction, slow_s,
+                 sig[CD_SIG_HEAD_SPEED], sig[CD_SIG_HEAD_SPEED_SET]);
+        return 1;
+    }
+    return 0;
 }
 
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y)
@@ -741,7 +753,7 @@ void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *si
     sig[CD_SIG_ENGAGED_PICKS] = pt.engaged;
     sig[CD_SIG_HEAD_SPEED_SET] = pt.w_set;
     sig[CD_SIG_PID_CORRECTION] = pt.f_unlimited - pt.f_ramp;
-    sig[CD_SIG_LIMIT_REDUCTION] = cd_drive_control_reduction(&m->control, y + m->off_control);
+    sig[CD_SIG_LIMIT_REDUCTION] = cd_drive_control_reduction(&m->control, y + m->off_control, pt.f_unlimited);
     sig[CD_SIG_LIMIT_CURRENT] = m->control.off_limit >= 0 ? y[m->off_control + m->control.off_limit]
                                                           : sig[CD_SIG_CURRENT_AMPLITUDE] / sqrt(2.0);
     sig[CD_SIG_DC_LINK_POWER] = p[CD_POWER_DC_LINK];
@@ -749,7 +761,7 @@ void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *si
     sig[CD_SIG_FRICTION_LOSSES] = p[CD_POWER_FRICTION];
     sig[CD_SIG_FILTER_LOSSES] = p[CD_POWER_FILTER];
     sig[CD_SIG_FILTER_ENERGY] = filter_energy(m, y);
-    sig[CD_SIG_STALL_TIME] = isnan(m->stall_since) ? 0.0 : fmax(0.0, t - m->stall_since);
+    sig[CD_SIG_STALL_TIME] = fmax(isnan(m->slow_since) ? 0.0 : t - m->slow_since, isnan(m->fmin_since) ? 0.0 : t - m->fmin_since);
     for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers */
         sig[CD_SIG_N_FIXED + e] = m->dt.elements[e].k * m->delta[e] + m->dt.elements[e].c * m->rate[e];
 }

@@ -114,7 +114,8 @@ typedef struct cd_machine_a {
     int restart_on_edge;          /* the right-hand side jumps at a switching edge */
     cd_pwm_state pwm;
     int cutting;                  /* cutting has started */
-    double stall_since;           /* s, start of the present stall; NaN while not stalled */
+    double slow_since, fmin_since; /* s, since when the head is below its trip speed, and the
+                                      limit holds f_min; NaN while not */
     double theta_cut[CD_MAX_HEADS]; /* head angles when cutting began; NaN before */
     char (*state_name)[48];
     const char **state_unit;

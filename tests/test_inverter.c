@@ -190,6 +190,29 @@ static void test_trip(void)
     cd_case_destroy(c);
 }
 
+/* A rock a little harder than the reference at half speed: the load rises as the speed falls,
+ * and the limit must not run the frequency down to f_min (MODELS.md A3). It stops at its bound
+ * (max_reduction 0.5 of f_ref), the head stalls there, and the trip names that reason (the head
+ * below half its set speed, not "held at f_min"). */
+static void test_limit_bound(void)
+{
+    static const char *const over[] = {"inverter.f_ref=25", "rock.rc=60"};
+    cd_probe pf[1] = {{CD_SIG_FREQUENCY, CD_STAT_MIN, 2.5, 7.5, 0.0}};
+    cd_run_options opt = {NULL, NULL, 1, pf, 1};
+    char err[1024];
+    cd_summary s;
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 2, over);
+    cd_status st;
+    if (!c)
+        return;
+    st = cd_case_run(c, &opt, &s, err, sizeof err);
+    printf("  25 Hz, Rc 60 MPa: status %s, lowest frequency %.3f Hz: %s\n", cd_status_str(st), pf[0].value, err);
+    TK_CHECK(pf[0].value >= 12.5 - 1e-6, "the limit stops at its bound, 12.5 Hz, not at f_min (%.4g Hz)", pf[0].value);
+    TK_CHECK(st == CD_ERR_TRIPPED && strstr(err, "head turned below 0.5 of its set speed") && !strstr(err, "f_min"),
+             "the trip names the stalled head, the condition that held: %s", err);
+    cd_case_destroy(c);
+}
+
 /* Where each power is taken (MODELS.md A3): DC link, inverter output, motor terminals, shaft,
  * with the losses between them closing every balance, in both inverter modes and for each
  * output-filter kind. A start-up (0.6 s) has the largest transients. */
@@ -328,6 +351,7 @@ static void test_bad_inputs(void)
         {"current limit.gain_Hz_s=0", "gain_Hz_s"},
         {"current limit.enabled=maybe", "enabled"},
         {"trip.speed_fraction=1", "speed_fraction"},
+        {"current limit.max_reduction=1.5", "max_reduction"},
         {"trip.time_s=0", "time_s"},
         {"trip.enabled=sometimes", "enabled"},
         {"motor.gc=-1", "gc"},
@@ -376,6 +400,7 @@ int main(void)
     test_current_limit();
     test_cutting_25Hz();
     test_trip();
+    test_limit_bound();
     test_power_balance();
     test_power_balance_default_rtol();
     test_switching_waveforms();
