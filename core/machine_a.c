@@ -375,7 +375,7 @@ static void terminal_current_gradient(const cd_machine_a *m, const machine_point
     for (int j = 0; j < 6; j++)
         grad[j] = 0.0;
     for (int b = 0; b < 3; b++)
-        grad[2 * b + axis] = (1.0 + g * mp->rs) * mp->l_inv[0][b];
+        grad[2 * b + axis] = (1.0 + g * mp->circuit.rs) * mp->l_inv[0][b];
     grad[1 - axis] += axis == 0 ? -g * pt->w_frame : g * pt->w_frame;
 }
 

@@ -40,7 +40,7 @@ static void publish(void *impl, cd_machine *m)
     m->signal_name = a->signal_name, m->signal_unit = a->signal_unit;
     m->t_cut = a->load.start_s;
     m->f_min_Hz = a->inv.f_min;
-    m->w_startup = CD_TWO_PI * a->inv.f_ref / a->motor.pole_pairs;
+    m->w_startup = CD_TWO_PI * a->inv.f_ref / a->motor.circuit.pole_pairs;
     m->cut_rate_m3_s = a->load.slew_speed_m_s > 0.0 ? a->load.layer_height_m * a->load.web_m * a->load.slew_speed_m_s : NAN;
     m->min_ramp_rad = a->load.min_ramp_rad;
     /* a switching inverter's pulse-train voltage reaches the power integrands unsmoothed

@@ -5,18 +5,15 @@
 #include <stdio.h>
 #include <string.h>
 
-int cd_motor_prepare(cd_motor_params *mp)
+/* The inverse flux-linkage matrix from the circuit's parameters. */
+static int prepare(cd_motor_params *mp)
 {
-    cd_motor_circuit *c = &mp->circuit;
-    c->pole_pairs = mp->pole_pairs;
-    c->rs = mp->rs, c->ls = mp->ls, c->m = mp->m;
-    c->rw1 = mp->rw1, c->lw1 = mp->lw1, c->rw2 = mp->rw2, c->lw2 = mp->lw2;
     /* L = M*ones + diag(Ls, Lw1, Lw2); invert the symmetric 3x3 by cofactors. */
     double a[3][3], det;
-    double lk[3] = {mp->ls, mp->lw1, mp->lw2};
+    double lk[3] = {mp->circuit.ls, mp->circuit.lw1, mp->circuit.lw2};
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            a[i][j] = mp->m + (i == j ? lk[i] : 0.0);
+            a[i][j] = mp->circuit.m + (i == j ? lk[i] : 0.0);
     det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
@@ -33,8 +30,8 @@ int cd_motor_prepare(cd_motor_params *mp)
 int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
 {
     struct { const char *key; double *dst; } circuit[] = {
-        {"rs", &mp->rs}, {"ls", &mp->ls}, {"m", &mp->m}, {"rw1", &mp->rw1},
-        {"lw1", &mp->lw1}, {"rw2", &mp->rw2}, {"lw2", &mp->lw2},
+        {"rs", &mp->circuit.rs}, {"ls", &mp->circuit.ls}, {"m", &mp->circuit.m}, {"rw1", &mp->circuit.rw1},
+        {"lw1", &mp->circuit.lw1}, {"rw2", &mp->circuit.rw2}, {"lw2", &mp->circuit.lw2},
     };
     struct { const char *key; double *dst; } rating[] = {
         {"rated_power_W", &mp->rated_power_W}, {"rated_torque_Nm", &mp->rated_torque_Nm},
@@ -46,7 +43,7 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
     memset(mp, 0, sizeof *mp);
     c->core_hysteresis_share = 0.7; /* A2: 0.6-0.8 at 50 Hz */
     c->windage_share = 0.5;
-    if (cd_params_get_int(p, "motor", "pole_pairs", 1, 50, &mp->pole_pairs, err, errlen) != 0) {
+    if (cd_params_get_int(p, "motor", "pole_pairs", 1, 50, &mp->circuit.pole_pairs, err, errlen) != 0) {
         if (!err[0])
             snprintf(err, errlen, "missing key 'pole_pairs' in section [motor]");
         return -1;
@@ -71,7 +68,7 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
                         "few per cent of the losses, not of the output", c->friction_torque_Nm, mp->rated_torque_Nm);
         return -1;
     }
-    if (cd_motor_prepare(mp) != 0) {
+    if (prepare(mp) != 0) {
         cd_params_error(p, "motor", "m", err, errlen, "the flux-linkage matrix is singular");
         return -1;
     }
@@ -91,8 +88,8 @@ static void core_current(const cd_motor_params *mp, const double *psi, const dou
                          double w_frame, double *i_fe)
 {
     double g = cd_motor_core_conductance(&mp->circuit, w_frame / (2.0 * 3.14159265358979323846));
-    i_fe[0] = g * (mp->rs * i_s[0] - w_frame * psi[1]);
-    i_fe[1] = g * (mp->rs * i_s[1] + w_frame * psi[0]);
+    i_fe[0] = g * (mp->circuit.rs * i_s[0] - w_frame * psi[1]);
+    i_fe[1] = g * (mp->circuit.rs * i_s[1] + w_frame * psi[0]);
 }
 
 void cd_motor_terminal_current(const cd_motor_params *mp, const double *psi, const double *i_s,
@@ -114,17 +111,17 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
                   double w_frame, double w_rotor, double *dpsi, cd_motor_out *out)
 {
     double id[3], iq[3];
-    double w_slip = w_frame - mp->pole_pairs * w_rotor;
+    double w_slip = w_frame - mp->circuit.pole_pairs * w_rotor;
     axis_currents(mp, psi, 0, id);
     axis_currents(mp, psi, 1, iq);
     /* stator: u = Rs i + dPsi/dt + j w_k Psi */
-    dpsi[0] = u_d - mp->rs * id[0] + w_frame * psi[1];
-    dpsi[1] = u_q - mp->rs * iq[0] - w_frame * psi[0];
+    dpsi[0] = u_d - mp->circuit.rs * id[0] + w_frame * psi[1];
+    dpsi[1] = u_q - mp->circuit.rs * iq[0] - w_frame * psi[0];
     /* cages: 0 = Rw i_w + dPsi_w/dt + j (w_k - p w_M) Psi_w */
-    dpsi[2] = -mp->rw1 * id[1] + w_slip * psi[3];
-    dpsi[3] = -mp->rw1 * iq[1] - w_slip * psi[2];
-    dpsi[4] = -mp->rw2 * id[2] + w_slip * psi[5];
-    dpsi[5] = -mp->rw2 * iq[2] - w_slip * psi[4];
+    dpsi[2] = -mp->circuit.rw1 * id[1] + w_slip * psi[3];
+    dpsi[3] = -mp->circuit.rw1 * iq[1] - w_slip * psi[2];
+    dpsi[4] = -mp->circuit.rw2 * id[2] + w_slip * psi[5];
+    dpsi[5] = -mp->circuit.rw2 * iq[2] - w_slip * psi[4];
     if (out) {
         double i_s[2] = {id[0], iq[0]}, i_t[2];
         cd_motor_terminal_current(mp, psi, i_s, w_frame, i_t);
@@ -132,7 +129,7 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
         out->i_sq = iq[0];
         out->i_td = i_t[0];
         out->i_tq = i_t[1];
-        out->torque = 1.5 * mp->pole_pairs * (psi[0] * iq[0] - psi[1] * id[0]);
+        out->torque = 1.5 * mp->circuit.pole_pairs * (psi[0] * iq[0] - psi[1] * id[0]);
         out->power = 1.5 * (u_d * i_t[0] + u_q * i_t[1]);
         out->core_losses = 1.5 * (u_d * (i_t[0] - id[0]) + u_q * (i_t[1] - iq[0]));
     }
@@ -141,9 +138,9 @@ void cd_motor_rhs(const cd_motor_params *mp, const double *psi, double u_d, doub
 void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_frame,
                        double w_rotor, double *jpsi, int ld, double *dw, double *dtorque)
 {
-    const double r[3] = {mp->rs, mp->rw1, mp->rw2};
-    double w_slip = w_frame - mp->pole_pairs * w_rotor;
-    double id[3], iq[3], kp = 1.5 * mp->pole_pairs;
+    const double r[3] = {mp->circuit.rs, mp->circuit.rw1, mp->circuit.rw2};
+    double w_slip = w_frame - mp->circuit.pole_pairs * w_rotor;
+    double id[3], iq[3], kp = 1.5 * mp->circuit.pole_pairs;
 #define JP(row, col) jpsi[(size_t)(col) * (size_t)ld + (size_t)(row)]
     /* resistive coupling through the currents, same for both axes */
     for (int a = 0; a < 3; a++)
@@ -163,8 +160,8 @@ void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_fr
 #undef JP
     dw[0] = dw[1] = 0.0;
     for (int a = 1; a < 3; a++) {
-        dw[2 * a] = -mp->pole_pairs * psi[2 * a + 1];
-        dw[2 * a + 1] = mp->pole_pairs * psi[2 * a];
+        dw[2 * a] = -mp->circuit.pole_pairs * psi[2 * a + 1];
+        dw[2 * a + 1] = mp->circuit.pole_pairs * psi[2 * a];
     }
     axis_currents(mp, psi, 0, id);
     axis_currents(mp, psi, 1, iq);
@@ -185,7 +182,7 @@ void cd_motor_stator_current(const cd_motor_params *mp, const double *psi, doubl
 
 double cd_motor_copper_losses(const cd_motor_params *mp, const double *psi)
 {
-    const double r[3] = {mp->rs, mp->rw1, mp->rw2};
+    const double r[3] = {mp->circuit.rs, mp->circuit.rw1, mp->circuit.rw2};
     double id[3], iq[3], p = 0.0;
     axis_currents(mp, psi, 0, id);
     axis_currents(mp, psi, 1, iq);

@@ -27,12 +27,11 @@
 #define CD_MOTOR_N_STATES 6
 
 typedef struct cd_motor_params {
-    int pole_pairs;
-    double rs, ls, m, rw1, lw1, rw2, lw2; /* ohm, H: the seven circuit parameters */
-    double l_inv[3][3];                   /* inverse flux-linkage matrix, 1/H */
-    /* the same motor as a steady-state circuit, with its loss laws (gc, core_ref_Hz = the rated
-     * frequency, core_hysteresis_share, friction_torque_Nm, windage_share) */
+    /* the motor's parameters, as its steady-state circuit has them: pole pairs, the seven
+     * circuit parameters (ohm, H) and the loss laws (gc, core_ref_Hz = the rated frequency,
+     * core_hysteresis_share, friction_torque_Nm, windage_share) */
     cd_motor_circuit circuit;
+    double l_inv[3][3];                   /* inverse flux-linkage matrix, 1/H (from the circuit) */
     /* rating (for limits and reports) */
     double rated_power_W, rated_torque_Nm, rated_speed_rad_s, rated_current_A;
     double rated_phase_voltage_peak_V, rated_frequency_Hz, breakdown_torque_Nm;
@@ -51,9 +50,6 @@ typedef struct cd_motor_out {
  * losses (gc S per phase, core_hysteresis_share, friction_torque_Nm at the rated speed,
  * windage_share; none by default). 0 or -1 with a message naming file and line. */
 int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen);
-/* Computes l_inv and the circuit from the parameters (for programs that fill the struct
- * themselves; the loss fields of mp->circuit are kept). */
-int cd_motor_prepare(cd_motor_params *mp);
 
 /* Flux derivatives for stator voltage (u_d, u_q) in the frame rotating at w_frame (electrical
  * rad/s) with the rotor at w_rotor (mechanical rad/s). psi and dpsi have 6 entries. */

@@ -58,13 +58,17 @@ typedef struct si_catalogue {
 #define DEFAULT_HYSTERESIS_SHARE 0.7
 #define DEFAULT_WINDAGE_SHARE 0.5
 
+/* --no-timings: the outputs leave out every wall time, so that a rerun writes the same bytes
+ * (the committed report); set once from the command line before anything is written. */
+static int report_timings = 1;
+
 static void usage(FILE *f)
 {
     fprintf(f,
             "usage: cutdrive fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv]\n"
-            "                          [--tol PCT] [--quiet]\n"
+            "                          [--tol PCT] [--quiet] [--no-timings]\n"
             "       cutdrive fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT]\n"
-            "                          [--core-loss-share X] [--diagnose]\n"
+            "                          [--core-loss-share X] [--diagnose] [--no-timings]\n"
             "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4)\n"
             "to catalogue data. Exit status: 0 fitted, 1 no circuit matches the data, 2 bad input;\n"
             "--csv: 0 every motor fitted, 3 the table is written but some motors did not fit.\n");
@@ -266,8 +270,11 @@ static void print_report(FILE *f, const char *path, const si_catalogue *c,
 {
     int t;
     fprintf(f, "cutdrive %s fit-motor %s\n", cd_version(), path);
-    fprintf(f, "status: %s (%d iterations, %d starting circuits, %.3f s)\n",
-            cd_motor_fit_status_str(r->status), r->iterations, r->starts, r->seconds);
+    fprintf(f, "status: %s (%d iterations, %d starting circuits", cd_motor_fit_status_str(r->status), r->iterations,
+            r->starts);
+    if (report_timings)
+        fprintf(f, ", %.3f s", r->seconds);
+    fprintf(f, ")\n");
     if (r->message[0])
         fprintf(f, "  %s\n", r->message);
     fprintf(f, "per-unit base: U %.6g V RMS phase, I %.6g A, Z %.6g ohm, f %.6g Hz\n", c->u_rms_V,
@@ -382,7 +389,7 @@ static void write_json(FILE *f, const char *path, const si_catalogue *c,
     cd_json_write_string(f, path);
     fprintf(f, ",\n  \"status\": \"%s\",\n  \"iterations\": %d,\n  \"starts\": %d,\n  \"seconds\": ",
             cd_motor_fit_status_str(r->status), r->iterations, r->starts);
-    json_number(f, r->seconds);
+    json_number(f, report_timings ? r->seconds : NAN);
     fprintf(f, ",\n  \"message\": ");
     cd_json_write_string(f, r->message);
     fprintf(f, ",\n  \"pole_pairs\": %d,\n  \"parameters\": {", mc->pole_pairs);
@@ -593,7 +600,7 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
             opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads);
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
                "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct;"
-               " time_s: wall time of the motor's fit\n");
+               " time_s: wall time of the motor's fit (blank with --no-timings)\n");
     fprintf(f, "motor,rs_pu,ls_pu,m_pu,rw1_pu,lw1_pu,rw2_pu,lw2_pu,gc_pu");
     for (t = 0; t < CD_MOTOR_FIT_IN; t++)
         fprintf(f, ",resid_%s_pct", cd_motor_fit_target_name(t));
@@ -610,7 +617,10 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
         for (t = 0; t < CD_MOTOR_FIT_IN; t++)
             csv_number(f, "%.6e", 100.0 * r->resid[t], fitted);
         csv_number(f, "%.6e", 100.0 * r->worst, fitted);
-        fprintf(f, ",%d,%d,%.6f\n", r->iterations, r->status, r->seconds);
+        fprintf(f, ",%d,%d,", r->iterations, r->status);
+        if (report_timings)
+            fprintf(f, "%.6f", r->seconds);
+        fputc('\n', f);
     }
     return ferror(f) ? -1 : 0;
 }
@@ -664,9 +674,11 @@ static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *
             if (res[i].conflict & (1u << t))
                 n_conf[t]++;
     }
-    fprintf(f, "fit-motor quality on %s: %zu motors, %d threads, %.2f s wall (%.2f ms per motor "
-               "per thread, slowest %.1f ms)\n",
-            path, n, threads, wall, n ? 1e3 * q.total_seconds / (double)n : 0.0, 1e3 * q.max_seconds);
+    fprintf(f, "fit-motor quality on %s: %zu motors, %d threads", path, n, threads);
+    if (report_timings)
+        fprintf(f, ", %.2f s wall (%.2f ms per motor per thread, slowest %.1f ms)", wall,
+                n ? 1e3 * q.total_seconds / (double)n : 0.0, 1e3 * q.max_seconds);
+    fprintf(f, "\n");
     fprintf(f, "  every target within 1 %%:   %6.2f %% of motors\n", 100.0 * q.share_within_1pct);
     fprintf(f, "  every target within 0.1 %%: %6.2f %% of motors\n", 100.0 * q.share_within_01pct);
     fprintf(f, "  worst-target |residual|: median %.3g %%, 95th percentile %.3g %%\n",
@@ -795,6 +807,8 @@ int cd_cmd_fit_motor(int argc, char **argv)
             diagnose = 1;
         } else if (strcmp(a, "--quiet") == 0) {
             quiet = 1;
+        } else if (strcmp(a, "--no-timings") == 0) {
+            report_timings = 0;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "cutdrive fit-motor: unknown option or missing value: %s\n", a);
             usage(stderr);

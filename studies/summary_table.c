@@ -35,9 +35,10 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
     if (s->status != CD_OK)
         fprintf(f, "  reason: %s\n", s->message);
     for (size_t i = 0; i < N_FIGURES; i++) {
-        double v = figure(s, i);
+        double v;
         if (!figures[i].shown)
             continue;
+        v = figure(s, i);
         fprintf(f, "  %-34s ", figures[i].label);
         if (isfinite(v))
             fprintf(f, figures[i].fmt, v);

@@ -80,7 +80,7 @@ int main(void)
         for (size_t si = 0; si < sizeof slips / sizeof slips[0]; si++) {
             double f = freqs[fi], s = slips[si], w = 2.0 * 3.14159265358979323846 * f;
             double u_peak = mp.rated_phase_voltage_peak_V * f / 50.0, psi[6], dpsi[6];
-            double w_rotor = w * (1.0 - s) / mp.pole_pairs;
+            double w_rotor = w * (1.0 - s) / mp.circuit.pole_pairs;
             cd_motor_out out;
             cd_motor_point pt;
             char what[96];
@@ -119,7 +119,7 @@ int main(void)
     TK_CLOSE(cd_motor_friction(&mp, -50.0, NULL), -cd_motor_friction(&mp, 50.0, NULL), 1e-12, 0, "friction is odd in speed");
     /* rated point of the data file: rated torque near rated speed */
     {
-        double w = 2.0 * 3.14159265358979323846 * 50.0, s = 1.0 - mp.rated_speed_rad_s * mp.pole_pairs / w;
+        double w = 2.0 * 3.14159265358979323846 * 50.0, s = 1.0 - mp.rated_speed_rad_s * mp.circuit.pole_pairs / w;
         cd_motor_point pt;
         cd_motor_circuit_eval(&circ, mp.rated_phase_voltage_peak_V / sqrt(2.0), 50.0, s, &pt);
         TK_CLOSE(pt.shaft_torque, mp.rated_torque_Nm, 1e-3, 0, "circuit shaft torque at the rated speed vs rating (N m)");

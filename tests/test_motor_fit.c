@@ -420,6 +420,14 @@ static void test_cli(void)
     } else {
         TK_CHECK(0, "JSON written to %s", json);
     }
+    /* --no-timings: two runs write the same bytes (the committed report relies on it) */
+    {
+        char a[8192] = "", b[8192] = "";
+        snprintf(cmd, sizeof cmd, "'%s' fit-motor data/r130/motor_catalogue.ini --no-timings --json - 2>/dev/null", bin);
+        tk_run(cmd, a, sizeof a);
+        tk_run(cmd, b, sizeof b);
+        TK_CHECK(a[0] && strcmp(a, b) == 0 && strstr(a, "\"seconds\": null"), "--no-timings: identical outputs, no wall time: %.200s", a);
+    }
     f = fopen(curves, "r");
     TK_CHECK(f != NULL, "curves written to %s", curves);
     if (f) {

@@ -3,11 +3,12 @@
 # characteristic curves), and the batch fit over the public 4,002-motor IEC set.
 . "$(dirname "$0")/common.sh"
 step "R-130 motor"
-"$CUTDRIVE" fit-motor $DATA_A/motor_catalogue.ini --out "$OUT/motor.ini" --json "$OUT/fit.json" --curves "$OUT/curves.csv" > "$OUT/fit.txt"
+# --no-timings: the committed report is the same bytes on every rerun
+"$CUTDRIVE" fit-motor $DATA_A/motor_catalogue.ini --no-timings --out "$OUT/motor.ini" --json "$OUT/fit.json" --curves "$OUT/curves.csv" > "$OUT/fit.txt"
 iec=../shared/data/motors/iec_test_set.csv
 if [ -f "$iec" ]; then
   step "batch fit over the IEC set"
-  finished "$CUTDRIVE" fit-motor --csv "$iec" --out "$OUT/iec_fits.csv" > "$OUT/iec_quality.txt" 2>&1
+  finished "$CUTDRIVE" fit-motor --csv "$iec" --no-timings --out "$OUT/iec_fits.csv" > "$OUT/iec_quality.txt" 2>&1
 fi
 head -1 "$OUT/curves.csv" > "$OUT/curves_head.txt"
 plot "$OUT/curves.png" <<'GP'
