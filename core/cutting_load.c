@@ -180,28 +180,16 @@ done:
     return rc;
 }
 
-/* Splits a comma-separated list of head DOF names. */
 static int read_heads(cd_cutting_load *cl, cd_params *p, char *err, size_t errlen)
 {
-    const char *heads;
-    char buf[256], *save = NULL;
-    if (cd_params_get_string(p, "cutting", "heads", &heads, err, errlen) != 0) {
+    cd_head_load_traits named;
+    int rc = cd_head_load_read_heads(p, "cutting", "heads", &named, err, errlen);
+    if (rc > 0)
         snprintf(err, errlen, "missing key 'heads' in section [cutting] (drivetrain DOFs of the heads)");
+    if (rc != 0)
         return -1;
-    }
-    snprintf(buf, sizeof buf, "%s", heads);
-    cl->n_heads = 0;
-    for (char *tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
-        if (cl->n_heads >= CD_MAX_HEADS || strlen(tok) >= sizeof cl->head_dof[0]) {
-            cd_params_error(p, "cutting", "heads", err, errlen, "at most %d head DOF names", CD_MAX_HEADS);
-            return -1;
-        }
-        snprintf(cl->head_dof[cl->n_heads++], sizeof cl->head_dof[0], "%s", tok);
-    }
-    if (cl->n_heads == 0) {
-        cd_params_error(p, "cutting", "heads", err, errlen, "no head DOF named");
-        return -1;
-    }
+    cl->n_heads = named.n_heads;
+    memcpy(cl->head_dof, named.head_dof, sizeof cl->head_dof);
     return 0;
 }
 
@@ -303,3 +291,62 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
     }
     return 0;
 }
+
+/* ---- the head load kind "picks" ---- */
+
+static int picks_read(cd_params *p, const char *section, void **data, char *err, size_t errlen)
+{
+    cd_cutting_load *cl = malloc(sizeof *cl);
+    (void)section; /* [cutting] and [rock] */
+    if (!cl) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    if (cd_cutting_load_load(cl, p, err, errlen) != 0) {
+        free(cl);
+        return -1;
+    }
+    *data = cl;
+    return 0;
+}
+
+static void picks_free(void *data)
+{
+    cd_cutting_load_free(data);
+    free(data);
+}
+
+static void picks_traits(const void *data, cd_head_load_traits *tr)
+{
+    const cd_cutting_load *cl = data;
+    tr->n_heads = cl->n_heads;
+    memcpy(tr->head_dof, cl->head_dof, sizeof tr->head_dof);
+    tr->heads_section = "cutting";
+    tr->feed_filter_s = cl->feed_filter_s;
+    tr->cut_start_s = cl->start_s;
+    tr->cut_rate_m3_s = cl->slew_speed_m_s > 0.0 ? cl->layer_height_m * cl->web_m * cl->slew_speed_m_s : NAN;
+    tr->min_ramp_rad = cl->min_ramp_rad;
+}
+
+static void picks_add_torques(const void *data, double t, int n_heads, const cd_head_motion *hm, double *torque,
+                              int *engaged)
+{
+    double own[CD_MAX_HEADS];
+    int n = 0;
+    (void)t;
+    cd_cutting_load_torques(data, hm->theta, hm->w, hm->w_feed, hm->theta_cut, own, &n);
+    for (int h = 0; h < n_heads; h++)
+        torque[h] += own[h];
+    *engaged += n;
+}
+
+const cd_head_load_kind cd_head_load_picks = {
+    .name = "picks",
+    .description = "pick-by-pick load",
+    .read = picks_read,
+    .free = picks_free,
+    .traits = picks_traits,
+    .add_torques = picks_add_torques,
+    .prescribed = NULL, /* the pick forces follow the motion: nothing is prescribed */
+    .jump_times = NULL, /* and nothing jumps */
+};

@@ -20,6 +20,7 @@
  * The rock strength of each pass of each pick is scattered by a log-normal factor drawn from
  * a counter-based generator keyed by (seed, pick, pass): reproducible whatever the order in
  * which the solver evaluates the load.
+ * It is the head load kind "picks" (cd_head_load_picks, head_load.h), read from [cutting].
  */
 #ifndef CUTDRIVE_CUTTING_LOAD_H
 #define CUTDRIVE_CUTTING_LOAD_H
@@ -27,9 +28,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "head_load.h"
 #include "params.h"
-
-#define CD_MAX_HEADS 4
 
 typedef struct cd_pick {
     int head;         /* index into the head list */
@@ -47,7 +47,7 @@ typedef struct cd_cutting_load {
     int n_picks;
     cd_pick *picks;
     int n_heads;
-    char head_dof[CD_MAX_HEADS][32];
+    char head_dof[CD_MAX_HEADS][CD_HEAD_NAME_LEN];
     double contact_strength_MPa; /* p_k */
     double rc_MPa;
     double contact_strength_per_rc;
@@ -67,6 +67,9 @@ typedef struct cd_cutting_load {
     int64_t *cached_pass;
     double *cached_factor;
 } cd_cutting_load;
+
+/* The head load kind "picks" (head_load.h): a cd_cutting_load read from [cutting] and [rock]. */
+extern const cd_head_load_kind cd_head_load_picks;
 
 /* Reads [cutting], [rock] and the lacing CSV (columns head, line_mm, radius_mm, angle_deg). */
 int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t errlen);

@@ -11,13 +11,10 @@
 #include <stddef.h>
 
 #include "cutdrive.h"
+#include "event.h"
 #include "params.h"
 
 struct cd_metrics;
-
-/* What a machine's event handler returns (bit flags): the inputs jump or kink (the solver
- * restarts), cutting started (the step limit of the pick load applies). */
-enum { CD_EVENT_RESTART = 1, CD_EVENT_CUT_STARTED = 2 };
 
 /* Where the run's metrics find their signals (-1: the machine has no such signal) and which
  * quadrature is the electrical input. */

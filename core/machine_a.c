@@ -3,13 +3,12 @@
 #include "machine_a.h"
 
 #include "cd_math.h"
+#include "event.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-#define EVENT_EPS_S 1e-12 /* events closer than this are simultaneous */
 
 static const struct { const char *name, *unit; } fixed_signals[CD_SIG_N_FIXED] = {
     {"inverter_frequency", "Hz"}, {"motor_torque", "Nm"}, {"electromagnetic_torque", "Nm"},
@@ -29,7 +28,7 @@ void cd_machine_a_free(cd_machine_a *m)
     if (!m)
         return;
     cd_drivetrain_free(&m->dt);
-    cd_cutting_load_free(&m->load);
+    cd_head_load_free(&m->load);
     free(m->state_name);
     free(m->state_unit);
     free(m->signal_name);
@@ -69,7 +68,7 @@ static int name_layout(cd_machine_a *m)
     }
     for (int i = 0; i < 6; i++)
         name_state(m, m->off_motor + i, flux[i], "Wb");
-    for (int h = 0; h < m->load.n_heads; h++) {
+    for (int h = 0; h < m->load.n_feed_states; h++) {
         char name[48];
         snprintf(name, sizeof name, "feed_speed_%s", m->load.head_dof[h]);
         name_state(m, m->off_feed + h, name, "rad/s");
@@ -93,24 +92,6 @@ static int name_layout(cd_machine_a *m)
     for (int e = 0; e < m->dt.n_elements; e++) {
         snprintf(m->signal_name[CD_SIG_N_FIXED + e], 48, "torque_%s", m->dt.elements[e].name);
         m->signal_unit[CD_SIG_N_FIXED + e] = "Nm";
-    }
-    return 0;
-}
-
-static int load_step(cd_load_step *st, cd_params *p, char *err, size_t errlen)
-{
-    st->torque_Nm = 0.0;
-    st->start_s = INFINITY;
-    st->end_s = INFINITY;
-    if (!cd_params_has_section(p, "load step"))
-        return 0;
-    if (cd_params_get_double_req(p, "load step", "head_torque_Nm", CD_PARAM_ANY, &st->torque_Nm, err, errlen) != 0 ||
-        cd_params_get_double_req(p, "load step", "start_s", CD_PARAM_NONNEGATIVE, &st->start_s, err, errlen) != 0 ||
-        cd_params_get_double(p, "load step", "end_s", CD_PARAM_POSITIVE, &st->end_s, err, errlen) < 0)
-        return -1;
-    if (st->end_s <= st->start_s) {
-        cd_params_error(p, "load step", "end_s", err, errlen, "end_s = %g s is not after start_s = %g s", st->end_s, st->start_s);
-        return -1;
     }
     return 0;
 }
@@ -142,7 +123,7 @@ static int build_parts(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
     if (cd_motor_load(&m->motor, p, err, errlen) != 0 ||
         cd_inverter_load(&m->inv, p, m->motor.rated_phase_voltage_peak_V, m->motor.rated_frequency_Hz, err, errlen) != 0 ||
         cd_output_filter_load(&m->filter, p, m->inv.f_pwm, err, errlen) != 0 ||
-        cd_cutting_load_load(&m->load, p, err, errlen) != 0 || load_step(&m->step, p, err, errlen) != 0)
+        cd_head_load_build(&m->load, p, NULL, err, errlen) != 0)
         return -1;
     if (cd_params_get_string(p, "drivetrain", "motor_shaft_element", &shaft, err, errlen) != 0) {
         snprintf(err, errlen, "missing key 'motor_shaft_element' in section [drivetrain] (the element whose torque is the motor shaft torque)");
@@ -154,10 +135,9 @@ static int build_parts(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
     }
     for (int h = 0; h < m->load.n_heads; h++) {
         if ((m->head_dof[h] = cd_drivetrain_find_dof(&m->dt, m->load.head_dof[h])) < 0) {
-            cd_params_error(p, "cutting", "heads", err, errlen, "no drivetrain DOF named '%s'", m->load.head_dof[h]);
+            cd_params_error(p, m->load.heads_section, "heads", err, errlen, "no drivetrain DOF named '%s'", m->load.head_dof[h]);
             return -1;
         }
-        m->theta_cut[h] = NAN;
     }
     m->head_per_rotor = head_per_input(m);
     /* default set head speed at f_rated: the head at the motor's rated speed */
@@ -180,7 +160,7 @@ int cd_machine_a_build(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
     n_filter = cd_output_filter_n_states(&m->filter, m->switching);
     m->off_motor = cd_drivetrain_n_states(&m->dt);
     m->off_feed = m->off_motor + CD_MOTOR_N_STATES;
-    m->off_angle = m->off_feed + m->load.n_heads;
+    m->off_angle = m->off_feed + m->load.n_feed_states;
     m->off_filter = n_filter > 0 ? m->off_angle + 1 : -1;
     m->off_control = m->off_angle + 1 + n_filter;
     m->n_states = m->off_control + m->control.n_states;
@@ -220,7 +200,7 @@ int cd_machine_a_atol(const cd_machine_a *m, cd_params *p, double *atol, char *e
     }
     for (int i = 0; i < CD_MOTOR_N_STATES; i++)
         atol[m->off_motor + i] = a_flux;
-    for (int h = 0; h < m->load.n_heads; h++)
+    for (int h = 0; h < m->load.n_feed_states; h++)
         atol[m->off_feed + h] = a_speed;
     atol[m->off_angle] = a_angle;
     for (int i = 0; m->off_filter >= 0 && i < cd_output_filter_n_states(&m->filter, m->switching); i++)
@@ -258,17 +238,22 @@ static void head_motion(const cd_machine_a *m, const double *y, int h, double *t
     *w = m->dt.to_physical[k] * cd_drivetrain_speed(&m->dt, y, k);
 }
 
+/* The head angles alone (events). */
+static void head_angles(const cd_machine_a *m, const double *y, double *theta)
+{
+    double w;
+    for (int h = 0; h < m->load.n_heads; h++)
+        head_motion(m, y, h, &theta[h], &w);
+}
+
 static void head_loads(const cd_machine_a *m, double t, const double *y, double *torque, int *engaged)
 {
-    double theta[CD_MAX_HEADS], w[CD_MAX_HEADS], w_feed[CD_MAX_HEADS];
+    cd_head_motion hm;
     for (int h = 0; h < m->load.n_heads; h++) {
-        head_motion(m, y, h, &theta[h], &w[h]);
-        w_feed[h] = y[m->off_feed + h];
+        head_motion(m, y, h, &hm.theta[h], &hm.w[h]);
+        hm.w_feed[h] = m->load.n_feed_states > 0 ? y[m->off_feed + h] : hm.w[h];
     }
-    cd_cutting_load_torques(&m->load, theta, w, w_feed, m->theta_cut, torque, engaged);
-    if (t >= m->step.start_s && t < m->step.end_s)
-        for (int h = 0; h < m->load.n_heads; h++)
-            torque[h] += m->step.torque_Nm / m->load.n_heads;
+    cd_head_load_torques(&m->load, t, &hm, torque, engaged);
 }
 
 /* Realised frequency and voltage: the ramp, moved by the speed loop and the current limit. */
@@ -343,8 +328,11 @@ static void evaluate(const cd_machine_a *m, double t, const double *y, double *y
         q_ext[in] = m->dt.to_physical[in] * (pt->mo.torque - pt->friction);
         for (int h = 0; h < m->load.n_heads; h++) {
             int k = m->head_dof[h];
-            double w_head = m->dt.to_physical[k] * y[n + k];
             q_ext[k] -= m->dt.to_physical[k] * pt->head_torque[h];
+        }
+        for (int h = 0; h < m->load.n_feed_states; h++) {
+            int k = m->head_dof[h];
+            double w_head = m->dt.to_physical[k] * y[n + k];
             ydot[m->off_feed + h] = (w_head - y[m->off_feed + h]) / m->load.feed_filter_s;
         }
         cd_drivetrain_rhs(&m->dt, y, q_ext, ydot);
@@ -486,7 +474,7 @@ int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac,
     }
     /* The head load's dependence on angle and feed speed is left out: it is small beside the
      * drivetrain stiffness, and Newton only needs an approximate Jacobian. */
-    for (int h = 0; h < m->load.n_heads; h++) {
+    for (int h = 0; h < m->load.n_feed_states; h++) {
         int k = m->head_dof[h], f = m->off_feed + h;
         JAC(f, n + k) += m->dt.to_physical[k] / m->load.feed_filter_s;
         JAC(f, f) -= 1.0 / m->load.feed_filter_s;
@@ -552,50 +540,34 @@ static int pwm_next_segment(cd_machine_a *m, const double *y)
 
 void cd_machine_a_begin_run(cd_machine_a *m, const double *y0)
 {
-    m->cutting = 0;
+    double theta[CD_MAX_HEADS];
     m->slow_since = m->fmin_since = NAN;
-    for (int h = 0; h < m->load.n_heads; h++)
-        m->theta_cut[h] = NAN;
     memset(&m->pwm, 0, sizeof m->pwm);
     if (m->switching)
         pwm_plan_period(m, 0, y0);
-    if (m->load.start_s <= 0.0) {
-        cd_machine_a_start_cutting(m, y0);
-        m->cutting = 1;
-    }
-}
-
-static double later(double best, double t_event, double t)
-{
-    return t_event > t + EVENT_EPS_S && t_event < best ? t_event : best;
+    head_angles(m, y0, theta);
+    cd_head_load_begin_run(&m->load, theta);
 }
 
 double cd_machine_a_next_event(const cd_machine_a *m, double t)
 {
     double best = INFINITY;
-    best = later(best, m->inv.t_ramp_end, t);
-    if (!m->cutting)
-        best = later(best, m->load.start_s, t);
-    best = later(best, m->step.start_s, t);
-    best = later(best, m->step.end_s, t);
+    best = cd_event_earliest(best, m->inv.t_ramp_end, t);
+    best = cd_event_earliest(best, cd_head_load_next_event(&m->load, t), t);
     if (m->switching)
-        best = later(best, m->pwm.seg_t1, t);
+        best = cd_event_earliest(best, m->pwm.seg_t1, t);
     return best;
 }
-
-static int at(double t_event, double t) { return fabs(t_event - t) <= EVENT_EPS_S; }
 
 int cd_machine_a_event(cd_machine_a *m, double t, const double *y)
 {
     int flags = 0;
-    if (at(m->inv.t_ramp_end, t) || at(m->step.start_s, t) || at(m->step.end_s, t))
-        flags |= CD_EVENT_RESTART; /* the inputs kink or jump */
-    if (!m->cutting && at(m->load.start_s, t)) {
-        cd_machine_a_start_cutting(m, y);
-        m->cutting = 1;
-        flags |= CD_EVENT_CUT_STARTED;
-    }
-    if (m->switching && at(m->pwm.seg_t1, t) && pwm_next_segment(m, y) && m->restart_on_edge)
+    double theta[CD_MAX_HEADS];
+    if (cd_event_at(m->inv.t_ramp_end, t))
+        flags |= CD_EVENT_RESTART; /* the frequency ramp ends: the inputs kink */
+    head_angles(m, y, theta);
+    flags |= cd_head_load_event(&m->load, t, theta);
+    if (m->switching && cd_event_at(m->pwm.seg_t1, t) && pwm_next_segment(m, y) && m->restart_on_edge)
         flags |= CD_EVENT_RESTART;
     return flags;
 }
@@ -637,10 +609,9 @@ int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *
 
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y)
 {
-    for (int h = 0; h < m->load.n_heads; h++) {
-        double w;
-        head_motion(m, y, h, &m->theta_cut[h], &w);
-    }
+    double theta[CD_MAX_HEADS];
+    head_angles(m, y, theta);
+    cd_head_load_start_cutting(&m->load, theta);
 }
 
 /* ---- signals ---- */

@@ -1,24 +1,25 @@
 /* machine_a: the R-130 inverter-fed cutting drive assembled from its parts (MODELS.md A1-A5):
  * drivetrain network, double-cage motor on the input DOF, inverter (averaged or switching
- * SVPWM) with its output filter and control, pick-by-pick head load, optional load step.
+ * SVPWM) with its output filter and control, and its head load (head_load.h: pick by pick, plus
+ * any prescribed profile or step).
  * Owns the state layout, the right-hand side, its Jacobian, the input events and the signals.
  *
- * State vector: [drivetrain (2 n_dof) | motor fluxes (6) | feed speeds of the heads |
+ * State vector: [drivetrain (2 n_dof) | motor fluxes (6) | feed speeds of the heads (pick load) |
  *                voltage-vector angle | output filter (0, 2 or 4) | control (0, 2 or 4)].
  * The motor runs in the frame of the inverter's reference voltage vector (angle theta, a state,
  * theta' = 2 pi f): in the averaged mode its voltage is (U, 0) there; in the switching mode the
  * inverter's space vector is turned into that frame, so the fluxes stay slowly varying.
  *
  * Input events (cd_machine_a_next_event / cd_machine_a_event): the end of the frequency ramp,
- * the start of cutting, the load step, and in the switching mode every switching edge and
+ * the head load's (start of cutting, the jumps of a step), and in the switching mode every switching edge and
  * carrier period start. The run integrates up to each one exactly and never steps across it.
  */
 #ifndef CUTDRIVE_MACHINE_A_H
 #define CUTDRIVE_MACHINE_A_H
 
-#include "cutting_load.h"
 #include "drive_control.h"
 #include "drivetrain.h"
+#include "head_load.h"
 #include "inverter.h"
 #include "machine.h"
 #include "motor_dq.h"
@@ -92,19 +93,13 @@ typedef struct cd_pwm_state {
     double uf0_ab[2];       /* first-order filter output at seg_t0 (stationary frame), V */
 } cd_pwm_state;
 
-/* A step of extra head load torque (for controller and shock studies). */
-typedef struct cd_load_step {
-    double torque_Nm, start_s, end_s; /* total over the heads, shared equally */
-} cd_load_step;
-
 typedef struct cd_machine_a {
     cd_drivetrain dt;
     cd_motor_params motor;
     cd_inverter inv;
     cd_output_filter filter;
     cd_drive_control control;
-    cd_cutting_load load;
-    cd_load_step step;
+    cd_head_load load;            /* the loads on the heads: picks, steps, profiles */
     int shaft_element;            /* element whose torque is "motor shaft torque" */
     int head_dof[CD_MAX_HEADS];
     int n_states, off_motor, off_feed, off_angle, off_filter, off_control, n_signals;
@@ -113,10 +108,8 @@ typedef struct cd_machine_a {
     int analytic_filter;          /* switching first-order filter: exact exponential, no states */
     int restart_on_edge;          /* the right-hand side jumps at a switching edge */
     cd_pwm_state pwm;
-    int cutting;                  /* cutting has started */
     double slow_since, fmin_since; /* s, since when the head is below its trip speed, and the
                                       limit holds f_min; NaN while not */
-    double theta_cut[CD_MAX_HEADS]; /* head angles when cutting began; NaN before */
     char (*state_name)[48];
     const char **state_unit;
     char (*signal_name)[48];

@@ -38,10 +38,10 @@ static void publish(void *impl, cd_machine *m)
     m->n_states = a->n_states, m->n_signals = a->n_signals, m->n_quad = CD_N_EXACT_POWERS;
     m->state_name = a->state_name, m->state_unit = a->state_unit;
     m->signal_name = a->signal_name, m->signal_unit = a->signal_unit;
-    m->t_cut = a->load.start_s;
+    m->t_cut = a->load.cut_start_s;
     m->f_min_Hz = a->inv.f_min;
     m->w_startup = CD_TWO_PI * a->inv.f_ref / a->motor.circuit.pole_pairs;
-    m->cut_rate_m3_s = a->load.slew_speed_m_s > 0.0 ? a->load.layer_height_m * a->load.web_m * a->load.slew_speed_m_s : NAN;
+    m->cut_rate_m3_s = a->load.cut_rate_m3_s;
     m->min_ramp_rad = a->load.min_ramp_rad;
     /* a switching inverter's pulse-train voltage reaches the power integrands unsmoothed
      * wherever the run restarts at its edges (no filter, LC); behind the exact first-order

@@ -7,8 +7,7 @@
 #include <string.h>
 
 #include "cd_math.h"
-
-#define EVENT_EPS_S 1e-12
+#include "event.h"
 
 static const struct { const char *name, *unit; } fixed_signals[CD_B_N_FIXED] = {
     {"em_torque", "Nm"}, {"em_speed", "rad_s"}, {"em_power", "W"}, {"em_current", "A"}, {"em_input_power", "W"},
@@ -24,8 +23,7 @@ void cd_machine_b_free(cd_machine_b *m)
     if (!m)
         return;
     cd_drivetrain_free(&m->dt);
-    cd_cutting_load_free(&m->load);
-    cd_load_profile_free(&m->profile);
+    cd_head_load_free(&m->load);
     free(m->state_name);
     free(m->state_unit);
     free(m->signal_name);
@@ -51,25 +49,10 @@ static int find_dof_key(cd_machine_b *m, cd_params *p, const char *key, const ch
 
 static int build_load(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
 {
-    int rc = cd_load_profile_load(&m->profile, p, err, errlen);
-    if (rc < 0)
-        return -1;
-    m->pick_load = rc == 1;
-    if (!m->pick_load) {
-        if (cd_params_has_section(p, "cutting")) {
-            cd_params_error(p, "cutting", NULL, err, errlen, "a case has either a pick-by-pick load ([cutting]) or a [load profile], not both");
-            return -1;
-        }
-        return 0;
-    }
-    if (!cd_params_has_section(p, "cutting")) {
-        snprintf(err, errlen, "machine B needs a head load: a [cutting] section (pick by pick) or a [load profile]");
-        return -1;
-    }
-    if (cd_cutting_load_load(&m->load, p, err, errlen) != 0)
+    if (cd_head_load_build(&m->load, p, m->dt.dof_name[m->head_dof], err, errlen) != 0)
         return -1;
     if (m->load.n_heads != 1 || cd_drivetrain_find_dof(&m->dt, m->load.head_dof[0]) != m->head_dof) {
-        cd_params_error(p, "cutting", "heads", err, errlen, "machine B cuts with one head, the [drive] head DOF");
+        cd_params_error(p, m->load.heads_section, "heads", err, errlen, "machine B cuts with one head, the [drive] head DOF");
         return -1;
     }
     return 0;
@@ -100,7 +83,7 @@ static int name_layout(cd_machine_b *m)
         snprintf(m->state_name[m->off_hyd + i], 48, "%s", hyd[i]);
         m->state_unit[m->off_hyd + i] = hyd_unit[i];
     }
-    if (m->pick_load) {
+    if (m->load.n_feed_states > 0) {
         snprintf(m->state_name[m->off_feed], 48, "feed_speed_%s", m->dt.dof_name[m->head_dof]);
         m->state_unit[m->off_feed] = "rad/s";
     }
@@ -162,9 +145,8 @@ int cd_machine_b_build(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
         goto fail;
     m->off_hyd = cd_drivetrain_n_states(&m->dt);
     m->off_feed = m->off_hyd + (m->hybrid ? CD_HYDRAULICS_N_STATES : 0);
-    m->n_states = m->off_feed + (m->pick_load ? 1 : 0);
+    m->n_states = m->off_feed + m->load.n_feed_states;
     m->n_signals = CD_B_N_FIXED + m->dt.n_elements + m->dt.n_dof;
-    m->theta_cut = NAN;
     if (name_layout(m) != 0) {
         snprintf(err, errlen, "out of memory");
         goto fail;
@@ -196,7 +178,7 @@ void cd_machine_b_initial_state(const cd_machine_b *m, double *y)
      * shaft and mesh at its static twist: a run starts steady instead of from a direct-on-line
      * start under full load */
     int n = m->dt.n_dof;
-    double load = m->pick_load ? 0.0 : cd_load_profile_torque(&m->profile, 0.0);
+    double load = cd_head_load_prescribed(&m->load, 0.0);
     double n_head = m->dt.ratio[m->head_dof], w0 = em_speed_for(&m->em, load / n_head), q_ext[CD_DRIVETRAIN_MAX_DOF];
     memset(y, 0, (size_t)m->n_states * sizeof(double));
     for (int k = 0; k < n; k++)
@@ -208,7 +190,7 @@ void cd_machine_b_initial_state(const cd_machine_b *m, double *y)
     y[m->dt.input_dof] = 0.0;
     if (m->hybrid)
         cd_hydraulics_initial_state(&m->hyd, y + m->off_hyd);
-    if (m->pick_load)
+    if (m->load.n_feed_states > 0)
         y[m->off_feed] = w0 / n_head;
 }
 
@@ -235,7 +217,7 @@ int cd_machine_b_atol(const cd_machine_b *m, cd_params *p, double *atol, char *e
         a[CD_HYD_PL] = a_pressure;
         a[CD_HYD_EM] = 1e-6;
     }
-    if (m->pick_load)
+    if (m->load.n_feed_states > 0)
         atol[m->off_feed] = a_speed;
     return 0;
 }
@@ -252,17 +234,11 @@ static double speed(const cd_machine_b *m, const double *y, int k) { return y[m-
 
 static void head_load(const cd_machine_b *m, double t, const double *y, point_b *pt)
 {
-    pt->engaged = 0;
-    if (!m->pick_load) {
-        /* a cutting load resists motion: it fades out as the head stalls, as the pick load does */
-        double u = pt->w_head / 0.2, fade = u <= 0.0 ? 0.0 : u >= 1.0 ? 1.0 : u * u * (3.0 - 2.0 * u);
-        pt->head_load = fade * cd_load_profile_torque(&m->profile, t);
-        return;
-    }
-    {
-        double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof), w = pt->w_head, w_feed = y[m->off_feed];
-        cd_cutting_load_torques(&m->load, &theta, &w, &w_feed, &m->theta_cut, &pt->head_load, &pt->engaged);
-    }
+    cd_head_motion hm;
+    hm.theta[0] = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+    hm.w[0] = pt->w_head;
+    hm.w_feed[0] = m->load.n_feed_states > 0 ? y[m->off_feed] : pt->w_head;
+    cd_head_load_torques(&m->load, t, &hm, &pt->head_load, &pt->engaged);
 }
 
 /* with_load = 0 skips the head load (the Jacobian does not need the pick sum) */
@@ -293,7 +269,7 @@ static void evaluate(const cd_machine_b *m, double t, const double *y, double *y
         q_ext[m->hm_dof] += pt->hyd.hm_torque;
     q_ext[m->head_dof] -= pt->head_load;
     cd_drivetrain_rhs(&m->dt, y, q_ext, ydot);
-    if (m->pick_load)
+    if (m->load.n_feed_states > 0)
         ydot[m->off_feed] = (pt->w_head - y[m->off_feed]) / m->load.feed_filter_s;
 }
 
@@ -318,7 +294,7 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
     evaluate(m, t, y, NULL, &pt, 0);
     cd_drivetrain_jacobian(&m->dt, y, jac, ld);
     JAC(n + m->em_dof, n + m->em_dof) += pt.dme_dw / m->dt.inertia[m->em_dof];
-    if (m->pick_load) {
+    if (m->load.n_feed_states > 0) {
         JAC(m->off_feed, n + m->head_dof) += 1.0 / m->load.feed_filter_s;
         JAC(m->off_feed, m->off_feed) -= 1.0 / m->load.feed_filter_s;
     }
@@ -374,40 +350,22 @@ int cd_machine_b_exact_powers(double t, const double *y, double *p, void *self)
 
 void cd_machine_b_begin_run(cd_machine_b *m, const double *y0)
 {
-    m->cutting = 0;
-    m->theta_cut = NAN;
-    if (m->pick_load && m->load.start_s <= 0.0) {
-        m->theta_cut = cd_drivetrain_angle(&m->dt, y0, m->head_dof);
-        m->cutting = 1;
-    }
+    double theta = cd_drivetrain_angle(&m->dt, y0, m->head_dof);
+    cd_head_load_begin_run(&m->load, &theta);
 }
 
-double cd_machine_b_next_event(const cd_machine_b *m, double t)
-{
-    double best = INFINITY, jump = cd_load_profile_jump_time(&m->profile);
-    if (!m->pick_load && jump > t + EVENT_EPS_S)
-        best = jump;
-    if (m->pick_load && !m->cutting && m->load.start_s > t + EVENT_EPS_S && m->load.start_s < best)
-        best = m->load.start_s;
-    return best;
-}
+double cd_machine_b_next_event(const cd_machine_b *m, double t) { return cd_head_load_next_event(&m->load, t); }
 
 void cd_machine_b_start_cutting(cd_machine_b *m, const double *y)
 {
-    m->theta_cut = cd_drivetrain_angle(&m->dt, y, m->head_dof);
-    m->cutting = 1;
+    double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+    cd_head_load_start_cutting(&m->load, &theta);
 }
 
 int cd_machine_b_event(cd_machine_b *m, double t, const double *y)
 {
-    int flags = 0;
-    if (!m->pick_load && fabs(cd_load_profile_jump_time(&m->profile) - t) <= EVENT_EPS_S)
-        flags |= CD_EVENT_RESTART; /* the load jumps */
-    if (m->pick_load && !m->cutting && fabs(m->load.start_s - t) <= EVENT_EPS_S) {
-        cd_machine_b_start_cutting(m, y);
-        flags |= CD_EVENT_CUT_STARTED;
-    }
-    return flags;
+    double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+    return cd_head_load_event(&m->load, t, &theta);
 }
 
 /* ---- signals ---- */

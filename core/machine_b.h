@@ -1,12 +1,12 @@
 /* machine_b: the electro-hydraulic hybrid cutting drive of [B] (MODELS.md B1-B6): an electric
  * motor by its static characteristic (em_static.h) and a hydraulic motor fed by the walking
  * unit's pump (hydraulics.h) drive sun 1 through coupler 1 and the 1.55 coupling gear; two
- * planetary stages (planetary.h) drive the head, loaded pick by pick (cutting_load.h) or by a
- * prescribed profile (load_profile.h). [drive] hm = off gives the "traditional" drive: the same
+ * planetary stages (planetary.h) drive the head, loaded through head_load.h: pick by pick, a
+ * prescribed profile, or both. [drive] hm = off gives the "traditional" drive: the same
  * machine with the HM, its coupling gear pinion and its hydraulics left out.
  *
  * Sections: [drive] hm = on|off, em = DOF, hm_dof = DOF, head = DOF; [electric motor]; [pump],
- * [hydraulic motor], [displacement control]; [cutting] + [rock] or [load profile]; the
+ * [hydraulic motor], [displacement control]; [cutting] + [rock] and/or [load profile]; the
  * drivetrain's sections.
  * State vector: [drivetrain (2 n_dof) | hydraulics (6, hybrid only) | feed speed (pick load only)].
  * Signals: the fixed ones below, then the load in every drivetrain element (force_<mesh> N,
@@ -15,11 +15,10 @@
 #ifndef CUTDRIVE_MACHINE_B_H
 #define CUTDRIVE_MACHINE_B_H
 
-#include "cutting_load.h"
 #include "drivetrain.h"
 #include "em_static.h"
+#include "head_load.h"
 #include "hydraulics.h"
-#include "load_profile.h"
 #include "machine.h"
 #include "params.h"
 
@@ -39,13 +38,10 @@ typedef struct cd_machine_b {
     cd_drivetrain dt;
     cd_em_static em;
     cd_hydraulics hyd;
-    cd_cutting_load load;
-    cd_load_profile profile;
-    int hybrid, pick_load;
+    cd_head_load load;  /* the load on the head: picks, or a profile, or both */
+    int hybrid;
     int em_dof, hm_dof, head_dof, coupler_element;
     int n_states, off_hyd, off_feed, n_signals;
-    int cutting;
-    double theta_cut;
     char (*state_name)[48];
     const char **state_unit;
     char (*signal_name)[48];

@@ -75,26 +75,26 @@ static void publish(void *impl, cd_machine *m)
     m->n_states = b->n_states, m->n_signals = b->n_signals, m->n_quad = CD_B_N_QUAD;
     m->state_name = b->state_name, m->state_unit = b->state_unit;
     m->signal_name = b->signal_name, m->signal_unit = b->signal_unit;
-    m->t_cut = b->pick_load ? b->load.start_s : INFINITY;
+    m->t_cut = b->load.cut_start_s;
     m->f_min_Hz = b->em.f_hz;
     m->w_startup = b->em.w_sync;
-    m->cut_rate_m3_s = b->pick_load && b->load.slew_speed_m_s > 0.0
-                           ? b->load.layer_height_m * b->load.web_m * b->load.slew_speed_m_s
-                           : NAN;
-    m->min_ramp_rad = b->pick_load ? b->load.min_ramp_rad : INFINITY;
+    m->cut_rate_m3_s = b->load.cut_rate_m3_s;
+    m->min_ramp_rad = b->load.min_ramp_rad;
     m->quad_jumps = 0;
 }
 
 static void describe(const void *impl, char *buf, size_t buflen)
 {
     const cd_machine_b *b = impl;
+    char load[128];
     int tvms = 0;
     for (int e = 0; e < b->dt.n_elements; e++)
         tvms |= b->dt.elements[e].tvms.on;
+    cd_head_load_describe(&b->load, load, sizeof load);
     snprintf(buf, buflen, "machine B: %s drive, %s mesh stiffness, coupler 1 k %g N m/rad c %g N m s/rad, %s",
              b->hybrid ? "hybrid (EM + HM)" : "traditional (EM only)", tvms ? "time-varying" : "mean",
              b->dt.elements[b->coupler_element].k, b->dt.elements[b->coupler_element].c,
-             b->pick_load ? "pick-by-pick load" : "prescribed load profile");
+             load);
 }
 
 static int has_extra_key(const void *impl, const char *key)

@@ -1190,9 +1190,13 @@ void cd_params_error(const cd_params *p, const char *section, const char *key, c
     va_start(ap, fmt);
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
-    if (key)
-        set_err(err, errlen, "%s: section [%s] key '%s': %s", cd_params_where(p, section, key),
-                section ? section : "?", key, msg);
+    if (key) {
+        /* a key that is missing is named at its section's header */
+        const char *where = cd_params_where(p, section, key);
+        if (strcmp(where, "?") == 0)
+            where = cd_params_where(p, section, NULL);
+        set_err(err, errlen, "%s: section [%s] key '%s': %s", where, section ? section : "?", key, msg);
+    }
     else
         set_err(err, errlen, "%s: section [%s]: %s", cd_params_where(p, section, NULL),
                 section ? section : "?", msg);

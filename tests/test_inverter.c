@@ -121,10 +121,10 @@ static void test_speed_loop(void)
  * after the step ends; without it (tracking time 1000 s) the wound-up integral overshoots. */
 static void test_anti_windup(void)
 {
-    static const char *const with_aw[] = {"speed control.output_max_Hz=0.3", "load step.head_torque_Nm=25000",
-                                          "load step.end_s=4.5"};
-    static const char *const no_aw[] = {"speed control.output_max_Hz=0.3", "load step.head_torque_Nm=25000",
-                                        "load step.end_s=4.5", "speed control.tracking_s=1000"};
+    static const char *const with_aw[] = {"speed control.output_max_Hz=0.3", "load profile.final_Nm=25000",
+                                          "load profile.end_s=4.5"};
+    static const char *const no_aw[] = {"speed control.output_max_Hz=0.3", "load profile.final_Nm=25000",
+                                        "load profile.end_s=4.5", "speed control.tracking_s=1000"};
     cd_probe pw[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.2, 5.6, 0.0}, {CD_SIG_PID_CORRECTION, CD_STAT_MAX, 3.5, 4.5, 0.0}};
     cd_probe pn[1] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 5.2, 5.6, 0.0}};
     cd_summary s;
@@ -141,8 +141,8 @@ static void test_anti_windup(void)
  * frequency falls while it lasts and climbs back to f_ref after it. */
 static void test_current_limit(void)
 {
-    static const char *const on[] = {"speed control.mode=open_loop", "load step.head_torque_Nm=30000", "load step.end_s=4.5"};
-    static const char *const off[] = {"speed control.mode=open_loop", "load step.head_torque_Nm=30000", "load step.end_s=4.5",
+    static const char *const on[] = {"speed control.mode=open_loop", "load profile.final_Nm=30000", "load profile.end_s=4.5"};
+    static const char *const off[] = {"speed control.mode=open_loop", "load profile.final_Nm=30000", "load profile.end_s=4.5",
                                       "current limit.enabled=off"};
     cd_probe pl[3] = {{CD_SIG_FREQUENCY, CD_STAT_MIN, 3.0, 4.5, 0.0}, {CD_SIG_FREQUENCY, CD_STAT_MEAN, 5.5, 6.0, 0.0},
                       {CD_SIG_LIMIT_CURRENT, CD_STAT_MAX, 3.5, 4.5, 0.0}};
@@ -167,8 +167,8 @@ static void test_current_limit(void)
  * with status tripped, the reason, and the summary up to the trip. */
 static void test_trip(void)
 {
-    static const char *const over[] = {"load step.head_torque_Nm=80000", "load step.end_s=6"};
-    static const char *const off[] = {"load step.head_torque_Nm=80000", "load step.end_s=6", "trip.enabled=off"};
+    static const char *const over[] = {"load profile.final_Nm=80000", "load profile.end_s=6"};
+    static const char *const off[] = {"load profile.final_Nm=80000", "load profile.end_s=6", "trip.enabled=off"};
     char err[1024];
     cd_summary s, n;
     cd_case *c = tk_load_case("data/r130/speed_loop_step.ini", 2, over);
@@ -184,9 +184,15 @@ static void test_trip(void)
     TK_CHECK(isfinite(s.mean_motor_torque_Nm), "the summary up to the trip is kept");
     cd_case_destroy(c);
     c = tk_load_case("data/r130/speed_loop_step.ini", 3, off);
-    if (c && tk_run_case(c, NULL, &n))
-        TK_CHECK(n.mean_head_speed_rad_s < 0.3 * 9.24, "without the trip the same load holds the head stalled (%.3f rad/s)",
-                 n.mean_head_speed_rad_s);
+    if (c) {
+        /* the load fades out below the stall speed (0.2 rad/s): the head is held, not driven back */
+        cd_probe last[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MAX, 5.0, 6.0, 0.0}, {CD_SIG_HEAD_SPEED, CD_STAT_MIN, 5.0, 6.0, 0.0}};
+        cd_run_options opt = {NULL, NULL, 1, last, 2};
+        if (tk_run_case(c, &opt, &n))
+            TK_CHECK(last[0].value < 0.2 && last[1].value >= 0.0,
+                     "without the trip the same load holds the head stalled, not turned backwards (%.3f .. %.3f rad/s)",
+                     last[1].value, last[0].value);
+    }
     cd_case_destroy(c);
 }
 
@@ -383,10 +389,18 @@ static void test_bad_inputs(void)
         cd_case_destroy(c);
     }
     {
-        static const char *const step[] = {"load step.head_torque_Nm=1", "load step.start_s=3", "load step.end_s=2"};
+        static const char *const old_step[] = {"load step.head_torque_Nm=1", "load step.start_s=3", "load step.end_s=2"};
+        static const char *const step[] = {"load profile.kind=step", "load profile.initial_Nm=0", "load profile.final_Nm=1",
+                                           "load profile.at_s=3", "load profile.end_s=2"};
         char err[1024] = "";
-        cd_case *c = cd_case_load("data/r130/cutting.ini", 3, step, err, sizeof err);
-        TK_CHECK(c == NULL && strstr(err, "end_s"), "a load step ending before it starts is refused: %s", err);
+        cd_case *c = cd_case_load("data/r130/cutting.ini", 3, old_step, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, "[load step]") && strstr(err, "end_s"),
+                 "a [load step] ending before it starts is refused: %s", err);
+        cd_case_destroy(c);
+        err[0] = '\0';
+        c = cd_case_load("data/r130/cutting.ini", 5, step, err, sizeof err);
+        TK_CHECK(c == NULL && strstr(err, "[load profile]") && strstr(err, "end_s"),
+                 "a load profile step ending before it starts is refused: %s", err);
         cd_case_destroy(c);
     }
 }
