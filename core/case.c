@@ -248,6 +248,16 @@ void cd_case_signals(cd_case *c, double t, const double *y, double *sig)
 {
     cd_machine_signals(&c->machine, t, y, sig);
 }
+int cd_case_param(const cd_case *c, const char *key, double *value)
+{
+    char norm[256], err[256];
+    const char *dot;
+    if (cd_params_normalise_key(key, norm, sizeof norm) != 0 || !(dot = strrchr(norm, '.')))
+        return 1;
+    norm[dot - norm] = '\0';
+    return cd_params_get_double(c->params, norm, dot + 1, CD_PARAM_ANY, value, err, sizeof err);
+}
+
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 {
     return cd_params_dump(c->params, buf, buflen);

@@ -178,6 +178,10 @@ CD_API void cd_json_write_string(FILE *f, const char *s);
 CD_API int cd_summary_get(const cd_summary *s, const char *key, double *value);
 /* 1 when a run of case c reports key (the fixed keys, and the machine's own figures). */
 CD_API int cd_case_has_summary_key(const cd_case *c, const char *key);
+/* A number of the case's own data by its --set key ("motor rating.rated_current_A"), as its
+ * files or --set give it: 0 and *value; 1 when the case does not give that key; -1 when its
+ * value is not a number. For studies that take a limit or a figure from the machine. */
+CD_API int cd_case_param(const cd_case *c, const char *key, double *value);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 CD_API size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
 /* A 64-bit hash of everything the case was built from: the program version and build id, the resolved

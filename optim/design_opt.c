@@ -22,6 +22,12 @@ const char *cd_opt_algorithm_name(cd_opt_algorithm a)
     return names[a];
 }
 
+const char *cd_opt_result_name(int nlopt_code)
+{
+    const char *name = nlopt_result_to_string((nlopt_result)nlopt_code);
+    return name ? name : "unknown";
+}
+
 /* unit box <-> parameter values */
 static double to_value(const cd_opt_param *p, double u)
 {

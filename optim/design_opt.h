@@ -71,6 +71,9 @@ typedef struct cd_opt_result {
 /* Defaults: COBYLA, xtol 1e-3, 40 evaluations per start, 3 starts. */
 void cd_opt_problem_init(cd_opt_problem *pb, const char *case_path);
 const char *cd_opt_algorithm_name(cd_opt_algorithm a);
+/* NLopt's name of a result code (cd_opt_result.nlopt_code): "XTOL_REACHED", "MAXEVAL_REACHED", ...;
+ * a static string. */
+const char *cd_opt_result_name(int nlopt_code);
 /* 0 ok (out->feasible tells whether a feasible point exists), -1 on a problem NLopt refuses. */
 int cd_opt_solve(const cd_opt_problem *pb, cd_opt_result *out);
 /* One start of the multistart (start 0 is the box's centre) and the merge of several: for

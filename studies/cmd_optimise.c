@@ -4,7 +4,9 @@
  *
  * Beyond study.h's sections:
  *   [objective]        key = SUMMARY_KEY; sense = min | max
- *   [constraint NAME]  key = SUMMARY_KEY; max = LIMIT (or min = LIMIT)
+ *   [constraint NAME]  key = SUMMARY_KEY; max = LIMIT (or min = LIMIT), or a limit of the machine's
+ *                      own data: max_of = SECTION.KEY (or min_of), times fraction (default 1),
+ *                      e.g. max_of = motor rating.breakdown_torque_Nm, fraction = 0.8
  *   [optimiser]        algorithm = cobyla | neldermead | sbplx | bobyqa; xtol; max_evals; starts
  *   speed:    [speed] rock_key = rock.rc; rocks = 20, 40, ... (one problem per rock strength, solved
  *             in parallel); [output variant] enabled = on; key = cutting.slew_speed_m_s; min; max
@@ -42,8 +44,54 @@ static int parse_args(int argc, char **argv, cd_study_args *a)
     return cd_study_args_parse(argc, argv, 2, 0, "optimise", usage, a);
 }
 
+/* Where a constraint's limit comes from: the study's number, or fraction x a number of the
+ * base case's data (resolved by check_case, so --case moves it with the machine). */
+typedef struct limit_source {
+    char of[CD_STUDY_MAX_KEY]; /* SECTION.KEY of the case, or "" for a number of the study */
+    double fraction;
+    char note[256];            /* "peak_motor_torque_Nm <= 2383 (0.8 x motor rating.breakdown_torque_Nm 2978.5)" */
+} limit_source;
+
+/* The limit of constraint section sec: max / min, or max_of / min_of with fraction. */
+static int load_limit(const cd_study *s, const char *sec, cd_opt_constraint *c, limit_source *src, char *err, size_t errlen)
+{
+    const char *of_max = NULL, *of_min = NULL;
+    int has_max, has_min, has_of_max, has_of_min, has_fraction;
+    double lo = NAN, hi = NAN;
+    src->fraction = 1.0;
+    src->of[0] = '\0';
+    if ((has_max = cd_params_get_double(s->p, sec, "max", CD_PARAM_ANY, &hi, err, errlen)) < 0 ||
+        (has_min = cd_params_get_double(s->p, sec, "min", CD_PARAM_ANY, &lo, err, errlen)) < 0 ||
+        (has_of_max = cd_params_get_string(s->p, sec, "max_of", &of_max, err, errlen)) < 0 ||
+        (has_of_min = cd_params_get_string(s->p, sec, "min_of", &of_min, err, errlen)) < 0 ||
+        (has_fraction = cd_params_get_double(s->p, sec, "fraction", CD_PARAM_POSITIVE, &src->fraction, err, errlen)) < 0)
+        return -1;
+    if ((has_max == 0) + (has_min == 0) + (has_of_max == 0) + (has_of_min == 0) != 1) {
+        cd_params_error(s->p, sec, NULL, err, errlen, "give exactly one of 'max', 'min', 'max_of' or 'min_of'");
+        return -1;
+    }
+    if ((has_max == 0 || has_min == 0) && has_fraction == 0) {
+        cd_params_error(s->p, sec, "fraction", err, errlen, "a fraction scales a limit of the case's data (max_of, min_of), not a number");
+        return -1;
+    }
+    c->upper = has_max == 0 || has_of_max == 0;
+    c->limit = has_max == 0 ? hi : lo;
+    if (has_of_max == 0 || has_of_min == 0) {
+        const char *of = has_of_max == 0 ? of_max : of_min;
+        if (strlen(of) >= sizeof src->of || !strchr(of, '.')) {
+            cd_params_error(s->p, sec, has_of_max == 0 ? "max_of" : "min_of", err, errlen,
+                            "needs a key of the case's data as --set takes it (SECTION.KEY), shorter than %d characters",
+                            (int)sizeof src->of);
+            return -1;
+        }
+        snprintf(src->of, sizeof src->of, "%s", of);
+        c->limit = NAN; /* until check_case reads it from the base case */
+    }
+    return 0;
+}
+
 /* The problem the study describes (objective, constraints, optimiser; parameters from study.h). */
-static int load_problem(const cd_study *s, cd_opt_problem *pb, char *err, size_t errlen)
+static int load_problem(const cd_study *s, cd_opt_problem *pb, limit_source *src, char *err, size_t errlen)
 {
     static const char *const senses[] = {"min", "max", NULL};
     static const char *const algs[] = {"cobyla", "neldermead", "sbplx", "bobyqa", NULL};
@@ -82,31 +130,48 @@ static int load_problem(const cd_study *s, cd_opt_problem *pb, char *err, size_t
         return -1;
     }
     for (size_t i = 0; i < n_con; i++) {
-        cd_opt_constraint *c = &pb->con[pb->n_con++];
-        int has_max, has_min;
-        double lo = NAN, hi = NAN;
+        cd_opt_constraint *c = &pb->con[pb->n_con];
         if (cd_params_get_string(s->p, secs[i], "key", &key, err, errlen) != 0) {
             cd_params_error(s->p, secs[i], "key", err, errlen, "a constraint needs 'key' (a summary key)");
             return -1;
         }
         snprintf(c->key, sizeof c->key, "%s", key);
-        if ((has_max = cd_params_get_double(s->p, secs[i], "max", CD_PARAM_ANY, &hi, err, errlen)) < 0 ||
-            (has_min = cd_params_get_double(s->p, secs[i], "min", CD_PARAM_ANY, &lo, err, errlen)) < 0)
+        if (load_limit(s, secs[i], c, &src[pb->n_con], err, errlen) != 0)
             return -1;
-        if ((has_max == 0) == (has_min == 0)) {
-            cd_params_error(s->p, secs[i], NULL, err, errlen, "give exactly one of 'max' or 'min'");
-            return -1;
-        }
-        c->upper = has_max == 0;
-        c->limit = c->upper ? hi : lo;
+        pb->n_con++;
     }
     for (int k = 0; k < s->n_metrics && pb->n_report < CD_OPT_MAX_KEYS; k++)
         snprintf(pb->report[pb->n_report++], sizeof pb->report[0], "%s", s->metrics[k]);
     return 0;
 }
 
-/* The objective's and constraints' keys must be summary keys of the case. */
-static int check_keys(const cd_opt_problem *pb, const char *study, char *err, size_t errlen)
+/* The limits taken from the case's data, and the note every limit gets in the tables. */
+static int resolve_limits(cd_case *c, cd_opt_problem *pb, limit_source *src, const char *study, char *err, size_t errlen)
+{
+    for (int i = 0; i < pb->n_con; i++) {
+        cd_opt_constraint *k = &pb->con[i];
+        const char *rel = k->upper ? "<=" : ">=";
+        if (src[i].of[0]) {
+            double v = NAN;
+            int rc = cd_case_param(c, src[i].of, &v);
+            if (rc != 0 || !isfinite(v)) {
+                snprintf(err, errlen, "%.300s: constraint on %s: the case %s '%s' (%s_of takes a number of the machine's data, "
+                         "e.g. motor rating.rated_current_A)", study, k->key, rc > 0 ? "does not give" : "has no number for",
+                         src[i].of, k->upper ? "max" : "min");
+                return -1;
+            }
+            k->limit = src[i].fraction * v;
+            snprintf(src[i].note, sizeof src[i].note, "%s %s %.6g (%g x %s %.6g of the case)", k->key, rel, k->limit,
+                     src[i].fraction, src[i].of, v);
+        } else
+            snprintf(src[i].note, sizeof src[i].note, "%s %s %.6g (the study's number)", k->key, rel, k->limit);
+    }
+    return 0;
+}
+
+/* The objective's and constraints' keys must be summary keys of the case; the limits of the
+ * case's data are read from it. */
+static int check_case(cd_opt_problem *pb, limit_source *src, const char *study, char *err, size_t errlen)
 {
     char why[512];
     const char *over[CD_JOB_MAX_OVERRIDES];
@@ -124,12 +189,33 @@ static int check_keys(const cd_opt_problem *pb, const char *study, char *err, si
     for (int i = 0; bad < 0 && i < pb->n_con; i++)
         if (!cd_case_has_summary_key(c, pb->con[i].key))
             bad = 1 + i;
+    if (bad < 0 && resolve_limits(c, pb, src, study, err, errlen) != 0) {
+        cd_case_destroy(c);
+        return -1;
+    }
     cd_case_destroy(c);
     if (bad >= 0) {
         snprintf(err, errlen, "%.300s: '%s' is not a summary key of this case", study, bad == 0 ? pb->objective : pb->con[bad - 1].key);
         return -1;
     }
     return 0;
+}
+
+/* The head of an optimiser table: what made it, its limits (columns.py --limits reads the
+ * "constraint:" lines), what it fixed, and the base case's resolved parameters. */
+static void table_preamble(cd_table *t, const char *kind, const cd_study *s, const cd_opt_problem *pb, const limit_source *src)
+{
+    const char *fixed[CD_JOB_MAX_OVERRIDES];
+    cd_table_note(t, "cutdrive %s optimise %s, study %s, base case %s; objective %s (%s), NLopt %s, %d starts", cd_version(), kind,
+                  s->path, pb->case_path, pb->objective, pb->maximise ? "max" : "min", cd_opt_algorithm_name(pb->algorithm),
+                  pb->starts);
+    for (int i = 0; i < pb->n_con; i++)
+        cd_table_note(t, "constraint: %s", src[i].note);
+    for (int i = 0; i < pb->n_fixed; i++) {
+        cd_table_note(t, "fixed: %s", pb->fixed[i]);
+        fixed[i] = pb->fixed[i];
+    }
+    cd_table_case_provenance(t, pb->case_path, pb->n_fixed, fixed);
 }
 
 static void active_list(const cd_opt_problem *pb, const cd_opt_result *r, char *buf, size_t len)
@@ -231,7 +317,8 @@ static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char
 
 /* ---- O1: the head-speed schedule ---- */
 
-static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const cd_study_args *a, char *err, size_t errlen)
+static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const limit_source *src, const cd_study_args *a, char *err,
+                          size_t errlen)
 {
     static const char *const onoff[] = {"off", "on", NULL};
     const char *rock_key = "rock.rc", *text, *v_key = "cutting.slew_speed_m_s";
@@ -321,32 +408,35 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
     }
     /* the schedule table */
     {
-        static const char *const cols[] = {"rock", "f_ref_Hz", "head_speed_rad_s", "specific_energy_kWh_m3",
-                                           "mean_torque_Nm", "peak_torque_Nm", "torque_amplitude_Nm", "mean_rms_current_A",
-                                           "efficiency", "output_m3_h", "status", "nlopt_result", "evaluations",
-                                           "variant_f_ref_Hz", "variant_slew_m_s", "variant_output_m3_h", "variant_specific_energy",
-                                           "message"};
+        /* columns named as everywhere else: the rock and parameter keys as --set takes them, the
+         * figures by their summary keys */
         static const char *const keys[] = {"mean_head_speed_rad_s", "specific_energy_kWh_m3", "mean_motor_torque_Nm",
                                            "peak_motor_torque_Nm", "amplitude_motor_torque_Nm", "mean_rms_current_A",
                                            "efficiency", "output_m3_h"};
+        static const char *const tail[] = {"status", "nlopt_result", "evaluations"};
+        char name[sizeof base->params[0].key + 16];
         int n_cols = variant ? 18 : 14;
         if (cd_table_init(&t, n_cols) != 0) {
             free(pb), free(res);
             snprintf(err, errlen, "out of memory");
             return -1;
         }
-        for (int c = 0; c < n_cols; c++)
-            cd_table_head(&t, c, c == n_cols - 1 ? "message" : cols[c]);
-        cd_table_note(&t, "cutdrive %s optimise speed, study %s, base case %s; objective %s (%s), NLopt %s, %d starts",
-                      cd_version(), s->path, base->case_path, base->objective, base->maximise ? "max" : "min",
-                      cd_opt_algorithm_name(base->algorithm), base->starts);
-        {
-            const char *fixed[CD_JOB_MAX_OVERRIDES];
-            for (int i = 0; i < base->n_fixed; i++)
-                fixed[i] = base->fixed[i];
-            cd_table_case_provenance(&t, base->case_path, base->n_fixed, fixed);
-        }
         cd_table_head(&t, 0, rock_key);
+        cd_table_head(&t, 1, base->params[0].key);
+        for (int k = 0; k < 8; k++)
+            cd_table_head(&t, 2 + k, keys[k]);
+        for (int k = 0; k < 3; k++)
+            cd_table_head(&t, 10 + k, tail[k]);
+        if (variant) {
+            snprintf(name, sizeof name, "variant_%s", base->params[0].key);
+            cd_table_head(&t, 13, name);
+            snprintf(name, sizeof name, "variant_%s", v_key);
+            cd_table_head(&t, 14, name);
+            cd_table_head(&t, 15, "variant_output_m3_h");
+            cd_table_head(&t, 16, "variant_specific_energy_kWh_m3");
+        }
+        cd_table_head(&t, n_cols - 1, "message");
+        table_preamble(&t, "speed", s, base, src);
         for (int r = 0; r < n_rocks; r++) {
             int stride = variant ? 2 : 1, row = cd_table_add_row(&t);
             const cd_opt_result *o = &res[r * stride];
@@ -373,7 +463,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
             for (int k = 0; k < 8; k++)
                 cd_table_set_number(&t, row, 2 + k, o->feasible ? fig[k] : NAN);
             cd_table_set(&t, row, 10, "%s", act);
-            cd_table_set(&t, row, 11, "%d", o->nlopt_code);
+            cd_table_set(&t, row, 11, "%s", cd_opt_result_name(o->nlopt_code));
             cd_table_set(&t, row, 12, "%d", o->evals);
             if (variant) {
                 const cd_opt_result *w = &res[r * stride + 1];
@@ -389,8 +479,8 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
             cd_table_set(&t, row, n_cols - 1, "%s", o->message);
             fails += !o->feasible || (variant && !res[r * stride + 1].feasible);
             if (o->feasible)
-                printf("  %s = %-6g f_ref* = %-8.4g Hz  %s = %-8.5g  %s  (%d evaluations)\n", rock_key, rocks[r], o->x[0], p->objective,
-                       o->objective, act, o->evals);
+                printf("  %s = %-6g optimum %s = %-8.4g  %s = %-8.5g  %s  (%d evaluations)\n", rock_key, rocks[r], p->params[0].key,
+                       o->x[0], p->objective, o->objective, act, o->evals);
             else
                 printf("  %s = %-6g no optimum: %s  (%d evaluations)\n", rock_key, rocks[r], act, o->evals);
         }
@@ -443,7 +533,8 @@ static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char 
     return n;
 }
 
-static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd_study_args *a, char *err, size_t errlen)
+static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const limit_source *src, const cd_study_args *a, char *err,
+                           size_t errlen)
 {
     const char *text;
     double pts[64 * CD_OPT_MAX_PARAMS];
@@ -496,17 +587,7 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
         return -1;
     }
     cd_table_head(&t, 0, "point");
-    cd_table_note(&t, "cutdrive %s optimise %s, study %s, base case %s; objective %s (%s), NLopt %s, %d starts", cd_version(),
-                  a->kind, s->path, pb->case_path, pb->objective, pb->maximise ? "max" : "min", cd_opt_algorithm_name(pb->algorithm),
-                  pb->starts);
-    {
-        const char *fixed[CD_JOB_MAX_OVERRIDES];
-        for (int i = 0; i < pb->n_fixed; i++) {
-            cd_table_note(&t, "fixed: %s", pb->fixed[i]);
-            fixed[i] = pb->fixed[i];
-        }
-        cd_table_case_provenance(&t, pb->case_path, pb->n_fixed, fixed);
-    }
+    table_preamble(&t, a->kind, s, pb, src);
     for (int k = 0; k < pb->n_params; k++)
         cd_table_head(&t, 1 + k, pb->params[k].key);
     cd_table_head(&t, 1 + pb->n_params, pb->objective);
@@ -550,8 +631,8 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
             cd_table_set_number(&t, row, 2 + pb->n_params + pb->n_con + i, o.feasible ? o.report[i] : NAN);
         result_cell(pb, &o, cell, sizeof cell);
         cd_table_set(&t, row, cols - 2, "%s", cell);
-        cd_table_set(&t, row, cols - 1, "%s, NLopt %s result %d, %d evaluations, active limits: %s", o.message[0] ? o.message : "optimum",
-                     cd_opt_algorithm_name(pb->algorithm), o.nlopt_code, o.evals, act);
+        cd_table_set(&t, row, cols - 1, "%s, NLopt %s %s, %d evaluations, active limits: %s", o.message[0] ? o.message : "optimum",
+                     cd_opt_algorithm_name(pb->algorithm), cd_opt_result_name(o.nlopt_code), o.evals, act);
         if (o.feasible) {
             printf("  optimum:");
             for (int k = 0; k < pb->n_params; k++)
@@ -573,6 +654,7 @@ int cd_cmd_optimise(int argc, char **argv)
     cd_study_args a = {0};
     cd_study s;
     cd_opt_problem pb;
+    limit_source src[CD_OPT_MAX_CON];
     char err[1024] = "";
     unsigned long long inputs;
     int rc;
@@ -592,13 +674,14 @@ int cd_cmd_optimise(int argc, char **argv)
     }
     if (a.case_path)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
-    if (load_problem(&s, &pb, err, sizeof err) != 0 || check_keys(&pb, s.path, err, sizeof err) != 0 ||
+    if (load_problem(&s, &pb, src, err, sizeof err) != 0 || check_case(&pb, src, s.path, err, sizeof err) != 0 ||
         cd_study_check(&s, 1, &inputs, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
         cd_study_free(&s);
         return 2;
     }
-    rc = strcmp(a.kind, "speed") == 0 ? optimise_speed(&s, &pb, &a, err, sizeof err) : optimise_single(&s, &pb, &a, err, sizeof err);
+    rc = strcmp(a.kind, "speed") == 0 ? optimise_speed(&s, &pb, src, &a, err, sizeof err)
+                                      : optimise_single(&s, &pb, src, &a, err, sizeof err);
     cd_study_free(&s);
     if (rc < 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
