@@ -6,6 +6,7 @@
 
 #include "cd_math.h"
 #include "planetary.h"
+#include "text.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -135,49 +136,62 @@ static int load_mesh(cd_drivetrain *dt, cd_params *p, const char *sec, cd_elemen
     return load_spring(p, sec, el, err, errlen);
 }
 
-/* "terms = A:0.05, B:-0.03" */
+/* "terms = A:0.05, B:-0.03": a list (text.h) of DOF:coefficient terms, each coefficient a plain
+ * number as any other value of the file */
 static int load_linear(cd_drivetrain *dt, cd_params *p, const char *sec, cd_element *el, char *err,
                        size_t errlen)
 {
-    const char *terms;
-    char buf[512];
-    char *save = NULL;
+    const char *terms, *next;
+    char term[256]; /* a DOF name and a number, with room to spare */
+    int got;
     if (cd_params_get_string(p, sec, "terms", &terms, err, errlen) != 0) {
         cd_params_error(p, sec, "terms", err, errlen, "missing key 'terms' (DOF:coefficient, ...)");
         return -1;
     }
-    snprintf(buf, sizeof buf, "%s", terms);
     el->kind = CD_ELEMENT_LINEAR;
     el->n_terms = 0;
-    for (char *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-        char *colon = strchr(tok, ':'), *end;
-        char name[CD_NAME_LEN];
-        size_t len;
-        while (*tok == ' ')
-            tok++;
-        if (!colon || el->n_terms >= CD_ELEMENT_MAX_TERMS) {
-            cd_params_error(p, sec, "terms", err, errlen, "expected up to %d terms DOF:coefficient", CD_ELEMENT_MAX_TERMS);
+    for (next = terms; (got = cd_text_list_next(&next, ",", term, sizeof term)) != 0; el->n_terms++) {
+        int k = el->n_terms;
+        const char *colon = strchr(term, ':'), *coef;
+        char name[CD_NAME_LEN], why[200];
+        size_t len = colon ? (size_t)(colon - term) : 0;
+        cd_num_parse r;
+        if (got > 0 && !*term) {
+            cd_params_error(p, sec, "terms", err, errlen, "term %d is empty", k + 1);
             return -1;
         }
-        len = (size_t)(colon - tok);
-        while (len > 0 && tok[len - 1] == ' ')
+        if (k >= CD_ELEMENT_MAX_TERMS) {
+            cd_params_error(p, sec, "terms", err, errlen, "term %d '%.60s': expected up to %d terms DOF:coefficient", k + 1,
+                            term, CD_ELEMENT_MAX_TERMS);
+            return -1;
+        }
+        if (got < 0 || !colon) {
+            cd_params_error(p, sec, "terms", err, errlen, "term %d '%.60s': expected DOF:coefficient", k + 1, term);
+            return -1;
+        }
+        while (len > 0 && (term[len - 1] == ' ' || term[len - 1] == '\t'))
             len--;
         if (len == 0 || len >= sizeof name) {
-            cd_params_error(p, sec, "terms", err, errlen, "bad DOF name in '%s'", tok);
+            cd_params_error(p, sec, "terms", err, errlen, "term %d '%.60s': bad DOF name", k + 1, term);
             return -1;
         }
-        memcpy(name, tok, len);
+        memcpy(name, term, len);
         name[len] = '\0';
-        el->coef[el->n_terms] = strtod(colon + 1, &end);
-        while (*end == ' ')
-            end++;
-        if (end == colon + 1 || *end || !isfinite(el->coef[el->n_terms]) || el->coef[el->n_terms] == 0.0) {
-            cd_params_error(p, sec, "terms", err, errlen, "bad coefficient in '%s' (finite, non-zero)", tok);
+        for (coef = colon + 1; *coef == ' ' || *coef == '\t'; coef++)
+            ;
+        r = cd_text_plain_number(coef);
+        if (r.verdict != CD_NUM_OK) {
+            cd_text_number_why(coef, &r, why, sizeof why);
+            cd_params_error(p, sec, "terms", err, errlen, "term %d '%.60s': bad coefficient: %s", k + 1, term, why);
             return -1;
         }
-        if (dof_of(dt, p, sec, "terms", name, &el->dof[el->n_terms], err, errlen) != 0)
+        if (r.value == 0.0) {
+            cd_params_error(p, sec, "terms", err, errlen, "term %d '%.60s': bad coefficient (finite, non-zero)", k + 1, term);
             return -1;
-        el->n_terms++;
+        }
+        el->coef[k] = r.value;
+        if (dof_of(dt, p, sec, "terms", name, &el->dof[k], err, errlen) != 0)
+            return -1;
     }
     if (el->n_terms < 2) {
         cd_params_error(p, sec, "terms", err, errlen, "an element needs at least two terms");

@@ -8,7 +8,6 @@
 
 #include "input_file.h"
 
-#include <errno.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -176,28 +175,16 @@ static int valid_key(const char *k)
     return 1;
 }
 
-/* The reader's words for why s (trimmed) is not a plain number (text.h's one rule). */
+/* Why s (trimmed) is not a plain number, in text.h's shared words; a unit gets the INI's own
+ * advice, where the unit goes. */
 static void explain_verdict(const char *s, const cd_num_parse *r, char *why, size_t whylen)
 {
-    size_t n = r->prefix;
-    const char *t = s + r->rest;
-    switch (r->verdict) {
-    case CD_NUM_EMPTY: set_err(why, whylen, "empty value"); return;
-    case CD_NUM_NAN_INF: set_err(why, whylen, "'%.40s': NaN and Inf are not allowed, give a finite number", s); return;
-    case CD_NUM_HEX: set_err(why, whylen, "'%.40s': hexadecimal numbers are not accepted", s); return;
-    case CD_NUM_NONE: set_err(why, whylen, "'%.40s' is not a number", s); return;
-    case CD_NUM_DECIMAL_COMMA: set_err(why, whylen, "'%.40s': decimal comma; use '.' as the decimal separator", s); return;
-    case CD_NUM_UNIT:
-        set_err(why, whylen,
-                "'%.40s': units are not accepted ('%.20s'); write the bare number and put the unit "
-                "in the comment, e.g. 'key = %.*s ; %.20s'",
-                s, t, (int)(n > 30 ? 30 : n), s, t);
-        return;
-    case CD_NUM_TRAILING: set_err(why, whylen, "'%.40s' is not a number (unexpected '%.20s')", s, s + n); return;
-    case CD_NUM_LOCALE: set_err(why, whylen, "'%.40s' could not be converted (non-C locale?)", s); return;
-    case CD_NUM_RANGE: set_err(why, whylen, "'%.40s' is out of the range of a double", s); return;
-    case CD_NUM_OK: break;
-    }
+    size_t n = r->prefix, used;
+    cd_text_number_why(s, r, why, whylen);
+    used = strlen(why);
+    if (r->verdict == CD_NUM_UNIT && used < whylen)
+        set_err(why + used, whylen - used, " and put the unit in the comment, e.g. 'key = %.*s ; %.20s'",
+                (int)(n > 30 ? 30 : n), s, s + r->rest);
 }
 
 static void explain_not_number(const char *s, char *why, size_t whylen)
@@ -222,8 +209,6 @@ static int parse_double(const char *s, double *out, char *why, size_t whylen)
 static int parse_int(const char *s, int *out, char *why, size_t whylen)
 {
     size_t i = 0, len = strlen(s);
-    long v;
-    char *end;
     if (len == 0) {
         set_err(why, whylen, "empty value");
         return -1;
@@ -243,14 +228,11 @@ static int parse_int(const char *s, int *out, char *why, size_t whylen)
             explain_not_number(s, why, whylen);
         return -1;
     }
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno == ERANGE || v < INT_MIN || v > INT_MAX || end != s + len) {
+    if (cd_text_int(s, INT_MIN, INT_MAX, out) != 0) { /* the digits are checked: only the range is left */
         set_err(why, whylen, "integer '%.40s' is out of range (must fit in an int: %d to %d)", s,
                 INT_MIN, INT_MAX);
         return -1;
     }
-    *out = (int)v;
     return 0;
 }
 

@@ -15,8 +15,8 @@
  * Parameter files are regular files ('-' is standard input): a FIFO or a device is refused.
  * Within one file a key may appear once per section (a duplicate is an error naming both lines);
  * a later file overrides an earlier file's entry. Lines longer than CD_PARAMS_MAX_LINE are errors.
- * Numbers are parsed with strtod in the C locale with an end-pointer check: "5 kW", "1,5",
- * "nan", "inf" and empty values are errors.
+ * Numbers are plain decimals (text.h's rule, strtod in the C locale over the whole value):
+ * "5 kW", "1,5", "0x10", "nan", "inf" and empty values are errors.
  *
  * All functions returning int: 0 on success, -1 on error with a message in err
  * (format "FILE:LINE: section [S] key 'K': what is wrong"), never printing anything.

@@ -1,5 +1,5 @@
 /* summary_json: a run's summary as one JSON object (cutdrive.h, cd_summary_write_json).
- * Non-finite values are written as null, never as nan. */
+ * Non-finite values are written as null, never as nan; strings by cd_json_write_string (text.c). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -14,20 +14,6 @@ static void num(FILE *f, const char *key, double v, int last)
         fprintf(f, ": %.17g%s\n", v, last ? "" : ","); /* round-trips a double */
     else
         fprintf(f, ": null%s\n", last ? "" : ",");
-}
-
-void cd_json_write_string(FILE *f, const char *s)
-{
-    fputc('"', f);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fprintf(f, "\\%c", *s);
-        else if ((unsigned char)*s < 0x20)
-            fprintf(f, "\\u%04x", (unsigned)(unsigned char)*s);
-        else
-            fputc(*s, f);
-    }
-    fputc('"', f);
 }
 
 typedef struct summary_field {
@@ -76,8 +62,12 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
     char solver[256], drive[256];
     summary_field fields[MAX_FIELDS];
     size_t n_fields = summary_fields(s, fields);
-    fprintf(f, "{\n  \"cutdrive_version\": \"%s\",\n  \"status\": \"%s\",\n  \"message\": ", cd_version(),
-            cd_status_str((cd_status)s->status));
+    /* every string through cd_json_write_string, the program's own words too: one way */
+    fprintf(f, "{\n  \"cutdrive_version\": ");
+    cd_json_write_string(f, cd_version());
+    fprintf(f, ",\n  \"status\": ");
+    cd_json_write_string(f, cd_status_str((cd_status)s->status));
+    fprintf(f, ",\n  \"message\": ");
     cd_json_write_string(f, s->message);
     fprintf(f, ",\n  \"warning\": ");
     cd_json_write_string(f, s->warning);

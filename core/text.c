@@ -1,8 +1,11 @@
-/* text: whole-field number parsing (see text.h). */
+/* text: numbers in text, lists of them, and JSON strings (see text.h). */
 #include "text.h"
+
+#include "cutdrive.h"
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -103,6 +106,131 @@ cd_num_parse cd_text_plain_number(const char *s)
     else if (!isfinite(r.value))
         r.verdict = CD_NUM_RANGE;
     return r;
+}
+
+void cd_text_number_why(const char *s, const cd_num_parse *r, char *why, size_t whylen)
+{
+    const char *t = s + r->rest;
+    switch (r->verdict) {
+    case CD_NUM_OK:
+        if (whylen > 0)
+            why[0] = '\0';
+        return;
+    case CD_NUM_EMPTY: snprintf(why, whylen, "empty value"); return;
+    case CD_NUM_NAN_INF: snprintf(why, whylen, "'%.40s': NaN and Inf are not allowed, give a finite number", s); return;
+    case CD_NUM_HEX: snprintf(why, whylen, "'%.40s': hexadecimal numbers are not accepted", s); return;
+    case CD_NUM_NONE: snprintf(why, whylen, "'%.40s' is not a number", s); return;
+    case CD_NUM_DECIMAL_COMMA: snprintf(why, whylen, "'%.40s': decimal comma; use '.' as the decimal separator", s); return;
+    case CD_NUM_UNIT: snprintf(why, whylen, "'%.40s': units are not accepted ('%.20s'); write the bare number", s, t); return;
+    case CD_NUM_TRAILING: snprintf(why, whylen, "'%.40s' is not a number (unexpected '%.20s')", s, s + r->prefix); return;
+    case CD_NUM_LOCALE: snprintf(why, whylen, "'%.40s' could not be converted (non-C locale?)", s); return;
+    case CD_NUM_RANGE: snprintf(why, whylen, "'%.40s' is out of the range of a double", s); return;
+    }
+}
+
+static int is_separator(char c, const char *separators) { return c != '\0' && strchr(separators, c) != NULL; }
+static int blanks_separate(const char *separators)
+{
+    return is_separator(' ', separators) || is_separator('\t', separators);
+}
+
+int cd_text_list_next(const char **s, const char *separators, char *item, size_t itemlen)
+{
+    const char *p = *s, *b, *e;
+    int blanks = blanks_separate(separators);
+    size_t len;
+    if (!p)
+        return 0;
+    while (is_blank(*p))
+        p++;
+    b = p;
+    while (*p && !is_separator(*p, separators) && !(blanks && is_blank(*p)))
+        p++;
+    for (e = p; e > b && is_blank(e[-1]);)
+        e--;
+    while (is_blank(*p))
+        p++;
+    if (!*p)
+        *s = NULL; /* trailing blanks end the list; they are no separator */
+    else if (is_separator(*p, separators))
+        *s = p + 1;
+    else
+        *s = p; /* the blanks before p were the separator */
+    len = (size_t)(e - b);
+    if (itemlen == 0)
+        return -1;
+    snprintf(item, itemlen, "%.*s", (int)(len < itemlen ? len : itemlen - 1), b);
+    return len < itemlen ? 1 : -1;
+}
+
+int cd_text_number_list(const char *s, const char *separators, double *v, int max, cd_text_list_error *e)
+{
+    cd_text_list_error ignored;
+    char item[CD_TEXT_ITEM_LEN], prev[CD_TEXT_ITEM_LEN] = "", joined[2 * CD_TEXT_ITEM_LEN];
+    char why[200]; /* the verdict, with room in e->why for "item N: " before it */
+    int n = 0, got;
+    if (!e)
+        e = &ignored;
+    if (!s)
+        s = ""; /* no text: one empty item */
+    e->item = 0;
+    e->why[0] = '\0';
+    while ((got = cd_text_list_next(&s, separators, item, sizeof item)) != 0) {
+        const char *field = item;
+        cd_num_parse r;
+        e->item = n + 1;
+        if (got < 0) {
+            snprintf(e->why, sizeof e->why, "item %d: '%.40s...' is longer than any number (%d characters at most)", n + 1,
+                     item, CD_TEXT_ITEM_LEN - 1);
+            return -1;
+        }
+        if (!*item) {
+            snprintf(e->why, sizeof e->why, "item %d is empty", n + 1);
+            return -1;
+        }
+        r = cd_text_plain_number(item);
+        if (r.verdict == CD_NUM_NONE && n > 0 && blanks_separate(separators)) {
+            /* "40 MPa" split at its blank: named as the unit of the number before it */
+            cd_num_parse u;
+            snprintf(joined, sizeof joined, "%s %s", prev, item);
+            u = cd_text_plain_number(joined);
+            if (u.verdict == CD_NUM_UNIT) {
+                r = u;
+                field = joined;
+                e->item = n;
+            }
+        }
+        if (r.verdict != CD_NUM_OK) {
+            cd_text_number_why(field, &r, why, sizeof why);
+            snprintf(e->why, sizeof e->why, "item %d: %s", e->item, why);
+            return -1;
+        }
+        /* counted after the item is read, so a bad item past max is named for what it is */
+        if (n >= max) {
+            e->item = max + 1;
+            snprintf(e->why, sizeof e->why, "more than %d item%s", max, max == 1 ? "" : "s");
+            return -1;
+        }
+        v[n++] = r.value;
+        snprintf(prev, sizeof prev, "%s", item);
+    }
+    return n;
+}
+
+/* JSON strings: the quote and the backslash escaped, control characters as JSON's u00XX
+ * escapes; other bytes (UTF-8 included) as they are. */
+void cd_json_write_string(FILE *f, const char *s)
+{
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fprintf(f, "\\%c", *s);
+        else if ((unsigned char)*s < 0x20)
+            fprintf(f, "\\u%04x", (unsigned)(unsigned char)*s);
+        else
+            fputc(*s, f);
+    }
+    fputc('"', f);
 }
 
 int cd_text_double(const char *s, double *out)

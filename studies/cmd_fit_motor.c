@@ -383,23 +383,32 @@ static void write_json(FILE *f, const char *path, const si_catalogue *c,
     const char *pu_names[8] = {"rs", "ls", "m", "rw1", "lw1", "rw2", "lw2", "gc"};
     const double si[8] = {mc->rs, mc->ls, mc->m, mc->rw1, mc->lw1, mc->rw2, mc->lw2, mc->gc};
     const double pu[8] = {r->rs, r->xs, r->xm, r->rw1, r->xw1, r->rw2, r->xw2, r->gc};
+    char program[64];
     int k, first = 1;
-    fprintf(f, "{\n  \"program\": \"cutdrive %s\",\n  \"command\": \"fit-motor\",\n  \"input\": ",
-            cd_version());
+    /* every string through cd_json_write_string, the program's own names too: one way */
+    snprintf(program, sizeof program, "cutdrive %s", cd_version());
+    fprintf(f, "{\n  \"program\": ");
+    cd_json_write_string(f, program);
+    fprintf(f, ",\n  \"command\": \"fit-motor\",\n  \"input\": ");
     cd_json_write_string(f, path);
-    fprintf(f, ",\n  \"status\": \"%s\",\n  \"iterations\": %d,\n  \"starts\": %d,\n  \"seconds\": ",
-            cd_motor_fit_status_str(r->status), r->iterations, r->starts);
+    fprintf(f, ",\n  \"status\": ");
+    cd_json_write_string(f, cd_motor_fit_status_str(r->status));
+    fprintf(f, ",\n  \"iterations\": %d,\n  \"starts\": %d,\n  \"seconds\": ", r->iterations, r->starts);
     json_number(f, report_timings ? r->seconds : NAN);
     fprintf(f, ",\n  \"message\": ");
     cd_json_write_string(f, r->message);
     fprintf(f, ",\n  \"pole_pairs\": %d,\n  \"parameters\": {", mc->pole_pairs);
     for (k = 0; k < 8; k++) {
-        fprintf(f, "%s\"%s\": ", k ? ", " : "", names[k]);
+        fputs(k ? ", " : "", f);
+        cd_json_write_string(f, names[k]);
+        fputs(": ", f);
         json_number(f, si[k]);
     }
     fprintf(f, "},\n  \"parameters_pu\": {");
     for (k = 0; k < 8; k++) {
-        fprintf(f, "%s\"%s\": ", k ? ", " : "", pu_names[k]);
+        fputs(k ? ", " : "", f);
+        cd_json_write_string(f, pu_names[k]);
+        fputs(": ", f);
         json_number(f, pu[k]);
     }
     fprintf(f, "},\n  \"base\": {\"u_rms_V\": ");
@@ -423,11 +432,15 @@ static void write_json(FILE *f, const char *path, const si_catalogue *c,
             continue;
         cat = target_si(c, k, r->target[k], &unit);
         val = target_si(c, k, r->value[k], &unit);
-        fprintf(f, "%s    \"%s\": {\"catalogue\": ", first ? "" : ",\n", cd_motor_fit_target_name(k));
+        fputs(first ? "    " : ",\n    ", f);
+        cd_json_write_string(f, cd_motor_fit_target_name(k));
+        fputs(": {\"catalogue\": ", f);
         json_number(f, cat);
         fprintf(f, ", \"circuit\": ");
         json_number(f, val);
-        fprintf(f, ", \"unit\": \"%s\", \"resid_pct\": ", unit);
+        fprintf(f, ", \"unit\": ");
+        cd_json_write_string(f, unit);
+        fprintf(f, ", \"resid_pct\": ");
         json_number(f, 100.0 * r->resid[k]);
         fprintf(f, ", \"conflict\": %s}", (r->conflict & (1u << k)) ? "true" : "false");
         first = 0;

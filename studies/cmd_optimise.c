@@ -26,6 +26,7 @@
 #include "result_table.h"
 #include "runner.h"
 #include "study.h"
+#include "text.h"
 
 #define MAX_ROCKS 64
 
@@ -240,10 +241,16 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
     cd_opt_problem *pb;
     cd_opt_result *res;
     cd_table t;
+    cd_text_list_error list_err;
     if (cd_params_get_string(s->p, "speed", "rock_key", &rock_key, err, errlen) < 0)
         return -1;
-    if (cd_params_get_string(s->p, "speed", "rocks", &text, err, errlen) != 0 || (n_rocks = cd_parse_list(text, rocks, MAX_ROCKS)) < 1) {
+    if (cd_params_get_string(s->p, "speed", "rocks", &text, err, errlen) != 0) {
         snprintf(err, errlen, "%.400s: [speed] needs 'rocks' (rock strengths, comma-separated, at most %d)", s->path, MAX_ROCKS);
+        return -1;
+    }
+    if ((n_rocks = cd_text_number_list(text, ",", rocks, MAX_ROCKS, &list_err)) < 0) {
+        cd_params_error(s->p, "speed", "rocks", err, errlen, "%s; expected rock strengths, comma-separated, at most %d", list_err.why,
+                        MAX_ROCKS);
         return -1;
     }
     if (cd_params_get_choice(s->p, "output variant", "enabled", onoff, &variant, err, errlen) < 0 ||
@@ -404,41 +411,35 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
 
 /* ---- O2, O3: one problem, compared with given points ---- */
 
-/* [compare] points = "a b; c d; ...": n_params finite numbers per point, inside the bounds,
- * nothing else. The count, or -1 naming the point. */
+/* [compare] points = "a b; c d; ...": points split at ';', each a list (text.h) of n_params plain
+ * numbers split by blanks or ','. Published points may lie outside the search bounds (Table 4's
+ * c = 0). The count, or -1 naming the point. */
 static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char *text, double *pts, char *err, size_t errlen)
 {
-    int n = 0;
-    const char *c = text;
-    while (*c) {
-        int k = 0;
+    cd_text_list_error e;
+    char point[CD_PARAMS_MAX_LINE + 1], why[sizeof e.why];
+    const char *next = text;
+    int n = 0, got;
+    while ((got = cd_text_list_next(&next, ";", point, sizeof point)) != 0) {
+        int k = -1;
         if (n >= 64) {
             cd_params_error(s->p, "compare", "points", err, errlen, "at most 64 points");
             return -1;
         }
-        for (; k < pb->n_params; k++) {
-            char *next;
-            double v = strtod(c, &next);
-            if (next == c || !isfinite(v)) /* published points may lie outside the search bounds (Table 4's c = 0) */
-                break;
-            pts[n * CD_OPT_MAX_PARAMS + k] = v;
-            c = next;
-            if (k + 1 < pb->n_params && *c != ' ' && *c != '\t' && *c != ',')
-                break;
-            while (*c == ' ' || *c == '\t' || (*c == ',' && k + 1 < pb->n_params))
-                c++;
-        }
-        while (*c == ' ' || *c == '\t')
-            c++;
-        if (k != pb->n_params || (*c && *c != ';')) {
+        if (got < 0)
+            snprintf(why, sizeof why, "longer than %d characters", (int)sizeof point - 1);
+        else if (!*point)
+            snprintf(why, sizeof why, "it is empty");
+        else if ((k = cd_text_number_list(point, " ,", &pts[n * CD_OPT_MAX_PARAMS], pb->n_params, &e)) < 0)
+            snprintf(why, sizeof why, "%s", e.why);
+        else
+            snprintf(why, sizeof why, "it has %d", k);
+        if (k != pb->n_params) {
             cd_params_error(s->p, "compare", "points", err, errlen,
-                            "point %d needs %d finite numbers, separated by spaces, points by ';'",
-                            n + 1, pb->n_params);
+                            "point %d needs %d finite numbers, separated by spaces, points by ';': %s", n + 1, pb->n_params, why);
             return -1;
         }
         n++;
-        while (*c == ';' || *c == ' ' || *c == '\t')
-            c++;
     }
     return n;
 }

@@ -7,31 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int cd_parse_list(const char *text, double *v, int max)
-{
-    int n = 0;
-    const char *s = text;
-    while (*s) {
-        char *end;
-        while (*s == ' ' || *s == '\t' || *s == ',')
-            s++;
-        if (!*s)
-            break;
-        if (n >= max)
-            return -1;
-        v[n] = strtod(s, &end);
-        if (end == s || !isfinite(v[n]))
-            return -1;
-        n++;
-        s = end;
-        while (*s == ' ' || *s == '\t')
-            s++;
-        if (*s && *s != ',')
-            return -1;
-    }
-    return n;
-}
-
 int cd_job_add(cd_job *job, const char *key, double value)
 {
     int w;
@@ -59,20 +34,22 @@ int cd_study_job(const cd_study *s, const double *x, cd_job *job)
 static int load_values(cd_study *s, cd_study_param *pp, const char *sec, char *err, size_t errlen)
 {
     const char *text;
+    cd_text_list_error e;
     if (cd_params_get_string(s->p, sec, "values", &text, err, errlen) == 0) {
-        pp->n_values = cd_parse_list(text, pp->values, CD_STUDY_MAX_VALUES);
+        pp->n_values = cd_text_number_list(text, ",", pp->values, CD_STUDY_MAX_VALUES, &e);
         if (pp->n_values < 1) {
-            cd_params_error(s->p, sec, "values", err, errlen, "expected a comma-separated list of numbers (at most %d)", CD_STUDY_MAX_VALUES);
+            cd_params_error(s->p, sec, "values", err, errlen, "%s; expected a comma-separated list of numbers (at most %d)", e.why,
+                            CD_STUDY_MAX_VALUES);
             return -1;
         }
         return 0;
     }
     if (cd_params_get_string(s->p, sec, "range", &text, err, errlen) == 0) {
         double r[3];
-        int n = cd_parse_list(text, r, 3);
+        int n = cd_text_number_list(text, ",", r, 3, &e);
         if (n != 3 || r[2] < 1 || r[2] > CD_STUDY_MAX_VALUES || r[2] != floor(r[2]) || (pp->log && (r[0] <= 0 || r[1] <= 0))) {
-            cd_params_error(s->p, sec, "range", err, errlen, "expected 'start, stop, count' (count 1..%d; positive ends for scale = log)",
-                            CD_STUDY_MAX_VALUES);
+            cd_params_error(s->p, sec, "range", err, errlen, "%s%sexpected 'start, stop, count' (count 1..%d; positive ends for scale = log)",
+                            n < 0 ? e.why : "", n < 0 ? "; " : "", CD_STUDY_MAX_VALUES);
             return -1;
         }
         pp->n_values = (int)r[2];

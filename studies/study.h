@@ -11,6 +11,7 @@
  *   min = 10                           ; optimise: bounds
  *   max = 100
  *   scale = linear | log               ; log: ranges and the optimiser work in log10
+ * The lists are text.h's: every item a plain number (no unit, hex or NaN), none left empty.
  * Every parameter is checked against the base case when the study loads: an unknown key, a value
  * the case refuses or reversed bounds are errors naming the study file's line.
  */
@@ -80,7 +81,5 @@ int cd_job_load_check(const cd_job *job, unsigned long long *inputs, char *why, 
  * (mode 0, sweep) or both bounds (mode 1, optimise). *inputs: the base case's
  * cd_case_inputs_hash (the resume key's data part). 0, or -1 naming the study's line. */
 int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen);
-/* Parses "a, b, c" into v (at most max); the count or -1. */
-int cd_parse_list(const char *text, double *v, int max);
 
 #endif

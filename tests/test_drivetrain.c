@@ -142,6 +142,48 @@ static void test_errors(void)
     TK_CHECK(load_dt(&dt, text, err, sizeof err) != 0 && strstr(err, "'X'"), "an unknown DOF is named: %s", err);
 }
 
+/* Linear elements: "terms = DOF:coefficient, ..." read as a list (text.h), each coefficient by the
+ * INI reader's number rule; a refusal names the term and why. */
+static void test_linear_terms(void)
+{
+    static const struct { const char *terms, *expect; } bad[] = {
+        {"A:1, B:5 MPa", "term 2 'B:5 MPa': bad coefficient: '5 MPa': units are not accepted ('MPa')"},
+        {"A:1, B:0x2", "term 2 'B:0x2': bad coefficient: '0x2': hexadecimal"},
+        {"A:1, B:-2,5", "term 3 '5': expected DOF:coefficient"}, /* a decimal comma splits the list */
+        {"A:1, B -2", "term 2 'B -2': expected DOF:coefficient"},
+        {"A:1, B:nan", "term 2 'B:nan': bad coefficient: 'nan': NaN and Inf"},
+        {"A:1, B:", "term 2 'B:': bad coefficient: empty value"},
+        {"A:1, B:0", "term 2 'B:0': bad coefficient (finite, non-zero)"},
+        {"A:1,, B:-2", "term 2 is empty"},
+        {"A:1, B:-2,", "term 3 is empty"},
+        {"A:1, :-2", "term 2 ':-2': bad DOF name"},
+        {"A:1, X:-2", "DOF 'X'"},
+        {"A:1, B:-2, A:1, B:-2, A:1, B:-2, A:1", "term 7 'A:1': expected up to 6 terms"},
+        {"A:1", "at least two terms"},
+    };
+    const char *base = "[drivetrain]\ninput = A\n[inertia A]\nJ = 1\n[inertia B]\nJ = 1\n[inertia C]\nJ = 1\n"
+                       "[linear bc]\nterms = B:1, C:-3\nk = 1e6\n";
+    char err[CD_ERR_LEN], text[2048];
+    cd_drivetrain dt;
+    snprintf(text, sizeof text, "%s[linear ab]\nterms = A : 1 ,B:-2e0\nk = 1e6\n", base);
+    if (load_dt(&dt, text, err, sizeof err) == 0) {
+        int e = cd_drivetrain_find_element(&dt, "ab");
+        const cd_element *el = e >= 0 ? &dt.elements[e] : NULL;
+        TK_CHECK(el && el->n_terms == 2 && el->coef[0] == 1 && el->coef[1] == -2 &&
+                     el->dof[0] == cd_drivetrain_find_dof(&dt, "A") && el->dof[1] == cd_drivetrain_find_dof(&dt, "B"),
+                 "terms 'A : 1 ,B:-2e0' read as A:1, B:-2");
+        TK_CLOSE(dt.ratio[cd_drivetrain_find_dof(&dt, "C")], 6.0, 1e-12, 0, "ratio of C through two linear elements");
+        cd_drivetrain_free(&dt);
+    } else
+        TK_CHECK(0, "a good terms list: %s", err);
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        snprintf(text, sizeof text, "%s[linear ab]\nterms = %s\nk = 1e6\n", base, bad[i].terms);
+        TK_CHECK(load_dt(&dt, text, err, sizeof err) != 0 && strstr(err, "bad.ini:") && strstr(err, "key 'terms'") &&
+                     strstr(err, bad[i].expect),
+                 "terms = %s: refused, saying '%s': %s", bad[i].terms, bad[i].expect, err);
+    }
+}
+
 int main(void)
 {
     char err[CD_ERR_LEN];
@@ -188,5 +230,6 @@ int main(void)
     cd_drivetrain_free(&dt);
     cd_params_destroy(p);
     test_errors();
+    test_linear_terms();
     return tk_finish();
 }

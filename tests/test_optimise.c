@@ -268,6 +268,11 @@ static void test_study_checks(void)
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter. f_ref\nvalues = 45\n", "already varied by [parameter a]"},
         {"[parameter a]\nkey = inverter .\nvalues = 40\n", "needs a section and a key"},
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50, 500\n", "refuses inverter.f_ref = 500"},
+        /* value lists: every item a plain number, the refused one named */
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50 Hz\n", "key 'values': item 2: '50 Hz': units are not accepted ('Hz')"},
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 0x32\n", "key 'values': item 2: '0x32': hexadecimal"},
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40,, 50\n", "key 'values': item 2 is empty"},
+        {"[parameter a]\nkey = inverter.f_ref\nrange = 40, 5e1, 3x\n", "key 'range': item 3: '3x': units are not accepted"},
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\n[parameter b]\nkey = rock.rc\nrange = 20, -20, 3\n", "refuses rock.rc = 0"},
         {"[parameter a]\nkey = inverter.aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
          "values = 45.678\n", "longer than 127 characters"},
@@ -341,6 +346,8 @@ static void test_bad_studies(void)
          "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc = -5", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 600\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref = 600", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50, 7O\n[objective]\nkey = specific_energy_kWh_m3\n", "key 'rocks': item 2: '7O': units are not accepted", 2},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char out[8192], *table, path[512];
@@ -364,15 +371,23 @@ static void test_bad_studies(void)
         free(table);
     }
     {
-        static const char *const points[] = {"40 x", "nan", "40; 45 50"}; /* outside the bounds is allowed: Table 4 */
+        /* outside the bounds is allowed (Table 4); the refused point and its item are named */
+        static const struct { const char *points, *expect; } points[] = {
+            {"40 x", "point 1 needs 1 finite numbers, separated by spaces, points by ';': item 1: '40 x': units are not accepted"},
+            {"nan", "point 1 needs 1 finite numbers, separated by spaces, points by ';': item 1: 'nan': NaN and Inf"},
+            {"40; 45 50", "point 2 needs 1 finite numbers, separated by spaces, points by ';': more than 1 item"},
+            {"40; 0x2d", "point 2 needs 1 finite numbers, separated by spaces, points by ';': item 1: '0x2d': hexadecimal"},
+            {"40;; 45", "point 2 needs 1 finite numbers, separated by spaces, points by ';': it is empty"},
+            {"40; 45;", "point 3 needs 1 finite numbers, separated by spaces, points by ';': it is empty"},
+        };
         for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
             char text[1024], out[4096];
             snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref\n"
-                     "min = 20\nmax = 60\n[objective]\nkey = specific_energy_kWh_m3\n[compare]\npoints = %s\n", points[i]);
+                     "min = 20\nmax = 60\n[objective]\nkey = specific_energy_kWh_m3\n[compare]\npoints = %s\n", points[i].points);
             tk_write_file(dir, "bad.ini", text);
-            TK_CHECK(run_cmd("optimise hybrid bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "bad.ini:") && strstr(out, "points") &&
-                         !strstr(out, "optimum"),
-                     "[compare] points = %s: exit 2 before evaluating: %s", points[i], out);
+            TK_CHECK(run_cmd("optimise hybrid bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "bad.ini:11") &&
+                         strstr(out, "key 'points'") && strstr(out, points[i].expect) && !strstr(out, "optimum"),
+                     "[compare] points = %s: exit 2 before evaluating, saying '%s': %s", points[i].points, points[i].expect, out);
         }
     }
     {
@@ -387,7 +402,8 @@ static void test_bad_studies(void)
     {
         char out[4096];
         tk_write_file(dir, "bad.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nvalues = 20, x\n");
-        TK_CHECK(run_cmd("sweep bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "values"), "a bad value list is refused: %s", out);
+        TK_CHECK(run_cmd("sweep bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "key 'values': item 2: 'x' is not a number"),
+                 "a bad value list is refused, naming the item: %s", out);
     }
 }
 

@@ -1,10 +1,12 @@
-/* test_params: INI parameter sets (core/params) and numeric CSV tables (core/csv).
+/* test_params: INI parameter sets (core/params), numeric CSV tables (core/csv) and the lists
+ * of numbers inside INI values (core/text: cd_text_number_list, cd_text_list_next).
  * Fixture files are generated into a fresh temporary directory, removed at the end. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "csv.h"
 #include "params.h"
 #include "testkit.h"
+#include "text.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -508,6 +510,87 @@ static void test_value_errors(void)
 
 /* ------------------------------------------------------------------------------------------ */
 
+/* Reads s as a list; checks the refusal names item `item` and says `phrase`. */
+static void check_list_refused(const char *s, const char *separators, int max, int item, const char *phrase)
+{
+    double v[8];
+    cd_text_list_error e;
+    int n = cd_text_number_list(s, separators, v, max, &e);
+    TK_CHECK(n == -1 && e.item == item && contains(e.why, phrase), "list '%s' (separators '%s', max %d): expected item %d "
+             "refused saying '%s', got %d, item %d: %s", s, separators, max, item, phrase, n, e.item, e.why);
+}
+
+static void test_lists(void)
+{
+    double v[8];
+    cd_text_list_error e;
+    const char *next;
+    char item[8];
+    int n;
+
+    /* good lists: blanks trimmed; a blank among the separators makes blank runs separators, and
+     * blanks beside another separator part of it */
+    n = cd_text_number_list("40, 50 ,60", ",", v, 8, &e);
+    TK_CHECK(n == 3 && v[0] == 40 && v[1] == 50 && v[2] == 60, "'40, 50 ,60': %d: %s", n, e.why);
+    n = cd_text_number_list("  -.5e+1\t", ",", v, 8, &e);
+    TK_CHECK(n == 1 && v[0] == -5, "one item, blanks around: %d: %s", n, e.why);
+    n = cd_text_number_list("80 0.1\t  1", " ", v, 8, &e);
+    TK_CHECK(n == 3 && v[0] == 80 && v[1] == 0.1 && v[2] == 1, "blank-separated: %d: %s", n, e.why);
+    n = cd_text_number_list("1e4, 100", " ,", v, 8, &e);
+    TK_CHECK(n == 2 && v[0] == 1e4 && v[1] == 100, "', ' is one separator with ' ,': %d: %s", n, e.why);
+    n = cd_text_number_list("1 2 3", " ", v, 3, &e);
+    TK_CHECK(n == 3, "exactly max items: %d: %s", n, e.why);
+    n = cd_text_number_list("1e4 1e3  ", " ", v, 8, NULL);
+    TK_CHECK(n == 2, "trailing blanks are no separator, and e may be NULL: %d", n);
+    TK_CHECK(cd_text_number_list("0.1", ",", v, 8, &e) == 1 && v[0] == 0.1, "the value is strtod's: %.17g", v[0]);
+
+    /* empty items and trailing separators: a number left out */
+    check_list_refused("40,,50", ",", 8, 2, "item 2 is empty");
+    check_list_refused(",40", ",", 8, 1, "item 1 is empty");
+    check_list_refused("40, 50,", ",", 8, 3, "item 3 is empty");
+    check_list_refused("40, 50, ", ",", 8, 3, "item 3 is empty");
+    check_list_refused("1e4 ,, 100", " ,", 8, 2, "item 2 is empty");
+    check_list_refused("", ",", 8, 1, "item 1 is empty");
+    check_list_refused("   ", " ", 8, 1, "item 1 is empty");
+
+    /* each item by the INI reader's rule, the item quoted */
+    check_list_refused("40, 0x10", ",", 8, 2, "item 2: '0x10': hexadecimal numbers are not accepted");
+    check_list_refused("40, 5 MPa", ",", 8, 2, "item 2: '5 MPa': units are not accepted ('MPa')");
+    check_list_refused("40, 5%", ",", 8, 2, "item 2: '5%': units are not accepted ('%')");
+    check_list_refused("1e4 2 kN", " ", 8, 2, "item 2: '2 kN': units are not accepted ('kN')"); /* split at its blank */
+    check_list_refused("1,5 2", " ", 8, 1, "item 1: '1,5': decimal comma");
+    check_list_refused("40, nan", ",", 8, 2, "item 2: 'nan': NaN and Inf are not allowed");
+    check_list_refused("-inf", ",", 8, 1, "NaN and Inf");
+    check_list_refused("40, 1e999", ",", 8, 2, "item 2: '1e999' is out of the range of a double");
+    check_list_refused("40, abc", ",", 8, 2, "item 2: 'abc' is not a number");
+    check_list_refused("40 50", ",", 8, 1, "item 1: '40 50' is not a number"); /* blanks do not separate here */
+    check_list_refused("1 - 2", " ", 8, 2, "item 2: '-' is not a number");
+
+    /* too many: counted after the item is read, so a bad item past max is named as bad */
+    check_list_refused("1, 2, 3, 4", ",", 3, 4, "more than 3 items");
+    check_list_refused("1, 2, 3, x", ",", 3, 4, "item 4: 'x' is not a number");
+    {
+        char longer[300];
+        memset(longer, '1', sizeof longer - 1);
+        longer[sizeof longer - 1] = '\0';
+        check_list_refused(longer, ",", 8, 1, "longer than any number");
+    }
+
+    /* the splitter alone: items and the end, and an item that does not fit */
+    next = "A:1, B:-2,";
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == 1 && strcmp(item, "A:1") == 0, "first item '%s'", item);
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == 1 && strcmp(item, "B:-2") == 0, "second item '%s'", item);
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == 1 && item[0] == '\0' && next == NULL,
+             "the empty item after the trailing separator, then the end");
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == 0, "done");
+    next = "12345678, 9";
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == -1 && strcmp(item, "1234567") == 0,
+             "an item longer than the buffer is -1, cut: '%s'", item);
+    TK_CHECK(cd_text_list_next(&next, ",", item, sizeof item) == 1 && strcmp(item, "9") == 0, "and the list goes on: '%s'", item);
+}
+
+/* ------------------------------------------------------------------------------------------ */
+
 static void test_csv(void)
 {
     char err[CD_ERR_LEN], path[512], want[600];
@@ -609,6 +692,7 @@ int main(void)
     test_precedence_and_includes();
     test_load_errors();
     test_value_errors();
+    test_lists();
     test_csv();
     for (k = g_n_made - 1; k >= 0; k--)
         remove(g_made[k]);
