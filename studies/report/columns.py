@@ -1,15 +1,17 @@
 #!/usr/bin/env python3
 """Columns of a cutdrive table by name, for gnuplot and awk (which would split quoted cells).
 
-usage: columns.py TABLE.csv NAME[,NAME...] [--limits STUDY.ini]  > OUT.dat
+usage: columns.py TABLE.csv NAME[,NAME...] [--limits OPTIMISER_TABLE.csv]  > OUT.dat
 Writes one whitespace-separated row per table row with the named columns in the order given
 (an empty or non-numeric cell is NaN, which gnuplot skips), after a '#' line naming them.
---limits appends a column within_limits (1 or 0): every [constraint NAME] of the study file
-(key, min and/or max) met by that row's value of the key; a row that lacks one of the keys, or
-whose status is not ok, is 0. A name that is not a column of the table is an error (exit 2).
+--limits appends a column within_limits (1 or 0): every limit of an optimiser's table (its
+"# constraint: KEY <= LIMIT (...)" head lines, the limits as the optimiser resolved them from
+the machine's data) met by that row's value of the key; a row that lacks one of the keys, or
+whose status is not ok, is 0. A name that is not a column of the table, or a limits table
+without constraint lines, is an error (exit 2).
 """
-import configparser
 import csv
+import re
 import math
 import sys
 
@@ -28,17 +30,19 @@ def read_table(path):
     return rows[0], rows[1:]
 
 
+LIMIT = re.compile(r'^# constraint: (\S+) (<=|>=) (\S+)')
+
+
 def constraints(path):
-    ini = configparser.ConfigParser(inline_comment_prefixes=(';',), strict=False)
-    ini.optionxform = str
-    with open(path) as f:
-        ini.read_file(f)
     out = []
-    for sec in ini.sections():
-        if sec.startswith('constraint '):
-            s = ini[sec]
-            out.append((s['key'], float(s['min']) if 'min' in s else -math.inf,
-                        float(s['max']) if 'max' in s else math.inf))
+    with open(path) as f:
+        for line in f:
+            m = LIMIT.match(line)
+            if m:
+                v = float(m.group(3))
+                out.append((m.group(1), -math.inf if m.group(2) == '<=' else v, v if m.group(2) == '<=' else math.inf))
+    if not out:
+        raise ValueError('%s has no "# constraint:" lines (an optimiser table names its limits there)' % path)
     return out
 
 
@@ -48,7 +52,11 @@ def main(argv):
         return 2
     header, rows = read_table(argv[1])
     names = argv[2].split(',')
-    limits = constraints(argv[argv.index('--limits') + 1]) if '--limits' in argv else None
+    try:
+        limits = constraints(argv[argv.index('--limits') + 1]) if '--limits' in argv else None
+    except (OSError, ValueError) as e:
+        sys.stderr.write('columns.py: %s\n' % e)
+        return 2
     missing = [n for n in names + [k for k, _, _ in limits or []] if n not in header]
     if missing:
         sys.stderr.write('columns.py: %s has no column %s (columns: %s)\n' % (argv[1], ', '.join(missing), ', '.join(header)))
