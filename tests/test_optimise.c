@@ -323,6 +323,34 @@ static void test_study_checks(void)
     }
 }
 
+/* A limit of the machine's own data: fraction x the case's value, named in the table, and moved
+ * with the machine by --case (another motor, another limit). */
+static void test_limits_of_the_machine(void)
+{
+    static const char *const study = "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\n"
+                                     "key = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n[objective]\n"
+                                     "key = specific_energy_kWh_m3\n[constraint torque]\nkey = peak_motor_torque_Nm\n"
+                                     "max_of = motor rating.breakdown_torque_Nm\nfraction = 0.8\n[constraint current]\n"
+                                     "key = mean_rms_current_A\nmax_of = motor rating.rated_current_A\n[optimiser]\nstarts = 1\n"
+                                     "max_evals = 4\n";
+    char out[4096], *table;
+    tk_write_file(dir, "limits.ini", study);
+    TK_CHECK(run_cmd("optimise speed limits.ini --out lim", out, sizeof out) == 0, "a study with the machine's limits runs: %s", out);
+    table = read_out("lim/speed_schedule.csv");
+    TK_CHECK(table && strstr(table, "# constraint: peak_motor_torque_Nm <= 2382.8 (0.8 x motor rating.breakdown_torque_Nm 2978.5 of the case)") &&
+                 strstr(table, "# constraint: mean_rms_current_A <= 188 (1 x motor rating.rated_current_A 188 of the case)"),
+             "the table names each limit and where it came from:\n%.600s", table ? table : "(none)");
+    free(table);
+    /* another case of the machine: its limits are read from it */
+    TK_CHECK(run_cmd("optimise speed limits.ini --out lim2 --case ../data/r130/cutting_25Hz.ini", out, sizeof out) == 0,
+             "--case moves the study to another case: %s", out);
+    table = read_out("lim2/speed_schedule.csv");
+    TK_CHECK(table && strstr(table, "<= 2382.8 (0.8 x motor rating.breakdown_torque_Nm 2978.5 of the case)") &&
+                 strstr(table, "base case ../data/r130/cutting_25Hz.ini"), "the limits are read from the --case:\n%.400s",
+             table ? table : "(none)");
+    free(table);
+}
+
 static void test_bad_studies(void)
 {
     static const struct { const char *text, *expect; int rc; } bad[] = {
@@ -348,6 +376,22 @@ static void test_bad_studies(void)
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref = 600", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50, 7O\n[objective]\nkey = specific_energy_kWh_m3\n", "key 'rocks': item 2: '7O': units are not accepted", 2},
+        /* limits of the machine's own data */
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+         "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = motor rating.no_such_Nm\n",
+         "the case does not give 'motor rating.no_such_Nm'", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+         "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax = 2000\n"
+         "max_of = motor rating.breakdown_torque_Nm\n", "give exactly one of 'max', 'min', 'max_of' or 'min_of'", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+         "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax = 2000\nfraction = 0.8\n",
+         "a fraction scales a limit of the case's data", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+         "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = breakdown_torque_Nm\n",
+         "needs a key of the case's data as --set takes it", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+         "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = motor rating.breakdown_torque_Nm\n"
+         "fraction = -1\n", "fraction", 2},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char out[8192], *table, path[512];
@@ -418,6 +462,7 @@ int main(void)
     snprintf(dir, sizeof dir, "build_test_optimise");
     snprintf(cmd, sizeof cmd, "rm -rf %s && mkdir -p %s/sw", dir, dir);
     tk_run(cmd, out, sizeof out);
+    test_limits_of_the_machine();
     test_bad_studies();
     test_against_grid();
     test_threads();

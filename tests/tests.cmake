@@ -31,6 +31,13 @@ add_test(NAME install_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_che
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_check PROPERTIES ENVIRONMENT "${CUTDRIVE_SANITIZER_ENV}")
 
+# The report on a machine of one's own (another motor, no published figures): no R-130 number in
+# it. Four studies of the report (~1.5 min): not in the sanitizer builds.
+if(NOT CUTDRIVE_SANITIZE)
+  add_test(NAME report_own_machine COMMAND bash ${PROJECT_SOURCE_DIR}/tests/report_own_machine.sh $<TARGET_FILE:cutdrive>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 # Every input that once crashed a fuzz target, replayed in the normal suite.
 include(${PROJECT_SOURCE_DIR}/tests/fuzz/regress.cmake)
 

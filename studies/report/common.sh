@@ -25,12 +25,13 @@ data_value() { echo "$1" | python3 "$(dirname "${BASH_SOURCE[0]}")/fill_targets.
 # plot FILE.png <<'GP' ... GP : a gnuplot script drawn into a 1100 x 650 PNG, readable in a
 # report. "OUT/" stands for the study's folder; {{A/targets_cutting:mean torque}} for a published
 # figure of the data's targets files (fill_targets.py: never typed in here). Tables and traces
-# have a header line: plot their columns by name, using "t_s":"motor_torque_Nm".
+# have a header line: plot their columns by name, using "t_s":"motor_torque_Nm". PLOT_SCRIPTS=dir
+# keeps each plot's filled script there (tests/report_own_machine.sh reads their titles).
 plot() {
   local png=$1
   { printf 'set terminal pngcairo noenhanced size 1100,650 font "DejaVu Sans,12" linewidth 1.5\n'
     printf 'set output "%s"\nset datafile separator ","\nset datafile commentschars "#"\n' "$png"
     printf 'set key outside right top box\nset grid\nset border lw 1\n'
     sed "s#OUT/#$OUT/#g" | python3 "$(dirname "${BASH_SOURCE[0]}")/fill_targets.py" "$DATA_A" "$DATA_B"
-  } | gnuplot
+  } | if [ -n "${PLOT_SCRIPTS:-}" ]; then tee "$PLOT_SCRIPTS/$study-$(basename "$png" .png).gp"; else cat; fi | gnuplot
 }
