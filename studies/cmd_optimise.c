@@ -11,6 +11,7 @@
  *             (also choose the slewing speed to maximise output_m3_h under the same limits)
  *   coupling, hybrid: one problem; [compare] points = a b; c d; ... (parameter values, in
  *             [parameter] order) evaluated beside the optimum, e.g. Table 4's coupler groups.
+ * Every key, default, check and table column: docs/studies.md.
  */
 #include <errno.h>
 #include <math.h>
@@ -209,6 +210,11 @@ static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char
             cd_params_error(s->p, "speed", "rock_key", err, errlen, "'%s' is also a [parameter]: a key may be varied once", rock_key);
             return -1;
         }
+    if (cd_study_fixed_index(s, rock_key) >= 0) { /* the rock's value is applied after set's: set's would be ignored */
+        cd_params_error(s->p, "speed", "rock_key", err, errlen, "'%s' is also set by [study] set (%s): a key is set or varied, not both",
+                        rock_key, cd_params_where(s->p, "study", "set"));
+        return -1;
+    }
     for (int r = 0; r < n_rocks; r++) {
         cd_job job;
         char why[512];
@@ -229,12 +235,61 @@ static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char
     return 0;
 }
 
+/* The output variant's slewing-speed key: a key --set takes, varied once, and the base case
+ * accepts both its bounds (bad input, exit 2, before anything runs: not a variant that fails
+ * at every evaluation). The normalised key into key. */
+static int check_variant(const cd_study *s, const cd_opt_problem *base, const char *raw_rock_key, double rock, const char *raw_key,
+                         double v_min, double v_max, char *key, size_t keylen, char *err, size_t errlen)
+{
+    char rock_key[CD_STUDY_MAX_KEY];
+    const double v[2] = {v_min, v_max};
+    if (strlen(raw_key) >= CD_STUDY_MAX_KEY || keylen < CD_STUDY_MAX_KEY || cd_params_normalise_key(raw_key, key, keylen) != 0) {
+        cd_params_error(s->p, "output variant", "key", err, errlen, "needs a key --set takes (section.key), shorter than %d characters",
+                        CD_STUDY_MAX_KEY);
+        return -1;
+    }
+    if (cd_params_normalise_key(raw_rock_key, rock_key, sizeof rock_key) != 0)
+        rock_key[0] = '\0'; /* (refused by check_rocks before) */
+    int twice = strcmp(rock_key, key) == 0;
+    for (int i = 0; i < base->n_params; i++)
+        twice = twice || strcmp(base->params[i].key, key) == 0;
+    if (twice) {
+        cd_params_error(s->p, "output variant", "key", err, errlen, "'%s' is also a [parameter] or the rock_key: a key may be varied once",
+                        key);
+        return -1;
+    }
+    if (cd_study_fixed_index(s, key) >= 0) {
+        cd_params_error(s->p, "output variant", "key", err, errlen, "'%s' is also set by [study] set (%s): a key is set or varied, not both",
+                        key, cd_params_where(s->p, "study", "set"));
+        return -1;
+    }
+    for (int b = 0; b < 2; b++) {
+        cd_job job;
+        char why[512];
+        memset(&job, 0, sizeof job);
+        job.case_path = base->case_path;
+        for (int i = 0; i < base->n_fixed; i++)
+            snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", base->fixed[i]);
+        for (int i = 0; i < base->n_params; i++)
+            cd_job_add(&job, base->params[i].key, base->params[i].min);
+        if (cd_job_add(&job, rock_key, rock) != 0 || cd_job_add(&job, key, v[b]) != 0 ||
+            cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
+            int bad_key = strstr(why, "unknown key") || strstr(why, "unknown section") || strstr(why, "no section");
+            cd_params_error(s->p, "output variant", bad_key ? "key" : b ? "max" : "min", err, errlen, "the base case refuses %s = %g: %s", key,
+                            v[b], why);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 /* ---- O1: the head-speed schedule ---- */
 
 static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const cd_study_args *a, char *err, size_t errlen)
 {
     static const char *const onoff[] = {"off", "on", NULL};
-    const char *rock_key = "rock.rc", *text, *v_key = "cutting.slew_speed_m_s";
+    const char *rock_key = "rock.rc", *text, *raw_v_key = "cutting.slew_speed_m_s";
+    char v_key[CD_STUDY_MAX_KEY] = "";
     double rocks[MAX_ROCKS], v_min = NAN, v_max = NAN;
     int n_rocks, variant = 0, n_prob, fails = 0;
     cd_opt_problem *pb;
@@ -247,7 +302,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
         return -1;
     }
     if (cd_params_get_choice(s->p, "output variant", "enabled", onoff, &variant, err, errlen) < 0 ||
-        cd_params_get_string(s->p, "output variant", "key", &v_key, err, errlen) < 0)
+        cd_params_get_string(s->p, "output variant", "key", &raw_v_key, err, errlen) < 0)
         return -1;
     if (cd_params_get_double(s->p, "output variant", "min", CD_PARAM_POSITIVE, &v_min, err, errlen) < 0 ||
         cd_params_get_double(s->p, "output variant", "max", CD_PARAM_POSITIVE, &v_max, err, errlen) < 0)
@@ -265,12 +320,18 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
                         "the variant adds the slewing speed to the %d parameters: at most %d in all", base->n_params, CD_OPT_MAX_PARAMS);
         return -1;
     }
-    if (cd_params_check_unused(s->p, err, errlen) != 0 || check_rocks(s, base, rock_key, rocks, n_rocks, err, errlen) != 0)
-        return -1;
-    if (variant && (strlen(v_key) >= CD_STUDY_MAX_KEY || !strchr(v_key, '.'))) {
-        cd_params_error(s->p, "output variant", "key", err, errlen, "needs a key --set takes, shorter than %d characters", CD_STUDY_MAX_KEY);
+    if (base->n_params != 1) {
+        /* the table has one column for the optimum (f_ref_Hz): a second parameter's would be lost */
+        char sec[80];
+        snprintf(sec, sizeof sec, "parameter %s", s->params[1].name);
+        cd_params_error(s->p, sec, NULL, err, errlen, "optimise speed takes one [parameter] (the set frequency: the table's f_ref_Hz), "
+                        "not %d (optimise hybrid or coupling take up to %d)", base->n_params, CD_OPT_MAX_PARAMS);
         return -1;
     }
+    if (cd_params_check_unused(s->p, err, errlen) != 0 || check_rocks(s, base, rock_key, rocks, n_rocks, err, errlen) != 0)
+        return -1;
+    if (variant && check_variant(s, base, rock_key, rocks[0], raw_v_key, v_min, v_max, v_key, sizeof v_key, err, errlen) != 0)
+        return -1;
     if (writable(a->out, err, errlen) != 0)
         return -2;
     n_prob = n_rocks * (variant ? 2 : 1);
@@ -352,7 +413,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
             const cd_opt_result *o = &res[r * stride];
             const cd_opt_problem *p = &pb[r * stride];
             double fig[8];
-            char act[512];
+            char act[512], vnote[1024] = "";
             /* the figures at the optimum: re-read from the report keys the base problem carries */
             for (int k = 0; k < 8; k++) {
                 fig[k] = NAN;
@@ -386,13 +447,22 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const c
                 cd_table_set_number(&t, row, 15, w->feasible ? w->objective : NAN);
                 cd_table_set_number(&t, row, 16, w->feasible ? e : NAN);
             }
-            cd_table_set(&t, row, n_cols - 1, "%s", o->message);
+            if (variant && !res[r * stride + 1].feasible) {
+                /* the status is the base problem's: the variant's own verdict goes into the message */
+                char vcell[1024];
+                result_cell(&pb[r * stride + 1], &res[r * stride + 1], vcell, sizeof vcell);
+                cd_table_set(&t, row, n_cols - 1, "%s%svariant: %s", o->message, o->message[0] ? "; " : "", vcell);
+                snprintf(vnote, sizeof vnote, "%s", vcell);
+            } else
+                cd_table_set(&t, row, n_cols - 1, "%s", o->message);
             fails += !o->feasible || (variant && !res[r * stride + 1].feasible);
             if (o->feasible)
                 printf("  %s = %-6g f_ref* = %-8.4g Hz  %s = %-8.5g  %s  (%d evaluations)\n", rock_key, rocks[r], o->x[0], p->objective,
                        o->objective, act, o->evals);
             else
                 printf("  %s = %-6g no optimum: %s  (%d evaluations)\n", rock_key, rocks[r], act, o->evals);
+            if (vnote[0])
+                printf("  %s = %-6g output variant: no optimum: %s\n", rock_key, rocks[r], vnote);
         }
     }
     if (cd_table_write(&t, a->out, "speed_schedule", s->path, err, errlen) != 0)
@@ -454,6 +524,16 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const cd
     if (cd_params_get_string(s->p, "compare", "points", &text, err, errlen) == 0 &&
         (n_pts = parse_points(s, pb, text, pts, err, errlen)) < 0)
         return -1;
+    /* every point a case the base case accepts: bad input found now, not a failed row after the
+     * optimisation (outside the search bounds is allowed: Table 4's c = 0) */
+    for (int i = 0; i < n_pts; i++) {
+        cd_job job;
+        char why[512];
+        if (cd_study_job(s, &pts[i * CD_OPT_MAX_PARAMS], &job) != 0 || cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
+            cd_params_error(s->p, "compare", "points", err, errlen, "point %d: the base case refuses it: %s", i + 1, why);
+            return -1;
+        }
+    }
     if (cd_params_check_unused(s->p, err, errlen) != 0)
         return -1;
     if (writable(a->out, err, errlen) != 0)

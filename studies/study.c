@@ -59,6 +59,11 @@ int cd_study_job(const cd_study *s, const double *x, cd_job *job)
 static int load_values(cd_study *s, cd_study_param *pp, const char *sec, char *err, size_t errlen)
 {
     const char *text;
+    if (cd_params_where(s->p, sec, "values")[0] != '?' && cd_params_where(s->p, sec, "range")[0] != '?') {
+        /* (one of them would be left unread and refused as an 'unknown key') */
+        cd_params_error(s->p, sec, "range", err, errlen, "give 'values' or 'range', not both");
+        return -1;
+    }
     if (cd_params_get_string(s->p, sec, "values", &text, err, errlen) == 0) {
         pp->n_values = cd_parse_list(text, pp->values, CD_STUDY_MAX_VALUES);
         if (pp->n_values < 1) {
@@ -199,6 +204,36 @@ static int load_fixed(cd_study *s, char *err, size_t errlen)
     return 0;
 }
 
+int cd_study_fixed_index(const cd_study *s, const char *key)
+{
+    for (int i = 0; i < s->n_fixed; i++) {
+        char lhs[sizeof s->fixed[0]], norm[sizeof s->fixed[0]];
+        const char *eq = strchr(s->fixed[i], '=');
+        if (!eq)
+            continue; /* the case refuses it when the study is checked */
+        snprintf(lhs, sizeof lhs, "%.*s", (int)(eq - s->fixed[i]), s->fixed[i]);
+        if (cd_params_normalise_key(lhs, norm, sizeof norm) == 0 && strcmp(norm, key) == 0)
+            return i;
+    }
+    return -1;
+}
+
+/* A key both set and varied: the varied value is applied last, so the set one would be ignored. */
+static int check_fixed(cd_study *s, char *err, size_t errlen)
+{
+    for (int i = 0; i < s->n_params; i++) {
+        char sec[80];
+        int k = cd_study_fixed_index(s, s->params[i].key);
+        if (k < 0)
+            continue;
+        snprintf(sec, sizeof sec, "parameter %s", s->params[i].name);
+        cd_params_error(s->p, "study", "set", err, errlen, "'%s' sets %s, which [%s] varies (%s): a key is set or varied, not both",
+                        s->fixed[k], s->params[i].key, sec, cd_params_where(s->p, sec, "key"));
+        return -1;
+    }
+    return 0;
+}
+
 /* The points: the grid's cartesian product (first parameter slowest), or the list's rows. */
 int cd_study_points(const cd_study *s, int list, double **points, char *err, size_t errlen)
 {
@@ -250,7 +285,8 @@ int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t err
             snprintf(err, errlen, "%s: section [study] needs 'case' (the base case file)", path);
         goto fail;
     }
-    if (load_fixed(s, err, errlen) != 0 || load_params(s, mode, err, errlen) != 0 || load_metrics(s, err, errlen) != 0)
+    if (load_fixed(s, err, errlen) != 0 || load_params(s, mode, err, errlen) != 0 || check_fixed(s, err, errlen) != 0 ||
+        load_metrics(s, err, errlen) != 0)
         goto fail;
     return 0;
 fail:

@@ -12,7 +12,8 @@
  *   max = 100
  *   scale = linear | log               ; log: ranges and the optimiser work in log10
  * Every parameter is checked against the base case when the study loads: an unknown key, a value
- * the case refuses or reversed bounds are errors naming the study file's line.
+ * the case refuses, reversed bounds or a key that `set` also sets are errors naming the study
+ * file's line. The keys, defaults and checks of every section: docs/studies.md.
  */
 #ifndef CUTDRIVE_STUDY_H
 #define CUTDRIVE_STUDY_H
@@ -70,6 +71,8 @@ int cd_study_points(const cd_study *s, int list, double **points, char *err, siz
 /* The job of the base case with the fixed overrides and parameter values x[n_params]. 0, or -1
  * when an override does not fit (never run a job cut short). */
 int cd_study_job(const cd_study *s, const double *x, cd_job *job);
+/* The index of the [study] set override that sets key (a normalised "section.key"), or -1. */
+int cd_study_fixed_index(const cd_study *s, const char *key);
 /* Adds one more override to a job ("section.key=value"). 0, or -1 when it does not fit. */
 int cd_job_add(cd_job *job, const char *key, double value);
 /* Loads the job's case (and destroys it): 0 with the case's cd_case_inputs_hash in *inputs

@@ -195,7 +195,7 @@ cd_targets *cd_targets_load(const char *path, const cd_case *c, char *err, size_
 {
     cd_params *p = cd_params_create();
     cd_targets *t = calloc(1, sizeof *t);
-    const char *secs[MAX_TARGETS];
+    const char *secs[MAX_TARGETS + 1];
     size_t n;
     if (!p || !t) {
         snprintf(err, errlen, "out of memory");
@@ -203,9 +203,13 @@ cd_targets *cd_targets_load(const char *path, const cd_case *c, char *err, size_
     }
     if (cd_params_load_file(p, path, err, errlen) != 0)
         goto fail;
-    n = cd_params_sections_with_prefix(p, "target ", secs, MAX_TARGETS);
+    n = cd_params_sections_with_prefix(p, "target ", secs, MAX_TARGETS + 1);
     if (n == 0) {
         snprintf(err, errlen, "%s: no [target NAME] sections", path);
+        goto fail;
+    }
+    if (n > MAX_TARGETS) { /* (the 65th would be left unread and called an 'unknown key') */
+        snprintf(err, errlen, "%s: more than %d [target NAME] sections", path, MAX_TARGETS);
         goto fail;
     }
     t->t = calloc(n, sizeof *t->t);

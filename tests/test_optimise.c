@@ -271,6 +271,10 @@ static void test_study_checks(void)
         {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\n[parameter b]\nkey = rock.rc\nrange = 20, -20, 3\n", "refuses rock.rc = 0"},
         {"[parameter a]\nkey = inverter.aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
          "values = 45.678\n", "longer than 127 characters"},
+        /* a key both set and varied: the varied value would win, the set one be ignored */
+        {"[parameter d]\nkey = run . duration_s\nvalues = 3, 4\n", "sets run.duration_s, which [parameter d] varies"},
+        /* both lists: one would be left unread and called an unknown key */
+        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\nrange = 40, 50, 2\n", "give 'values' or 'range', not both"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char text[2048], out[8192];
@@ -341,6 +345,30 @@ static void test_bad_studies(void)
          "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc = -5", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 600\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref = 600", 2},
+        /* the rock strength also in set: the rock's value would win, the set one be ignored */
+        {"[study]\ncase = ../data/r130/cutting.ini\nset = rock.rc=30\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "'rock.rc' is also set by [study] set", 2},
+        /* a second parameter: its optimum would be in no column of the table */
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[parameter v]\nkey = cutting.slew_speed_m_s\nmin = 0.02\nmax = 0.1\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "optimise speed takes one [parameter]", 2},
+        /* the output variant's key and bounds are checked before anything runs, as the rocks are
+         * (they made a variant that failed at every evaluation: exit 3, its row still 'ok') */
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n"
+         "[output variant]\nenabled = on\nkey = cutting.slew_speed_m_sx\nmin = 0.01\nmax = 0.2\n",
+         "key 'key': the base case refuses cutting.slew_speed_m_sx", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[output variant]\nenabled = on\nmin = 0.01\nmax = 50\n",
+         "key 'max': the base case refuses cutting.slew_speed_m_s = 50", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n"
+         "[output variant]\nenabled = on\nkey = inverter.f_ref\nmin = 20\nmax = 30\n", "is also a [parameter] or the rock_key", 2},
+        /* a variant without a feasible point says so in the row's message */
+        {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[constraint out]\nkey = output_m3_h\nmax = 6\n"
+         "[optimiser]\nstarts = 1\nmax_evals = 4\n[output variant]\nenabled = on\nmin = 0.15\nmax = 0.2\n",
+         ",,,,,variant: infeasible: output_m3_h = ", 3},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char out[8192], *table, path[512];
@@ -364,7 +392,8 @@ static void test_bad_studies(void)
         free(table);
     }
     {
-        static const char *const points[] = {"40 x", "nan", "40; 45 50"}; /* outside the bounds is allowed: Table 4 */
+        /* outside the bounds is allowed (Table 4), a point the case refuses is not */
+        static const char *const points[] = {"40 x", "nan", "40; 45 50", "40; -40"};
         for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
             char text[1024], out[4096];
             snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref\n"
