@@ -77,9 +77,25 @@ target_include_directories(cutdrive_optim PUBLIC ${PROJECT_SOURCE_DIR}/optim)
 target_compile_options(cutdrive_optim PRIVATE ${CUTDRIVE_WARNINGS})
 target_link_libraries(cutdrive_optim PUBLIC cutdrive_core NLopt::nlopt OpenMP::OpenMP_C)
 
+# ---- the shipped machines' data files, compiled into the program for `cutdrive init`
+# (studies/cmd_init.c): every file a case of machine A (r130/) or B (hybrid/) needs, not the
+# published targets
+set(CUTDRIVE_EMBEDDED_DATA
+  r130/machine.ini r130/drivetrain.ini r130/motor.ini r130/motor_catalogue.ini r130/lacing.csv
+  r130/startup.ini r130/cutting.ini
+  hybrid/machine.ini hybrid/drivetrain.ini hybrid/lacing.csv hybrid/steady.ini hybrid/shock.ini)
+list(TRANSFORM CUTDRIVE_EMBEDDED_DATA PREPEND ${PROJECT_SOURCE_DIR}/data/ OUTPUT_VARIABLE CUTDRIVE_EMBEDDED_PATHS)
+string(REPLACE ";" "," CUTDRIVE_EMBEDDED_LIST "${CUTDRIVE_EMBEDDED_DATA}")
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/cutdrive_data.c
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}/data -DFILES=${CUTDRIVE_EMBEDDED_LIST}
+          -DOUT=${PROJECT_BINARY_DIR}/generated/cutdrive_data.c -P ${PROJECT_SOURCE_DIR}/studies/tools/embed_data.cmake
+  DEPENDS ${CUTDRIVE_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/studies/tools/embed_data.cmake ${PROJECT_SOURCE_DIR}/CMakeLists.txt
+  COMMENT "embedded data files")
+
 # ---- studies: the command-line program
 file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/studies/*.c)
-add_executable(cutdrive ${STUDY_SOURCES})
+add_executable(cutdrive ${STUDY_SOURCES} ${PROJECT_BINARY_DIR}/generated/cutdrive_data.c)
+target_include_directories(cutdrive PRIVATE ${PROJECT_SOURCE_DIR}/studies)
 target_compile_options(cutdrive PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cutdrive PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C)

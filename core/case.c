@@ -5,6 +5,7 @@
 
 #include "cutdrive_build_id.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -65,6 +66,14 @@ void cd_case_destroy(cd_case *c)
     free(c);
 }
 
+/* The start of the metrics window: [run] metrics_from_s, else the start of cutting when the run
+ * cuts, else 0. */
+static double metrics_start(const cd_case *c)
+{
+    double t_cut = c->machine.t_cut;
+    return !isnan(c->metrics_from) ? c->metrics_from : t_cut < c->duration_s ? t_cut : 0.0;
+}
+
 static int load_run_settings(cd_case *c, char *err, size_t errlen)
 {
     cd_params *p = c->params;
@@ -87,9 +96,11 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
          * ~1.5e5 steps per simulated second, the averaged one ~1e3): a case whose physics the
          * bounds let through but no step size resolves stops, deterministically, instead of
          * running for hours. [solver] step_budget = 0 removes it. */
-        double given;
-        if (cd_params_get_double(p, "solver", "step_budget", CD_PARAM_NONNEGATIVE, &given, err, errlen) == 1)
+        double given = NAN;
+        if (cd_params_get_double(p, "solver", "step_budget", CD_PARAM_NONNEGATIVE, &given, err, errlen) == 1) {
             c->solver.step_budget = (long)fmax(2e6, 2e6 * c->duration_s);
+            cd_params_log_default(p, "solver", "step_budget", (double)c->solver.step_budget);
+        }
     }
     if (c->metrics_from >= c->duration_s) {
         cd_params_error(p, "run", "metrics_from_s", err, errlen, "metrics_from_s = %g s is not inside the run (duration %g s)",
@@ -109,6 +120,8 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
         cd_params_error(p, "run", "startup_speed_tolerance", err, errlen, "must be below 0.5 (a fraction of the set speed)");
         return -1;
     }
+    if (isnan(c->metrics_from))
+        cd_params_log_default(p, "run", "metrics_from_s", metrics_start(c));
     return 0;
 }
 
@@ -152,7 +165,7 @@ static int check_plausible(cd_params *p, char *err, size_t errlen)
             /* an exact section name for a prefix without a trailing space ("rock", not "rocks") */
             if (b->section_prefix[strlen(b->section_prefix) - 1] != ' ' && strcmp(secs[k], b->section_prefix) != 0)
                 continue;
-            if ((rc = cd_params_get_double(p, secs[k], b->key, CD_PARAM_ANY, &v, err, errlen)) < 0)
+            if ((rc = cd_params_peek_double(p, secs[k], b->key, CD_PARAM_ANY, &v, err, errlen)) < 0)
                 return -1;
             if (rc == 0 && !(v >= b->min && v <= b->max)) {
                 cd_params_error(p, secs[k], b->key, err, errlen, "%g is outside the plausible range %g .. %g (%s)", v, b->min, b->max, b->why);
@@ -174,6 +187,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
         free(c);
         return NULL;
     }
+    cd_params_log_lookups(c->params); /* what the model reads: cutdrive params lists it */
     if (cd_params_load_file(c->params, path, err, errlen) != 0)
         goto fail;
     if (cd_params_sections_with_prefix(c->params, "", NULL, 0) == 0) {
@@ -251,6 +265,26 @@ void cd_case_signals(cd_case *c, double t, const double *y, double *sig)
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 {
     return cd_params_dump(c->params, buf, buflen);
+}
+
+int cd_case_n_params(const cd_case *c)
+{
+    size_t n = cd_params_n_lookups(c->params);
+    return cd_params_log_complete(c->params) && n <= (size_t)INT_MAX ? (int)n : -1;
+}
+
+int cd_case_param(const cd_case *c, int i, cd_param_use *out)
+{
+    cd_params_lookup l;
+    if (i < 0 || cd_params_lookup_at(c->params, (size_t)i, &l) != 0)
+        return -1;
+    out->section = l.section;
+    out->key = l.key;
+    out->value = l.value;
+    out->default_value = l.default_value;
+    out->where = l.where;
+    out->required = l.required;
+    return 0;
 }
 
 unsigned long long cd_case_inputs_hash(const cd_case *c)
@@ -410,7 +444,7 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     memset(out, 0, sizeof *out);
     if (errlen)
         err[0] = '\0';
-    window_from = !isnan(c->metrics_from) ? c->metrics_from : pl.t_cut < pl.t_end ? pl.t_cut : 0.0;
+    window_from = metrics_start(c);
     w_set = m->w_startup * (1.0 - c->startup_tol);
     cd_metrics_free(&c->metrics);
     if (cd_metrics_init(&c->metrics, &m->map, m->n_signals, m->n_quad, c->sample_dt, window_from, pl.t_cut, w_set,

@@ -180,6 +180,21 @@ CD_API int cd_summary_get(const cd_summary *s, const char *key, double *value);
 CD_API int cd_case_has_summary_key(const cd_case *c, const char *key);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 CD_API size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
+/* The parameters the case resolved: every key its model read while it was built, in the order
+ * it first read them, from a file, from --set, or missing and given the model's default (what
+ * `cutdrive params` lists). Strings borrowed from the case. */
+typedef struct cd_param_use {
+    const char *section, *key;
+    const char *value;         /* as written; a missing key: its default, NULL when it has none */
+    const char *default_value; /* the model's default; NULL when it has none (the key is required,
+                                  or the model derives the value from other keys) */
+    const char *where;         /* "FILE:LINE", "--set", or "default" for a key no file gives */
+    int required;              /* the case is refused without it */
+} cd_param_use;
+/* The number of parameters the case resolved, or -1 when memory ran out while it recorded them. */
+CD_API int cd_case_n_params(const cd_case *c);
+/* Parameter i (0 <= i < cd_case_n_params) into *out: 0, or -1 when i is out of range. */
+CD_API int cd_case_param(const cd_case *c, int i, cd_param_use *out);
 /* A 64-bit hash of everything the case was built from: the program version and build id, the resolved
  * parameter set and the bytes of every file it read (case, includes, lacing and load tables).
  * A result journalled under one hash is stale under another. */

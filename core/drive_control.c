@@ -54,8 +54,10 @@ static int load_pid(cd_drive_control *c, cd_params *p, double f_ref, double f_ra
                         "(Hz of inverter frequency per rad/s of head speed)");
         return -1;
     }
-    if (c->t_track < 0.0)
+    if (c->t_track < 0.0) {
         c->t_track = c->ki > 0.0 && c->kp > 0.0 ? c->kp / c->ki : 0.1; /* the integral time */
+        cd_params_log_default(p, sec, "tracking_s", c->t_track);
+    }
     return 0;
 }
 

@@ -75,7 +75,7 @@ static int split_pair(const char *s, char *a, char *b, size_t len)
 
 static int load_spring(cd_params *p, const char *sec, cd_element *el, char *err, size_t errlen)
 {
-    const char *from;
+    const char *from = NULL;
     el->c = 0.0;
     /* "params = coupler1": k and c live in that section (a study's --set coupler1.k=...) */
     if (cd_params_get_string(p, sec, "params", &from, err, errlen) == 0) {
@@ -93,7 +93,7 @@ static int load_spring(cd_params *p, const char *sec, cd_element *el, char *err,
 static int load_shaft(cd_drivetrain *dt, cd_params *p, const char *sec, cd_element *el, char *err,
                       size_t errlen)
 {
-    const char *between;
+    const char *between = NULL;
     char a[CD_NAME_LEN], b[CD_NAME_LEN];
     if (cd_params_get_string(p, sec, "between", &between, err, errlen) != 0) {
         cd_params_error(p, sec, "between", err, errlen, "missing key 'between' (two DOF names, 'A, B')");
@@ -116,7 +116,7 @@ static int load_shaft(cd_drivetrain *dt, cd_params *p, const char *sec, cd_eleme
 static int load_mesh(cd_drivetrain *dt, cd_params *p, const char *sec, cd_element *el, char *err,
                      size_t errlen)
 {
-    const char *from, *to;
+    const char *from = NULL, *to = NULL;
     double ratio;
     if (cd_params_get_string(p, sec, "from", &from, err, errlen) != 0 ||
         cd_params_get_string(p, sec, "to", &to, err, errlen) != 0) {
@@ -139,7 +139,7 @@ static int load_mesh(cd_drivetrain *dt, cd_params *p, const char *sec, cd_elemen
 static int load_linear(cd_drivetrain *dt, cd_params *p, const char *sec, cd_element *el, char *err,
                        size_t errlen)
 {
-    const char *terms;
+    const char *terms = NULL;
     char buf[512];
     char *save = NULL;
     if (cd_params_get_string(p, sec, "terms", &terms, err, errlen) != 0) {
@@ -418,7 +418,7 @@ int cd_drivetrain_load_without(cd_drivetrain *dt, cd_params *p, const char *with
     const char *inertia_sec[MAX_SECTIONS], *shaft_sec[MAX_SECTIONS], *mesh_sec[MAX_SECTIONS],
         *linear_sec[MAX_SECTIONS], *planetary_sec[MAX_SECTIONS / 16], *el_sec[3 * MAX_SECTIONS];
     size_t n_in, n_sh, n_me, n_li, n_pl;
-    const char *input;
+    const char *input = NULL;
     int e = 0, n_planets = 0, n_dof;
 
     memset(dt, 0, sizeof *dt);

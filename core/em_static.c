@@ -10,6 +10,7 @@ int cd_em_static_load(cd_em_static *em, cd_params *p, char *err, size_t errlen)
 {
     static const char *const sec = "electric motor";
     em->phases = 3;
+    em->pole_pairs = 0; /* required: outside 1..24, no default */
     if (cd_params_get_int(p, sec, "phases", 1, 12, &em->phases, err, errlen) < 0 ||
         cd_params_get_int(p, sec, "pole_pairs", 1, 24, &em->pole_pairs, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "f_Hz", CD_PARAM_POSITIVE, &em->f_hz, err, errlen) != 0 ||

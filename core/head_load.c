@@ -26,7 +26,7 @@ static const cd_head_load_kind *const profile_kinds[] = {&cd_head_load_step, &cd
 int cd_head_load_read_heads(cd_params *p, const char *section, const char *key, cd_head_load_traits *tr,
                             char *err, size_t errlen)
 {
-    const char *heads;
+    const char *heads = NULL; /* no default: a profile's heads are the pick load's */
     char buf[256], *save = NULL;
     int rc = cd_params_get_string(p, section, key, &heads, err, errlen);
     if (rc != 0)
@@ -86,7 +86,7 @@ static int read_terms(cd_head_load *hl, cd_params *p, char *err, size_t errlen)
     if (cd_params_has_section(p, PROFILE_SECTION)) {
         const char *names[sizeof profile_kinds / sizeof profile_kinds[0]];
         char list[128] = "";
-        int k = 0;
+        int k = -1; /* required: no default kind */
         for (int i = 0; profile_kinds[i]; i++) {
             names[i] = profile_kinds[i]->name;
             snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? " | " : "", names[i]);

@@ -106,7 +106,7 @@ static double head_per_input(const cd_machine_a *m)
 static int build_parts(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
 {
     static const char *const coordinates[] = {"physical", "referred", NULL};
-    const char *shaft;
+    const char *shaft = NULL;
     int referred = 0;
     if (cd_drivetrain_load(&m->dt, p, err, errlen) != 0)
         return -1;

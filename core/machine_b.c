@@ -106,7 +106,7 @@ static int name_layout(cd_machine_b *m)
 int cd_machine_b_build(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
 {
     static const char *const onoff[] = {"off", "on", NULL};
-    const char *hm_name = "HM", *shaft;
+    const char *hm_name = "HM", *shaft = NULL;
     memset(m, 0, sizeof *m);
     m->hybrid = 1;
     if (cd_params_get_choice(p, "drive", "hm", onoff, &m->hybrid, err, errlen) < 0 ||

@@ -48,6 +48,12 @@ typedef struct {
     int def_line;
 } pentry;
 
+/* one (section, key) of the look-up log (params.h) */
+typedef struct {
+    char *section, *key, *value, *default_value, *where;
+    int found, required;
+} plog;
+
 /* an open-addressing index (FNV-1a, linear probing) of sections by name and of entries by
  * (section, key): look-ups stay O(1) however many keys a file holds */
 typedef struct {
@@ -72,6 +78,10 @@ struct cd_params {
     size_t n_tables, cap_tables;
     size_t loaded_bytes; /* of every parameter file loaded so far */
     unsigned next_load_id;
+    plog *log; /* the look-up log, in first-look-up order, when logging */
+    size_t n_log, cap_log;
+    pindex log_index;
+    int logging, log_failed;
 };
 
 /* one file being loaded, for include-cycle detection */
@@ -299,6 +309,15 @@ void cd_params_destroy(cd_params *p)
     }
     for (i = 0; i < p->n_tables; i++)
         free(p->tables[i]);
+    for (i = 0; i < p->n_log; i++) {
+        free(p->log[i].section);
+        free(p->log[i].key);
+        free(p->log[i].value);
+        free(p->log[i].default_value);
+        free(p->log[i].where);
+    }
+    free(p->log);
+    free(p->log_index.slot);
     free(p->tables);
     free(p->files);
     free(p->sections);
@@ -958,6 +977,151 @@ done:
 }
 
 /* ------------------------------------------------------------------------------------------ */
+/* the look-up log (params.h) */
+
+/* How a look-up enters the log. */
+typedef enum { LOG_OPTIONAL, LOG_REQUIRED, LOG_NONE } log_mode;
+
+static uint64_t log_hash(const char *section, const char *key)
+{
+    return mix(fnv_bytes(fnv_bytes(FNV_OFFSET, section, strlen(section) + 1), key, strlen(key)));
+}
+
+static size_t find_log(const cd_params *p, const char *section, const char *key)
+{
+    const pindex *ix = &p->log_index;
+    uint64_t hash = log_hash(section, key);
+    if (!ix->cap)
+        return NO_INDEX;
+    for (size_t h = (size_t)hash & (ix->cap - 1); ix->slot[h].item; h = (h + 1) & (ix->cap - 1)) {
+        const plog *l = &p->log[ix->slot[h].item - 1];
+        if (ix->slot[h].hash == hash && strcmp(l->section, section) == 0 && strcmp(l->key, key) == 0)
+            return ix->slot[h].item - 1;
+    }
+    return NO_INDEX;
+}
+
+/* A number as its shortest text that reads back to it; whole numbers below 1e7 in full. */
+static char *number_text(double v)
+{
+    char buf[40];
+    if (v == floor(v) && fabs(v) < 1e7)
+        return dup_printf("%.0f", v);
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(buf, sizeof buf, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    return dup_s(buf);
+}
+
+/* The caller's default of a double look-up, or NULL when *out is none (params.h). */
+static char *double_default(double v, unsigned flags)
+{
+    if (isnan(v) || ((flags & CD_PARAM_POSITIVE) && !(v > 0)) || ((flags & CD_PARAM_NONNEGATIVE) && !(v >= 0)) ||
+        ((flags & CD_PARAM_UNIT_INTERVAL) && !(v >= 0 && v <= 1)))
+        return NULL;
+    return number_text(v);
+}
+
+/* Records a look-up of (section, key), e its entry (NULL: missing), def the caller's default
+ * (handed over; NULL: none). Out of memory leaves the log incomplete, never the look-up failed. */
+static void log_lookup(cd_params *p, const char *section, const char *key, const pentry *e, char *def, log_mode mode)
+{
+    size_t i;
+    plog *l, *nl;
+    if (!p->logging || mode == LOG_NONE || !section || !key) {
+        free(def);
+        return;
+    }
+    if ((i = find_log(p, section, key)) != NO_INDEX) {
+        l = &p->log[i];
+        l->required |= mode == LOG_REQUIRED;
+        if (l->default_value || !def) {
+            free(def);
+            return;
+        }
+        l->default_value = def;
+        if (!l->found && !l->value && !(l->value = dup_s(def)))
+            p->log_failed = 1;
+        return;
+    }
+    nl = grow(p->log, &p->cap_log, p->n_log + 1, sizeof *p->log);
+    if (!nl) {
+        free(def);
+        p->log_failed = 1;
+        return;
+    }
+    p->log = nl;
+    l = &p->log[p->n_log];
+    memset(l, 0, sizeof *l);
+    l->section = dup_s(section);
+    l->key = dup_s(key);
+    l->found = e != NULL;
+    l->required = mode == LOG_REQUIRED;
+    l->default_value = def;
+    l->value = e ? dup_s(e->value) : def ? dup_s(def) : NULL;
+    l->where = dup_s(e ? e->where : "default");
+    if (!l->section || !l->key || !l->where || (!l->value && (e || def)) ||
+        index_add(&p->log_index, p->n_log, log_hash(section, key), p->n_log) != 0) {
+        free(l->section);
+        free(l->key);
+        free(l->value);
+        free(l->default_value);
+        free(l->where);
+        p->log_failed = 1;
+        return;
+    }
+    p->n_log++;
+}
+
+void cd_params_log_lookups(cd_params *p)
+{
+    if (p)
+        p->logging = 1;
+}
+
+size_t cd_params_n_lookups(const cd_params *p) { return p ? p->n_log : 0; }
+
+int cd_params_lookup_at(const cd_params *p, size_t i, cd_params_lookup *out)
+{
+    const plog *l;
+    if (!p || i >= p->n_log)
+        return -1;
+    l = &p->log[i];
+    out->section = l->section;
+    out->key = l->key;
+    out->value = l->value;
+    out->default_value = l->default_value;
+    out->where = l->where;
+    out->found = l->found;
+    out->required = l->required;
+    return 0;
+}
+
+int cd_params_log_complete(const cd_params *p) { return !p || !p->log_failed; }
+
+void cd_params_log_default(cd_params *p, const char *section, const char *key, double value)
+{
+    size_t i;
+    char *def, *val;
+    if (!p || !section || !key || (i = find_log(p, section, key)) == NO_INDEX || p->log[i].found)
+        return;
+    def = number_text(value);
+    val = def ? dup_s(def) : NULL;
+    if (!def || !val) {
+        free(def);
+        free(val);
+        p->log_failed = 1;
+        return;
+    }
+    free(p->log[i].default_value);
+    free(p->log[i].value);
+    p->log[i].default_value = def;
+    p->log[i].value = val;
+}
+
+/* ------------------------------------------------------------------------------------------ */
 /* look-ups */
 
 static void entry_error(const cd_params *p, const pentry *e, char *err, size_t errlen,
@@ -994,12 +1158,14 @@ static void missing_error(const cd_params *p, const char *section, const char *k
             used ? files : "(no parameter file loaded)", section, key, section);
 }
 
-int cd_params_get_double(cd_params *p, const char *section, const char *key, unsigned flags,
-                         double *out, char *err, size_t errlen)
+static int get_double(cd_params *p, const char *section, const char *key, unsigned flags, double *out,
+                      char *err, size_t errlen, log_mode mode)
 {
     pentry *e = p ? find_entry(p, section, key) : NULL;
     char why[CD_ERR_LEN];
     double v;
+    if (p && p->logging)
+        log_lookup(p, section, key, e, mode == LOG_OPTIONAL ? double_default(*out, flags) : NULL, mode);
     if (!e)
         return 1;
     e->used = 1;
@@ -1026,10 +1192,22 @@ int cd_params_get_double(cd_params *p, const char *section, const char *key, uns
     return 0;
 }
 
+int cd_params_get_double(cd_params *p, const char *section, const char *key, unsigned flags,
+                         double *out, char *err, size_t errlen)
+{
+    return get_double(p, section, key, flags, out, err, errlen, LOG_OPTIONAL);
+}
+
+int cd_params_peek_double(cd_params *p, const char *section, const char *key, unsigned flags,
+                          double *out, char *err, size_t errlen)
+{
+    return get_double(p, section, key, flags, out, err, errlen, LOG_NONE);
+}
+
 int cd_params_get_double_req(cd_params *p, const char *section, const char *key, unsigned flags,
                              double *out, char *err, size_t errlen)
 {
-    int rc = cd_params_get_double(p, section, key, flags, out, err, errlen);
+    int rc = get_double(p, section, key, flags, out, err, errlen, LOG_REQUIRED);
     if (rc == 1) {
         if (p)
             missing_error(p, section ? section : "", key ? key : "", err, errlen);
@@ -1044,6 +1222,8 @@ int cd_params_get_int(cd_params *p, const char *section, const char *key, int mi
     pentry *e = p ? find_entry(p, section, key) : NULL;
     char why[CD_ERR_LEN];
     int v;
+    if (p && p->logging)
+        log_lookup(p, section, key, e, *out >= min && *out <= max ? dup_printf("%d", *out) : NULL, LOG_OPTIONAL);
     if (!e)
         return 1;
     e->used = 1;
@@ -1066,6 +1246,8 @@ int cd_params_get_string(cd_params *p, const char *section, const char *key, con
     pentry *e = p ? find_entry(p, section, key) : NULL;
     (void)err;
     (void)errlen;
+    if (p && p->logging)
+        log_lookup(p, section, key, e, *out ? dup_s(*out) : NULL, LOG_OPTIONAL);
     if (!e)
         return 1;
     e->used = 1;
@@ -1080,6 +1262,12 @@ int cd_params_get_choice(cd_params *p, const char *section, const char *key,
     char why[CD_ERR_LEN];
     size_t used;
     int i;
+    if (p && p->logging) {
+        int n = 0;
+        while (choices && choices[n])
+            n++;
+        log_lookup(p, section, key, e, *index >= 0 && *index < n ? dup_s(choices[*index]) : NULL, LOG_OPTIONAL);
+    }
     if (!e)
         return 1;
     e->used = 1;
@@ -1124,6 +1312,8 @@ int cd_params_get_path(cd_params *p, const char *section, const char *key, char 
     pentry *e = p ? find_entry(p, section, key) : NULL;
     const char *dir;
     int w;
+    if (p && p->logging)
+        log_lookup(p, section, key, e, NULL, LOG_OPTIONAL); /* a file name has no default */
     if (!e)
         return 1;
     e->used = 1;

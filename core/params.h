@@ -64,7 +64,9 @@ int cd_params_set_override(cd_params *p, const char *assignment, char *err, size
 int cd_params_normalise_key(const char *dotted, char *out, size_t outlen);
 
 /* Typed look-ups. A missing key returns 1 (not an error) and leaves *out untouched, so callers
- * can apply a default; use the _req forms when the key is mandatory. */
+ * can apply a default; use the _req forms when the key is mandatory. On a set that keeps its
+ * look-up log (cd_params_log_lookups), *out must hold the caller's default before the call (or
+ * "none": see the log below), since the log records it. */
 int cd_params_get_double(cd_params *p, const char *section, const char *key, unsigned flags,
                          double *out, char *err, size_t errlen);
 int cd_params_get_double_req(cd_params *p, const char *section, const char *key, unsigned flags,
@@ -98,6 +100,38 @@ void cd_params_error(const cd_params *p, const char *section, const char *key, c
 int cd_params_check_unused(const cd_params *p, char *err, size_t errlen);
 /* Marks a whole section used (for sections read by another component later). */
 void cd_params_mark_section_used(cd_params *p, const char *section);
+/* The look-up log: what the models read while they were built. Once cd_params_log_lookups is
+ * called, every cd_params_get_* call records its (section, key) once, in first-look-up order:
+ * found (the value as written and FILE:LINE or "--set") or missing, and the caller's default,
+ * which is *out before the call. A default the look-up itself would refuse is "none" (the
+ * reader derives the value or needs the key): NaN, a value its flags refuse (the sentinel -1
+ * of a positive key), an int outside [min, max], a choice index off the list, a NULL string;
+ * a path has none, a _req look-up is "required". A later look-up of the
+ * same key adds nothing (a first one without a default takes the later one's). The log is off
+ * by default: a case keeps it (cd_case_load), study and target files need not. It never
+ * changes what a look-up returns. */
+typedef struct cd_params_lookup {
+    const char *section, *key;
+    const char *value;         /* as written; a missing key: its default, NULL when it has none */
+    const char *default_value; /* NULL: none */
+    const char *where;         /* "FILE:LINE", "--set", or "default" for a missing key */
+    int found, required;
+} cd_params_lookup;
+
+void cd_params_log_lookups(cd_params *p);
+size_t cd_params_n_lookups(const cd_params *p);
+/* Entry i of the log (strings borrowed from p): 0, or -1 when i is out of range. */
+int cd_params_lookup_at(const cd_params *p, size_t i, cd_params_lookup *out);
+/* 0 when memory ran out while logging (the log then misses entries), else 1. */
+int cd_params_log_complete(const cd_params *p);
+/* A reader that works out a missing key's value only after its look-up (a step budget from
+ * the run's duration) tells the log the value it used; a no-op for a key the files give. */
+void cd_params_log_default(cd_params *p, const char *section, const char *key, double value);
+/* cd_params_get_double for a check that is not a model's read (plausibility bounds): marks the
+ * entry used like a look-up but leaves the log alone, so that the log's order is the models'. */
+int cd_params_peek_double(cd_params *p, const char *section, const char *key, unsigned flags,
+                          double *out, char *err, size_t errlen);
+
 /* Writes every entry as resolved INI ("[section]\nkey = value ; from FILE:LINE"), for provenance
  * blocks in reports. Returns bytes that would be written (snprintf semantics). */
 size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen);

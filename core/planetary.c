@@ -11,6 +11,7 @@ static const char *stage_name(const char *sec) { return sec + strlen("planetary 
 
 int cd_planetary_count(cd_params *p, const char *sec, int *n_planets, char *err, size_t errlen)
 {
+    *n_planets = 0; /* outside 1..8: no default */
     if (cd_params_get_int(p, sec, "planets", 1, CD_PLANETARY_MAX_PLANETS, n_planets, err, errlen) != 0) {
         if (!err[0])
             cd_params_error(p, sec, "planets", err, errlen, "missing key 'planets' (1..%d)", CD_PLANETARY_MAX_PLANETS);
@@ -106,7 +107,7 @@ typedef struct stage {
 static int load_dof_key(cd_drivetrain *dt, cd_params *p, const char *sec, const char *key, int required, int *out,
                         char *err, size_t errlen)
 {
-    const char *name;
+    const char *name = NULL;
     *out = -1;
     if (cd_params_get_string(p, sec, key, &name, err, errlen) != 0) {
         if (!required)
@@ -124,7 +125,7 @@ static int load_dof_key(cd_drivetrain *dt, cd_params *p, const char *sec, const 
 static int load_stage(cd_drivetrain *dt, cd_params *p, const char *sec, stage *st, char *err, size_t errlen)
 {
     static const char *const models[] = {"mean", "tvms", NULL};
-    int zs, zp, zr, model = 1;
+    int zs = 0, zp = 0, zr = 0, model = 1; /* teeth: required (0 is no default) */
     double module_mm, alpha = 20.0;
     st->smoothing = 0.02;
     st->rp_phase = 0.0;

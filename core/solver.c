@@ -75,7 +75,7 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
     static const char *const methods[] = {"bdf", "adams", NULL};
     static const char *const linsols[] = {"dense", "sundials_dense", "band", NULL};
     static const char *const jacs[] = {"difference", "analytic", NULL};
-    int idx, rc;
+    int idx = s->method == CD_METHOD_ADAMS, rc; /* each choice's default is the setting in force */
     double v;
     if ((rc = cd_params_get_choice(p, "solver", "method", methods, &idx, err, errlen)) < 0)
         return -1;
@@ -93,10 +93,12 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
     }
     if (cd_params_get_double(p, "solver", "atol_energy_J", CD_PARAM_POSITIVE, &s->atol_energy, err, errlen) < 0)
         return -1;
+    idx = (int)s->linear_solver;
     if ((rc = cd_params_get_choice(p, "solver", "linear_solver", linsols, &idx, err, errlen)) < 0)
         return -1;
     if (rc == 0)
         s->linear_solver = (cd_linsol)idx;
+    idx = s->analytic_jacobian;
     if ((rc = cd_params_get_choice(p, "solver", "jacobian", jacs, &idx, err, errlen)) < 0)
         return -1;
     if (rc == 0)

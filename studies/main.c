@@ -62,6 +62,10 @@ static int dispatch(int argc, char **argv)
         return cd_cmd_sweep(argc - 1, argv + 1);
     if (strcmp(argv[1], "optimise") == 0 || strcmp(argv[1], "optimize") == 0)
         return cd_cmd_optimise(argc - 1, argv + 1);
+    if (strcmp(argv[1], "params") == 0)
+        return cd_cmd_params(argc - 1, argv + 1);
+    if (strcmp(argv[1], "init") == 0)
+        return cd_cmd_init(argc - 1, argv + 1);
     if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0) {
         printf("cutdrive %s (build %s)\n", cd_version(), cd_build_id());
         return 0;

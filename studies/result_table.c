@@ -145,6 +145,67 @@ int cd_make_dir(const char *dir, char *err, size_t errlen)
     return 0;
 }
 
+void cd_table_print_csv(const cd_table *t, FILE *f)
+{
+    lines(f, t->notes, "# ");
+    lines(f, t->provenance, "# ");
+    for (int c = 0; c < t->n_cols; c++) {
+        cd_csv_write_field(f, t->head[c]);
+        fputc(c + 1 < t->n_cols ? ',' : '\n', f);
+    }
+    for (int r = 0; r < t->n_rows; r++)
+        for (int c = 0; c < t->n_cols; c++) {
+            cd_csv_write_field(f, cell(t, r, c));
+            fputc(c + 1 < t->n_cols ? ',' : '\n', f);
+        }
+}
+
+void cd_table_print_md(const cd_table *t, FILE *f, const char *title)
+{
+    fprintf(f, "## %s\n\n", title);
+    lines(f, t->notes, "- ");
+    fputs(t->notes ? "\n|" : "|", f);
+    for (int c = 0; c < t->n_cols; c++) {
+        fputc(' ', f);
+        md_field(f, t->head[c]);
+        fputs(" |", f);
+    }
+    fputs("\n|", f);
+    for (int c = 0; c < t->n_cols; c++)
+        fputs("---|", f);
+    fputc('\n', f);
+    for (int r = 0; r < t->n_rows; r++) {
+        fputc('|', f);
+        for (int c = 0; c < t->n_cols; c++) {
+            fputc(' ', f);
+            md_field(f, cell(t, r, c));
+            fputs(" |", f);
+        }
+        fputc('\n', f);
+    }
+}
+
+void cd_table_print_text(const cd_table *t, FILE *f)
+{
+    int width[64];
+    lines(f, t->notes, "# ");
+    /* columns padded to their widest cell; the last one runs on */
+    for (int c = 0; c < t->n_cols && c < 64; c++) {
+        width[c] = (int)strlen(t->head[c]);
+        for (int r = 0; r < t->n_rows; r++)
+            if ((int)strlen(cell(t, r, c)) > width[c])
+                width[c] = (int)strlen(cell(t, r, c));
+    }
+    for (int r = -1; r < t->n_rows; r++)
+        for (int c = 0; c < t->n_cols && c < 64; c++) {
+            const char *s = r < 0 ? t->head[c] : cell(t, r, c);
+            if (c + 1 < t->n_cols)
+                fprintf(f, "%-*s  ", width[c], s);
+            else
+                fprintf(f, "%s\n", s);
+        }
+}
+
 int cd_table_write(const cd_table *t, const char *dir, const char *name, const char *title, char *err, size_t errlen)
 {
     char path[4096];
@@ -152,43 +213,13 @@ int cd_table_write(const cd_table *t, const char *dir, const char *name, const c
     snprintf(path, sizeof path, "%s/%s.csv", dir, name);
     if (cd_atomic_open(&af, path, err, errlen) != 0)
         return -1;
-    lines(af.f, t->notes, "# ");
-    lines(af.f, t->provenance, "# ");
-    for (int c = 0; c < t->n_cols; c++) {
-        cd_csv_write_field(af.f, t->head[c]);
-        fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
-    }
-    for (int r = 0; r < t->n_rows; r++)
-        for (int c = 0; c < t->n_cols; c++) {
-            cd_csv_write_field(af.f, cell(t, r, c));
-            fputc(c + 1 < t->n_cols ? ',' : '\n', af.f);
-        }
+    cd_table_print_csv(t, af.f);
     if (cd_atomic_commit(&af, err, errlen) != 0)
         return -1;
     snprintf(path, sizeof path, "%s/%s.md", dir, name);
     if (cd_atomic_open(&af, path, err, errlen) != 0)
         return -1;
-    fprintf(af.f, "## %s\n\n", title);
-    lines(af.f, t->notes, "- ");
-    fputs(t->notes ? "\n|" : "|", af.f);
-    for (int c = 0; c < t->n_cols; c++) {
-        fputc(' ', af.f);
-        md_field(af.f, t->head[c]);
-        fputs(" |", af.f);
-    }
-    fputs("\n|", af.f);
-    for (int c = 0; c < t->n_cols; c++)
-        fputs("---|", af.f);
-    fputc('\n', af.f);
-    for (int r = 0; r < t->n_rows; r++) {
-        fputc('|', af.f);
-        for (int c = 0; c < t->n_cols; c++) {
-            fputc(' ', af.f);
-            md_field(af.f, cell(t, r, c));
-            fputs(" |", af.f);
-        }
-        fputc('\n', af.f);
-    }
+    cd_table_print_md(t, af.f, title);
     return cd_atomic_commit(&af, err, errlen);
 }
 

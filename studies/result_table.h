@@ -4,6 +4,7 @@
 #define CUTDRIVE_RESULT_TABLE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 typedef struct cd_table {
     int n_cols, n_rows, cap;
@@ -24,6 +25,11 @@ void cd_table_provenance(cd_table *t, const char *text);
 void cd_table_set(cd_table *t, int row, int col, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 /* A number as the tables print it (%.6g; "" for NaN). */
 void cd_table_set_number(cd_table *t, int row, int col, double v);
+/* The table onto a stream: CSV (notes and provenance as '# ' lines), Markdown (title as the
+ * heading, notes as a list) or text (notes as '# ' lines, columns padded to line up; at most 64). */
+void cd_table_print_csv(const cd_table *t, FILE *f);
+void cd_table_print_md(const cd_table *t, FILE *f, const char *title);
+void cd_table_print_text(const cd_table *t, FILE *f);
 /* DIR/NAME.csv and DIR/NAME.md (title as the Markdown heading). 0 or -1 with a message. */
 int cd_table_write(const cd_table *t, const char *dir, const char *name, const char *title, char *err, size_t errlen);
 /* Adds the resolved parameter set of a loaded case, after a label line, to the CSV header. */

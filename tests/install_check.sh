@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The library's surface (the architecture issue, item 6): installs the
 # build into a fresh prefix, builds docs/library_example.c against the installed copy with
-# pkg-config only, runs it, and checks that libcutdrive.so exports exactly the functions that
-# core/cutdrive.h declares (CD_API), nothing internal.
+# pkg-config only, runs it, checks that the installed program writes and runs a new machine
+# (cutdrive init) away from the source tree, and that libcutdrive.so exports exactly the
+# functions that core/cutdrive.h declares (CD_API), nothing internal.
 # usage: install_check.sh BUILD_DIR   (from the repository root)
 set -euo pipefail
 build=$1
@@ -21,6 +22,14 @@ cc -std=c11 -Wall -Wextra $san -o "$prefix/example" docs/library_example.c $flag
 out=$(LD_LIBRARY_PATH=$libdir "$prefix/example")
 echo "$out" | tail -2
 echo "$out" | grep -Eq "mean motor torque [0-9.]+ N m" || { echo "FAILED: the installed example did not run"; exit 1; }
+# the installed program needs no source tree: `cutdrive init` writes a machine from the data
+# compiled into it, in a folder away from the repository, and the written case runs there
+listed=$(cd "$prefix" && ./bin/cutdrive init machine-b newb >/dev/null &&
+         ./bin/cutdrive simulate newb/shock.ini --set run.duration_s=2.1 --quiet &&
+         ./bin/cutdrive params newb/shock.ini --format csv) ||
+  { echo "FAILED: the installed cutdrive init did not write a machine that runs"; exit 1; }
+grep -q '^drive,hm,on,word,on,newb/machine.ini:' <<< "$listed" ||
+  { echo "FAILED: cutdrive params does not list the written machine's keys"; exit 1; }
 # exported functions against the header's declarations
 exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
 declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)

@@ -7,6 +7,7 @@
 #include "testkit.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -597,6 +598,60 @@ static void test_csv(void)
     cd_csv_free(&t);
 }
 
+/* The look-up log (issue 15): every look-up once, in first-look-up order, found or missing with
+ * the caller's default; a default the look-up would refuse is none; the log never changes what a
+ * look-up returns. */
+static void test_lookup_log(void)
+{
+    static const char *const words[] = {"low", "high", NULL};
+    cd_params *p = cd_params_create();
+    cd_params_lookup l;
+    char err[CD_ERR_LEN];
+    const char *s = "fallback";
+    double d = 2.5, none = NAN, sentinel = -1.0, req;
+    int i = 7, w = 1, z = 0;
+    TK_CHECK(cd_params_load_string(p, "log.ini", "[a]\nx = 1.50\nname = G1\n[b]\ny = 3\n", err, sizeof err) == 0, "%s", err);
+    cd_params_get_double(p, "a", "x", CD_PARAM_ANY, &d, err, sizeof err); /* not logged yet */
+    TK_CHECK(cd_params_n_lookups(p) == 0, "the log is off until asked for");
+    cd_params_log_lookups(p);
+    d = 2.5;
+    TK_CHECK(cd_params_peek_double(p, "b", "y", CD_PARAM_ANY, &req, err, sizeof err) == 0 && req == 3 && cd_params_n_lookups(p) == 0,
+             "a peek reads the value and leaves the log alone");
+    TK_CHECK(cd_params_get_double(p, "b", "missing", CD_PARAM_POSITIVE, &d, err, sizeof err) == 1 && d == 2.5, "missing: default kept");
+    TK_CHECK(cd_params_get_double(p, "a", "x", CD_PARAM_ANY, &d, err, sizeof err) == 0 && d == 1.5, "found");
+    TK_CHECK(cd_params_get_double(p, "a", "x", CD_PARAM_ANY, &d, err, sizeof err) == 0, "again");
+    cd_params_get_int(p, "a", "count", 1, 9, &i, err, sizeof err);
+    cd_params_get_int(p, "a", "teeth", 6, 99, &z, err, sizeof err);          /* 0 is outside: none */
+    cd_params_get_choice(p, "a", "level", words, &w, err, sizeof err);
+    cd_params_get_string(p, "a", "name", &s, err, sizeof err);
+    cd_params_get_double(p, "a", "derived", CD_PARAM_POSITIVE, &sentinel, err, sizeof err); /* -1 > 0 fails: none */
+    cd_params_log_default(p, "a", "derived", 0.125);
+    cd_params_log_default(p, "a", "x", 99.0); /* found: a no-op */
+    cd_params_get_double(p, "a", "nan", CD_PARAM_ANY, &none, err, sizeof err);
+    TK_CHECK(cd_params_get_double_req(p, "b", "y", CD_PARAM_ANY, &req, err, sizeof err) == 0 && req == 3, "required, found");
+    TK_CHECK(cd_params_n_lookups(p) == 9 && cd_params_log_complete(p), "9 keys logged once each, got %zu", cd_params_n_lookups(p));
+    {
+        static const struct { const char *section, *key, *value, *def, *where; int required; } want[] = {
+            {"b", "missing", "2.5", "2.5", "default", 0}, {"a", "x", "1.50", "2.5", "log.ini:2", 0},
+            {"a", "count", "7", "7", "default", 0},      {"a", "teeth", NULL, NULL, "default", 0},
+            {"a", "level", "high", "high", "default", 0}, {"a", "name", "G1", "fallback", "log.ini:3", 0},
+            {"a", "derived", "0.125", "0.125", "default", 0}, {"a", "nan", NULL, NULL, "default", 0},
+            {"b", "y", "3", NULL, "log.ini:5", 1},
+        };
+        for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+            int ok = cd_params_lookup_at(p, k, &l) == 0 && strcmp(l.section, want[k].section) == 0 && strcmp(l.key, want[k].key) == 0 &&
+                     (want[k].value ? l.value && strcmp(l.value, want[k].value) == 0 : !l.value) &&
+                     (want[k].def ? l.default_value && strcmp(l.default_value, want[k].def) == 0 : !l.default_value) &&
+                     strcmp(l.where, want[k].where) == 0 && l.required == want[k].required;
+            TK_CHECK(ok, "log entry %zu: [%s] %s = %s (default %s) from %s%s", k, want[k].section, want[k].key,
+                     want[k].value ? want[k].value : "none", want[k].def ? want[k].def : "none", want[k].where,
+                     want[k].required ? ", required" : "");
+        }
+        TK_CHECK(cd_params_lookup_at(p, 9, &l) == -1, "past the end: -1");
+    }
+    cd_params_destroy(p);
+}
+
 int main(void)
 {
     int k;
@@ -610,6 +665,7 @@ int main(void)
     test_load_errors();
     test_value_errors();
     test_csv();
+    test_lookup_log();
     for (k = g_n_made - 1; k >= 0; k--)
         remove(g_made[k]);
     TK_CHECK(remove(g_dir) == 0, "removing %s: %s", g_dir, strerror(errno));

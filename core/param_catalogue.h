@@ -1,0 +1,31 @@
+/* param_catalogue: what every parameter key means — one table of (section, key, unit, meaning,
+ * MODELS.md place) for every key a model reader of core/ reads and every key a shipped data
+ * file holds (cutdrive fit-motor's [motor catalogue] and [fit] included).
+ *
+ * `cutdrive params` labels a case's resolved parameters with it, `cutdrive init` comments the
+ * files it writes from it, and docs/parameters.md is generated from it. A test fails when a
+ * shipped case resolves a key the table lacks, so that the table cannot fall behind the readers.
+ *
+ * Units: SI as in the data files' comments ("N m/rad", "kg m^2"); "-" a plain number (a ratio,
+ * a count, a fraction); "word" one of the words the meaning lists; "name" a DOF, element or
+ * section name (or a list of them); "file" a file name, relative to the file that sets it.
+ */
+#ifndef CUTDRIVE_PARAM_CATALOGUE_H
+#define CUTDRIVE_PARAM_CATALOGUE_H
+
+#include <stddef.h>
+
+typedef struct cd_param_doc {
+    const char *section; /* a section name, or "PREFIX *": every section named "PREFIX NAME" */
+    const char *key;
+    const char *unit;
+    const char *meaning; /* one line */
+    const char *models;  /* the MODELS.md places ("A3", "B2, B6"), or "" where none applies */
+} cd_param_doc;
+
+/* The entry that documents key in section (an exact section before a pattern), or NULL. */
+const cd_param_doc *cd_param_doc_find(const char *section, const char *key);
+/* The whole table, grouped by section in the order of the data files; *n receives its size. */
+const cd_param_doc *cd_param_catalogue(size_t *n);
+
+#endif
