@@ -155,7 +155,7 @@ static int resolve_limits(cd_case *c, cd_opt_problem *pb, limit_source *src, con
         const char *rel = k->upper ? "<=" : ">=";
         if (src[i].of[0]) {
             double v = NAN;
-            int rc = cd_case_param(c, src[i].of, &v);
+            int rc = cd_case_param_value(c, src[i].of, &v);
             if (rc != 0 || !isfinite(v)) {
                 snprintf(err, errlen, "%.300s: constraint on %s: the case %s '%s' (%s_of takes a number of the machine's data, "
                          "e.g. motor rating.rated_current_A)", study, k->key, rc > 0 ? "does not give" : "has no number for",
