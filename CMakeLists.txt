@@ -84,6 +84,19 @@ target_compile_options(cutdrive PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cutdrive PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C)
 
+# ---- the man page and the bash completion, written by the program from its command table
+# (studies/cli_commands.c), so that they say what --help says
+foreach(doc "cutdrive.1;--man" "cutdrive.bash-completion;--bash-completion")
+  list(GET doc 0 out)
+  list(GET doc 1 arg)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/${out}
+    COMMAND ${CMAKE_COMMAND} -DPROG=$<TARGET_FILE:cutdrive> -DARG=${arg} -DOUT=${PROJECT_BINARY_DIR}/${out}
+            -P ${PROJECT_SOURCE_DIR}/studies/tools/cli_doc.cmake
+    DEPENDS cutdrive ${PROJECT_SOURCE_DIR}/studies/tools/cli_doc.cmake
+    COMMENT "cutdrive help ${arg} > ${out}")
+endforeach()
+add_custom_target(cutdrive_cli_docs ALL DEPENDS ${PROJECT_BINARY_DIR}/cutdrive.1 ${PROJECT_BINARY_DIR}/cutdrive.bash-completion)
+
 # ---- MPI (optional): sweeps spread over processes under mpirun (optim/runner.h)
 if(CUTDRIVE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
@@ -92,12 +105,16 @@ if(CUTDRIVE_MPI)
   target_compile_definitions(cutdrive PRIVATE CUTDRIVE_HAVE_MPI)
 endif()
 
-# ---- install: the library, its header, the program and a pkg-config file
+# ---- install: the library, its header, the program, its man page and bash completion, and a
+# pkg-config file
 include(GNUInstallDirs)
 set_target_properties(cutdrive_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS cutdrive_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/core/cutdrive.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cutdrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/cutdrive.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_BINARY_DIR}/cutdrive.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME cutdrive)
 file(RELATIVE_PATH CUTDRIVE_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(${PROJECT_SOURCE_DIR}/core/cutdrive.pc.in ${PROJECT_BINARY_DIR}/cutdrive.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

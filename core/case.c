@@ -239,10 +239,8 @@ int cd_case_find_state(const cd_case *c, const char *name)
 }
 int cd_case_find_signal(const cd_case *c, const char *name)
 {
-    for (int i = 0; i < c->machine.n_signals; i++)
-        if (strcmp(c->machine.signal_name[i], name) == 0)
-            return i;
-    return -1;
+    /* the trace's rule, so that what the trace takes and what the library finds cannot differ */
+    return cd_trace_find_signal(name, c->machine.n_signals, c->machine.signal_name, c->machine.signal_unit);
 }
 void cd_case_signals(cd_case *c, double t, const double *y, double *sig)
 {

@@ -66,7 +66,9 @@ CD_API void cd_case_start_cutting(cd_case *c, const double *y);
 CD_API int cd_case_n_signals(const cd_case *c);
 CD_API const char *cd_case_signal_name(const cd_case *c, int i);
 CD_API const char *cd_case_signal_unit(const cd_case *c, int i);
-CD_API int cd_case_find_signal(const cd_case *c, const char *name); /* index or -1 */
+/* Index of the signal called name, or named by its trace header (NAME_UNIT: head_speed_rad_s);
+ * -1 when no signal is. */
+CD_API int cd_case_find_signal(const cd_case *c, const char *name);
 CD_API void cd_case_signals(cd_case *c, double t, const double *y, double *sig);
 
 /* Windowed statistics of a signal, evaluated during a run. */

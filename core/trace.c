@@ -24,7 +24,21 @@ static void trace_free(cd_trace *tr)
     free(tr);
 }
 
-static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*names)[48], char *err,
+int cd_trace_find_signal(const char *column, int n_sig, char (*names)[48], const char **units)
+{
+    size_t len = strlen(column);
+    for (int i = 0; i < n_sig; i++)
+        if (strcmp(names[i], column) == 0)
+            return i;
+    for (int i = 0; i < n_sig; i++) {
+        size_t ln = strlen(names[i]);
+        if (len > ln + 1 && strncmp(column, names[i], ln) == 0 && column[ln] == '_' && strcmp(column + ln + 1, units[i]) == 0)
+            return i;
+    }
+    return -1;
+}
+
+static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*names)[48], const char **units, char *err,
                           size_t errlen)
 {
     char *buf, *save = NULL;
@@ -41,10 +55,7 @@ static int select_columns(cd_trace *tr, const char *columns, int n_sig, char (*n
     if (!buf)
         return -1;
     for (char *tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
-        int found = -1;
-        for (int i = 0; i < n_sig; i++)
-            if (strcmp(names[i], tok) == 0)
-                found = i;
+        int found = cd_trace_find_signal(tok, n_sig, names, units);
         if (found < 0 || tr->n_cols >= n_sig) {
             snprintf(err, errlen, "trace column '%s' is not a signal of this case (see `cutdrive simulate CASE --list-signals`)", tok);
             free(buf);
@@ -63,7 +74,7 @@ cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_
     if (!tr)
         return NULL;
     tr->every = every > 0 ? every : 1;
-    if (select_columns(tr, columns, n_sig, names, err, errlen) != 0) {
+    if (select_columns(tr, columns, n_sig, names, units, err, errlen) != 0) {
         if (!err[0])
             snprintf(err, errlen, "out of memory");
         trace_free(tr);

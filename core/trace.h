@@ -8,7 +8,13 @@
 
 typedef struct cd_trace cd_trace;
 
-/* columns: comma-separated signal names or NULL/"all"; every >= 1 keeps every n-th sample.
+/* The signal a trace column names: a signal's own name, or the name the trace's header gives it
+ * (NAME_UNIT, e.g. head_speed_rad_s), so that a trace's header selects the same columns again.
+ * A signal's own name wins over another's header name. Index or -1. names/units borrowed. */
+int cd_trace_find_signal(const char *column, int n_sig, char (*names)[48], const char **units);
+
+/* columns: comma-separated column names (cd_trace_find_signal) or NULL/"all"; every >= 1 keeps
+ * every n-th sample.
  * names/units borrowed for the call. Returns NULL with a message (unknown column, I/O). */
 cd_trace *cd_trace_open(const char *path, const char *columns, int every, int n_sig,
                         char (*names)[48], const char **units, char *err, size_t errlen);

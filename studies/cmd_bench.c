@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "text.h"
+#include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
 
@@ -107,8 +108,9 @@ static void bench_switching(const char *path, int repeat, const cd_summary *aver
 
 int cd_cmd_bench(int argc, char **argv)
 {
-    const char *path = NULL;
-    int repeat = 5;
+    const char *path = NULL, *word;
+    int repeat = 5, o;
+    cd_cli_parser p;
     char err[1024];
     cd_summary base, ref, alt;
     static const char *const reference_a[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-11", "solver.atol_speed=1e-8",
@@ -127,17 +129,25 @@ int cd_cmd_bench(int argc, char **argv)
         {"rtol 1e-4", {"solver.rtol=1e-4"}, 1},
         {"rtol 1e-6", {"solver.rtol=1e-6"}, 1},
     };
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--repeat") == 0 && i + 1 < argc) {
-            if (cd_text_int(argv[++i], 1, 1000, &repeat) != 0) {
+    cd_cli_begin(&p, "bench", argc, argv);
+    while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status;
+        if (o == CD_CLI_WORD) {
+            if (path) {
+                fprintf(stderr, "cutdrive bench: unexpected argument '%s'\n", word);
+                return 2;
+            }
+            path = word;
+            continue;
+        }
+        switch ((cd_bench_option)o) {
+        case CD_OPT_BENCH_REPEAT:
+            if (cd_text_int(word, 1, 1000, &repeat) != 0) {
                 fprintf(stderr, "cutdrive bench: --repeat needs 1..1000\n");
                 return 2;
             }
-        } else if (!path && argv[i][0] != '-') {
-            path = argv[i];
-        } else {
-            fprintf(stderr, "cutdrive bench: unexpected argument '%s'\n", argv[i]);
-            return 2;
+            break;
         }
     }
     if (!path) {

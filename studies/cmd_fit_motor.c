@@ -1,10 +1,6 @@
 /* cmd_fit_motor: `cutdrive fit-motor` — double-cage circuit parameters from catalogue data
- * (MODELS.md O4, the circuit of A2; the fit is optim/motor_fit.c).
- *
- *   cutdrive fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv]
- *                                [--tol PCT] [--quiet]
- *   cutdrive fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT]
- *                                [--core-loss-share X] [--diagnose]
+ * (MODELS.md O4, the circuit of A2; the fit is optim/motor_fit.c). Its usage, options and exit
+ * statuses are its row of the command table (cli_commands.c, cli_options.h).
  *
  * One motor: section [motor catalogue] of MOTOR.ini (SI catalogue data, every key documented in
  * data/r130/motor_catalogue.ini) and optional [fit]. Prints the targets, the circuit's values and
@@ -13,10 +9,6 @@
  * Batch: a per-unit table in the format of iec_test_set.csv (columns FL_Slip, FL_Eff, FL_PF,
  * "T_b / T_n", "T_LR / T_n", "I_LR / I_n"; others ignored), fitted in parallel; one output row
  * per input motor in input order, then the quality report.
- *
- * Exit status: 0 fitted (every target within the tolerance), 1 no circuit matches the data (the
- * message names the conflicting targets), 2 bad input or usage; --csv: 0 every motor fitted,
- * 3 the table is complete but some motors did not fit or were refused (their status column).
  */
 #include <errno.h>
 #include <math.h>
@@ -27,6 +19,7 @@
 
 #include "text.h"
 #include "atomic_file.h"
+#include "cli.h"
 #include "commands.h"
 #include "csv.h"
 #include "cutdrive.h"
@@ -61,18 +54,6 @@ typedef struct si_catalogue {
 /* --no-timings: the outputs leave out every wall time, so that a rerun writes the same bytes
  * (the committed report); set once from the command line before anything is written. */
 static int report_timings = 1;
-
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: cutdrive fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv]\n"
-            "                          [--tol PCT] [--quiet] [--no-timings]\n"
-            "       cutdrive fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT]\n"
-            "                          [--core-loss-share X] [--diagnose] [--no-timings]\n"
-            "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4)\n"
-            "to catalogue data. Exit status: 0 fitted, 1 no circuit matches the data, 2 bad input;\n"
-            "--csv: 0 every motor fitted, 3 the table is written but some motors did not fit.\n");
-}
 
 /* ---- reading MOTOR.ini ------------------------------------------------------------------- */
 
@@ -768,61 +749,71 @@ int cd_cmd_fit_motor(int argc, char **argv)
 {
     const char *ini = NULL, *table = NULL, *out = NULL, *json = NULL, *curves = NULL;
     double tol = 0.0, core_share = -1.0, v;
-    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, i;
+    const char *a;
+    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, o;
+    cd_cli_parser p;
 
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int has_value = i + 1 < argc;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(a, "--csv") == 0 && has_value) {
-            table = argv[++i];
-        } else if (strcmp(a, "--out") == 0 && has_value) {
-            out = argv[++i];
-        } else if (strcmp(a, "--json") == 0 && has_value) {
-            json = argv[++i];
-        } else if (strcmp(a, "--curves") == 0 && has_value) {
-            curves = argv[++i];
-        } else if (strcmp(a, "--tol") == 0 && has_value) {
-            if (parse_number(argv[++i], &v) != 0 || v <= 0.0 || v >= 100.0) {
-                fprintf(stderr, "cutdrive fit-motor: --tol needs a percentage in (0, 100), got '%s'\n", argv[i]);
+    cd_cli_begin(&p, "fit-motor", argc, argv);
+    while ((o = cd_cli_next(&p, &a)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status;
+        if (o == CD_CLI_WORD) {
+            if (ini) {
+                fprintf(stderr, "cutdrive fit-motor: more than one motor file: %s\n", a);
+                return 2;
+            }
+            ini = a;
+            continue;
+        }
+        switch ((cd_fit_motor_option)o) {
+        case CD_OPT_FIT_MOTOR_CSV:
+            table = a;
+            break;
+        case CD_OPT_FIT_MOTOR_OUT:
+            out = a;
+            break;
+        case CD_OPT_FIT_MOTOR_JSON:
+            json = a;
+            break;
+        case CD_OPT_FIT_MOTOR_CURVES:
+            curves = a;
+            break;
+        case CD_OPT_FIT_MOTOR_TOL:
+            if (parse_number(a, &v) != 0 || v <= 0.0 || v >= 100.0) {
+                fprintf(stderr, "cutdrive fit-motor: --tol needs a percentage in (0, 100), got '%s'\n", a);
                 return 2;
             }
             tol = v / 100.0;
-        } else if (strcmp(a, "--threads") == 0 && has_value) {
-            if (parse_number(argv[++i], &v) != 0 || v < 1.0 || v > 4096.0 || v != floor(v)) {
-                fprintf(stderr, "cutdrive fit-motor: --threads needs a positive integer, got '%s'\n", argv[i]);
+            break;
+        case CD_OPT_FIT_MOTOR_THREADS:
+            if (parse_number(a, &v) != 0 || v < 1.0 || v > 4096.0 || v != floor(v)) {
+                fprintf(stderr, "cutdrive fit-motor: --threads needs a positive integer, got '%s'\n", a);
                 return 2;
             }
             threads = (int)v;
-        } else if (strcmp(a, "--core-loss-share") == 0 && has_value) {
-            if (parse_number(argv[++i], &v) != 0 || v < 0.0 || v >= 1.0) {
-                fprintf(stderr, "cutdrive fit-motor: --core-loss-share needs a number in [0, 1), got '%s'\n", argv[i]);
+            break;
+        case CD_OPT_FIT_MOTOR_CORE_LOSS_SHARE:
+            if (parse_number(a, &v) != 0 || v < 0.0 || v >= 1.0) {
+                fprintf(stderr, "cutdrive fit-motor: --core-loss-share needs a number in [0, 1), got '%s'\n", a);
                 return 2;
             }
             core_share = v;
             have_core = 1;
-        } else if (strcmp(a, "--diagnose") == 0) {
+            break;
+        case CD_OPT_FIT_MOTOR_DIAGNOSE:
             diagnose = 1;
-        } else if (strcmp(a, "--quiet") == 0) {
+            break;
+        case CD_OPT_FIT_MOTOR_QUIET:
             quiet = 1;
-        } else if (strcmp(a, "--no-timings") == 0) {
+            break;
+        case CD_OPT_FIT_MOTOR_NO_TIMINGS:
             report_timings = 0;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "cutdrive fit-motor: unknown option or missing value: %s\n", a);
-            usage(stderr);
-            return 2;
-        } else if (!ini) {
-            ini = a;
-        } else {
-            fprintf(stderr, "cutdrive fit-motor: more than one motor file: %s\n", a);
-            return 2;
+            break;
         }
     }
     if ((ini != NULL) == (table != NULL)) {
         fprintf(stderr, "cutdrive fit-motor: give either MOTOR.ini or --csv TABLE\n");
-        usage(stderr);
+        cd_cli_print_usage(stderr, p.cmd);
         return 2;
     }
     if (table) {

@@ -21,6 +21,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "commands.h"
 #include "design_opt.h"
 #include "result_table.h"
@@ -29,17 +30,26 @@
 
 #define MAX_ROCKS 64
 
-/* optimise speed|coupling|hybrid STUDY.ini ...: the sub-problem word, then study.h's arguments */
-static int parse_args(int argc, char **argv, cd_study_args *a)
+/* optimise speed|coupling|hybrid STUDY.ini ...: the problem's word, then study.h's arguments.
+ * 0 to go on, or -1 with *status the exit status. */
+static int parse_args(int argc, char **argv, cd_study_args *a, int *status)
 {
-    char usage[160];
-    if (argc < 2 || (strcmp(argv[1], "speed") && strcmp(argv[1], "coupling") && strcmp(argv[1], "hybrid"))) {
-        fprintf(stderr, "usage: cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n");
+    static const char *const kinds[] = {"speed", "coupling", "hybrid"};
+    cd_cli_suggest s;
+    if (cd_study_args_parse(argc, argv, "optimise", 1, a, status) != 0)
         return -1;
+    cd_cli_suggest_begin(&s, a->kind);
+    for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+        if (strcmp(a->kind, kinds[k]) == 0)
+            return 0;
+        cd_cli_suggest_try(&s, kinds[k]);
     }
-    a->kind = argv[1];
-    snprintf(usage, sizeof usage, "cutdrive optimise %s STUDY.ini --out DIR [--threads N] [--case CASE.ini]", a->kind);
-    return cd_study_args_parse(argc, argv, 2, 0, "optimise", usage, a);
+    if (cd_cli_suggest_best(&s))
+        fprintf(stderr, "cutdrive optimise: unknown problem '%s' (did you mean '%s'?)\n", a->kind, cd_cli_suggest_best(&s));
+    else
+        fprintf(stderr, "cutdrive optimise: unknown problem '%s' (speed, coupling or hybrid)\n", a->kind);
+    *status = 2;
+    return -1;
 }
 
 /* The problem the study describes (objective, constraints, optimiser; parameters from study.h). */
@@ -576,8 +586,8 @@ int cd_cmd_optimise(int argc, char **argv)
     char err[1024] = "";
     unsigned long long inputs;
     int rc;
-    if (parse_args(argc, argv, &a) != 0)
-        return 2;
+    if (parse_args(argc, argv, &a, &rc) != 0)
+        return rc;
     if (cd_runner_size() > 1) {
         /* every process would solve the whole problem and write the same files */
         if (cd_runner_rank() == 0)

@@ -7,6 +7,7 @@
 
 #include "text.h"
 #include "atomic_file.h"
+#include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
 #include "result_table.h"
@@ -53,17 +54,40 @@ static int write_report(const char *report, const cd_case *c, const char *case_p
     return 0;
 }
 
-/* --trace-columns names signals of the case: checked before the run (bad input, exit 2). */
+/* "did you mean 'X'? " for a misspelt column: the nearest signal name or trace header name
+ * (empty when none is near). */
+static void nearest_signal(const cd_case *c, const char *column, char *hint, size_t len)
+{
+    int n = cd_case_n_signals(c);
+    char (*heads)[128] = calloc((size_t)n + 1, sizeof *heads);
+    cd_cli_suggest s;
+    cd_cli_suggest_begin(&s, column);
+    for (int i = 0; i < n; i++) {
+        cd_cli_suggest_try(&s, cd_case_signal_name(c, i));
+        if (heads) {
+            snprintf(heads[i], sizeof heads[i], "%s_%s", cd_case_signal_name(c, i), cd_case_signal_unit(c, i));
+            cd_cli_suggest_try(&s, heads[i]);
+        }
+    }
+    hint[0] = '\0';
+    if (cd_cli_suggest_best(&s))
+        snprintf(hint, len, "did you mean '%s'? ", cd_cli_suggest_best(&s));
+    free(heads);
+}
+
+/* --trace-columns names signals of the case (cd_case_find_signal: a name or a trace header's
+ * name): checked before the run (bad input, exit 2). */
 static int check_columns(const cd_case *c, const char *columns)
 {
-    char buf[4096], *save = NULL;
+    char buf[4096], *save = NULL, hint[256];
     if (strcmp(columns, "all") == 0)
         return 0;
     snprintf(buf, sizeof buf, "%s", columns);
     for (char *tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save))
         if (cd_case_find_signal(c, tok) < 0) {
-            fprintf(stderr, "cutdrive simulate: --trace-columns: '%s' is not a signal of this case (the names: cutdrive simulate "
-                            "CASE --list-signals)\n", tok);
+            nearest_signal(c, tok, hint, sizeof hint);
+            fprintf(stderr, "cutdrive simulate: --trace-columns: '%s' is not a signal of this case (%sthe names: cutdrive simulate "
+                            "CASE --list-signals)\n", tok, hint);
             return -1;
         }
     return 0;
@@ -75,47 +99,63 @@ int cd_cmd_simulate(int argc, char **argv)
 {
     const char *case_path = NULL, *summary = NULL, *compare = NULL, *report = NULL;
     const char *overrides[MAX_OVERRIDES];
-    int n_over = 0, quiet = 0, list = 0, rc = 0, n_probes = 0;
+    const char *v;
+    int n_over = 0, quiet = 0, list = 0, rc = 0, n_probes = 0, o;
     cd_run_options opt = {NULL, NULL, 1, NULL, 0};
     cd_targets *targets = NULL;
     cd_case *c;
     cd_summary s;
     char err[1024];
     FILE *table;
+    cd_cli_parser p;
 
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int has_value = i + 1 < argc;
-        if (strcmp(a, "--set") == 0 && has_value) {
+    cd_cli_begin(&p, "simulate", argc, argv);
+    while ((o = cd_cli_next(&p, &v)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status;
+        if (o == CD_CLI_WORD) { /* "-": the case from standard input */
+            if (case_path) {
+                fprintf(stderr, "cutdrive simulate: unexpected argument '%s' (one case a run; see cutdrive simulate --help)\n", v);
+                return 2;
+            }
+            case_path = v;
+            continue;
+        }
+        switch ((cd_simulate_option)o) {
+        case CD_OPT_SIMULATE_SET:
             if (n_over >= MAX_OVERRIDES) {
                 fprintf(stderr, "cutdrive simulate: at most %d --set options\n", MAX_OVERRIDES);
                 return 2;
             }
-            overrides[n_over++] = argv[++i];
-        } else if (strcmp(a, "--summary") == 0 && has_value) {
-            summary = argv[++i];
-        } else if (strcmp(a, "--trace") == 0 && has_value) {
-            opt.trace_path = argv[++i];
-        } else if (strcmp(a, "--trace-columns") == 0 && has_value) {
-            opt.trace_columns = argv[++i];
-        } else if (strcmp(a, "--trace-every") == 0 && has_value) {
-            if (parse_int(argv[++i], &opt.trace_every) != 0) {
-                fprintf(stderr, "cutdrive simulate: --trace-every needs a positive integer, got '%s'\n", argv[i]);
+            overrides[n_over++] = v;
+            break;
+        case CD_OPT_SIMULATE_SUMMARY:
+            summary = v;
+            break;
+        case CD_OPT_SIMULATE_TRACE:
+            opt.trace_path = v;
+            break;
+        case CD_OPT_SIMULATE_TRACE_COLUMNS:
+            opt.trace_columns = v;
+            break;
+        case CD_OPT_SIMULATE_TRACE_EVERY:
+            if (parse_int(v, &opt.trace_every) != 0) {
+                fprintf(stderr, "cutdrive simulate: --trace-every needs a positive integer, got '%s'\n", v);
                 return 2;
             }
-        } else if (strcmp(a, "--compare") == 0 && has_value) {
-            compare = argv[++i];
-        } else if (strcmp(a, "--report") == 0 && has_value) {
-            report = argv[++i];
-        } else if (strcmp(a, "--quiet") == 0) {
-            quiet = 1;
-        } else if (strcmp(a, "--list-signals") == 0) {
+            break;
+        case CD_OPT_SIMULATE_COMPARE:
+            compare = v;
+            break;
+        case CD_OPT_SIMULATE_REPORT:
+            report = v;
+            break;
+        case CD_OPT_SIMULATE_LIST_SIGNALS:
             list = 1;
-        } else if ((a[0] == '-' && a[1]) || case_path) { /* "-" alone: the case from standard input */
-            fprintf(stderr, "cutdrive simulate: unexpected argument '%s' (see cutdrive help)\n", a);
-            return 2;
-        } else {
-            case_path = a;
+            break;
+        case CD_OPT_SIMULATE_QUIET:
+            quiet = 1;
+            break;
         }
     }
     if (!case_path) {

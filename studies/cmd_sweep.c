@@ -83,9 +83,8 @@ int cd_cmd_sweep(int argc, char **argv)
     unsigned long long inputs = 0;
     int n, list = 0, counts[4] = {0}, status = 2, rank0 = cd_runner_rank() == 0;
     memset(&journal, 0, sizeof journal);
-    if (cd_study_args_parse(argc, argv, 1, 1, "sweep", "cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]",
-                            &a) != 0)
-        return 2;
+    if (cd_study_args_parse(argc, argv, "sweep", 0, &a, &status) != 0)
+        return status;
     if (cd_study_load(&s, a.study, 0, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive sweep: %s\n", err);
         return 2;

@@ -1,34 +1,12 @@
-/* cutdrive: the command-line program. Dispatches to the sub-commands of commands.h. */
+/* cutdrive: the command-line program. Dispatches to the commands of the command table
+ * (cli_commands.c), which also gives their help, the man page and the bash completion. */
 #include <stdio.h>
-#include <string.h>
 
-#include "commands.h"
-#include "cutdrive.h"
+#include "cli.h"
 
 #ifdef CUTDRIVE_HAVE_MPI
 #include <mpi.h>
 #endif
-
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "cutdrive %s — batch simulation of roadheader cutting-head drives\n"
-            "\n"
-            "usage:\n"
-            "  cutdrive simulate CASE.ini [--set section.key=value]... [--summary FILE|-]\n"
-            "                    [--trace FILE] [--trace-columns a,b,...] [--trace-every N]\n"
-            "                    [--compare TARGETS.ini] [--list-signals] [--quiet]\n"
-            "  cutdrive bench CASE.ini [--repeat N]\n"
-            "  cutdrive fit-motor MOTOR.ini | --csv FILE --out FILE\n"
-            "  cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]\n"
-            "  cutdrive optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]\n"
-            "  cutdrive version\n"
-            "\n"
-            "Exit status: 0 ok; 1 the run failed (solver, budget, a drive trip, an output or journal that\n"
-            "cannot be written); 2 bad input or usage; 3 finished, but some cases failed, some problems\n"
-            "have no feasible point, or a run's checks fired (the tables show each row's status).\n",
-            cd_version());
-}
 
 static int dispatch(int argc, char **argv);
 
@@ -48,29 +26,15 @@ int main(int argc, char **argv)
 
 static int dispatch(int argc, char **argv)
 {
+    const cd_cli_command *cmd;
     if (argc < 2) {
-        usage(stderr);
+        cd_cli_print_overview(stderr);
         return 2;
     }
-    if (strcmp(argv[1], "simulate") == 0)
-        return cd_cmd_simulate(argc - 1, argv + 1);
-    if (strcmp(argv[1], "bench") == 0)
-        return cd_cmd_bench(argc - 1, argv + 1);
-    if (strcmp(argv[1], "fit-motor") == 0)
-        return cd_cmd_fit_motor(argc - 1, argv + 1);
-    if (strcmp(argv[1], "sweep") == 0)
-        return cd_cmd_sweep(argc - 1, argv + 1);
-    if (strcmp(argv[1], "optimise") == 0 || strcmp(argv[1], "optimize") == 0)
-        return cd_cmd_optimise(argc - 1, argv + 1);
-    if (strcmp(argv[1], "version") == 0 || strcmp(argv[1], "--version") == 0) {
-        printf("cutdrive %s (build %s)\n", cd_version(), cd_build_id());
-        return 0;
-    }
-    if (strcmp(argv[1], "help") == 0 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-        usage(stdout);
-        return 0;
-    }
-    fprintf(stderr, "cutdrive: unknown command '%s'\n\n", argv[1]);
-    usage(stderr);
-    return 2;
+    cmd = cd_cli_command_find(argv[1]);
+    if (!cmd)
+        return cd_cli_unknown_command(argv[1]);
+    if (!cmd->run) /* documented in the table, its handler not built into this version */
+        return cd_cli_not_built(cmd, argc - 1, argv + 1);
+    return cmd->run(argc - 1, argv + 1);
 }

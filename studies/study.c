@@ -341,35 +341,3 @@ int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char
     }
     return 0;
 }
-
-int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const char *command, const char *usage,
-                        cd_study_args *a)
-{
-    const char *kind = a->kind;
-    memset(a, 0, sizeof *a);
-    a->kind = kind;
-    for (int i = first; i < argc; i++) {
-        if (strcmp(argv[i], "--out") == 0 && i + 1 < argc)
-            a->out = argv[++i];
-        else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc)
-            a->case_path = argv[++i]; /* the study on another machine's data */
-        else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) {
-            if (cd_text_int(argv[++i], 1, 1024, &a->threads) != 0) {
-                fprintf(stderr, "cutdrive %s: --threads needs 1..1024\n", command);
-                return -1;
-            }
-        } else if (allow_fresh && strcmp(argv[i], "--fresh") == 0)
-            a->fresh = 1;
-        else if (!a->study && argv[i][0] != '-')
-            a->study = argv[i];
-        else {
-            fprintf(stderr, "cutdrive %s: unexpected argument '%s'\n", command, argv[i]);
-            return -1;
-        }
-    }
-    if (!a->study || !a->out) {
-        fprintf(stderr, "usage: %s\n", usage);
-        return -1;
-    }
-    return 0;
-}

@@ -49,16 +49,17 @@ typedef struct cd_study {
 } cd_study;
 
 /* The command line of sweep and optimise: [KIND] STUDY.ini --out DIR [--threads N] [--case CASE.ini]
- * [--fresh] (kind: optimise's sub-problem, NULL for sweep; --fresh only where allow_fresh). */
+ * [--fresh] (kind: optimise's sub-problem, NULL for sweep; --fresh is sweep's). Their options
+ * are the command table's (cli_options.h: CD_CLI_STUDY_OPTIONS). */
 typedef struct cd_study_args {
     const char *kind, *study, *out, *case_path;
     int threads, fresh;
 } cd_study_args;
 
-/* Parses argv[first..]; on a bad argument prints "cutdrive COMMAND: ..." and the usage line,
- * returns -1. */
-int cd_study_args_parse(int argc, char **argv, int first, int allow_fresh, const char *command, const char *usage,
-                        cd_study_args *a);
+/* Parses the arguments of command ("sweep", or "optimise" with with_kind: its first word is the
+ * problem, checked by the caller). 0 to go on; or -1 with *status the exit status: 0 after
+ * --help, 2 after a usage error (printed as "cutdrive COMMAND: ..." or the usage). */
+int cd_study_args_parse(int argc, char **argv, const char *command, int with_kind, cd_study_args *a, int *status);
 
 /* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The library's surface (the architecture issue, item 6): installs the
 # build into a fresh prefix, builds docs/library_example.c against the installed copy with
-# pkg-config only, runs it, and checks that libcutdrive.so exports exactly the functions that
-# core/cutdrive.h declares (CD_API), nothing internal.
+# pkg-config only, runs it, checks the man page and the bash completion (issue 15), and checks
+# that libcutdrive.so exports exactly the functions that core/cutdrive.h declares (CD_API),
+# nothing internal.
 # usage: install_check.sh BUILD_DIR   (from the repository root)
 set -euo pipefail
 build=$1
@@ -21,6 +22,23 @@ cc -std=c11 -Wall -Wextra $san -o "$prefix/example" docs/library_example.c $flag
 out=$(LD_LIBRARY_PATH=$libdir "$prefix/example")
 echo "$out" | tail -2
 echo "$out" | grep -Eq "mean motor torque [0-9.]+ N m" || { echo "FAILED: the installed example did not run"; exit 1; }
+# the man page and the bash completion, generated from the program's command table
+man=$(find "$prefix" -path '*/man1/cutdrive.1' | head -1)
+test -n "$man" || { echo "FAILED: no man page installed (man1/cutdrive.1)"; exit 1; }
+grep -q '^\.TH CUTDRIVE 1 ' "$man" || { echo "FAILED: $man has no .TH line"; exit 1; }
+# (man-db and groff may be missing on a base system: each check runs where its tool is)
+if command -v groff >/dev/null; then
+  warnings=$(groff -man -Tutf8 -ww -z "$man" 2>&1)
+  [ -z "$warnings" ] || { echo "FAILED: groff warns about $man: $warnings"; exit 1; }
+fi
+if command -v man >/dev/null; then
+  MANWIDTH=80 man -l "$man" 2>/dev/null | grep -q 'cutdrive simulate' || { echo "FAILED: man -l $man shows no simulate"; exit 1; }
+fi
+completion=$prefix/share/bash-completion/completions/cutdrive
+test -f "$completion" || { echo "FAILED: no bash completion installed ($completion)"; exit 1; }
+bash -n "$completion" || { echo "FAILED: $completion is not valid bash"; exit 1; }
+got=$(bash -c 'source "$1"; COMP_WORDS=(cutdrive fit-m); COMP_CWORD=1; _cutdrive; echo "${COMPREPLY[*]}"' _ "$completion")
+[ "$got" = fit-motor ] || { echo "FAILED: the installed completion completes 'fit-m' to '$got'"; exit 1; }
 # exported functions against the header's declarations
 exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
 declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)

@@ -1,5 +1,6 @@
 /* test_cli: the cutdrive program's bad-input paths — each gives a clear message naming the
- * file, line and key, and exit status 2 — and the JSON summary of a run. */
+ * file, line and key, and exit status 2 — the JSON summary of a run, and the help, man page and
+ * completion generated from the command table. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -241,6 +242,136 @@ static void test_checks(void)
     }
 }
 
+/* Issue 15, item 3: every command's --help (usage, options, exit statuses, an example), the
+ * nearest option named for a misspelt one, the options --help documents are the ones the parser
+ * takes, and the man page and the bash completion generated from the same table. */
+static void test_help(void)
+{
+    static const char *const built[] = {"simulate", "bench", "fit-motor", "sweep", "optimise", "version", "help"};
+    static const char *const all[] = {"simulate", "bench", "fit-motor", "sweep", "optimise", "init", "params", "version", "help"};
+    static char out[65536], again[65536];
+    char cmd[4096];
+    int rc;
+    rc = sh("%s --help", bin, out, sizeof out);
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++) {
+        char line[64];
+        snprintf(line, sizeof line, "\n  %s ", all[i]);
+        TK_CHECK(rc == 0 && strstr(out, line), "cutdrive --help (exit 0, got %d) lists %s: %.2000s", rc, all[i], out);
+    }
+    for (size_t i = 0; i < sizeof built / sizeof built[0]; i++) {
+        char usage[64];
+        snprintf(cmd, sizeof cmd, "%s %s --help 2>/dev/null", bin, built[i]);
+        rc = tk_run(cmd, out, sizeof out);
+        snprintf(usage, sizeof usage, "usage: cutdrive %s", built[i]);
+        TK_CHECK(rc == 0 && strncmp(out, usage, strlen(usage)) == 0 && strstr(out, "\noptions:\n") && strstr(out, "  -h, --help\n") &&
+                 strstr(out, "\nexit status:\n  0  ") && strstr(out, "\nexample") && strstr(out, "\n  cutdrive "),
+                 "%s --help: exit 0 (got %d), usage, options, exit status, an example, on stdout: %.1500s", built[i], rc, out);
+        snprintf(cmd, sizeof cmd, "%s help %s", bin, built[i]);
+        tk_run(cmd, again, sizeof again);
+        TK_CHECK(strcmp(out, again) == 0, "cutdrive help %s says what %s --help says", built[i], built[i]);
+        /* every option the help documents is one the parser takes: "  --name [VALUE]" lines; with
+         * a value of 1 it is either accepted (then --help stops it, 0) or its value refused by name */
+        for (const char *l = strstr(out, "\n  --"); l; l = strstr(l + 1, "\n  --")) {
+            int len = (int)strcspn(l + 3, " \n"), takes_value = l[3 + len] == ' ';
+            snprintf(cmd, sizeof cmd, "%s %s %.*s %s --help 2>&1 >/dev/null", bin, built[i], len, l + 3, takes_value ? "1" : "");
+            rc = tk_run(cmd, again, sizeof again);
+            TK_CHECK(!strstr(again, "unknown option") && (rc == 0 || strstr(again, "needs")), "%s: the documented %.*s is parsed (%s: %s)",
+                     built[i], len, l + 3, cmd, again);
+        }
+    }
+    /* the commands built on other branches: documented, and said to be missing */
+    rc = sh("%s help init && %s help params", bin, out, sizeof out);
+    TK_CHECK(rc == 0 && strstr(out, "usage: cutdrive init machine-a|machine-b DIR") && strstr(out, "usage: cutdrive params CASE.ini"),
+             "help init, help params: %s", out);
+    expect_error("init machine-a newdir", "cutdrive init: not built in this version", NULL, "a documented command that is not built");
+
+    /* misspelt options: the nearest one named, exit 2 */
+    {
+        static const struct { const char *args, *expect; } typos[] = {
+            {"simulate --sumary", "cutdrive simulate: unknown option '--sumary' (did you mean '--summary'?)"},
+            {"simulate x.ini --trace-colums a", "(did you mean '--trace-columns'?)"},
+            {"simulate x.ini --tarce t.csv", "(did you mean '--trace'?)"},
+            {"bench x.ini --repaet 3", "cutdrive bench: unknown option '--repaet' (did you mean '--repeat'?)"},
+            {"fit-motor m.ini --curvs c.csv", "(did you mean '--curves'?)"},
+            {"sweep s.ini --out o --fersh", "cutdrive sweep: unknown option '--fersh' (did you mean '--fresh'?)"},
+            {"optimise speed s.ini --out o --treads 2", "(did you mean '--threads'?)"},
+            {"optimise sped s.ini --out o", "cutdrive optimise: unknown problem 'sped' (did you mean 'speed'?)"},
+            {"help --mna", "(did you mean '--man'?)"},
+            {"version --hlep", "(did you mean '--help'?)"},
+            {"init machine-a d --forse", "(did you mean '--force'?)"},
+            {"params c.ini --formt md", "(did you mean '--format'?)"},
+            {"simualte x.ini", "cutdrive: unknown command 'simualte' (did you mean 'simulate'?)"},
+            {"fit-moter x.ini", "(did you mean 'fit-motor'?)"},
+            {"simulate x.ini --summary=s.json", "(the value is the next argument: '--summary s.json')"},
+            {"simulate x.ini --summary", "option '--summary' needs a value: --summary FILE|-"},
+        };
+        for (size_t i = 0; i < sizeof typos / sizeof typos[0]; i++)
+            expect_error(typos[i].args, typos[i].expect, NULL, typos[i].args);
+        /* nothing near: no guess */
+        snprintf(cmd, sizeof cmd, "%s simulate x.ini --xyz 2>&1", bin);
+        rc = tk_run(cmd, out, sizeof out);
+        TK_CHECK(rc == 2 && !strstr(out, "did you mean") && strstr(out, "cutdrive simulate --help"), "--xyz: no guess, the help named: %s", out);
+        expect_error("frobnicate", "unknown command 'frobnicate' (the commands: cutdrive help)", NULL, "an unknown command, nothing near");
+    }
+
+    /* the man page: generated at build time, the same as the program writes, well-formed troff */
+    {
+        char path[1024], *built_page;
+        const char *slash = strrchr(bin, '/');
+        snprintf(path, sizeof path, "%.*s/cutdrive.1", slash ? (int)(slash - bin) : 1, slash ? bin : ".");
+        built_page = tk_read_file(path);
+        snprintf(cmd, sizeof cmd, "%s help --man", bin);
+        rc = tk_run(cmd, out, sizeof out);
+        TK_CHECK(rc == 0 && built_page && strcmp(out, built_page) == 0, "the build's %s is what help --man writes", path);
+        TK_CHECK(strstr(out, "\n.TH CUTDRIVE 1 ") && strstr(out, "\n.SH SYNOPSIS\n") && strstr(out, "\n.SS simulate\n") &&
+                 strstr(out, "\\-\\-trace\\-columns") && strstr(out, "\n.SH EXIT STATUS\n"), "the man page's sections: %.600s", out);
+        for (const char *c = out; *c; c++)
+            if ((unsigned char)*c > 126) {
+                TK_CHECK(0, "the man page is ASCII (troff input): byte %d", (int)(c - out));
+                break;
+            }
+        free(built_page);
+        snprintf(cmd, sizeof cmd, "if command -v groff >/dev/null; then groff -man -Tutf8 -ww -z %s 2>&1 && echo groff-ok; "
+                 "else echo no-groff; fi", path);
+        tk_run(cmd, out, sizeof out);
+        TK_CHECK(strcmp(out, "groff-ok\n") == 0 || strcmp(out, "no-groff\n") == 0, "groff reads the man page without a warning: %s", out);
+        printf("  man page: %s", out);
+    }
+
+    /* the bash completion: a command, an option, a case file, the words of optimise and the
+     * signal names of the case on the line (after --set K=V, which bash splits at '=') */
+    {
+        char cwd[512], *script_built, path[1024];
+        const char *slash = strrchr(bin, '/');
+        TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+        snprintf(cmd, sizeof cmd, "%s help --bash-completion > %s/completion.bash", bin, dir);
+        TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "help --bash-completion exits 0");
+        snprintf(path, sizeof path, "%.*s/cutdrive.bash-completion", slash ? (int)(slash - bin) : 1, slash ? bin : ".");
+        script_built = tk_read_file(path);
+        snprintf(path, sizeof path, "%s/completion.bash", dir);
+        {
+            char *script = tk_read_file(path);
+            TK_CHECK(script && script_built && strcmp(script, script_built) == 0, "the build's completion is what the program writes");
+            free(script);
+        }
+        free(script_built);
+        snprintf(cmd, sizeof cmd,
+                 "cd %s && bash -c 'source %s/completion.bash; complete -p cutdrive >/dev/null || echo not-registered\n"
+                 "t() { COMP_WORDS=(\"$@\"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1)); COMPREPLY=(); _cutdrive; echo \"${COMPREPLY[*]}\"; }\n"
+                 "t %s sim\n"
+                 "t %s simulate data/r130/startup.ini --sum\n"
+                 "t %s simulate data/r130/startup.i\n"
+                 "t %s simulate data/r130/startup.ini --set run.duration_s = 1 --trace t.csv --trace-columns ia,head_sp\n"
+                 "t %s optimise hy\n"
+                 "t %s simulate --trace-every\n"
+                 "t %s help fit\n' 2>&1",
+                 cwd, dir, bin, bin, bin, bin, bin, bin, bin);
+        tk_run(cmd, out, sizeof out);
+        TK_CHECK(strcmp(out, "simulate\n--summary\ndata/r130/startup.ini\nia,head_speed ia,head_speed_set\nhybrid\n--trace-every\nfit-motor\n") == 0,
+                 "completions: a command, an option, a case, signal names after a comma, a problem, an option, a topic: '%s'", out);
+    }
+}
+
 int main(void)
 {
     char cmd[2048], out[65536];
@@ -337,6 +468,21 @@ int main(void)
     rc = tk_run(cmd, out, sizeof out);
     TK_CHECK(rc == 0 && strstr(out, "t_s,motor_torque_Nm,ia_A") != NULL, "trace header: %s", out);
     TK_CHECK(strstr(out, "\n102") != NULL, "1001 samples, every 10th (101) plus the header = 102 lines: %s", out);
+    /* the trace's own header names select the same columns (issue 15) */
+    snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --set run.duration_s=0.01 --quiet --trace %s/t.csv "
+             "--trace-columns head_speed_rad_s,motor_torque,ia_A && head -1 %s/t.csv", bin, dir, dir);
+    rc = tk_run(cmd, out, sizeof out);
+    TK_CHECK(rc == 0 && strcmp(out, "t_s,head_speed_rad_s,motor_torque_Nm,ia_A\n") == 0, "header names as trace columns: %s", out);
+    snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --trace %s/t.csv --trace-columns head_sped_rad_s 2>&1", bin, dir);
+    rc = tk_run(cmd, out, sizeof out);
+    TK_CHECK(rc == 2 && strstr(out, "did you mean 'head_speed_rad_s'?"), "a misspelt column: the nearest named: %s", out);
+    /* --trace-columns and --trace-every without a trace: a usage error, not ignored */
+    snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --trace-columns ia 2>&1", bin);
+    rc = tk_run(cmd, out, sizeof out);
+    TK_CHECK(rc == 2 && strstr(out, "--trace-columns needs --trace FILE"), "--trace-columns without --trace: exit 2, saying so: %s", out);
+    snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --trace-every 5 2>&1", bin);
+    rc = tk_run(cmd, out, sizeof out);
+    TK_CHECK(rc == 2 && strstr(out, "--trace-every needs --trace FILE"), "--trace-every without --trace: exit 2, saying so: %s", out);
     snprintf(cmd, sizeof cmd, "%s simulate data/r130/startup.ini --trace %s/t.csv --trace-columns nosuch 2>&1", bin, dir);
     rc = tk_run(cmd, out, sizeof out);
     TK_CHECK(rc == 2 && strstr(out, "nosuch") && strstr(out, "--list-signals") && !strstr(out, "cutdrive signals"),
@@ -384,6 +530,7 @@ int main(void)
     test_escaping();
     test_signals();
     test_checks();
+    test_help();
 
     snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
     tk_run(cmd, out, sizeof out);

@@ -1,0 +1,295 @@
+/* cli_commands: the table of the cutdrive program's commands (cli.h) — the one place their
+ * usage, description, options, exit statuses and examples are written. The parsers, --help,
+ * the man page and the bash completion are all generated from it. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+
+#define CD_CLI_ROW(id, name, arg, needs, complete, words, help) {CD_OPT_##id, name, arg, needs, complete, words, help},
+#define CD_CLI_LAST_ROW {-1, NULL, NULL, NULL, CD_CLI_NOTHING, NULL, NULL}
+
+static const cd_cli_option simulate_options[] = {CD_CLI_SIMULATE_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option bench_options[] = {CD_CLI_BENCH_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option fit_motor_options[] = {CD_CLI_FIT_MOTOR_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option sweep_options[] = {
+    CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option optimise_options[] = {CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option help_options[] = {CD_CLI_HELP_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option init_options[] = {CD_CLI_INIT_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option params_options[] = {CD_CLI_PARAMS_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option no_options[] = {CD_CLI_LAST_ROW};
+
+const char cd_cli_program_summary[] = "batch simulation of roadheader cutting-head drives";
+
+const char cd_cli_program_description[] =
+    "cutdrive simulates the cutting-head drives of boom-type roadheaders for design studies: machine A, an "
+    "inverter-fed induction-motor drive (the R-130's), and machine B, an electro-hydraulic hybrid drive. A case is "
+    "a set of INI parameter files, every number with its unit; a run integrates the drivetrain, the motor, the "
+    "inverter and the cutting load with SUNDIALS CVODES and reports the figures of MODELS.md A5. Sweeps and design "
+    "optimisations (NLopt) run many cases in parallel, each case on its own, so that a table does not depend on "
+    "the number of threads.";
+
+const cd_cli_exit cd_cli_program_exits[] = {
+    {0, "ok: every run finished and passed its checks"},
+    {1, "a run failed (the solver, a step or wall-time budget, a drive tripped by its inverter), or an output, "
+        "table or journal cannot be written"},
+    {2, "bad input or usage: a file, line, key or value refused, before anything runs"},
+    {3, "finished, but not every row is ok: some cases failed, some problems have no feasible point, or a run's "
+        "checks fired (the tables show each row's status)"},
+    {-1, NULL},
+};
+
+/* NULL handlers: init and params are documented here and built on their own branches (issue
+ * 15); main.c answers "not built in this version" until their handlers are wired in. */
+static const cd_cli_command commands[] = {
+    {
+        "simulate", {NULL, NULL}, cd_cmd_simulate,
+        "runs one case: its summary table, JSON figures, trace, comparison",
+        {"simulate CASE.ini [--set SECTION.KEY=VALUE]... [--summary FILE|-] [--trace FILE] "
+         "[--trace-columns NAME,...] [--trace-every N] [--compare TARGETS.ini] [--report DIR/NAME] "
+         "[--list-signals] [--quiet]"},
+        "Loads the case (its INI files, their includes and the --set overrides), refuses implausible values, "
+        "runs it and prints the table of its figures (MODELS.md A5). CASE.ini - reads the case from standard "
+        "input. Outputs are written under a temporary name and renamed when complete: an interrupted run leaves "
+        "the old files and no .tmp behind.",
+        {{CD_CLI_FILE, "*.ini"}},
+        simulate_options,
+        {{0, "the run finished and passed its checks"},
+         {1, "the run failed: the solver, a step or wall-time budget, a drive tripped by its inverter, or an "
+             "output that cannot be written (the summary still records the status and the reason)"},
+         {2, "bad input or usage: a file, line, key or value refused, before the run"},
+         {3, "finished, but a check fired (the energy balance, a stalled head): the summary's warning"},
+         {-1, NULL}},
+        {"simulate data/r130/cutting.ini --set inverter.f_ref=25 --summary -",
+         "simulate data/r130/startup.ini --trace t.csv --trace-columns ia,ua"},
+    },
+    {
+        "bench", {NULL, NULL}, cd_cmd_bench,
+        "times a case with its solver settings and their alternatives",
+        {"bench CASE.ini [--repeat N]"},
+        "Times the case on one thread with its own settings and with alternatives (the linear solver, the "
+        "Jacobian, the BDF order, the tolerances; machine A also the switching inverter with each output filter, "
+        "machine B the mean mesh stiffness and the drive without its hydraulic motor), each with its worst error "
+        "in the A5 figures against a reference run at tight tolerance. It prints figures only: it never fails on "
+        "a slow machine.",
+        {{CD_CLI_FILE, "*.ini"}},
+        bench_options,
+        {{0, "the figures are printed (a variant that fails is a line saying so)"},
+         {2, "bad input or usage, or the case's own run or its reference run failed"},
+         {-1, NULL}},
+        {"bench data/r130/cutting.ini --repeat 3"},
+    },
+    {
+        "fit-motor", {NULL, NULL}, cd_cmd_fit_motor,
+        "fits a motor's double-cage circuit to its catalogue data",
+        {"fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv] [--tol PCT] [--quiet] "
+         "[--no-timings]",
+         "fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT] [--core-loss-share X] "
+         "[--diagnose] [--no-timings]"},
+        "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4) to the rated "
+        "power, efficiency and power factor, the breakdown and locked-rotor torque and the locked-rotor current "
+        "(and the rated current where given) of section [motor catalogue] of MOTOR.ini (every key is documented "
+        "in data/r130/motor_catalogue.ini). It prints every target's residual and the INI block machine A reads; "
+        "when no circuit matches the data, it names the conflicting targets.",
+        {{CD_CLI_FILE, "*.ini"}},
+        fit_motor_options,
+        {{0, "fitted: every target within the tolerance (with --csv: every motor)"},
+         {1, "no circuit matches the data (the message names the conflicting targets), or an output cannot be "
+             "written"},
+         {2, "bad input or usage"},
+         {3, "with --csv: the table is written, but some motors did not fit or were refused (their status "
+             "column)"},
+         {-1, NULL}},
+        {"fit-motor data/r130/motor_catalogue.ini --out motor.ini", "fit-motor --csv motors.csv --out fits.csv --threads 2"},
+    },
+    {
+        "sweep", {NULL, NULL}, cd_cmd_sweep,
+        "runs a grid or a list of cases in parallel, a table row each",
+        {"sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]"},
+        "Every point of the study's grid (or list) over case parameters is a case. The cases run in parallel "
+        "(and over MPI processes under mpirun, when built with MPI); DIR/sweep.csv and DIR/sweep.md get one row "
+        "per case: its parameters, its status and the study's figures. Every value is checked against the base "
+        "case before anything runs. DIR/sweep.journal keeps every finished case, so that an interrupted sweep "
+        "resumes where it stopped, unless anything it was made from has changed. The study file's format is in "
+        "studies/study.h.",
+        {{CD_CLI_FILE, "*.ini"}},
+        sweep_options,
+        {{0, "every case ran ok"},
+         {1, "an output or the journal cannot be written (found before any case runs where it can be)"},
+         {2, "bad input or usage: the study or its base case refused"},
+         {3, "finished, but some cases failed or warned (their status column says which and why)"},
+         {-1, NULL}},
+        {"sweep my_sweep.ini --out results/sweep --threads 2"},
+    },
+    {
+        "optimise", {"optimize", NULL}, cd_cmd_optimise,
+        "solves a design problem with NLopt (speed, coupling, hybrid)",
+        {"optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]"},
+        "Solves the design problems of MODELS.md O1-O3 over a study file: speed, the head-speed schedule (one "
+        "problem per rock strength); coupling, coupler 1's stiffness and damping under the shock; hybrid, the "
+        "hydraulic motor's displacement and control. The objective and the limits are summary keys of the base "
+        "case. NLopt (COBYLA by default) runs from several deterministic starts in parallel; the tables go into "
+        "DIR (.csv and .md). The study file's sections are described in studies/study.h and "
+        "studies/cmd_optimise.c. It runs in one process, not under mpirun with more than one.",
+        {{CD_CLI_WORDS, "speed coupling hybrid"}, {CD_CLI_FILE, "*.ini"}},
+        optimise_options,
+        {{0, "every problem has an optimum"},
+         {1, "an output cannot be written"},
+         {2, "bad input or usage (or more than one MPI process)"},
+         {3, "finished, but some problems have no feasible point (their status names the broken limits)"},
+         {-1, NULL}},
+        {"optimise speed studies/speed_schedule.ini --out speed --threads 2"},
+    },
+    {
+        "init", {NULL, NULL}, NULL,
+        "writes a complete, commented starting point for a new machine",
+        {"init machine-a|machine-b DIR [--force]"},
+        "Writes the parameter files of a new machine into DIR: machine-a, an inverter-fed induction-motor "
+        "drive (as the R-130's); machine-b, an electro-hydraulic hybrid drive. Every key is there, commented with "
+        "its unit and its meaning, ready to be edited into a machine's own data.",
+        {{CD_CLI_WORDS, "machine-a machine-b"}, {CD_CLI_DIR, NULL}},
+        init_options,
+        {{0, "the files are written"},
+         {1, "a file cannot be written"},
+         {2, "bad usage, or DIR already holds the files (without --force)"},
+         {-1, NULL}},
+        {"init machine-a my_machine"},
+    },
+    {
+        "params", {NULL, NULL}, NULL,
+        "lists every parameter a case resolved, defaults included",
+        {"params CASE.ini [--set SECTION.KEY=VALUE]... [--format text|csv|md]"},
+        "Loads the case as simulate does (its includes and the --set overrides) and lists every parameter it "
+        "resolved, defaults included, without running it.",
+        {{CD_CLI_FILE, "*.ini"}},
+        params_options,
+        {{0, "the parameters are listed"}, {2, "bad input or usage"}, {-1, NULL}},
+        {"params data/r130/cutting.ini --set inverter.f_ref=25 --format md"},
+    },
+    {
+        "version", {"--version", NULL}, cd_cmd_version,
+        "prints the program's version and build id",
+        {"version"},
+        "Prints the version and the build id: a hash of the sources the program was built from, so that two "
+        "builds with the same id compute the same numbers.",
+        {{CD_CLI_NOTHING, NULL}},
+        no_options,
+        {{0, "printed"}, {2, "bad usage"}, {-1, NULL}},
+        {"version"},
+    },
+    {
+        "help", {"--help", "-h"}, cd_cmd_help,
+        "shows a command's help, the manual page or the bash completion",
+        {"help [COMMAND]", "help --man", "help --bash-completion"},
+        "Without a command, lists the commands; with one, prints its help, as COMMAND --help does. --man and "
+        "--bash-completion write the manual page and the completion script that the build installs, both "
+        "generated from the same table as this help.",
+        {{CD_CLI_COMMANDS, NULL}},
+        help_options,
+        {{0, "printed"}, {2, "an unknown command or option"}, {-1, NULL}},
+        {"help simulate", "help --bash-completion > cutdrive.bash && . ./cutdrive.bash"},
+    },
+};
+
+const cd_cli_command *cd_cli_commands(int *n)
+{
+    *n = (int)(sizeof commands / sizeof commands[0]);
+    return commands;
+}
+
+const cd_cli_command *cd_cli_command_find(const char *name)
+{
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
+        const cd_cli_command *c = &commands[i];
+        if (strcmp(c->name, name) == 0 || (c->aliases[0] && strcmp(c->aliases[0], name) == 0) ||
+            (c->aliases[1] && strcmp(c->aliases[1], name) == 0))
+            return c;
+    }
+    return NULL;
+}
+
+/* ---- the table's own check */
+
+static int ascii(const char *s)
+{
+    for (; s && *s; s++)
+        if ((unsigned char)*s > 126 || ((unsigned char)*s < 32))
+            return 0;
+    return 1;
+}
+
+static int find_option(const cd_cli_command *c, const char *name, size_t len)
+{
+    for (int k = 0; c->options[k].name; k++)
+        if (strlen(c->options[k].name) == len && strncmp(c->options[k].name, name, len) == 0)
+            return k;
+    return -1;
+}
+
+/* Every "--word" of the usage lines an option, and every option in a usage line. */
+static int check_usage(FILE *err, const cd_cli_command *c)
+{
+    int bad = 0, used[CD_CLI_MAX_OPTIONS] = {0};
+    for (int l = 0; l < CD_CLI_MAX_LINES && c->usage[l]; l++)
+        for (const char *s = strstr(c->usage[l], "--"); s; s = strstr(s + 2, "--")) {
+            size_t len = 2 + strspn(s + 2, "abcdefghijklmnopqrstuvwxyz0123456789-");
+            int k = find_option(c, s, len);
+            if (k < 0) {
+                fprintf(err, "cutdrive %s: the usage names '%.*s', which is not one of its options\n", c->name, (int)len, s);
+                bad = 1;
+            } else
+                used[k] = 1;
+            s += len - 2;
+        }
+    for (int k = 0; c->options[k].name; k++)
+        if (!used[k]) {
+            fprintf(err, "cutdrive %s: option %s is in no usage line\n", c->name, c->options[k].name);
+            bad = 1;
+        }
+    return bad;
+}
+
+int cd_cli_table_check(FILE *err)
+{
+    int bad = 0;
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++) {
+        const cd_cli_command *c = &commands[i];
+        int n = 0, text = ascii(c->summary) && ascii(c->description);
+        for (int l = 0; l < CD_CLI_MAX_LINES; l++) {
+            text = text && ascii(c->usage[l]) && ascii(c->example[l]);
+            if (c->example[l] && strlen(c->example[l]) > 68) { /* "  cutdrive " and it: one terminal line */
+                fprintf(err, "cutdrive %s: example longer than 68 characters: %s\n", c->name, c->example[l]);
+                bad = 1;
+            }
+        }
+        for (int e = 0; c->exits[e].meaning; e++)
+            text = text && ascii(c->exits[e].meaning);
+        for (; c->options[n].name; n++) {
+            const cd_cli_option *o = &c->options[n];
+            text = text && ascii(o->help) && ascii(o->arg);
+            if (find_option(c, o->name, strlen(o->name)) != n || strcmp(o->name, "--help") == 0) {
+                fprintf(err, "cutdrive %s: option %s twice (or --help, which every command has)\n", c->name, o->name);
+                bad = 1;
+            }
+            if (o->needs && find_option(c, o->needs, strlen(o->needs)) < 0) {
+                fprintf(err, "cutdrive %s: %s needs %s, which is not one of its options\n", c->name, o->name, o->needs);
+                bad = 1;
+            }
+        }
+        if (n >= CD_CLI_MAX_OPTIONS) {
+            fprintf(err, "cutdrive %s: more than %d options\n", c->name, CD_CLI_MAX_OPTIONS - 1);
+            bad = 1;
+        }
+        if (!text) { /* the man page is troff, which takes ASCII */
+            fprintf(err, "cutdrive %s: its help holds a character that is not printable ASCII\n", c->name);
+            bad = 1;
+        }
+        bad |= check_usage(err, c);
+    }
+    if (bad)
+        fprintf(err, "cutdrive: the command table (studies/cli_commands.c) is inconsistent\n");
+    return bad ? -1 : 0;
+}

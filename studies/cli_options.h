@@ -1,0 +1,101 @@
+/* cli_options: every command's options, defined once (included by cli.h).
+ *
+ * X(ID, NAME, ARG, NEEDS, COMPLETE, WORDS, HELP): NAME the option, ARG the name of its value
+ * (NULL: a flag), NEEDS an option without which it does nothing (NULL: none), COMPLETE and WORDS
+ * what its value completes to (cli.h), HELP what it does. Each list gives the command's option
+ * enum (CD_OPT_ID, which its parser switches on) and its rows of the table (cli_commands.c).
+ * Every command also takes -h/--help (cli_args.c), which is not listed here.
+ */
+#ifndef CUTDRIVE_CLI_OPTIONS_H
+#define CUTDRIVE_CLI_OPTIONS_H
+
+#define CD_CLI_SIMULATE_OPTIONS(X) \
+    X(SIMULATE_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
+      "Overrides one parameter of the case for this run; repeat it for more (at most 256). Quote a section name " \
+      "that has a space: --set \"shaft K1c.k=2e4\".") \
+    X(SIMULATE_SUMMARY, "--summary", "FILE|-", NULL, CD_CLI_FILE, "*.json", \
+      "Writes the run's figures (MODELS.md A5) as JSON, null where a figure does not apply; - is standard output, " \
+      "and the table then goes to standard error. A failed run still writes its status and reason.") \
+    X(SIMULATE_TRACE, "--trace", "FILE", NULL, CD_CLI_FILE, "*.csv", \
+      "Writes the time series of the signals as CSV (header t_s,NAME_UNIT,...), up to the failure when the run " \
+      "fails.") \
+    X(SIMULATE_TRACE_COLUMNS, "--trace-columns", "NAME,...", "--trace", CD_CLI_SIGNALS, NULL, \
+      "Puts only these signals into the trace, in this order: their names (--list-signals) or the trace's own " \
+      "header names (head_speed_rad_s); all is every signal.") \
+    X(SIMULATE_TRACE_EVERY, "--trace-every", "N", "--trace", CD_CLI_NOTHING, NULL, \
+      "Writes every N-th output sample into the trace (default 1).") \
+    X(SIMULATE_COMPARE, "--compare", "TARGETS.ini", NULL, CD_CLI_FILE, "*.ini", \
+      "Prints the published figures of a targets file beside the simulated ones, with the difference and the " \
+      "tolerance.") \
+    X(SIMULATE_REPORT, "--report", "DIR/NAME", NULL, CD_CLI_FILE, NULL, \
+      "Writes DIR/NAME_summary.csv and .md (with --compare also DIR/NAME_compare.csv and .md), each headed by the " \
+      "program version and the resolved parameters.") \
+    X(SIMULATE_LIST_SIGNALS, "--list-signals", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "Lists the case's signals, one NAME [UNIT] a line, and exits without running.") \
+    X(SIMULATE_QUIET, "--quiet", NULL, NULL, CD_CLI_NOTHING, NULL, "Leaves out the summary table.")
+
+#define CD_CLI_BENCH_OPTIONS(X) \
+    X(BENCH_REPEAT, "--repeat", "N", NULL, CD_CLI_NOTHING, NULL, \
+      "Takes the best of N runs of each variant (1..1000, default 5; the switching inverter's at most 3).")
+
+#define CD_CLI_FIT_MOTOR_OPTIONS(X) \
+    X(FIT_MOTOR_CSV, "--csv", "TABLE.csv", NULL, CD_CLI_FILE, "*.csv", \
+      "Fits every motor of a per-unit table instead of one motor file, in parallel: the columns of " \
+      "iec_test_set.csv (FL_Slip, FL_Eff, FL_PF, T_b / T_n, T_LR / T_n, I_LR / I_n; others are ignored).") \
+    X(FIT_MOTOR_OUT, "--out", "FILE", NULL, CD_CLI_FILE, NULL, \
+      "One motor: writes the INI block machine A reads, only for a circuit that fits. With --csv: writes the " \
+      "table of fits, one row per motor in input order (- is standard output).") \
+    X(FIT_MOTOR_JSON, "--json", "FILE|-", NULL, CD_CLI_FILE, "*.json", "One motor: writes the fit as JSON.") \
+    X(FIT_MOTOR_CURVES, "--curves", "FILE.csv", NULL, CD_CLI_FILE, "*.csv", \
+      "One motor: writes the torque-speed and current-speed characteristic of the fitted circuit.") \
+    X(FIT_MOTOR_TOL, "--tol", "PCT", NULL, CD_CLI_NOTHING, NULL, \
+      "Accepts a fit whose every target is within PCT per cent (0 < PCT < 100; default 1, or [fit] " \
+      "tolerance_pct of the motor file).") \
+    X(FIT_MOTOR_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, "With --csv: fits on N threads (default: every core).") \
+    X(FIT_MOTOR_CORE_LOSS_SHARE, "--core-loss-share", "X", NULL, CD_CLI_NOTHING, NULL, \
+      "With --csv: fixes the iron losses' share of the rated losses at X (0 <= X < 1) instead of fitting it. One motor: " \
+      "[fit] core_loss_share in the motor file.") \
+    X(FIT_MOTOR_DIAGNOSE, "--diagnose", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "With --csv: refits each motor that does not fit with each target left out in turn, to name the conflicting targets " \
+      "(slower).") \
+    X(FIT_MOTOR_QUIET, "--quiet", NULL, NULL, CD_CLI_NOTHING, NULL, "One motor: prints no report, only the files asked for.") \
+    X(FIT_MOTOR_NO_TIMINGS, "--no-timings", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "Leaves every wall time out of the outputs, so that a rerun writes the same bytes.")
+
+/* sweep's and optimise's options (study.h's cd_study_args); --fresh is sweep's only */
+#define CD_CLI_STUDY_OPTIONS(X) \
+    X(STUDY_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, "The folder for the tables (created if missing).") \
+    X(STUDY_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, "Runs on N threads, 1..1024 (default: every core).") \
+    X(STUDY_CASE, "--case", "CASE.ini", NULL, CD_CLI_FILE, "*.ini", \
+      "Runs the study on this base case instead of the study file's (another machine's data).")
+#define CD_CLI_SWEEP_ONLY_OPTIONS(X) \
+    X(STUDY_FRESH, "--fresh", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "Starts over: ignores the journal of an interrupted sweep in DIR instead of resuming from it.")
+
+#define CD_CLI_HELP_OPTIONS(X) \
+    X(HELP_MAN, "--man", NULL, NULL, CD_CLI_NOTHING, NULL, "Writes the manual page (troff) to standard output.") \
+    X(HELP_BASH_COMPLETION, "--bash-completion", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "Writes the bash completion script to standard output (source it, or install it as " \
+      "share/bash-completion/completions/cutdrive).")
+
+/* init and params: their entries are here, their handlers come with their own branches */
+#define CD_CLI_INIT_OPTIONS(X) \
+    X(INIT_FORCE, "--force", NULL, NULL, CD_CLI_NOTHING, NULL, "Overwrites files that DIR already holds.")
+
+#define CD_CLI_PARAMS_OPTIONS(X) \
+    X(PARAMS_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
+      "Overrides one parameter, as simulate does; repeat it for more.") \
+    X(PARAMS_FORMAT, "--format", "text|csv|md", NULL, CD_CLI_WORDS, "text csv md", \
+      "The listing's format (default text).")
+
+#define CD_CLI_ENUM(id, name, arg, needs, complete, words, help) CD_OPT_##id,
+
+typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simulate_option;
+typedef enum cd_bench_option { CD_CLI_BENCH_OPTIONS(CD_CLI_ENUM) } cd_bench_option;
+typedef enum cd_fit_motor_option { CD_CLI_FIT_MOTOR_OPTIONS(CD_CLI_ENUM) } cd_fit_motor_option;
+typedef enum cd_study_option { CD_CLI_STUDY_OPTIONS(CD_CLI_ENUM) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ENUM) } cd_study_option;
+typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
+typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
+typedef enum cd_params_option { CD_CLI_PARAMS_OPTIONS(CD_CLI_ENUM) } cd_params_option;
+
+#endif
