@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 
 #include "atomic_file.h"
+#include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
 #include "embedded_data.h"
@@ -32,14 +33,6 @@ static const struct machine_kind {
 };
 
 #define N_KINDS (sizeof kinds / sizeof kinds[0])
-
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: cutdrive init machine-a|machine-b DIR [--force]\n"
-               "Writes every file a case of that machine needs into DIR, each key with its unit, meaning and\n"
-               "MODELS.md place, the values those of the shipped machine (machine-a: the R-130 of [A],\n"
-               "machine-b: the hybrid drive of [B]). Existing files are kept unless --force.\n");
-}
 
 /* The file's name in DIR, or NULL when the embedded file is not of set. */
 static const char *name_in_set(const cd_embedded_file *ef, const char *set)
@@ -140,25 +133,29 @@ int cd_cmd_init(int argc, char **argv)
     int force = 0, n_written = 0;
     char err[1024];
 
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "--force") == 0)
+    cd_cli_parser p;
+    const char *word;
+    int o;
+    cd_cli_begin(&p, "init", argc, argv);
+    while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status;
+        if (o == CD_CLI_WORD) {
+            if (kind && dir) {
+                fprintf(stderr, "cutdrive init: unexpected argument '%s' (see cutdrive init --help)\n", word);
+                return 2;
+            }
+            *(kind ? &dir : &kind) = word;
+            continue;
+        }
+        switch ((cd_init_option)o) {
+        case CD_OPT_INIT_FORCE:
             force = 1;
-        else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (a[0] == '-' || (kind && dir)) {
-            fprintf(stderr, "cutdrive init: unexpected argument '%s'\n", a);
-            usage(stderr);
-            return 2;
-        } else if (!kind)
-            kind = a;
-        else
-            dir = a;
+            break;
+        }
     }
     if (!kind || !dir) {
-        fprintf(stderr, "cutdrive init: %s\n", kind ? "no folder given" : "no machine given (machine-a or machine-b)");
-        usage(stderr);
+        fprintf(stderr, "cutdrive init: %s (see cutdrive init --help)\n", kind ? "no folder given" : "no machine given (machine-a or machine-b)");
         return 2;
     }
     for (size_t k = 0; k < N_KINDS; k++)

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
 #include "param_catalogue.h"
@@ -13,15 +14,6 @@
 #define MAX_OVERRIDES 256
 
 typedef enum { FORMAT_TEXT, FORMAT_CSV, FORMAT_MD } format;
-
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: cutdrive params CASE.ini [--set section.key=value]... [--format text|csv|md]\n"
-               "       cutdrive params --catalogue [--format text|csv|md]\n"
-               "Lists every parameter the case's model read while it was built, in the order it read them: value,\n"
-               "unit, the model's default, where the value came from (FILE:LINE, --set or default) and its meaning.\n"
-               "--catalogue lists every key the models know (docs/parameters.md is its --format md).\n");
-}
 
 static void print(const cd_table *t, format fmt, const char *title)
 {
@@ -102,39 +94,49 @@ int cd_cmd_params(int argc, char **argv)
     char err[1024], title[1200];
     cd_case *c;
     cd_table t;
+    cd_cli_parser p;
+    const char *word, *format_word = NULL;
+    int o;
 
     memset(&t, 0, sizeof t);
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "--set") == 0 && i + 1 < argc) {
+    cd_cli_begin(&p, "params", argc, argv);
+    while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status;
+        if (o == CD_CLI_WORD) {
+            if (case_path) {
+                fprintf(stderr, "cutdrive params: unexpected argument '%s' (one case; see cutdrive params --help)\n", word);
+                return 2;
+            }
+            case_path = word;
+            continue;
+        }
+        switch ((cd_params_option)o) {
+        case CD_OPT_PARAMS_SET:
             if (n_over >= MAX_OVERRIDES) {
                 fprintf(stderr, "cutdrive params: at most %d --set options\n", MAX_OVERRIDES);
                 return 2;
             }
-            overrides[n_over++] = argv[++i];
-        } else if (strcmp(a, "--format") == 0 && i + 1 < argc) {
-            a = argv[++i];
-            if (strcmp(a, "text") == 0)
-                fmt = FORMAT_TEXT;
-            else if (strcmp(a, "csv") == 0)
-                fmt = FORMAT_CSV;
-            else if (strcmp(a, "md") == 0)
-                fmt = FORMAT_MD;
-            else {
-                fprintf(stderr, "cutdrive params: --format '%s': one of text, csv, md\n", a);
-                return 2;
-            }
-        } else if (strcmp(a, "--catalogue") == 0) {
+            overrides[n_over++] = word;
+            break;
+        case CD_OPT_PARAMS_FORMAT:
+            format_word = word; /* checked after the options: a later --help still answers */
+            break;
+        case CD_OPT_PARAMS_CATALOGUE:
             catalogue = 1;
-        } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if ((a[0] == '-' && a[1]) || case_path) { /* "-" alone: the case from standard input */
-            fprintf(stderr, "cutdrive params: unexpected argument '%s'\n", a);
-            usage(stderr);
+            break;
+        }
+    }
+    if (format_word) {
+        if (strcmp(format_word, "text") == 0)
+            fmt = FORMAT_TEXT;
+        else if (strcmp(format_word, "csv") == 0)
+            fmt = FORMAT_CSV;
+        else if (strcmp(format_word, "md") == 0)
+            fmt = FORMAT_MD;
+        else {
+            fprintf(stderr, "cutdrive params: --format '%s': one of text, csv, md\n", format_word);
             return 2;
-        } else {
-            case_path = a;
         }
     }
     if (catalogue) {
@@ -145,8 +147,7 @@ int cd_cmd_params(int argc, char **argv)
         return print_catalogue(fmt);
     }
     if (!case_path) {
-        fprintf(stderr, "cutdrive params: no case file given\n");
-        usage(stderr);
+        fprintf(stderr, "cutdrive params: no case file given (see cutdrive params --help)\n");
         return 2;
     }
     c = cd_case_load(case_path, n_over, overrides, err, sizeof err);

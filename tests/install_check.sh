@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The library's surface (the architecture issue, item 6): installs the
 # build into a fresh prefix, builds docs/library_example.c against the installed copy with
-# pkg-config only, runs it, checks that the installed program writes and runs a new machine
-# (cutdrive init) away from the source tree, and that libcutdrive.so exports exactly the
-# functions that core/cutdrive.h declares (CD_API), nothing internal.
+# pkg-config only, runs it, checks the man page and the bash completion (issue 15), that the
+# installed program writes and runs a new machine (cutdrive init) away from the source tree, and
+# that libcutdrive.so exports exactly the functions that core/cutdrive.h declares (CD_API),
+# nothing internal.
 # usage: install_check.sh BUILD_DIR   (from the repository root)
 set -euo pipefail
 build=$1
@@ -30,6 +31,23 @@ listed=$(cd "$prefix" && ./bin/cutdrive init machine-b newb >/dev/null &&
   { echo "FAILED: the installed cutdrive init did not write a machine that runs"; exit 1; }
 grep -q '^drive,hm,on,word,on,newb/machine.ini:' <<< "$listed" ||
   { echo "FAILED: cutdrive params does not list the written machine's keys"; exit 1; }
+# the man page and the bash completion, generated from the program's command table
+man=$(find "$prefix" -path '*/man1/cutdrive.1' | head -1)
+test -n "$man" || { echo "FAILED: no man page installed (man1/cutdrive.1)"; exit 1; }
+grep -q '^\.TH CUTDRIVE 1 ' "$man" || { echo "FAILED: $man has no .TH line"; exit 1; }
+# (man-db and groff may be missing on a base system: each check runs where its tool is)
+if command -v groff >/dev/null; then
+  warnings=$(groff -man -Tutf8 -ww -z "$man" 2>&1)
+  [ -z "$warnings" ] || { echo "FAILED: groff warns about $man: $warnings"; exit 1; }
+fi
+if command -v man >/dev/null; then
+  MANWIDTH=80 man -l "$man" 2>/dev/null | grep -q 'cutdrive simulate' || { echo "FAILED: man -l $man shows no simulate"; exit 1; }
+fi
+completion=$prefix/share/bash-completion/completions/cutdrive
+test -f "$completion" || { echo "FAILED: no bash completion installed ($completion)"; exit 1; }
+bash -n "$completion" || { echo "FAILED: $completion is not valid bash"; exit 1; }
+got=$(bash -c 'source "$1"; COMP_WORDS=(cutdrive fit-m); COMP_CWORD=1; _cutdrive; echo "${COMPREPLY[*]}"' _ "$completion")
+[ "$got" = fit-motor ] || { echo "FAILED: the installed completion completes 'fit-m' to '$got'"; exit 1; }
 # exported functions against the header's declarations
 exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
 declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)
