@@ -82,7 +82,8 @@ target_link_libraries(cutdrive_optim PUBLIC cutdrive_core NLopt::nlopt OpenMP::O
 # published targets
 set(CUTDRIVE_EMBEDDED_DATA
   r130/machine.ini r130/drivetrain.ini r130/motor.ini r130/motor_catalogue.ini r130/lacing.csv
-  r130/startup.ini r130/cutting.ini
+  r130/startup.ini r130/cutting.ini r130/startup_25Hz.ini r130/cutting_25Hz.ini r130/startup_svpwm.ini
+  r130/cutting_svpwm.ini r130/speed_loop_step.ini
   hybrid/machine.ini hybrid/drivetrain.ini hybrid/lacing.csv hybrid/steady.ini hybrid/shock.ini)
 list(TRANSFORM CUTDRIVE_EMBEDDED_DATA PREPEND ${PROJECT_SOURCE_DIR}/data/ OUTPUT_VARIABLE CUTDRIVE_EMBEDDED_PATHS)
 string(REPLACE ";" "," CUTDRIVE_EMBEDDED_LIST "${CUTDRIVE_EMBEDDED_DATA}")

@@ -147,7 +147,7 @@ static const cd_cli_command commands[] = {
         {"init machine-a|machine-b DIR [--force]"},
         "Writes every file a case of that machine needs into DIR: machine-a, an inverter-fed induction-motor "
         "drive (the R-130 of [A]: machine.ini, drivetrain.ini, motor.ini, motor_catalogue.ini, lacing.csv, "
-        "startup.ini, cutting.ini); machine-b, the electro-hydraulic hybrid drive of [B] (machine.ini, "
+        "startup.ini, cutting.ini and the report's other cases); machine-b, the electro-hydraulic hybrid drive of [B] (machine.ini, "
         "drivetrain.ini, lacing.csv, steady.ini, shock.ini). Every key is commented with its unit, its meaning "
         "and its place in MODELS.md; the values are the shipped machine's, the cases run as written. The "
         "papers' published figures (targets files) are not written: a machine of your own has none. Existing "

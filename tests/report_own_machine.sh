@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The report on a machine of one's own (issue 15 item 4): machine A's data with another motor
-# (tests/data/own_machine/motor_catalogue.ini, through fit-motor) and without the papers'
-# targets files. Every machine-A study of the report runs on it, and no text it writes may show
+# The report on a machine of one's own (issue 15 item 4): a machine written by `cutdrive init
+# machine-a` (no targets files: a machine of one's own has no published figures) with another
+# motor (tests/data/own_machine/motor_catalogue.ini, through fit-motor), as the README's worked
+# example makes one. Every machine-A study of the report runs on it, and no text it writes may show
 # a number of the R-130's own: its motor ratings, the limits derived from them, the published
 # figures of its targets files.
 # usage: tests/report_own_machine.sh CUTDRIVE   (from the repository root)
@@ -10,9 +11,8 @@ cutdrive=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 data=$work/machine
-mkdir -p "$data"
-cp data/r130/*.ini data/r130/lacing.csv "$data"/
-rm "$data"/targets_*.ini
+"$cutdrive" init machine-a "$data" >/dev/null
+if ls "$data"/targets_* >/dev/null 2>&1; then echo "FAIL: init wrote the papers' targets files"; exit 1; fi
 cp tests/data/own_machine/motor_catalogue.ini "$data"/
 "$cutdrive" fit-motor "$data/motor_catalogue.ini" --no-timings --out "$data/motor.ini" >/dev/null
 # PLOT_SCRIPTS keeps every plot's filled gnuplot script: its titles and lines are checked too

@@ -66,9 +66,12 @@ static void test_machine(const char *kind, const char *set, const char *const *f
 
 static void test_machine_a(void)
 {
-    static const char *const files[] = {"machine.ini", "drivetrain.ini", "motor.ini", "motor_catalogue.ini", "lacing.csv", "startup.ini", "cutting.ini"};
+    /* every case the report's machine-A studies run (make -f Makefile.studies DATA_A=DIR) */
+    static const char *const files[] = {"machine.ini", "drivetrain.ini", "motor.ini", "motor_catalogue.ini", "lacing.csv",
+                                        "startup.ini", "cutting.ini", "startup_25Hz.ini", "cutting_25Hz.ini",
+                                        "startup_svpwm.ini", "cutting_svpwm.ini", "speed_loop_step.ini"};
     char path[1024], *text;
-    test_machine("machine-a", "a", files, 7, "the R-130 (MODELS.md A)");
+    test_machine("machine-a", "a", files, 12, "the R-130 (MODELS.md A)");
     snprintf(path, sizeof path, "%s/a/machine.ini", dir);
     text = tk_read_file(path);
     TK_CHECK(text && strstr(text, "\n; f_ref [Hz]: set output frequency, f_ref = fn w_Gref / w_Gn (MODELS.md A3)\nf_ref = 50 ") &&

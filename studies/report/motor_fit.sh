@@ -2,7 +2,7 @@
 # motor_fit: the R-130 motor's double-cage circuit from its catalogue data (residuals and
 # characteristic curves), and the batch fit over the public 4,002-motor IEC set.
 . "$(dirname "$0")/common.sh"
-step "R-130 motor"
+step "the machine's motor"
 # --no-timings: the committed report is the same bytes on every rerun
 "$CUTDRIVE" fit-motor $DATA_A/motor_catalogue.ini --no-timings --out "$OUT/motor.ini" --json "$OUT/fit.json" --curves "$OUT/curves.csv" > "$OUT/fit.txt"
 iec=../shared/data/motors/iec_test_set.csv
