@@ -134,17 +134,17 @@ static const struct plausible {
     double min, max;
     const char *why;
 } plausible[] = {
-    {"rock", "rc", 0.5, 400.0, "MPa: from soft coal to the strongest quartzite (roadheaders cut up to ~150)"},
+    {"rock", "rc_MPa", 0.5, 400.0, "MPa: from soft coal to the strongest quartzite (roadheaders cut up to ~150)"},
     {"rock", "f", 0.05, 40.0, "Protodyakonov scale, Rc ~ 10 f MPa"},
     {"mesh ", "ratio", 1e-3, 1e3, "speed ratio of one gear mesh"},
-    {"inertia ", "J", 1e-5, 1e5, "kg m^2: from a small pinion to a heavy cutting head"},
-    {"inertia ", "c_ground", 0.0, 1e4, "N m s/rad of bearing and churning loss to ground"},
-    {"shaft ", "k", 1.0, 1e12, "N m/rad: from the softest flexible coupling to a stiff gear shaft"},
-    {"shaft ", "c", 0.0, 1e8, "N m s/rad of a shaft or coupling damper"},
-    {"mesh ", "k", 1.0, 1e12, "N m/rad of a gear mesh referred to its driving wheel"},
-    {"mesh ", "c", 0.0, 1e8, "N m s/rad of a gear mesh"},
-    {"coupler1", "k", 1.0, 1e12, "N m/rad of machine B's EM coupler ([B] Table 4: 1e3 .. 1e6)"},
-    {"coupler1", "c", 0.0, 1e8, "N m s/rad of machine B's EM coupler ([B] Table 4: 0 .. 1e3)"},
+    {"inertia ", "J_kg_m2", 1e-5, 1e5, "kg m^2: from a small pinion to a heavy cutting head"},
+    {"inertia ", "c_ground_Nms_per_rad", 0.0, 1e4, "N m s/rad of bearing and churning loss to ground"},
+    {"shaft ", "k_Nm_per_rad", 1.0, 1e12, "N m/rad: from the softest flexible coupling to a stiff gear shaft"},
+    {"shaft ", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of a shaft or coupling damper"},
+    {"mesh ", "k_Nm_per_rad", 1.0, 1e12, "N m/rad of a gear mesh referred to its driving wheel"},
+    {"mesh ", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of a gear mesh"},
+    {"coupler1", "k_Nm_per_rad", 1.0, 1e12, "N m/rad of machine B's EM coupler ([B] Table 4: 1e3 .. 1e6)"},
+    {"coupler1", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of machine B's EM coupler ([B] Table 4: 0 .. 1e3)"},
     {"cutting", "slew_speed_m_s", 0.0, 1.0, "m/s of boom slewing (roadheaders: 0.01 .. 0.3)"},
     {"cutting", "web_m", 1e-3, 2.0, "m of web, at most about a head diameter"},
     {"cutting", "layer_height_m", 1e-3, 3.0, "m of cut layer, at most about a head length"},
@@ -270,6 +270,8 @@ int cd_case_param_value(const cd_case *c, const char *key, double *value)
     norm[dot - norm] = '\0';
     return cd_params_peek_double(c->params, norm, dot + 1, CD_PARAM_ANY, value, err, sizeof err); /* a study's read, not the model's */
 }
+
+const char *cd_case_notes(const cd_case *c) { return cd_params_notes(c->params); }
 
 size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen)
 {

@@ -184,6 +184,9 @@ CD_API int cd_case_has_summary_key(const cd_case *c, const char *key);
  * files or --set give it: 0 and *value; 1 when the case does not give that key; -1 when its
  * value is not a number. For studies that take a limit or a figure from the machine. */
 CD_API int cd_case_param_value(const cd_case *c, const char *key, double *value);
+/* What loading the case noted without refusing it: one line per key given by its former name
+ * (renamed for the naming rule; read for this release), "" when none. Borrowed. */
+CD_API const char *cd_case_notes(const cd_case *c);
 /* The resolved parameter set with provenance, as INI text; snprintf semantics. */
 CD_API size_t cd_case_dump_params(const cd_case *c, char *buf, size_t buflen);
 /* The parameters the case resolved: every key its model read while it was built, in the order

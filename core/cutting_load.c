@@ -200,7 +200,7 @@ static int read_rock(cd_cutting_load *cl, cd_params *p, char *err, size_t errlen
     double f = NAN;
     int has_rc, has_f;
     cl->rc_MPa = NAN;
-    if ((has_rc = cd_params_get_double(p, "rock", "rc", CD_PARAM_POSITIVE, &cl->rc_MPa, err, errlen)) < 0 ||
+    if ((has_rc = cd_params_get_double(p, "rock", "rc_MPa", CD_PARAM_POSITIVE, &cl->rc_MPa, err, errlen)) < 0 ||
         (has_f = cd_params_get_double(p, "rock", "f", CD_PARAM_POSITIVE, &f, err, errlen)) < 0)
         return -1;
     if (has_rc == 0 && has_f == 0) {

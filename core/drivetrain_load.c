@@ -74,11 +74,15 @@ static int split_pair(const char *s, char *a, char *b, size_t len)
     return 0;
 }
 
+/* k and c of an element: torsional (shaft, mesh) in N m/rad and N m s/rad, a linear element's
+ * in the unit its terms give (so named plainly k and c). */
 static int load_spring(cd_params *p, const char *sec, cd_element *el, char *err, size_t errlen)
 {
     const char *from = NULL;
+    int linear = el->kind == CD_ELEMENT_LINEAR;
+    const char *k_key = linear ? "k" : "k_Nm_per_rad", *c_key = linear ? "c" : "c_Nms_per_rad";
     el->c = 0.0;
-    /* "params = coupler1": k and c live in that section (a study's --set coupler1.k=...) */
+    /* "params = coupler1": k and c live in that section (a study's --set coupler1.k_Nm_per_rad=...) */
     if (cd_params_get_string(p, sec, "params", &from, err, errlen) == 0) {
         if (!cd_params_has_section(p, from)) {
             cd_params_error(p, sec, "params", err, errlen, "no section [%s] holds this element's k and c", from);
@@ -86,9 +90,9 @@ static int load_spring(cd_params *p, const char *sec, cd_element *el, char *err,
         }
         sec = from;
     }
-    if (cd_params_get_double_req(p, sec, "k", CD_PARAM_POSITIVE, &el->k, err, errlen) != 0)
+    if (cd_params_get_double_req(p, sec, k_key, CD_PARAM_POSITIVE, &el->k, err, errlen) != 0)
         return -1;
-    return cd_params_get_double(p, sec, "c", CD_PARAM_NONNEGATIVE, &el->c, err, errlen) < 0 ? -1 : 0;
+    return cd_params_get_double(p, sec, c_key, CD_PARAM_NONNEGATIVE, &el->c, err, errlen) < 0 ? -1 : 0;
 }
 
 static int load_shaft(cd_drivetrain *dt, cd_params *p, const char *sec, cd_element *el, char *err,
@@ -478,9 +482,9 @@ int cd_drivetrain_load_without(cd_drivetrain *dt, cd_params *p, const char *with
             goto fail;
         }
         snprintf(dt->dof_name[k], CD_NAME_LEN, "%s", name);
-        if (cd_params_get_double_req(p, inertia_sec[k], "J", CD_PARAM_POSITIVE, &dt->inertia[k], err, errlen) != 0)
+        if (cd_params_get_double_req(p, inertia_sec[k], "J_kg_m2", CD_PARAM_POSITIVE, &dt->inertia[k], err, errlen) != 0)
             goto fail;
-        if (cd_params_get_double(p, inertia_sec[k], "c_ground", CD_PARAM_NONNEGATIVE, &dt->ground_damping[k], err, errlen) < 0)
+        if (cd_params_get_double(p, inertia_sec[k], "c_ground_Nms_per_rad", CD_PARAM_NONNEGATIVE, &dt->ground_damping[k], err, errlen) < 0)
             goto fail;
         dt->to_physical[k] = 1.0;
     }

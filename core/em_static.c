@@ -15,17 +15,17 @@ int cd_em_static_load(cd_em_static *em, cd_params *p, char *err, size_t errlen)
         cd_params_get_int(p, sec, "pole_pairs", 1, 24, &em->pole_pairs, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "f_Hz", CD_PARAM_POSITIVE, &em->f_hz, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "u_phase_V", CD_PARAM_POSITIVE, &em->u_phase, err, errlen) != 0 ||
-        cd_params_get_double_req(p, sec, "r1", CD_PARAM_NONNEGATIVE, &em->r1, err, errlen) != 0 ||
-        cd_params_get_double_req(p, sec, "r2", CD_PARAM_POSITIVE, &em->r2, err, errlen) != 0 ||
-        cd_params_get_double_req(p, sec, "x1", CD_PARAM_NONNEGATIVE, &em->x1, err, errlen) != 0 ||
-        cd_params_get_double_req(p, sec, "x2", CD_PARAM_NONNEGATIVE, &em->x2, err, errlen) != 0 ||
+        cd_params_get_double_req(p, sec, "r1_ohm", CD_PARAM_NONNEGATIVE, &em->r1, err, errlen) != 0 ||
+        cd_params_get_double_req(p, sec, "r2_ohm", CD_PARAM_POSITIVE, &em->r2, err, errlen) != 0 ||
+        cd_params_get_double_req(p, sec, "x1_ohm", CD_PARAM_NONNEGATIVE, &em->x1, err, errlen) != 0 ||
+        cd_params_get_double_req(p, sec, "x2_ohm", CD_PARAM_NONNEGATIVE, &em->x2, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "rated_torque_Nm", CD_PARAM_POSITIVE, &em->rated_torque_Nm, err, errlen) != 0) {
         if (!err[0])
             snprintf(err, errlen, "section [electric motor]: missing pole_pairs");
         return -1;
     }
     if (em->x1 + em->x2 <= 0.0) {
-        cd_params_error(p, sec, "x1", err, errlen, "x1 + x2 must be positive (the breakdown torque would be infinite)");
+        cd_params_error(p, sec, "x1_ohm", err, errlen, "x1_ohm + x2_ohm must be positive (the breakdown torque would be infinite)");
         return -1;
     }
     em->w_sync = CD_TWO_PI * em->f_hz / em->pole_pairs;

@@ -17,19 +17,19 @@ static int check_ranges(cd_inverter *inv, cd_params *p, char *err, size_t errlen
         return -1;
     }
     if (inv->f_ref < inv->f_min || inv->f_ref > inv->f_max) {
-        cd_params_error(p, "inverter", "f_ref", err, errlen,
-                        "f_ref = %g Hz is outside the inverter's range [f_min_Hz, f_max_Hz] = [%g, %g] Hz",
+        cd_params_error(p, "inverter", "f_ref_Hz", err, errlen,
+                        "f_ref_Hz = %g Hz is outside the inverter's range [f_min_Hz, f_max_Hz] = [%g, %g] Hz",
                         inv->f_ref, inv->f_min, inv->f_max);
         return -1;
     }
     if (inv->f_start < inv->f_min) {
-        cd_params_error(p, "inverter", "f_start", err, errlen,
-                        "f_start = %g Hz is below the inverter's lowest output frequency f_min_Hz = %g Hz",
+        cd_params_error(p, "inverter", "f_start_Hz", err, errlen,
+                        "f_start_Hz = %g Hz is below the inverter's lowest output frequency f_min_Hz = %g Hz",
                         inv->f_start, inv->f_min);
         return -1;
     }
     if (inv->u_boost >= inv->u_rated) {
-        cd_params_error(p, "inverter", "u_boost", err, errlen, "the voltage boost must be below u_rated");
+        cd_params_error(p, "inverter", "u_boost_V", err, errlen, "the voltage boost must be below u_rated_V");
         return -1;
     }
     /* a switching inverter's reference is sampled once per period: keep >= 20 periods per
@@ -72,12 +72,12 @@ int cd_inverter_load(cd_inverter *inv, cd_params *p, double motor_u_rated, doubl
     inv->f_pwm = 2500.0;     /* a 132-kW IGBT drive: 2-4 kHz */
     inv->min_pulse = 1e-9;   /* ideal switches: only rounding-size pulses are dropped */
     if (cd_params_get_choice(p, "inverter", "mode", modes, &mode, err, errlen) < 0 ||
-        cd_params_get_double_req(p, "inverter", "f_ref", CD_PARAM_POSITIVE, &inv->f_ref, err, errlen) != 0 ||
-        cd_params_get_double(p, "inverter", "f_start", CD_PARAM_POSITIVE, &inv->f_start, err, errlen) < 0 ||
+        cd_params_get_double_req(p, "inverter", "f_ref_Hz", CD_PARAM_POSITIVE, &inv->f_ref, err, errlen) != 0 ||
+        cd_params_get_double(p, "inverter", "f_start_Hz", CD_PARAM_POSITIVE, &inv->f_start, err, errlen) < 0 ||
         cd_params_get_double(p, "inverter", "ramp_rate_Hz_s", CD_PARAM_POSITIVE, &inv->ramp_rate, err, errlen) < 0 ||
-        cd_params_get_double(p, "inverter", "f_rated", CD_PARAM_POSITIVE, &inv->f_rated, err, errlen) < 0 ||
-        cd_params_get_double(p, "inverter", "u_rated", CD_PARAM_POSITIVE, &inv->u_rated, err, errlen) < 0 ||
-        cd_params_get_double(p, "inverter", "u_boost", CD_PARAM_NONNEGATIVE, &inv->u_boost, err, errlen) < 0 ||
+        cd_params_get_double(p, "inverter", "f_rated_Hz", CD_PARAM_POSITIVE, &inv->f_rated, err, errlen) < 0 ||
+        cd_params_get_double(p, "inverter", "u_rated_V", CD_PARAM_POSITIVE, &inv->u_rated, err, errlen) < 0 ||
+        cd_params_get_double(p, "inverter", "u_boost_V", CD_PARAM_NONNEGATIVE, &inv->u_boost, err, errlen) < 0 ||
         cd_params_get_double(p, "inverter", "f_min_Hz", CD_PARAM_POSITIVE, &inv->f_min, err, errlen) < 0 ||
         cd_params_get_double(p, "inverter", "f_max_Hz", CD_PARAM_POSITIVE, &inv->f_max, err, errlen) < 0 ||
         cd_params_get_double(p, "inverter", "pwm_frequency_Hz", CD_PARAM_POSITIVE, &inv->f_pwm, err, errlen) < 0 ||

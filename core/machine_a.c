@@ -187,12 +187,12 @@ int cd_machine_a_atol(const cd_machine_a *m, cd_params *p, double *atol, char *e
      * ~400 V and currents ~200 A, the frequency reduction ~1 Hz. */
     double a_angle = 1e-4, a_twist = 1e-6, a_speed = 1e-5, a_flux = 1e-5, a_volt = 1e-2, a_amp = 1e-2;
     int n = m->dt.n_dof;
-    if (cd_params_get_double(p, "solver", "atol_angle", CD_PARAM_POSITIVE, &a_angle, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_twist", CD_PARAM_POSITIVE, &a_twist, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_speed", CD_PARAM_POSITIVE, &a_speed, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_flux", CD_PARAM_POSITIVE, &a_flux, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_voltage", CD_PARAM_POSITIVE, &a_volt, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_current", CD_PARAM_POSITIVE, &a_amp, err, errlen) < 0)
+    if (cd_params_get_double(p, "solver", "atol_angle_rad", CD_PARAM_POSITIVE, &a_angle, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_twist_rad", CD_PARAM_POSITIVE, &a_twist, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_speed_rad_s", CD_PARAM_POSITIVE, &a_speed, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_flux_Wb", CD_PARAM_POSITIVE, &a_flux, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_voltage_V", CD_PARAM_POSITIVE, &a_volt, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_current_A", CD_PARAM_POSITIVE, &a_amp, err, errlen) < 0)
         return -1;
     for (int k = 0; k < n; k++) {
         atol[k] = k == m->dt.input_dof ? a_angle : a_twist;

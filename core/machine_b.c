@@ -199,10 +199,10 @@ int cd_machine_b_atol(const cd_machine_b *m, cd_params *p, double *atol, char *e
     /* twists: a 1e-9 rad twist of a 1e9-N m/rad spline is 1 N m; pressures ~1e7 Pa */
     double a_angle = 1e-4, a_twist = 1e-9, a_speed = 1e-5, a_pressure = 10.0;
     int n = m->dt.n_dof;
-    if (cd_params_get_double(p, "solver", "atol_angle", CD_PARAM_POSITIVE, &a_angle, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_twist", CD_PARAM_POSITIVE, &a_twist, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_speed", CD_PARAM_POSITIVE, &a_speed, err, errlen) < 0 ||
-        cd_params_get_double(p, "solver", "atol_pressure", CD_PARAM_POSITIVE, &a_pressure, err, errlen) < 0)
+    if (cd_params_get_double(p, "solver", "atol_angle_rad", CD_PARAM_POSITIVE, &a_angle, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_twist_rad", CD_PARAM_POSITIVE, &a_twist, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_speed_rad_s", CD_PARAM_POSITIVE, &a_speed, err, errlen) < 0 ||
+        cd_params_get_double(p, "solver", "atol_pressure_Pa", CD_PARAM_POSITIVE, &a_pressure, err, errlen) < 0)
         return -1;
     for (int k = 0; k < n; k++) {
         atol[k] = k == m->dt.input_dof ? a_angle : a_twist;

@@ -12,10 +12,21 @@
 
 #define MAX_GROUPS 16
 
-static const char *const b_keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_em_power_W",
-                                     "mean_hm_power_W", "peak_hm_power_W", "peak_total_power_W", "mean_head_load_Nm",
-                                     "energy_hm_J", "peak_hm_speed_rad_s", NULL};
-#define N_B_KEYS (sizeof b_keys / sizeof b_keys[0] - 1)
+/* Machine B's own figures: each a statistic of one signal over the metrics window, or the HM's
+ * exactly integrated energy. (The head load's mean is the common mean_head_load_torque_Nm.) */
+typedef enum { B_MEAN, B_MAX, B_MIN, B_ENERGY_HM } b_stat;
+static const struct {
+    const char *key;
+    int signal;
+    b_stat stat;
+} b_figures[] = {
+    {"mean_em_torque_Nm", CD_B_EM_TORQUE, B_MEAN},  {"peak_em_torque_Nm", CD_B_EM_TORQUE, B_MAX},
+    {"min_em_speed_rad_s", CD_B_EM_SPEED, B_MIN},   {"mean_em_power_W", CD_B_EM_POWER, B_MEAN},
+    {"mean_hm_power_W", CD_B_HM_POWER, B_MEAN},     {"peak_hm_power_W", CD_B_HM_POWER, B_MAX},
+    {"peak_total_power_W", CD_B_TOTAL_POWER, B_MAX}, {"energy_hm_J", -1, B_ENERGY_HM},
+    {"peak_hm_speed_rad_s", CD_B_HM_SPEED, B_MAX},
+};
+#define N_B_KEYS (sizeof b_figures / sizeof b_figures[0])
 
 /* The distinct mesh groups of the drivetrain (a planetary stage's sun-planet meshes, ...), in
  * element order, into groups (at most max); returns how many there are, even beyond max. */
@@ -101,8 +112,8 @@ static int has_extra_key(const void *impl, const char *key)
 {
     const cd_machine_b *b = impl;
     char name[64];
-    for (int i = 0; b_keys[i]; i++)
-        if (strcmp(b_keys[i], key) == 0)
+    for (size_t i = 0; i < N_B_KEYS; i++)
+        if (strcmp(b_figures[i].key, key) == 0)
             return 1;
     for (int e = 0; e < b->dt.n_elements; e++) {
         const char *g = b->dt.elements[e].group;
@@ -126,12 +137,11 @@ static void extra_figures(const cd_machine_b *b, const double *q, cd_summary *s)
     int n_groups = mesh_groups(b, groups, MAX_GROUPS); /* within the bounds: checked at build */
     if (!mean || !mn || !mx)
         return;
-    {
-        const double v[] = {mean[CD_B_EM_TORQUE], mx[CD_B_EM_TORQUE], mn[CD_B_EM_SPEED], mean[CD_B_EM_POWER],
-                            mean[CD_B_HM_POWER], mx[CD_B_HM_POWER], mx[CD_B_TOTAL_POWER], mean[CD_B_HEAD_LOAD],
-                            q[CD_B_Q_HM], mx[CD_B_HM_SPEED]};
-        for (int i = 0; b_keys[i]; i++) /* in b_keys' order */
-            cd_summary_add_extra(s, b_keys[i], v[i]);
+    for (size_t i = 0; i < N_B_KEYS; i++) {
+        int k = b_figures[i].signal;
+        b_stat st = b_figures[i].stat;
+        cd_summary_add_extra(s, b_figures[i].key,
+                             st == B_MEAN ? mean[k] : st == B_MAX ? mx[k] : st == B_MIN ? mn[k] : q[CD_B_Q_HM]);
     }
     for (int i = 0; i < n_groups; i++) {
         double peak = -INFINITY, amp = -INFINITY;

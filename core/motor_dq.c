@@ -30,8 +30,8 @@ static int prepare(cd_motor_params *mp)
 int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
 {
     struct { const char *key; double *dst; } circuit[] = {
-        {"rs", &mp->circuit.rs}, {"ls", &mp->circuit.ls}, {"m", &mp->circuit.m}, {"rw1", &mp->circuit.rw1},
-        {"lw1", &mp->circuit.lw1}, {"rw2", &mp->circuit.rw2}, {"lw2", &mp->circuit.lw2},
+        {"rs_ohm", &mp->circuit.rs}, {"ls_H", &mp->circuit.ls}, {"m_H", &mp->circuit.m}, {"rw1_ohm", &mp->circuit.rw1},
+        {"lw1_H", &mp->circuit.lw1}, {"rw2_ohm", &mp->circuit.rw2}, {"lw2_H", &mp->circuit.lw2},
     };
     struct { const char *key; double *dst; } rating[] = {
         {"rated_power_W", &mp->rated_power_W}, {"rated_torque_Nm", &mp->rated_torque_Nm},
@@ -55,7 +55,7 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
         if (cd_params_get_double_req(p, "motor rating", rating[i].key, CD_PARAM_POSITIVE, rating[i].dst, err, errlen) != 0)
             return -1;
     /* losses where they are (A2): absent keys leave the seven-parameter motor */
-    if (cd_params_get_double(p, "motor", "gc", CD_PARAM_NONNEGATIVE, &c->gc, err, errlen) < 0 ||
+    if (cd_params_get_double(p, "motor", "gc_S", CD_PARAM_NONNEGATIVE, &c->gc, err, errlen) < 0 ||
         cd_params_get_double(p, "motor", "core_hysteresis_share", CD_PARAM_UNIT_INTERVAL, &c->core_hysteresis_share, err, errlen) < 0 ||
         cd_params_get_double(p, "motor", "friction_torque_Nm", CD_PARAM_NONNEGATIVE, &c->friction_torque_Nm, err, errlen) < 0 ||
         cd_params_get_double(p, "motor", "windage_share", CD_PARAM_UNIT_INTERVAL, &c->windage_share, err, errlen) < 0)
@@ -69,7 +69,7 @@ int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen)
         return -1;
     }
     if (prepare(mp) != 0) {
-        cd_params_error(p, "motor", "m", err, errlen, "the flux-linkage matrix is singular");
+        cd_params_error(p, "motor", "m_H", err, errlen, "the flux-linkage matrix is singular");
         return -1;
     }
     return 0;

@@ -13,24 +13,24 @@ static const cd_param_doc catalogue[] = {
     {"drivetrain", "input", "name", "the DOF the motor drives (an [inertia NAME])", "A1, B1"},
     {"drivetrain", "motor_shaft_element", "name", "the element whose torque is the motor shaft torque (machine B: the EM's coupler)", "A5, B1"},
     {"drivetrain", "coordinates", "word", "physical (every DOF its own angle) | referred (every DOF referred to the motor shaft, as [A] writes it)", "A1"},
-    {"inertia *", "J", "kg m^2", "moment of inertia of the DOF NAME", "A1, B1"},
-    {"inertia *", "c_ground", "N m s/rad", "viscous loss of the DOF to the housing (bearings, churning)", "A1"},
+    {"inertia *", "J_kg_m2", "kg m^2", "moment of inertia of the DOF NAME", "A1, B1"},
+    {"inertia *", "c_ground_Nms_per_rad", "N m s/rad", "viscous loss of the DOF to the housing (bearings, churning)", "A1"},
     {"shaft *", "between", "name", "the two DOFs the shaft or coupling joins, 'A, B'", "A1, B1"},
     {"shaft *", "params", "name", "a section holding this element's k and c instead (machine B: coupler1)", "B6"},
-    {"shaft *", "k", "N m/rad", "torsional stiffness", "A1, B1"},
-    {"shaft *", "c", "N m s/rad", "torsional damping", "A1, B1"},
+    {"shaft *", "k_Nm_per_rad", "N m/rad", "torsional stiffness", "A1, B1"},
+    {"shaft *", "c_Nms_per_rad", "N m s/rad", "torsional damping", "A1, B1"},
     {"mesh *", "from", "name", "the driving wheel's DOF", "A1"},
     {"mesh *", "to", "name", "the driven wheel's DOF", "A1"},
     {"mesh *", "ratio", "-", "speed ratio w_from / w_to (the ratios around a closed loop multiply to one)", "A1"},
     {"mesh *", "params", "name", "a section holding this mesh's k and c instead", ""},
-    {"mesh *", "k", "N m/rad", "mesh stiffness referred to the driven wheel", "A1"},
-    {"mesh *", "c", "N m s/rad", "mesh damping referred to the driven wheel", "A1"},
+    {"mesh *", "k_Nm_per_rad", "N m/rad", "mesh stiffness referred to the driven wheel", "A1"},
+    {"mesh *", "c_Nms_per_rad", "N m s/rad", "mesh damping referred to the driven wheel", "A1"},
     {"linear *", "terms", "name", "the deflection as DOF:coefficient, ... (delta = sum a_k phi_k)", "A1"},
     {"linear *", "params", "name", "a section holding this element's k and c instead", ""},
     {"linear *", "k", "N/m or N m/rad", "stiffness, in the unit the coefficients give (m: N/m, 1: N m/rad)", "A1"},
     {"linear *", "c", "N s/m or N m s/rad", "damping, in the unit the coefficients give", "A1"},
-    {"coupler1", "k", "N m/rad", "stiffness of machine B's EM coupler (the shaft with params = coupler1)", "B6"},
-    {"coupler1", "c", "N m s/rad", "damping of machine B's EM coupler", "B6"},
+    {"coupler1", "k_Nm_per_rad", "N m/rad", "stiffness of machine B's EM coupler (the shaft with params = coupler1)", "B6"},
+    {"coupler1", "c_Nms_per_rad", "N m s/rad", "damping of machine B's EM coupler", "B6"},
 
     /* planetary.c */
     {"mesh", "model", "word", "every planetary mesh: mean (the mean stiffness) | tvms (the time-varying law)", "B2"},
@@ -43,36 +43,36 @@ static const cd_param_doc catalogue[] = {
     {"planetary *", "z_ring", "-", "teeth of the ring (z_sun + 2 z_planet); stage ratio 1 + z_ring / z_sun", "B1, B6"},
     {"planetary *", "module_mm", "mm", "gear module", "B6"},
     {"planetary *", "pressure_angle_deg", "deg", "pressure angle (base radius = pitch radius x cos)", "B6"},
-    {"planetary *", "planet_J", "kg m^2", "a planet's moment of inertia about its own axis", "B2"},
+    {"planetary *", "planet_J_kg_m2", "kg m^2", "a planet's moment of inertia about its own axis", "B2"},
     {"planetary *", "planet_mass_kg", "kg", "a planet's mass (its orbit adds n m r_c^2 to the carrier)", "B2"},
     {"planetary *", "stiffness", "word", "mean | tvms for this stage's meshes (default: [mesh] model)", "B2"},
     {"planetary *", "sp_stiffness", "word", "mean | tvms for the sun-planet meshes (default: the stage's)", "B2"},
     {"planetary *", "rp_stiffness", "word", "mean | tvms for the ring-planet meshes (default: the stage's)", "B2"},
-    {"planetary *", "sp_k", "N/m", "mean sun-planet mesh stiffness along the line of action", "B2, B6"},
+    {"planetary *", "sp_k_N_per_m", "N/m", "mean sun-planet mesh stiffness along the line of action", "B2, B6"},
     {"planetary *", "sp_eps", "-", "sun-planet contact ratio eps_alpha, in (1, 2) (time-varying law)", "B2, B6"},
-    {"planetary *", "sp_k1", "N/m", "sun-planet two-pair stiffness k1 (time-varying law)", "B2, B6"},
-    {"planetary *", "sp_k2", "N/m", "sun-planet single-pair stiffness k2 (time-varying law)", "B2, B6"},
-    {"planetary *", "sp_c", "N s/m", "sun-planet mesh damping as given (absent: from sp_damping_ratio)", "B2, B6"},
+    {"planetary *", "sp_k1_N_per_m", "N/m", "sun-planet two-pair stiffness k1 (time-varying law)", "B2, B6"},
+    {"planetary *", "sp_k2_N_per_m", "N/m", "sun-planet single-pair stiffness k2 (time-varying law)", "B2, B6"},
+    {"planetary *", "sp_c_Ns_per_m", "N s/m", "sun-planet mesh damping as given (absent: from sp_damping_ratio)", "B2, B6"},
     {"planetary *", "sp_damping_ratio", "-", "sun-planet mesh damping ratio xi_g of B2's formula", "B2"},
-    {"planetary *", "rp_k", "N/m", "mean ring-planet mesh stiffness along the line of action", "B2, B6"},
+    {"planetary *", "rp_k_N_per_m", "N/m", "mean ring-planet mesh stiffness along the line of action", "B2, B6"},
     {"planetary *", "rp_eps", "-", "ring-planet contact ratio eps_alpha, in (1, 2) (time-varying law)", "B2, B6"},
-    {"planetary *", "rp_k1", "N/m", "ring-planet two-pair stiffness k1 (time-varying law)", "B2, B6"},
-    {"planetary *", "rp_k2", "N/m", "ring-planet single-pair stiffness k2 (time-varying law)", "B2, B6"},
-    {"planetary *", "rp_c", "N s/m", "ring-planet mesh damping as given (absent: from rp_damping_ratio)", "B2"},
+    {"planetary *", "rp_k1_N_per_m", "N/m", "ring-planet two-pair stiffness k1 (time-varying law)", "B2, B6"},
+    {"planetary *", "rp_k2_N_per_m", "N/m", "ring-planet single-pair stiffness k2 (time-varying law)", "B2, B6"},
+    {"planetary *", "rp_c_Ns_per_m", "N s/m", "ring-planet mesh damping as given (absent: from rp_damping_ratio)", "B2"},
     {"planetary *", "rp_damping_ratio", "-", "ring-planet mesh damping ratio xi_g of B2's formula", "B2"},
     {"planetary *", "tvms_smoothing", "-", "a tooth pair's hand-over spread over this fraction of a mesh cycle", "B2"},
     {"planetary *", "rp_phase", "mesh cycles", "phase of the ring-planet meshes against the sun-planet meshes", "B2"},
 
     /* motor_dq.c */
     {"motor", "pole_pairs", "-", "pole pairs p (electrical angle = p x mechanical angle)", "A2"},
-    {"motor", "rs", "ohm", "stator resistance Rs (carries the stray-load loss)", "A2"},
-    {"motor", "ls", "H", "stator leakage inductance Ls", "A2"},
-    {"motor", "m", "H", "mutual (magnetising) inductance M", "A2"},
-    {"motor", "rw1", "ohm", "resistance Rw1 of cage 1 (inner: low resistance, high leakage)", "A2"},
-    {"motor", "lw1", "H", "leakage inductance Lw1 of cage 1", "A2"},
-    {"motor", "rw2", "ohm", "resistance Rw2 of cage 2 (outer)", "A2"},
-    {"motor", "lw2", "H", "leakage inductance Lw2 of cage 2", "A2"},
-    {"motor", "gc", "S", "core-loss conductance per phase at the terminals at the rated frequency (iron)", "A2"},
+    {"motor", "rs_ohm", "ohm", "stator resistance Rs (carries the stray-load loss)", "A2"},
+    {"motor", "ls_H", "H", "stator leakage inductance Ls", "A2"},
+    {"motor", "m_H", "H", "mutual (magnetising) inductance M", "A2"},
+    {"motor", "rw1_ohm", "ohm", "resistance Rw1 of cage 1 (inner: low resistance, high leakage)", "A2"},
+    {"motor", "lw1_H", "H", "leakage inductance Lw1 of cage 1", "A2"},
+    {"motor", "rw2_ohm", "ohm", "resistance Rw2 of cage 2 (outer)", "A2"},
+    {"motor", "lw2_H", "H", "leakage inductance Lw2 of cage 2", "A2"},
+    {"motor", "gc_S", "S", "core-loss conductance per phase at the terminals at the rated frequency (iron)", "A2"},
     {"motor", "core_hysteresis_share", "-", "hysteresis part a of the iron loss at the rated frequency (the rest is eddy current)", "A2"},
     {"motor", "friction_torque_Nm", "N m", "friction and windage torque on the rotor at the rated speed", "A2"},
     {"motor", "windage_share", "-", "part of the friction torque that grows with the speed squared (windage)", "A2"},
@@ -86,12 +86,12 @@ static const cd_param_doc catalogue[] = {
 
     /* inverter.c */
     {"inverter", "mode", "word", "averaged (the reference vector applied continuously: fast) | svpwm (switching space-vector PWM)", "A3"},
-    {"inverter", "f_ref", "Hz", "set output frequency, f_ref = fn w_Gref / w_Gn", "A3"},
-    {"inverter", "f_start", "Hz", "switch-on frequency the start-up ramp begins at", "A3"},
+    {"inverter", "f_ref_Hz", "Hz", "set output frequency, f_ref = fn w_Gref / w_Gn", "A3"},
+    {"inverter", "f_start_Hz", "Hz", "switch-on frequency the start-up ramp begins at", "A3"},
     {"inverter", "ramp_rate_Hz_s", "Hz/s", "rate of the frequency ramp from f_start to f_ref", "A3"},
-    {"inverter", "f_rated", "Hz", "frequency of the U/f law's rated point (default: the motor's)", "A3"},
-    {"inverter", "u_rated", "V", "phase-voltage peak at f_rated and above (default: the motor's)", "A3"},
-    {"inverter", "u_boost", "V", "phase-voltage peak of the U/f law at 0 Hz (low-speed boost)", "A3"},
+    {"inverter", "f_rated_Hz", "Hz", "frequency of the U/f law's rated point (default: the motor's)", "A3"},
+    {"inverter", "u_rated_V", "V", "phase-voltage peak at f_rated and above (default: the motor's)", "A3"},
+    {"inverter", "u_boost_V", "V", "phase-voltage peak of the U/f law at 0 Hz (low-speed boost)", "A3"},
     {"inverter", "f_min_Hz", "Hz", "lowest output frequency (the current limit's floor)", "A3"},
     {"inverter", "f_max_Hz", "Hz", "highest output frequency", "A3"},
     {"inverter", "pwm_frequency_Hz", "Hz", "carrier frequency of the switching inverter", "A3"},
@@ -147,7 +147,7 @@ static const cd_param_doc catalogue[] = {
     {"cutting", "seed", "-", "seed of the rock-strength scatter (a whole number)", "A4"},
     {"cutting", "entry_ramp_deg", "deg", "angle over which a pick's force builds up as it bites in", "A4"},
     {"cutting", "exit_ramp_deg", "deg", "angle over which a pick's force falls as the chip breaks out", "A4"},
-    {"rock", "rc", "MPa", "mean compressive strength Rc (give rc or f)", "A4"},
+    {"rock", "rc_MPa", "MPa", "mean compressive strength Rc (give rc or f)", "A4"},
     {"rock", "f", "-", "Protodyakonov hardness f, Rc = 10 f MPa (give rc or f)", "A4, B6"},
 
     /* load_profile.c */
@@ -187,13 +187,13 @@ static const cd_param_doc catalogue[] = {
     {"solver", "hmin_s", "s", "smallest step, 0: none", ""},
     {"solver", "band_width", "-", "half bandwidth of the band linear solver", ""},
     {"solver", "steps_per_ramp", "-", "the step while cutting is at most the shortest pick-force ramp over this", "A4"},
-    {"solver", "atol_angle", "rad", "absolute tolerance of the input angle", ""},
-    {"solver", "atol_twist", "rad", "absolute tolerance of the twists", ""},
-    {"solver", "atol_speed", "rad/s", "absolute tolerance of the speeds", ""},
-    {"solver", "atol_flux", "Wb", "absolute tolerance of the motor fluxes (machine A)", "A2"},
-    {"solver", "atol_voltage", "V", "absolute tolerance of the output filter's voltages (machine A)", "A3"},
-    {"solver", "atol_current", "A", "absolute tolerance of the output filter's currents (machine A)", "A3"},
-    {"solver", "atol_pressure", "Pa", "absolute tolerance of the hydraulic pressures (machine B)", "B4"},
+    {"solver", "atol_angle_rad", "rad", "absolute tolerance of the input angle", ""},
+    {"solver", "atol_twist_rad", "rad", "absolute tolerance of the twists", ""},
+    {"solver", "atol_speed_rad_s", "rad/s", "absolute tolerance of the speeds", ""},
+    {"solver", "atol_flux_Wb", "Wb", "absolute tolerance of the motor fluxes (machine A)", "A2"},
+    {"solver", "atol_voltage_V", "V", "absolute tolerance of the output filter's voltages (machine A)", "A3"},
+    {"solver", "atol_current_A", "A", "absolute tolerance of the output filter's currents (machine A)", "A3"},
+    {"solver", "atol_pressure_Pa", "Pa", "absolute tolerance of the hydraulic pressures (machine B)", "B4"},
 
     /* machine_b.c */
     {"drive", "hm", "word", "on (the hybrid drive: EM and HM) | off (the traditional drive: no HM, no hydraulics)", "B1"},
@@ -206,10 +206,10 @@ static const cd_param_doc catalogue[] = {
     {"electric motor", "pole_pairs", "-", "pole pairs p", "B3"},
     {"electric motor", "f_Hz", "Hz", "supply frequency f1", "B3"},
     {"electric motor", "u_phase_V", "V", "RMS phase voltage U1", "B3"},
-    {"electric motor", "r1", "ohm", "stator resistance R1", "B3"},
-    {"electric motor", "r2", "ohm", "rotor resistance R2' referred to the stator", "B3"},
-    {"electric motor", "x1", "ohm", "stator leakage reactance X1", "B3"},
-    {"electric motor", "x2", "ohm", "rotor leakage reactance X2' referred to the stator", "B3"},
+    {"electric motor", "r1_ohm", "ohm", "stator resistance R1", "B3"},
+    {"electric motor", "r2_ohm", "ohm", "rotor resistance R2' referred to the stator", "B3"},
+    {"electric motor", "x1_ohm", "ohm", "stator leakage reactance X1", "B3"},
+    {"electric motor", "x2_ohm", "ohm", "rotor leakage reactance X2' referred to the stator", "B3"},
     {"electric motor", "rated_torque_Nm", "N m", "rated torque (the displacement control holds the EM there under normal load)", "B3, B4"},
 
     /* hydraulics.c */
@@ -289,4 +289,53 @@ const cd_param_doc *cd_param_catalogue(size_t *n)
 {
     *n = N_DOCS;
     return catalogue;
+}
+
+/* The naming rule's renames (README, "Renamed keys"): a unit in every name that has one. A
+ * linear element's k and c keep their names: their unit is the one its terms give. */
+static const cd_param_rename renames[] = {
+    {"inverter", "f_ref_Hz", "f_ref"},            {"inverter", "f_start_Hz", "f_start"},
+    {"inverter", "f_rated_Hz", "f_rated"},        {"inverter", "u_rated_V", "u_rated"},
+    {"inverter", "u_boost_V", "u_boost"},         {"rock", "rc_MPa", "rc"},
+    {"motor", "rs_ohm", "rs"},                    {"motor", "ls_H", "ls"},
+    {"motor", "m_H", "m"},                        {"motor", "rw1_ohm", "rw1"},
+    {"motor", "lw1_H", "lw1"},                    {"motor", "rw2_ohm", "rw2"},
+    {"motor", "lw2_H", "lw2"},                    {"motor", "gc_S", "gc"},
+    {"electric motor", "r1_ohm", "r1"},           {"electric motor", "r2_ohm", "r2"},
+    {"electric motor", "x1_ohm", "x1"},           {"electric motor", "x2_ohm", "x2"},
+    {"inertia *", "J_kg_m2", "J"},                {"inertia *", "c_ground_Nms_per_rad", "c_ground"},
+    {"shaft *", "k_Nm_per_rad", "k"},             {"shaft *", "c_Nms_per_rad", "c"},
+    {"mesh *", "k_Nm_per_rad", "k"},              {"mesh *", "c_Nms_per_rad", "c"},
+    {"coupler1", "k_Nm_per_rad", "k"},            {"coupler1", "c_Nms_per_rad", "c"},
+    {"planetary *", "planet_J_kg_m2", "planet_J"},
+    {"planetary *", "sp_k_N_per_m", "sp_k"},      {"planetary *", "sp_k1_N_per_m", "sp_k1"},
+    {"planetary *", "sp_k2_N_per_m", "sp_k2"},    {"planetary *", "sp_c_Ns_per_m", "sp_c"},
+    {"planetary *", "rp_k_N_per_m", "rp_k"},      {"planetary *", "rp_k1_N_per_m", "rp_k1"},
+    {"planetary *", "rp_k2_N_per_m", "rp_k2"},    {"planetary *", "rp_c_Ns_per_m", "rp_c"},
+    {"solver", "atol_angle_rad", "atol_angle"},   {"solver", "atol_twist_rad", "atol_twist"},
+    {"solver", "atol_speed_rad_s", "atol_speed"}, {"solver", "atol_flux_Wb", "atol_flux"},
+    {"solver", "atol_voltage_V", "atol_voltage"}, {"solver", "atol_current_A", "atol_current"},
+    {"solver", "atol_pressure_Pa", "atol_pressure"},
+};
+
+const char *cd_param_former_key(const char *key)
+{
+    for (size_t i = 0; key && i < sizeof renames / sizeof renames[0]; i++)
+        if (strcmp(renames[i].key, key) == 0)
+            return renames[i].former;
+    return NULL;
+}
+
+const char *cd_param_renamed_key(const char *section, const char *former)
+{
+    for (size_t i = 0; section && former && i < sizeof renames / sizeof renames[0]; i++)
+        if (strcmp(renames[i].former, former) == 0 && section_matches(renames[i].section, section, &(int){0}))
+            return renames[i].key;
+    return NULL;
+}
+
+const cd_param_rename *cd_param_renames(size_t *n)
+{
+    *n = sizeof renames / sizeof renames[0];
+    return renames;
 }

@@ -4,6 +4,8 @@
 
 #include "params.h"
 
+#include "param_catalogue.h"
+
 #include "text.h"
 
 #include "input_file.h"
@@ -81,6 +83,8 @@ struct cd_params {
     size_t n_log, cap_log;
     pindex log_index;
     int logging, log_failed;
+    char *notes;     /* one line per key read under its former name (cd_params_notes) */
+    size_t notes_len;
 };
 
 /* one file being loaded, for include-cycle detection */
@@ -291,6 +295,7 @@ void cd_params_destroy(cd_params *p)
     }
     for (i = 0; i < p->n_tables; i++)
         free(p->tables[i]);
+    free(p->notes);
     for (i = 0; i < p->n_log; i++) {
         free(p->log[i].section);
         free(p->log[i].key);
@@ -393,13 +398,81 @@ static pentry *find_entry_in(const cd_params *p, size_t s, const char *key)
     return NULL;
 }
 
+/* The entry of key. Former names are renamed as the files load (current_key). */
 static pentry *find_entry(const cd_params *p, const char *section, const char *key)
 {
     size_t s;
+    pentry *e;
+    const char *former;
     if (!section || !key)
         return NULL;
     s = find_section(p, section);
-    return s == NO_INDEX ? NULL : find_entry_in(p, s, key);
+    if (s == NO_INDEX)
+        return NULL;
+    e = find_entry_in(p, s, key);
+    /* a former name the loader could not rename: a section named by a shaft's params = (any
+     * name holds its k and c); a --set of it stays in force over a file's new name */
+    if ((former = cd_param_former_key(key))) {
+        pentry *old = find_entry_in(p, s, former);
+        if (old && (!e || (old->is_override && !e->is_override)))
+            e = old;
+    }
+    return e;
+}
+
+static void add_note(cd_params *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* A model's look-up: the entry, with a note when it is a former k or c (find_entry). */
+static pentry *lookup(cd_params *p, const char *section, const char *key)
+{
+    pentry *e = find_entry(p, section, key);
+    if (e && strcmp(e->key, key) != 0) {
+        pentry *now = find_entry_in(p, e->section, key);
+        if (now)
+            now->used = 1; /* the --set of the former name replaced it */
+        add_note(p, "%s: section [%s] key '%s' is now '%s': read under its former name for this release%s", e->where, section,
+                 e->key, key, e->is_override ? "" : "; rename it");
+    }
+    return e;
+}
+
+/* Appends one line to the notes (cd_params_notes); a note that does not fit is dropped. */
+static void add_note(cd_params *p, const char *fmt, ...)
+{
+    char line[512];
+    va_list ap;
+    int n;
+    char *grown;
+    va_start(ap, fmt);
+    n = vsnprintf(line, sizeof line, fmt, ap);
+    va_end(ap);
+    if (n <= 0 || (size_t)n >= sizeof line || (p->notes && strstr(p->notes, line)))
+        return;
+    grown = realloc(p->notes, p->notes_len + (size_t)n + 2);
+    if (!grown)
+        return;
+    memcpy(grown + p->notes_len, line, (size_t)n);
+    grown[p->notes_len + (size_t)n] = '\n';
+    grown[p->notes_len + (size_t)n + 1] = '\0';
+    p->notes = grown;
+    p->notes_len += (size_t)n + 1;
+}
+
+const char *cd_params_notes(const cd_params *p) { return p && p->notes ? p->notes : ""; }
+
+/* The key a file or --set means: a former name of its section (param_catalogue.h) is the new
+ * one, with a note. A section a shaft names by params = keeps its k and c (find_entry). */
+static const char *current_key(cd_params *p, const char *secname, const char *key, size_t file, int line)
+{
+    const char *now = cd_param_renamed_key(secname, key);
+    if (!now)
+        return key;
+    if (file == NO_INDEX)
+        add_note(p, "--set: section [%s] key '%s' is now '%s': read under its former name for this release", secname, key, now);
+    else
+        add_note(p, "%s:%d: section [%s] key '%s' is now '%s': read under its former name for this release; rename it",
+                 p->files[file].path, line, secname, key, now);
+    return now;
 }
 
 static char *make_where(const cd_params *p, size_t file, int line)
@@ -466,7 +539,9 @@ static int set_entry(cd_params *p, size_t section, const char *key, const char *
 {
     int is_override = file == NO_INDEX;
     const char *secname = p->sections[section].name;
-    pentry *e = find_entry_in(p, section, key);
+    pentry *e;
+    key = current_key(p, secname, key, file, line);
+    e = find_entry_in(p, section, key);
     char *nv, *nw;
 
     if (e && !is_override && e->def_file != NO_INDEX && e->load_id == load_id) {
@@ -887,6 +962,8 @@ int cd_params_normalise_key(const char *dotted, char *out, size_t outlen)
     snprintf(key, sizeof key, "%s", dot + 1);
     s = trim(sec);
     k = trim(key);
+    if (cd_param_renamed_key(s, k)) /* a former name is the same key: rc of [rock] is rc_MPa */
+        k = (char *)cd_param_renamed_key(s, k);
     if (!*s || !*k || (size_t)snprintf(out, outlen, "%s.%s", s, k) >= outlen)
         return -1;
     return 0;
@@ -1143,7 +1220,7 @@ static void missing_error(const cd_params *p, const char *section, const char *k
 static int get_double(cd_params *p, const char *section, const char *key, unsigned flags, double *out,
                       char *err, size_t errlen, log_mode mode)
 {
-    pentry *e = p ? find_entry(p, section, key) : NULL;
+    pentry *e = p ? lookup(p, section, key) : NULL;
     char why[CD_ERR_LEN];
     double v;
     if (p && p->logging)
@@ -1201,7 +1278,7 @@ int cd_params_get_double_req(cd_params *p, const char *section, const char *key,
 int cd_params_get_int(cd_params *p, const char *section, const char *key, int min, int max,
                       int *out, char *err, size_t errlen)
 {
-    pentry *e = p ? find_entry(p, section, key) : NULL;
+    pentry *e = p ? lookup(p, section, key) : NULL;
     char why[CD_ERR_LEN];
     int v;
     if (p && p->logging)
@@ -1225,7 +1302,7 @@ int cd_params_get_int(cd_params *p, const char *section, const char *key, int mi
 int cd_params_get_string(cd_params *p, const char *section, const char *key, const char **out,
                          char *err, size_t errlen)
 {
-    pentry *e = p ? find_entry(p, section, key) : NULL;
+    pentry *e = p ? lookup(p, section, key) : NULL;
     (void)err;
     (void)errlen;
     if (p && p->logging)
@@ -1240,7 +1317,7 @@ int cd_params_get_string(cd_params *p, const char *section, const char *key, con
 int cd_params_get_choice(cd_params *p, const char *section, const char *key,
                          const char *const *choices, int *index, char *err, size_t errlen)
 {
-    pentry *e = p ? find_entry(p, section, key) : NULL;
+    pentry *e = p ? lookup(p, section, key) : NULL;
     char why[CD_ERR_LEN];
     size_t used;
     int i;
@@ -1291,7 +1368,7 @@ static int note_table(cd_params *p, const char *path, char *err, size_t errlen)
 int cd_params_get_path(cd_params *p, const char *section, const char *key, char *out,
                        size_t outlen, char *err, size_t errlen)
 {
-    pentry *e = p ? find_entry(p, section, key) : NULL;
+    pentry *e = p ? lookup(p, section, key) : NULL;
     const char *dir;
     int w;
     if (p && p->logging)

@@ -93,6 +93,9 @@ size_t cd_params_sections_with_prefix(const cd_params *p, const char *prefix,
 /* "FILE:LINE" (or "--set") of an entry, or of a section header when key is NULL; borrowed.
  * Returns "?" when absent. */
 const char *cd_params_where(const cd_params *p, const char *section, const char *key);
+/* The notes of loading: one line (ending in a newline) per key given by its former name
+ * (param_catalogue.h, the naming rule's renames), "" when none; borrowed. */
+const char *cd_params_notes(const cd_params *p);
 /* Formats an error about an entry: "WHERE: section [S] key 'K': message". */
 void cd_params_error(const cd_params *p, const char *section, const char *key, char *err,
                      size_t errlen, const char *fmt, ...);

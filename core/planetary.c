@@ -29,7 +29,7 @@ int cd_planetary_add_dofs(cd_drivetrain *dt, cd_params *p, const char *sec, int 
     int n;
     double j_p;
     if (cd_planetary_count(p, sec, &n, err, errlen) != 0 ||
-        cd_params_get_double_req(p, sec, "planet_J", CD_PARAM_POSITIVE, &j_p, err, errlen) != 0)
+        cd_params_get_double_req(p, sec, "planet_J_kg_m2", CD_PARAM_POSITIVE, &j_p, err, errlen) != 0)
         return -1;
     for (int j = 0; j < n; j++) {
         int k = (*n_dof)++;
@@ -60,10 +60,10 @@ static int load_mesh_data(cd_params *p, const char *sec, const char *kind, int t
     md->tvms = tvms;
     md->xi = 0.1;
     md->c = NAN;
-    snprintf(key, sizeof key, "%s_c", kind);
+    snprintf(key, sizeof key, "%s_c_Ns_per_m", kind);
     if (cd_params_get_double(p, sec, key, CD_PARAM_NONNEGATIVE, &md->c, err, errlen) < 0)
         return -1;
-    snprintf(key, sizeof key, "%s_k", kind);
+    snprintf(key, sizeof key, "%s_k_N_per_m", kind);
     if (cd_params_get_double_req(p, sec, key, CD_PARAM_POSITIVE, &md->k, err, errlen) != 0)
         return -1;
     snprintf(key, sizeof key, "%s_damping_ratio", kind);
@@ -73,9 +73,9 @@ static int load_mesh_data(cd_params *p, const char *sec, const char *kind, int t
     if (!tvms) { /* the law's constants are not needed, but mark them read */
         snprintf(key, sizeof key, "%s_eps", kind);
         cd_params_get_double(p, sec, key, CD_PARAM_ANY, &md->eps, err, errlen);
-        snprintf(key, sizeof key, "%s_k1", kind);
+        snprintf(key, sizeof key, "%s_k1_N_per_m", kind);
         cd_params_get_double(p, sec, key, CD_PARAM_ANY, &md->k1, err, errlen);
-        snprintf(key, sizeof key, "%s_k2", kind);
+        snprintf(key, sizeof key, "%s_k2_N_per_m", kind);
         cd_params_get_double(p, sec, key, CD_PARAM_ANY, &md->k2, err, errlen);
         return 0;
     }
@@ -86,10 +86,10 @@ static int load_mesh_data(cd_params *p, const char *sec, const char *kind, int t
         cd_params_error(p, sec, key, err, errlen, "contact ratio %g outside (1, 2): the B2 law covers one or two tooth pairs", md->eps);
         return -1;
     }
-    snprintf(key, sizeof key, "%s_k1", kind);
+    snprintf(key, sizeof key, "%s_k1_N_per_m", kind);
     if (cd_params_get_double_req(p, sec, key, CD_PARAM_POSITIVE, &md->k1, err, errlen) != 0)
         return -1;
-    snprintf(key, sizeof key, "%s_k2", kind);
+    snprintf(key, sizeof key, "%s_k2_N_per_m", kind);
     if (cd_params_get_double_req(p, sec, key, CD_PARAM_POSITIVE, &md->k2, err, errlen) != 0)
         return -1;
     return 0;
@@ -138,7 +138,7 @@ static int load_stage(cd_drivetrain *dt, cd_params *p, const char *sec, stage *s
         cd_params_get_int(p, sec, "z_ring", 12, 1000, &zr, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "module_mm", CD_PARAM_POSITIVE, &module_mm, err, errlen) != 0 ||
         cd_params_get_double(p, sec, "pressure_angle_deg", CD_PARAM_POSITIVE, &alpha, err, errlen) < 0 ||
-        cd_params_get_double_req(p, sec, "planet_J", CD_PARAM_POSITIVE, &st->j_p, err, errlen) != 0 ||
+        cd_params_get_double_req(p, sec, "planet_J_kg_m2", CD_PARAM_POSITIVE, &st->j_p, err, errlen) != 0 ||
         cd_params_get_double_req(p, sec, "planet_mass_kg", CD_PARAM_POSITIVE, &st->m_p, err, errlen) != 0 ||
         cd_params_get_double(p, sec, "tvms_smoothing", CD_PARAM_POSITIVE, &st->smoothing, err, errlen) < 0 ||
         cd_params_get_double(p, sec, "rp_phase", CD_PARAM_ANY, &st->rp_phase, err, errlen) < 0)
@@ -206,7 +206,7 @@ static int set_mesh(cd_element *el, const char *stage_nm, const char *kind, int 
     el->tvms.kv = cd_tvms_kv_for_mean(&el->tvms, md->k);
     if (!(el->tvms.kv > 0.0)) {
         char key[16];
-        snprintf(key, sizeof key, "%s_k", kind);
+        snprintf(key, sizeof key, "%s_k_N_per_m", kind);
         cd_params_error(p, sec, key, err, errlen,
                         "no positive correction factor kv gives the mean stiffness %g N/m from k1 = %g, k2 = %g, eps = %g",
                         md->k, md->k1, md->k2, md->eps);

@@ -45,10 +45,24 @@ static size_t summary_fields(const cd_summary *s, summary_field *out)
     return n;
 }
 
+/* Figures renamed for the naming rule, read under their former names for this release. */
+static const struct { const char *former, *now; } renamed_figures[] = {
+    {"mean_head_load_Nm", "mean_head_load_torque_Nm"}, /* machine B's twin of the common figure */
+};
+
+static const char *current_figure_key(const char *key)
+{
+    for (size_t i = 0; i < sizeof renamed_figures / sizeof renamed_figures[0]; i++)
+        if (strcmp(renamed_figures[i].former, key) == 0)
+            return renamed_figures[i].now;
+    return key;
+}
+
 int cd_summary_get(const cd_summary *s, const char *key, double *value)
 {
     summary_field fields[MAX_FIELDS];
     size_t n = summary_fields(s, fields);
+    key = current_figure_key(key);
     for (size_t i = 0; i < n; i++)
         if (strcmp(fields[i].key, key) == 0) {
             *value = fields[i].v;

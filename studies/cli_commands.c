@@ -61,7 +61,7 @@ static const cd_cli_command commands[] = {
          {2, "bad input or usage: a file, line, key or value refused, before the run"},
          {3, "finished, but a check fired (the energy balance, a stalled head): the summary's warning"},
          {-1, NULL}},
-        {"simulate data/r130/cutting.ini --set inverter.f_ref=25 --summary -",
+        {"simulate data/r130/cutting.ini --set rock.rc_MPa=70 --summary -",
          "simulate data/r130/startup.ini --trace t.csv --trace-columns ia,ua"},
     },
     {
@@ -170,7 +170,7 @@ static const cd_cli_command commands[] = {
         {{CD_CLI_FILE, "*.ini"}},
         params_options,
         {{0, "the parameters are listed"}, {2, "bad input or usage"}, {-1, NULL}},
-        {"params data/r130/cutting.ini --set inverter.f_ref=25 --format md"},
+        {"params data/r130/cutting.ini --set inverter.f_ref_Hz=25 --format md"},
     },
     {
         "version", {"--version", NULL}, cd_cmd_version,

@@ -8,7 +8,7 @@
 #include "cli.h"
 
 /* The part that does not depend on the table. Words are rebuilt from COMP_WORDS because bash
- * splits "--set rock.rc=50" at the '=' (COMP_WORDBREAKS), which would count "=" and "50" as
+ * splits "--set rock.rc_MPa=50" at the '=' (COMP_WORDBREAKS), which would count "=" and "50" as
  * arguments. */
 static const char helpers[] =
     "# words[] and cword: COMP_WORDS and COMP_CWORD with \"KEY\" \"=\" \"VALUE\" joined again\n"

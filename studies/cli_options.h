@@ -12,7 +12,7 @@
 #define CD_CLI_SIMULATE_OPTIONS(X) \
     X(SIMULATE_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
       "Overrides one parameter of the case for this run; repeat it for more (at most 256). Quote a section name " \
-      "that has a space: --set \"shaft K1c.k=2e4\".") \
+      "that has a space: --set \"shaft K1c.k_Nm_per_rad=2e4\".") \
     X(SIMULATE_SUMMARY, "--summary", "FILE|-", NULL, CD_CLI_FILE, "*.json", \
       "Writes the run's figures (MODELS.md A5) as JSON, null where a figure does not apply; - is standard output, " \
       "and the table then goes to standard error. A failed run still writes its status and reason.") \

@@ -113,11 +113,11 @@ int cd_cmd_bench(int argc, char **argv)
     cd_cli_parser p;
     char err[1024];
     cd_summary base, ref, alt;
-    static const char *const reference_a[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-11", "solver.atol_speed=1e-8",
-                                              "solver.atol_flux=1e-8", "solver.steps_per_ramp=8",
+    static const char *const reference_a[] = {"solver.rtol=1e-8", "solver.atol_twist_rad=1e-11", "solver.atol_speed_rad_s=1e-8",
+                                              "solver.atol_flux_Wb=1e-8", "solver.steps_per_ramp=8",
                                               "run.sample_interval_s=1e-4"};
-    static const char *const reference_b[] = {"solver.rtol=1e-8", "solver.atol_twist=1e-12", "solver.atol_speed=1e-8",
-                                              "solver.atol_pressure=1e-2"};
+    static const char *const reference_b[] = {"solver.rtol=1e-8", "solver.atol_twist_rad=1e-12", "solver.atol_speed_rad_s=1e-8",
+                                              "solver.atol_pressure_Pa=1e-2"};
     const char *const *reference;
     int n_reference, hybrid;
     static const struct { const char *label; const char *over[2]; int n; } variants[] = {
@@ -161,6 +161,7 @@ int cd_cmd_bench(int argc, char **argv)
             fprintf(stderr, "cutdrive bench: %s\n", err);
             return 2;
         }
+        cd_print_case_notes("bench", probe);
         cd_case_drive_description(probe, drive, sizeof drive);
         hybrid = strncmp(drive, "machine B", 9) == 0;
         cd_case_destroy(probe);

@@ -320,14 +320,14 @@ static void write_ini(FILE *f, const char *path, const si_catalogue *c,
     write_loss_notes(f, c, mc);
     fprintf(f, "[motor]\n");
     fprintf(f, "pole_pairs = %d\n", mc->pole_pairs);
-    fprintf(f, "rs = %.9g    ; ohm, stator resistance\n", mc->rs);
-    fprintf(f, "ls = %.9g    ; H, stator leakage inductance\n", mc->ls);
-    fprintf(f, "m = %.9g    ; H, mutual inductance\n", mc->m);
-    fprintf(f, "rw1 = %.9g    ; ohm, cage 1 resistance\n", mc->rw1);
-    fprintf(f, "lw1 = %.9g    ; H, cage 1 leakage inductance\n", mc->lw1);
-    fprintf(f, "rw2 = %.9g    ; ohm, cage 2 resistance\n", mc->rw2);
-    fprintf(f, "lw2 = %.9g    ; H, cage 2 leakage inductance\n", mc->lw2);
-    fprintf(f, "gc = %.9g    ; S per phase, core-loss conductance at the terminals at %g Hz (iron)\n", mc->gc,
+    fprintf(f, "rs_ohm = %.9g    ; ohm, stator resistance\n", mc->rs);
+    fprintf(f, "ls_H = %.9g    ; H, stator leakage inductance\n", mc->ls);
+    fprintf(f, "m_H = %.9g    ; H, mutual inductance\n", mc->m);
+    fprintf(f, "rw1_ohm = %.9g    ; ohm, cage 1 resistance\n", mc->rw1);
+    fprintf(f, "lw1_H = %.9g    ; H, cage 1 leakage inductance\n", mc->lw1);
+    fprintf(f, "rw2_ohm = %.9g    ; ohm, cage 2 resistance\n", mc->rw2);
+    fprintf(f, "lw2_H = %.9g    ; H, cage 2 leakage inductance\n", mc->lw2);
+    fprintf(f, "gc_S = %.9g    ; S per phase, core-loss conductance at the terminals at %g Hz (iron)\n", mc->gc,
             c->freq_Hz);
     fprintf(f, "core_hysteresis_share = %.6g    ; hysteresis part of the iron loss at %g Hz\n",
             mc->core_hysteresis_share, c->freq_Hz);

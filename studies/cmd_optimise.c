@@ -8,7 +8,7 @@
  *                      own data: max_of = SECTION.KEY (or min_of), times fraction (default 1),
  *                      e.g. max_of = motor rating.breakdown_torque_Nm, fraction = 0.8
  *   [optimiser]        algorithm = cobyla | neldermead | sbplx | bobyqa; xtol; max_evals; starts
- *   speed:    [speed] rock_key = rock.rc; rocks = 20, 40, ... (one problem per rock strength, solved
+ *   speed:    [speed] rock_key = rock.rc_MPa; rocks = 20, 40, ... (one problem per rock strength, solved
  *             in parallel); [output variant] enabled = on; key = cutting.slew_speed_m_s; min; max
  *             (also choose the slewing speed to maximise output_m3_h under the same limits)
  *   coupling, hybrid: one problem; [compare] points = a b; c d; ... (parameter values, in
@@ -196,6 +196,7 @@ static int check_case(cd_opt_problem *pb, limit_source *src, const char *study, 
         snprintf(err, errlen, "%.300s: the base case refuses the study's settings: %s", study, why);
         return -1;
     }
+    cd_print_case_notes("optimise", c);
     if (!cd_case_has_summary_key(c, pb->objective))
         bad = 0;
     for (int i = 0; bad < 0 && i < pb->n_con; i++)
@@ -386,7 +387,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const l
                           size_t errlen)
 {
     static const char *const onoff[] = {"off", "on", NULL};
-    const char *rock_key = "rock.rc", *text, *raw_v_key = "cutting.slew_speed_m_s";
+    const char *rock_key = "rock.rc_MPa", *text, *raw_v_key = "cutting.slew_speed_m_s";
     char v_key[CD_STUDY_MAX_KEY] = "";
     double rocks[MAX_ROCKS], v_min = NAN, v_max = NAN;
     int n_rocks, variant = 0, n_prob, fails = 0;

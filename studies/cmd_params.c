@@ -155,6 +155,7 @@ int cd_cmd_params(int argc, char **argv)
         fprintf(stderr, "cutdrive: %s\n", err); /* as simulate says it */
         return 2;
     }
+    cd_print_case_notes("params", c);
     if ((n = cd_case_n_params(c)) < 0 || fill_case_table(&t, c, n) != 0) {
         fprintf(stderr, "cutdrive params: out of memory\n");
         cd_table_free(&t);

@@ -167,6 +167,7 @@ int cd_cmd_simulate(int argc, char **argv)
         fprintf(stderr, "cutdrive: %s\n", err);
         return 2;
     }
+    cd_print_case_notes("simulate", c);
     if (list) {
         for (int i = 0; i < cd_case_n_signals(c); i++)
             printf("%s [%s]\n", cd_case_signal_name(c, i), cd_case_signal_unit(c, i));

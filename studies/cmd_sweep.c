@@ -106,6 +106,8 @@ int cd_cmd_sweep(int argc, char **argv)
             snprintf(err, sizeof err, "%.400s: case %d: an override does not fit", s.path, c);
             goto done;
         }
+    if (rank0 && n > 0)
+        cd_print_job_notes("sweep", &jobs[0]); /* keys the study or its case give by former names */
     /* the output folder and the journal are rank 0's (under MPI the other ranks only run
      * cases); an output that cannot be written is a failed run (1), found before any case runs */
     status = 1;

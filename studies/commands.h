@@ -14,4 +14,12 @@ int cd_cmd_init(int argc, char **argv);
 int cd_cmd_version(int argc, char **argv);
 int cd_cmd_help(int argc, char **argv); /* cli_help.c */
 
+struct cd_case;
+/* Prints what loading c noted (keys given by their former names), one "cutdrive COMMAND: note:"
+ * line each, on standard error (case_notes.c). */
+void cd_print_case_notes(const char *command, const struct cd_case *c);
+/* The same for the case of a study's job (its case file and overrides). */
+struct cd_job;
+void cd_print_job_notes(const char *command, const struct cd_job *job);
+
 #endif

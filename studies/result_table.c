@@ -230,6 +230,8 @@ void cd_table_params(cd_table *t, const cd_case *c, const char *label)
     if (!dump)
         return;
     cd_case_dump_params(c, dump, n + 1);
+    if (*cd_case_notes(c))
+        cd_table_provenance(t, cd_case_notes(c)); /* keys given by their former names */
     cd_table_provenance(t, label);
     cd_table_provenance(t, dump);
     free(dump);

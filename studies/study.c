@@ -107,7 +107,7 @@ static int load_params(cd_study *s, int mode, char *err, size_t errlen)
             cd_params_error(s->p, secs[i], "key", err, errlen, "longer than %d characters", CD_STUDY_MAX_KEY - 1);
             return -1;
         }
-        /* compared and stored as --set reads it: "inverter. f_ref" is "inverter.f_ref" */
+        /* compared and stored as --set reads it: "inverter. f_ref" is "inverter.f_ref_Hz" */
         if (cd_params_normalise_key(raw, key, sizeof key) != 0) {
             cd_params_error(s->p, secs[i], "key", err, errlen, "'%s': needs a section and a key around the '.', shorter "
                             "than %d characters", raw, CD_STUDY_MAX_KEY);

@@ -5,7 +5,7 @@
  *   metrics = key, key, ...            ; summary keys for the tables
  *   set = section.key=value; ...       ; fixed overrides of the base case (optional)
  *   [parameter NAME]                   ; one per varied parameter, in file order
- *   key = inverter.f_ref               ; any key --set takes
+ *   key = inverter.f_ref_Hz               ; any key --set takes
  *   values = 25, 30, 35                ; sweep: a list ...
  *   range = 10, 50, 9                  ; ... or start, stop, count
  *   min = 10                           ; optimise: bounds

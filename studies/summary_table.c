@@ -44,7 +44,11 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
             fprintf(f, figures[i].fmt, v);
         else
             fprintf(f, "%10s", "n/a");
-        fprintf(f, " %s\n", figures[i].unit);
+        /* a person reads speeds in rpm too (the tables and JSON keep SI) */
+        if (strcmp(figures[i].unit, "rad/s") == 0 && isfinite(v))
+            fprintf(f, " %s  (%.1f rpm)\n", figures[i].unit, v * 60.0 / (2.0 * 3.14159265358979323846));
+        else
+            fprintf(f, " %s\n", figures[i].unit);
     }
     for (int i = 0; i < s->n_extra; i++)
         fprintf(f, "  %-34s %10.5g\n", s->extra[i].key, s->extra[i].value);

@@ -63,7 +63,7 @@ static void test_non_regular_files(void)
         tk_write_file(dir, "fifo_inc.ini", "include = fifo\n");
         write_case("fifo_lacing.ini", "[cutting]\nlacing = fifo\n");
         write_case("fifo_compare.ini", "");
-        snprintf(text, sizeof text, "[study]\ncase = fifo\n[parameter f]\nkey = inverter.f_ref\nvalues = 40\n");
+        snprintf(text, sizeof text, "[study]\ncase = fifo\n[parameter f]\nkey = inverter.f_ref_Hz\nvalues = 40\n");
         tk_write_file(dir, "fifo_study.ini", text);
         for (size_t i = 0; i < sizeof uses / sizeof uses[0]; i++) {
             char cmd[512];
@@ -217,11 +217,11 @@ static void test_checks(void)
     TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"energy balance off by") && strstr(out, "\"status\": \"ok\""),
              "a failed balance check: exit 3, the warning in the JSON: %.600s", out);
     /* a stalled head: tripped by its inverter (a failed run, 1), or with the trip off a warning */
-    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc=120 --set inverter.f_ref=5 "
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc_MPa=120 --set inverter.f_ref_Hz=5 "
              "--set 'current limit.enabled=off' --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=1") && strstr(out, "tripped"), "a stalled drive trips: a failed run, never ok: %.600s", out);
-    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc=120 --set inverter.f_ref=5 "
+    snprintf(cmd, sizeof cmd, "%s simulate %s/data/r130/cutting.ini --set run.duration_s=4 --set rock.rc_MPa=120 --set inverter.f_ref_Hz=5 "
              "--set 'current limit.enabled=off' --set trip.enabled=off --quiet --summary -; echo rc=$?", bin, cwd);
     sh("%s", cmd, out, sizeof out);
     TK_CHECK(strstr(out, "rc=3") && strstr(out, "\"warning\": \"stalled: the mean head speed while cutting"),
@@ -231,7 +231,7 @@ static void test_checks(void)
     TK_CHECK(strstr(out, "rc=0") && strstr(out, "\"warning\": \"\""), "the shipped case balances: %.300s", out);
     {
         static const struct { const char *set, *expect; } absurd[] = {
-            {"rock.rc=1e9", "section [rock] key 'rc': 1e+09 is outside the plausible range 0.5 .. 400"},
+            {"rock.rc_MPa=1e9", "section [rock] key 'rc_MPa': 1e+09 is outside the plausible range 0.5 .. 400"},
             {"'mesh 12.ratio=1e-12'", "section [mesh 12] key 'ratio': 1e-12 is outside the plausible range 0.001 .. 1000"},
         };
         for (size_t i = 0; i < sizeof absurd / sizeof absurd[0]; i++) {
@@ -245,6 +245,22 @@ static void test_checks(void)
 /* Issue 15, item 3: every command's --help (usage, options, exit statuses, an example), the
  * nearest option named for a misspelt one, the options --help documents are the ones the parser
  * takes, and the man page and the bash completion generated from the same table. */
+/* The naming rule's renames through the command line: a case and --set in former names run as in
+ * the names now, to the bit, with a note naming each former name. */
+static void test_former_names(void)
+{
+    char cmd[8192], out[16384], cwd[1024];
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(cmd, sizeof cmd, "cd %s && printf 'include = %s/data/r130/cutting.ini\\n[rock]\\nrc = 60\\n' > old.ini && "
+             "%s simulate old.ini --set run.duration_s=3 --set inverter.f_ref=45 --quiet --summary old.json 2> old.err && "
+             "%s simulate %s/data/r130/cutting.ini --set run.duration_s=3 --set inverter.f_ref_Hz=45 --set rock.rc_MPa=60 --quiet "
+             "--summary new.json && grep -v wall_s old.json > a && grep -v wall_s new.json > b && cmp a b && cat old.err",
+             dir, cwd, bin, bin, cwd);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0 && strstr(out, "note: old.ini:3: section [rock] key 'rc' is now 'rc_MPa'") &&
+                 strstr(out, "note: --set: section [inverter] key 'f_ref' is now 'f_ref_Hz'"),
+             "former names run as the names now, each noted: %s", out);
+}
+
 static void test_help(void)
 {
     static const char *const built[] = {"simulate", "bench", "fit-motor", "sweep", "optimise", "params", "init", "version", "help"};
@@ -381,6 +397,7 @@ int main(void)
     }
     snprintf(dir, sizeof dir, "/tmp/cutdrive_cli_XXXXXX");
     TK_CHECK(mkdtemp(dir) != NULL, "mkdtemp");
+    test_former_names();
 
     write_case("unknown_key.ini", "[rock]\nrcc = 55\n");
     expect_error("simulate unknown_key.ini", "unknown_key.ini:3", "rcc", "unknown key");
@@ -389,7 +406,7 @@ int main(void)
     write_case("units.ini", "[rock]\nrc = 55 MPa\n");
     expect_error("simulate units.ini", "units.ini:3", "rc", "value with a unit");
     write_case("neg_inertia.ini", "[inertia G1]\nJ = -100\n");
-    expect_error("simulate neg_inertia.ini", "neg_inertia.ini:3", "'J'", "negative inertia");
+    expect_error("simulate neg_inertia.ini", "neg_inertia.ini:3", "'J_kg_m2'", "negative inertia");
     write_case("no_lacing.ini", "[cutting]\nlacing = missing.csv\n");
     expect_error("simulate no_lacing.ini", "missing.csv", NULL, "missing lacing file");
     expect_error("simulate does_not_exist.ini", "does_not_exist.ini", NULL, "missing case file");
@@ -397,7 +414,7 @@ int main(void)
     expect_error("simulate bad_rtol.ini", "bad_rtol.ini:3", "rtol", "tolerance out of range");
     {
         char args[1024];
-        snprintf(args, sizeof args, "simulate %s/data/r130/cutting.ini --set rock.rc=abc", getcwd(out, 4096));
+        snprintf(args, sizeof args, "simulate %s/data/r130/cutting.ini --set rock.rc_MPa=abc", getcwd(out, 4096));
         expect_error(args, "--set", "rc", "bad override");
     }
     expect_error("frobnicate", "unknown command", NULL, "unknown sub-command");
@@ -425,7 +442,7 @@ int main(void)
     write_case("inf.ini", "[rock]\nrc = inf\n");
     expect_error("simulate inf.ini", "inf.ini:3", "rc", "Inf");
     write_case("zero.ini", "[shaft MK]\nk = 0\n");
-    expect_error("simulate zero.ini", "zero.ini:3", "'k'", "zero stiffness");
+    expect_error("simulate zero.ini", "zero.ini:3", "'k_Nm_per_rad'", "zero stiffness");
     write_case("comma.ini", "[rock]\nrc = 5,5\n");
     expect_error("simulate comma.ini", "comma.ini:3", "rc", "comma decimal");
     write_case("disconnected.ini", "[inertia X]\nJ = 1\n");

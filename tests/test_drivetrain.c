@@ -136,7 +136,7 @@ static void test_errors(void)
     TK_CHECK(load_dt(&dt, text, err, sizeof err) != 0 && strstr(err, "ratio") && strstr(err, "bad.ini:"),
              "a gear ratio of zero is an error: %s", err);
     TK_CHECK(load_dt(&dt, "[drivetrain]\ninput = A\n[inertia A]\nJ = -2\n", err, sizeof err) != 0 &&
-                 strstr(err, "bad.ini:4") && strstr(err, "'J'"),
+                 strstr(err, "bad.ini:4") && strstr(err, "'J_kg_m2'"),
              "a negative inertia names file, line and key: %s", err);
     snprintf(text, sizeof text, "%s[shaft ab]\nbetween = A, X\nk = 1e6\n", base);
     TK_CHECK(load_dt(&dt, text, err, sizeof err) != 0 && strstr(err, "'X'"), "an unknown DOF is named: %s", err);

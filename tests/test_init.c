@@ -74,13 +74,13 @@ static void test_machine_a(void)
     test_machine("machine-a", "a", files, 12, "the R-130 (MODELS.md A)");
     snprintf(path, sizeof path, "%s/a/machine.ini", dir);
     text = tk_read_file(path);
-    TK_CHECK(text && strstr(text, "\n; f_ref [Hz]: set output frequency, f_ref = fn w_Gref / w_Gn (MODELS.md A3)\nf_ref = 50 ") &&
+    TK_CHECK(text && strstr(text, "\n; f_ref_Hz [Hz]: set output frequency, f_ref = fn w_Gref / w_Gn (MODELS.md A3)\nf_ref_Hz = 50 ") &&
                  strstr(text, "\ninclude = drivetrain.ini, motor.ini\n") && strstr(text, "\n[inverter]\n"),
              "a key with its unit, meaning and MODELS.md place above it; include and section lines kept: %.600s", text);
     free(text);
     snprintf(path, sizeof path, "%s/a/drivetrain.ini", dir);
     text = tk_read_file(path);
-    TK_CHECK(text && strstr(text, "\n; J [kg m^2]: moment of inertia of the DOF NAME (MODELS.md A1, B1)\nJ = 90.9 "),
+    TK_CHECK(text && strstr(text, "\n; J_kg_m2 [kg m^2]: moment of inertia of the DOF NAME (MODELS.md A1, B1)\nJ_kg_m2 = 90.9 "),
              "a key of a section pattern ([inertia G1]) commented: %.300s", text);
     free(text);
     same_summary("a/startup.ini", "data/r130/startup.ini", "");
@@ -90,8 +90,8 @@ static void test_machine_a(void)
         char cmd[2048];
         snprintf(cmd, sizeof cmd, "%s fit-motor a/motor_catalogue.ini --quiet --no-timings --out fa.ini && %s fit-motor "
                  "%s/data/r130/motor_catalogue.ini --quiet --no-timings --out fb.ini && grep -v fit-motor fa.ini > fa2 && "
-                 "grep -v fit-motor fb.ini > fb2 && cmp fa2 fb2 && grep '^rs = ' fa2", bin, bin, cwd);
-        TK_CHECK(sh(cmd) == 0 && strstr(out, "rs = "), "fit-motor on the written catalogue: the shipped circuit: %.400s", out);
+                 "grep -v fit-motor fb.ini > fb2 && cmp fa2 fb2 && grep '^rs_ohm = ' fa2", bin, bin, cwd);
+        TK_CHECK(sh(cmd) == 0 && strstr(out, "rs_ohm = "), "fit-motor on the written catalogue: the shipped circuit: %.400s", out);
     }
 }
 

@@ -202,7 +202,7 @@ static void test_trip(void)
  * below half its set speed, not "held at f_min"). */
 static void test_limit_bound(void)
 {
-    static const char *const over[] = {"inverter.f_ref=25", "rock.rc=60"};
+    static const char *const over[] = {"inverter.f_ref_Hz=25", "rock.rc_MPa=60"};
     cd_probe pf[1] = {{CD_SIG_FREQUENCY, CD_STAT_MIN, 2.5, 7.5, 0.0}};
     cd_run_options opt = {NULL, NULL, 1, pf, 1};
     char err[1024];
@@ -285,7 +285,7 @@ static void test_power_balance_default_rtol(void)
  * faster at the rated voltage (field weakening). */
 static void test_set_frequencies(void)
 {
-    static const char *const f60[] = {"inverter.f_ref=60"};
+    static const char *const f60[] = {"inverter.f_ref_Hz=60"};
     cd_probe p50[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_UA, CD_STAT_ABSMAX, 0.0, 2.5, 0.0}};
     cd_probe p25[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_FREQUENCY, CD_STAT_MEAN, 2.0, 2.5, 0.0}};
     cd_probe p60[2] = {{CD_SIG_HEAD_SPEED, CD_STAT_MEAN, 2.2, 2.5, 0.0}, {CD_SIG_UA, CD_STAT_ABSMAX, 0.0, 2.5, 0.0}};
@@ -341,8 +341,8 @@ static void test_bad_inputs(void)
         {"inverter.pwm_frequency_Hz=50000", "pwm_frequency_Hz"},
         {"inverter.u_dc_V=600", "DC link too low"},
         {"inverter.mode=pwm", "mode"},
-        {"inverter.f_ref=150", "f_ref"},
-        {"inverter.f_start=2", "f_start"},
+        {"inverter.f_ref_Hz=150", "f_ref"},
+        {"inverter.f_start_Hz=2", "f_start"},
         {"inverter.min_pulse_s=1e-4", "min_pulse_s"},
         {"output filter.kind=rc", "kind"},
         {"output filter.tau_s=0.5", "tau_s"},
@@ -360,12 +360,12 @@ static void test_bad_inputs(void)
         {"current limit.max_reduction=1.5", "max_reduction"},
         {"trip.time_s=0", "time_s"},
         {"trip.enabled=sometimes", "enabled"},
-        {"motor.gc=-1", "gc"},
+        {"motor.gc_S=-1", "gc"},
         {"motor.core_hysteresis_share=1.5", "core_hysteresis_share"},
         {"motor.friction_torque_Nm=100", "friction_torque_Nm"},
         {"motor.windage_share=-0.1", "windage_share"},
-        {"inertia M.J=1e-9", "plausible range"},
-        {"shaft K1c.k=1e15", "plausible range"},
+        {"inertia M.J_kg_m2=1e-9", "plausible range"},
+        {"shaft K1c.k_Nm_per_rad=1e15", "plausible range"},
         {"cutting.slew_speed_m_s=5", "plausible range"},
         {"cutting.strength_cv=10", "plausible range"},
         {"run.duration_s=1e5", "plausible range"},

@@ -163,7 +163,7 @@ static void test_referred_vs_physical(void)
 static void test_energy_balance(void)
 {
     const char *over[] = {"run.duration_s=3.5", "run.sample_interval_s=2e-5", "solver.rtol=1e-7",
-                          "solver.atol_twist=1e-9", "solver.atol_flux=1e-8", "solver.atol_speed=1e-8"};
+                          "solver.atol_twist_rad=1e-9", "solver.atol_flux_Wb=1e-8", "solver.atol_speed_rad_s=1e-8"};
     cd_case *c = tk_load_case("data/r130/cutting.ini", 6, over);
     cd_summary s;
     if (c && tk_run_case(c, NULL, &s)) {

@@ -274,12 +274,12 @@ static void test_profiles_and_keys(void)
     remove("build_test_profile_case.ini");
     remove(csv);
     {
-        static const char *const k_soft[] = {"mesh.model=mean", "coupler1.k=1e3", "coupler1.c=1e2"};
-        static const char *const k_stiff[] = {"mesh.model=mean", "coupler1.k=1e6", "coupler1.c=1e2"};
+        static const char *const k_soft[] = {"mesh.model=mean", "coupler1.k_Nm_per_rad=1e3", "coupler1.c_Nms_per_rad=1e2"};
+        static const char *const k_stiff[] = {"mesh.model=mean", "coupler1.k_Nm_per_rad=1e6", "coupler1.c_Nms_per_rad=1e2"};
         if (run_probed("data/hybrid/shock.ini", 3, k_soft, NULL, 0, NULL, NULL, &soft) &&
             run_probed("data/hybrid/shock.ini", 3, k_stiff, NULL, 0, NULL, NULL, &stiff))
             TK_CHECK(fabs(extra(&soft, "peak_mesh_force_stage1_sp_N") - extra(&stiff, "peak_mesh_force_stage1_sp_N")) > 1.0,
-                     "--set coupler1.k reaches the EM coupler (Table 4 groups 3 and 6 differ)");
+                     "--set coupler1.k_Nm_per_rad reaches the EM coupler (Table 4 groups 3 and 6 differ)");
     }
 }
 
@@ -289,11 +289,11 @@ static void test_bad_inputs(void)
         {"drive.hm=maybe", "hm"},
         {"mesh.model=exact", "model"},
         {"planetary stage1.z_ring=60", "z_ring"},
-        {"inertia C1.J=-1", "J"},
+        {"inertia C1.J_kg_m2=-1", "J"},
         {"electric motor.rated_torque_Nm=9000", "breakdown"},
         {"pump.relief_Pa=20e6", "relief_Pa"},
         {"planetary stage2.sp_eps=2.5", "sp_eps"},
-        {"coupler1.k=0", "k"},
+        {"coupler1.k_Nm_per_rad=0", "k"},
         {"load profile.kind=ramp", "kind"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -304,7 +304,7 @@ static void test_bad_inputs(void)
         cd_case_destroy(c);
     }
     {
-        static const char *const both[] = {"rock.rc=70"};
+        static const char *const both[] = {"rock.rc_MPa=70"};
         char err[1024] = "";
         cd_case *c = cd_case_load("data/hybrid/steady.ini", 1, both, err, sizeof err);
         TK_CHECK(c == NULL && strstr(err, "not both"), "rock given as rc and f is refused: %s", err);

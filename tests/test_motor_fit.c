@@ -396,11 +396,11 @@ static void test_cli(void)
         double rs = 0, rs_committed = 0;
         char err[512];
         int ok = cd_params_load_file(p, block, err, sizeof err) == 0 &&
-                 cd_params_get_double_req(p, "motor", "rs", CD_PARAM_POSITIVE, &rs, err, sizeof err) == 0;
+                 cd_params_get_double_req(p, "motor", "rs_ohm", CD_PARAM_POSITIVE, &rs, err, sizeof err) == 0;
         cd_params_destroy(p);
         p = cd_params_create();
         ok = ok && cd_params_load_file(p, "data/r130/motor.ini", err, sizeof err) == 0 &&
-             cd_params_get_double_req(p, "motor", "rs", CD_PARAM_POSITIVE, &rs_committed, err, sizeof err) == 0;
+             cd_params_get_double_req(p, "motor", "rs_ohm", CD_PARAM_POSITIVE, &rs_committed, err, sizeof err) == 0;
         cd_params_destroy(p);
         TK_CHECK(ok, "written INI block loads: %s", ok ? "" : err);
         TK_CLOSE(rs, rs_committed, 1e-6, 0.0, "data/r130/motor.ini is the current fit (rs)");

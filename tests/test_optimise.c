@@ -68,7 +68,7 @@ static void test_threads(void)
     char out[8192], *a, *b, p1[512], p2[512];
     tk_write_file(dir, "speed.ini", "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=4; solver.step_budget=30000\n"
                             "metrics = mean_head_speed_rad_s, specific_energy_kWh_m3\n"
-                            "[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 30, 50, 70\n"
+                            "[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 30, 50, 70\n"
                             "[objective]\nkey = specific_energy_kWh_m3\n[constraint current]\nkey = mean_rms_current_A\nmax = 188\n"
                             "[optimiser]\nstarts = 2\nmax_evals = 15\n");
     TK_CHECK(run_cmd("optimise speed speed.ini --out o1 --threads 1", out, sizeof out) == 0, "optimise speed, 1 thread: %s", out);
@@ -86,7 +86,7 @@ static void test_sweep(void)
     char out[8192], path[512], *first, *again, *journal;
     tk_write_file(dir, "sweep.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.5\n"
                             "metrics = mean_em_torque_Nm, peak_mesh_force_stage2_sp_N\n"
-                            "[parameter k]\nkey = coupler1.k\nvalues = 1e3, 1e4\n"
+                            "[parameter k]\nkey = coupler1.k_Nm_per_rad\nvalues = 1e3, 1e4\n"
                             "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000\n");
     TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 2", out, sizeof out) == 3, "a sweep with failed cases exits 3: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
@@ -127,10 +127,10 @@ static void write_fast_study(void)
     TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
     snprintf(cmd, sizeof cmd, "cp %s/data/r130/lacing.csv %s/lacing.csv", cwd, dir);
     tk_run(cmd, out, sizeof out);
-    snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[rock]\nrc = 55\n[cutting]\nstrength_cv = 0.45\nlacing = lacing.csv\n", cwd);
+    snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[rock]\nrc_MPa = 55\n[cutting]\nstrength_cv = 0.45\nlacing = lacing.csv\n", cwd);
     tk_write_file(dir, "fast_case.ini", text);
     tk_write_file(dir, "fast.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=3\nmetrics = mean_motor_torque_Nm, mean_head_speed_rad_s\n"
-                                   "[parameter f]\nkey = inverter.f_ref\nvalues = 40, 45, 50, 55\n");
+                                   "[parameter f]\nkey = inverter.f_ref_Hz\nvalues = 40, 45, 50, 55\n");
 }
 
 static char *read_out(const char *rel)
@@ -151,16 +151,16 @@ static void test_trusted_resume(void)
     /* the base case edited (rock 55 -> 20 MPa): the journal is stale, every case runs again */
     write_fast_study();
     {
-        char *c = read_out("fast_case.ini"), *rc = c ? strstr(c, "rc = 55") : NULL;
+        char *c = read_out("fast_case.ini"), *rc = c ? strstr(c, "rc_MPa = 55") : NULL;
         if (rc)
-            memcpy(rc, "rc = 20", 7);
+            memcpy(rc, "rc_MPa = 20", 11);
         tk_write_file(dir, "fast_case.ini", c ? c : "");
         free(c);
     }
     TK_CHECK(run_cmd("sweep fast.ini --out fs", out, sizeof out) == 0 && !strstr(out, "resuming") && strstr(out, "other inputs"),
              "an edited rock strength is not resumed from the old journal: %s", out);
     again = read_out("fs/sweep.csv");
-    TK_CHECK(fresh && again && strcmp(fresh, again) != 0 && strstr(again, "rc = 20"), "the new table has the new rows and header");
+    TK_CHECK(fresh && again && strcmp(fresh, again) != 0 && strstr(again, "rc_MPa = 20"), "the new table has the new rows and header");
     free(again);
     /* strength_cv edited the same way */
     {
@@ -245,7 +245,7 @@ static void test_trusted_resume(void)
      * resume once there is room again gives the fresh table */
     free(fresh);
     tk_write_file(dir, "many.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=2.6\nmetrics = mean_motor_torque_Nm, mean_head_speed_rad_s\n"
-                                   "[parameter f]\nkey = inverter.f_ref\nrange = 40, 55, 24\n");
+                                   "[parameter f]\nkey = inverter.f_ref_Hz\nrange = 40, 55, 24\n");
     TK_CHECK(run_cmd("sweep many.ini --out many", out, sizeof out) == 0, "sweep into many/: %s", out);
     fresh = read_out("many/sweep.csv");
     TK_CHECK(sh_cmd("trap '' XFSZ; ulimit -f 1; $CUTDRIVE_BIN sweep many.ini --out full --fresh", out, sizeof out) == 1 &&
@@ -263,23 +263,23 @@ static void test_trusted_resume(void)
 static void test_study_checks(void)
 {
     static const struct { const char *text, *expect; } bad[] = {
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter.f_ref\nvalues = 45\n", "already varied by [parameter a]"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 50\n[parameter b]\nkey = inverter.f_ref_Hz\nvalues = 45\n", "already varied by [parameter a]"},
         /* the same key spelt as --set also reads it: one key */
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50\n[parameter b]\nkey = inverter. f_ref\nvalues = 45\n", "already varied by [parameter a]"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 50\n[parameter b]\nkey = inverter. f_ref\nvalues = 45\n", "already varied by [parameter a]"},
         {"[parameter a]\nkey = inverter .\nvalues = 40\n", "needs a section and a key"},
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50, 500\n", "refuses inverter.f_ref = 500"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 50, 500\n", "refuses inverter.f_ref_Hz = 500"},
         /* value lists: every item a plain number, the refused one named */
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 50 Hz\n", "key 'values': item 2: '50 Hz': units are not accepted ('Hz')"},
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40, 0x32\n", "key 'values': item 2: '0x32': hexadecimal"},
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40,, 50\n", "key 'values': item 2 is empty"},
-        {"[parameter a]\nkey = inverter.f_ref\nrange = 40, 5e1, 3x\n", "key 'range': item 3: '3x': units are not accepted"},
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\n[parameter b]\nkey = rock.rc\nrange = 20, -20, 3\n", "refuses rock.rc = 0"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 50 Hz\n", "key 'values': item 2: '50 Hz': units are not accepted ('Hz')"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 0x32\n", "key 'values': item 2: '0x32': hexadecimal"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40,, 50\n", "key 'values': item 2 is empty"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nrange = 40, 5e1, 3x\n", "key 'range': item 3: '3x': units are not accepted"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40\n[parameter b]\nkey = rock.rc_MPa\nrange = 20, -20, 3\n", "refuses rock.rc_MPa = 0"},
         {"[parameter a]\nkey = inverter.aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n"
          "values = 45.678\n", "longer than 127 characters"},
         /* a key both set and varied: the varied value would win, the set one be ignored */
         {"[parameter d]\nkey = run . duration_s\nvalues = 3, 4\n", "sets run.duration_s, which [parameter d] varies"},
         /* both lists: one would be left unread and called an unknown key */
-        {"[parameter a]\nkey = inverter.f_ref\nvalues = 40\nrange = 40, 50, 2\n", "give 'values' or 'range', not both"},
+        {"[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40\nrange = 40, 50, 2\n", "give 'values' or 'range', not both"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char text[2048], out[8192];
@@ -293,8 +293,8 @@ static void test_study_checks(void)
         /* a comparison point that runs but breaks a limit is infeasible, never ok */
         char out[8192], *table;
         tk_write_file(dir, "cmp.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.3\n"
-                                      "[parameter k]\nkey = coupler1.k\nmin = 1e3\nmax = 1e7\nscale = log\n"
-                                      "[parameter c]\nkey = coupler1.c\nmin = 1\nmax = 1e4\nscale = log\n"
+                                      "[parameter k]\nkey = coupler1.k_Nm_per_rad\nmin = 1e3\nmax = 1e7\nscale = log\n"
+                                      "[parameter c]\nkey = coupler1.c_Nms_per_rad\nmin = 1\nmax = 1e4\nscale = log\n"
                                       "[objective]\nkey = peak_mesh_force_stage2_sp_N\n[constraint t]\nkey = peak_em_torque_Nm\nmax = 1\n"
                                       "[optimiser]\nstarts = 1\nmax_evals = 4\n[compare]\npoints = 1e4 100\n");
         TK_CHECK(run_cmd("optimise coupling cmp.ini --out cmp", out, sizeof out) == 3, "an infeasible coupling problem exits 3: %s", out);
@@ -306,8 +306,8 @@ static void test_study_checks(void)
     {
         /* a tripped (stalled) drive is a failed row with its reason, never ok; the sweep exits 3 */
         char out[8192], *table;
-        tk_write_file(dir, "trip.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=4; rock.rc=120; current limit.enabled=off\n"
-                                       "metrics = mean_head_speed_rad_s\n[parameter f]\nkey = inverter.f_ref\nvalues = 5\n");
+        tk_write_file(dir, "trip.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=4; rock.rc_MPa=120; current limit.enabled=off\n"
+                                       "metrics = mean_head_speed_rad_s\n[parameter f]\nkey = inverter.f_ref_Hz\nvalues = 5\n");
         TK_CHECK(run_cmd("sweep trip.ini --out trip --fresh", out, sizeof out) == 3, "a sweep with a tripped case exits 3: %s", out);
         table = read_out("trip/sweep.csv");
         TK_CHECK(table && strstr(table, "\n0,5,\"failed: tripped, tripped at t =") && !strstr(table, ",ok,"), "the tripped row says failed: tripped:\n%s",
@@ -332,7 +332,7 @@ static void test_study_checks(void)
 static void test_limits_of_the_machine(void)
 {
     static const char *const study = "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\n"
-                                     "key = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n[objective]\n"
+                                     "key = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n[objective]\n"
                                      "key = specific_energy_kWh_m3\n[constraint torque]\nkey = peak_motor_torque_Nm\n"
                                      "max_of = motor rating.breakdown_torque_Nm\nfraction = 0.8\n[constraint current]\n"
                                      "key = mean_rms_current_A\nmax_of = motor rating.rated_current_A\n[optimiser]\nstarts = 1\n"
@@ -358,65 +358,65 @@ static void test_limits_of_the_machine(void)
 static void test_bad_studies(void)
 {
     static const struct { const char *text, *expect; int rc; } bad[] = {
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 60\nmax = 20\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 60\nmax = 20\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "bounds reversed", 2},
         {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_rf\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "f_rf", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kwh\n", "not a summary key", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[constraint current]\nkey = mean_rms_current_A\nmax = 10\n"
          "[optimiser]\nstarts = 1\nmax_evals = 6\n", "infeasible: mean_rms_current_A", 3},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[optimiser]\nalgorithm = genetic\n", "algorithm", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrock_key = rock.nosuch\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "key 'rock_key': the base case refuses rock.nosuch", 2},
         /* the rock key spelt with spaces is still the varied f_ref's twin: caught */
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrock_key = inverter . f_ref\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "is also a [parameter]", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
-         "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc = -5", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 600\n"
-         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref = 600", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50, -5\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses rock.rc_MPa = -5", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 600\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "refuses inverter.f_ref_Hz = 600", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50, 7O\n[objective]\nkey = specific_energy_kWh_m3\n", "key 'rocks': item 2: '7O': units are not accepted", 2},
         /* limits of the machine's own data */
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
          "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = motor rating.no_such_Nm\n",
          "the case does not give 'motor rating.no_such_Nm'", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
          "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax = 2000\n"
          "max_of = motor rating.breakdown_torque_Nm\n", "give exactly one of 'max', 'min', 'max_of' or 'min_of'", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
          "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax = 2000\nfraction = 0.8\n",
          "a fraction scales a limit of the case's data", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
          "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = breakdown_torque_Nm\n",
          "needs a key of the case's data as --set takes it", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n[speed]\nrocks = 50\n"
          "[objective]\nkey = specific_energy_kWh_m3\n[constraint t]\nkey = peak_motor_torque_Nm\nmax_of = motor rating.breakdown_torque_Nm\n"
          "fraction = -1\n", "fraction", 2},
         /* the rock strength also in set: the rock's value would win, the set one be ignored */
-        {"[study]\ncase = ../data/r130/cutting.ini\nset = rock.rc=30\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
-         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "'rock.rc' is also set by [study] set", 2},
+        {"[study]\ncase = ../data/r130/cutting.ini\nset = rock.rc_MPa=30\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
+         "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "'rock.rc_MPa' is also set by [study] set", 2},
         /* a second parameter: its optimum would be in no column of the table */
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[parameter v]\nkey = cutting.slew_speed_m_s\nmin = 0.02\nmax = 0.1\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n", "optimise speed takes one [parameter]", 2},
         /* the output variant's key and bounds are checked before anything runs, as the rocks are
          * (they made a variant that failed at every evaluation: exit 3, its row still 'ok') */
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n"
          "[output variant]\nenabled = on\nkey = cutting.slew_speed_m_sx\nmin = 0.01\nmax = 0.2\n",
          "key 'key': the base case refuses cutting.slew_speed_m_sx", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[output variant]\nenabled = on\nmin = 0.01\nmax = 50\n",
          "key 'max': the base case refuses cutting.slew_speed_m_s = 50", 2},
-        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n"
-         "[output variant]\nenabled = on\nkey = inverter.f_ref\nmin = 20\nmax = 30\n", "is also a [parameter] or the rock_key", 2},
+         "[output variant]\nenabled = on\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 30\n", "is also a [parameter] or the rock_key", 2},
         /* a variant without a feasible point says so in the row's message */
-        {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        {"[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3.5\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
          "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n[constraint out]\nkey = output_m3_h\nmax = 6\n"
          "[optimiser]\nstarts = 1\nmax_evals = 4\n[output variant]\nenabled = on\nmin = 0.15\nmax = 0.2\n",
          ",,,,,variant: infeasible: output_m3_h = ", 3},
@@ -455,7 +455,7 @@ static void test_bad_studies(void)
         };
         for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
             char text[1024], out[4096];
-            snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref\n"
+            snprintf(text, sizeof text, "[study]\ncase = ../data/r130/cutting.ini\nset = run.duration_s=3\n[parameter f]\nkey = inverter.f_ref_Hz\n"
                      "min = 20\nmax = 60\n[objective]\nkey = specific_energy_kWh_m3\n[compare]\npoints = %s\n", points[i].points);
             tk_write_file(dir, "bad.ini", text);
             TK_CHECK(run_cmd("optimise hybrid bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "bad.ini:11") &&
@@ -467,14 +467,14 @@ static void test_bad_studies(void)
         char out[4096];
         tk_write_file(dir, "afile", "x\n");
         tk_write_file(dir, "bad.ini", bad[0].text);
-        tk_write_file(dir, "ok.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nmin = 20\nmax = 60\n"
+        tk_write_file(dir, "ok.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nmin = 20\nmax = 60\n"
                                      "[speed]\nrocks = 50\n[objective]\nkey = specific_energy_kWh_m3\n");
         TK_CHECK(run_cmd("optimise speed ok.ini --out afile/sub", out, sizeof out) == 1 && strstr(out, "afile") && !strstr(out, "f_ref*"),
                  "an output folder that cannot be made: exit 1 before any evaluation: %s", out);
     }
     {
         char out[4096];
-        tk_write_file(dir, "bad.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref\nvalues = 20, x\n");
+        tk_write_file(dir, "bad.ini", "[study]\ncase = ../data/r130/cutting.ini\n[parameter f]\nkey = inverter.f_ref_Hz\nvalues = 20, x\n");
         TK_CHECK(run_cmd("sweep bad.ini --out bad", out, sizeof out) == 2 && strstr(out, "key 'values': item 2: 'x' is not a number"),
                  "a bad value list is refused, naming the item: %s", out);
     }

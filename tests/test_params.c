@@ -4,6 +4,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "csv.h"
+#include "param_catalogue.h"
 #include "params.h"
 #include "testkit.h"
 #include "text.h"
@@ -735,6 +736,66 @@ static void test_lookup_log(void)
     cd_params_destroy(p);
 }
 
+/* Keys renamed for the naming rule: the former names still read, into the new keys, with a
+ * note naming file and line; a --set of a former name overrides a file's new one; a section
+ * named by a shaft's params = gives its former k; other sections' k, c, m, J are left alone;
+ * README lists every rename. */
+static void test_renamed_keys(void)
+{
+    char err[512];
+    double v = 0.0;
+    cd_params *p = cd_params_create();
+    TK_CHECK(cd_params_load_string(p, "old.ini", "[inverter]\nf_ref = 40\n[rock]\nrc = 70\n[inertia G1]\nJ = 90\n"
+                                                 "[coupler1]\nk = 1e4\n[s]\nk = 3\nm = 2\n", err, sizeof err) == 0, "loads: %s", err);
+    TK_CHECK(cd_params_get_double(p, "inverter", "f_ref_Hz", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 40.0,
+             "f_ref is read as f_ref_Hz (%g)", v);
+    TK_CHECK(cd_params_get_double(p, "rock", "rc_MPa", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 70.0, "rc as rc_MPa");
+    TK_CHECK(cd_params_get_double(p, "inertia G1", "J_kg_m2", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 90.0, "J as J_kg_m2");
+    TK_CHECK(cd_params_get_double(p, "coupler1", "k_Nm_per_rad", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 1e4,
+             "a params section's former k, found as the torsional reader asks for it");
+    TK_CHECK(cd_params_get_double(p, "s", "k", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 3.0 &&
+                 cd_params_get_double(p, "s", "m", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 2.0,
+             "another section's k and m keep their names");
+    TK_CHECK(strstr(cd_params_notes(p), "old.ini:2: section [inverter] key 'f_ref' is now 'f_ref_Hz'") &&
+                 strstr(cd_params_notes(p), "old.ini:4: section [rock] key 'rc' is now 'rc_MPa'") &&
+                 strstr(cd_params_notes(p), "section [coupler1] key 'k' is now 'k_Nm_per_rad'") &&
+                 !strstr(cd_params_notes(p), "[s]"),
+             "a note per former name, with file and line: %s", cd_params_notes(p));
+    TK_CHECK(cd_params_check_unused(p, err, sizeof err) == 0, "nothing left unread: %s", err);
+    cd_params_destroy(p);
+    p = cd_params_create();
+    TK_CHECK(cd_params_load_string(p, "new.ini", "[inverter]\nf_ref_Hz = 50\n[coupler1]\nk_Nm_per_rad = 1e5\n", err, sizeof err) == 0 &&
+                 cd_params_set_override(p, "inverter.f_ref=25", err, sizeof err) == 0 &&
+                 cd_params_set_override(p, "coupler1.k=1e3", err, sizeof err) == 0, "--set former names: %s", err);
+    TK_CHECK(cd_params_get_double(p, "inverter", "f_ref_Hz", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 25.0 &&
+                 cd_params_get_double(p, "coupler1", "k_Nm_per_rad", CD_PARAM_ANY, &v, err, sizeof err) == 0 && v == 1e3,
+             "a --set of a former name overrides the file's new name (%g)", v);
+    TK_CHECK(cd_params_check_unused(p, err, sizeof err) == 0, "the replaced new name counts as read: %s", err);
+    cd_params_destroy(p);
+    p = cd_params_create();
+    TK_CHECK(cd_params_load_string(p, "both.ini", "[inverter]\nf_ref = 40\nf_ref_Hz = 50\n", err, sizeof err) != 0 &&
+                 strstr(err, "both.ini:3") && strstr(err, "duplicate key"), "a key and its former name in one file: %s", err);
+    cd_params_destroy(p);
+    {
+        size_t n;
+        const cd_param_rename *r = cd_param_renames(&n);
+        FILE *f = fopen("README.md", "r");
+        static char readme[1 << 18];
+        size_t got = f ? fread(readme, 1, sizeof readme - 1, f) : 0;
+        readme[got] = '\0';
+        if (f)
+            fclose(f);
+        for (size_t i = 0; i < n; i++) {
+            char row[256];
+            snprintf(row, sizeof row, "| `[%s]` | `%s` | `%s` |", r[i].section, r[i].former, r[i].key);
+            TK_CHECK(strstr(readme, row) != NULL, "README's renamed keys list %s", row);
+            TK_CHECK(cd_param_doc_find(strcmp(r[i].section, "inertia *") == 0 ? "inertia X" : r[i].section, r[i].key) != NULL ||
+                         strchr(r[i].section, '*'),
+                     "the catalogue documents %s", r[i].key);
+        }
+    }
+}
+
 int main(void)
 {
     int k;
@@ -750,6 +811,7 @@ int main(void)
     test_lists();
     test_csv();
     test_lookup_log();
+    test_renamed_keys();
     for (k = g_n_made - 1; k >= 0; k--)
         remove(g_made[k]);
     TK_CHECK(remove(g_dir) == 0, "removing %s: %s", g_dir, strerror(errno));

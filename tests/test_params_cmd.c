@@ -13,7 +13,7 @@ static const char *bin;
 static char dir[256];
 static char out[1 << 18], out2[1 << 18];
 
-/* The line of path that starts with prefix ("f_start ="), 1-based, or 0: the tests name a key's
+/* The line of path that starts with prefix ("f_start_Hz ="), 1-based, or 0: the tests name a key's
  * FILE:LINE without writing down a line number that the data's next edit moves. */
 static int line_of(const char *path, const char *prefix)
 {
@@ -60,20 +60,20 @@ static const char *row_of(const char *text, const char *prefix, char *row, size_
 static void test_formats(void)
 {
     char cmd[1024], want[512], row[2048];
-    int line = line_of("data/r130/machine.ini", "f_start =");
-    TK_CHECK(line > 0, "data/r130/machine.ini sets f_start");
+    int line = line_of("data/r130/machine.ini", "f_start_Hz =");
+    TK_CHECK(line > 0, "data/r130/machine.ini sets f_start_Hz");
     /* CSV: a file's key, a --set key, a default, a derived default, a required key */
-    snprintf(cmd, sizeof cmd, "%s params data/r130/cutting.ini --set inverter.f_ref=40 --format csv 2>&1", bin);
+    snprintf(cmd, sizeof cmd, "%s params data/r130/cutting.ini --set inverter.f_ref_Hz=40 --format csv 2>&1", bin);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "params exits 0: %.300s", out);
-    TK_CHECK(strncmp(out, "# cutdrive ", 11) == 0 && strstr(out, "\n# --set inverter.f_ref=40\n"), "the header names the program and the --set: %.300s",
+    TK_CHECK(strncmp(out, "# cutdrive ", 11) == 0 && strstr(out, "\n# --set inverter.f_ref_Hz=40\n"), "the header names the program and the --set: %.300s",
              out);
     TK_CHECK(strstr(out, "\nsection,key,value,unit,default,from,meaning,MODELS.md\nmachine,kind,inverter,word,inverter,default,") != NULL,
              "columns, and the first key the model reads ([machine] kind) first: %.400s", out);
-    snprintf(want, sizeof want, "inverter,f_start,10,Hz,10,data/r130/machine.ini:%d,switch-on frequency", line);
-    TK_CHECK(strncmp(row_of(out, "inverter,f_start,", row, sizeof row), want, strlen(want)) == 0, "a file's key: '%s', want '%s'", row,
+    snprintf(want, sizeof want, "inverter,f_start_Hz,10,Hz,10,data/r130/machine.ini:%d,switch-on frequency", line);
+    TK_CHECK(strncmp(row_of(out, "inverter,f_start_Hz,", row, sizeof row), want, strlen(want)) == 0, "a file's key: '%s', want '%s'", row,
              want);
-    TK_CHECK(starts(row_of(out, "inverter,f_ref,", row, sizeof row), "inverter,f_ref,40,Hz,(required),--set,"), "--set: %s", row);
-    TK_CHECK(starts(row_of(out, "inverter,u_boost,", row, sizeof row), "inverter,u_boost,0,V,0,default,"), "a default: %s", row);
+    TK_CHECK(starts(row_of(out, "inverter,f_ref_Hz,", row, sizeof row), "inverter,f_ref_Hz,40,Hz,(required),--set,"), "--set: %s", row);
+    TK_CHECK(starts(row_of(out, "inverter,u_boost_V,", row, sizeof row), "inverter,u_boost_V,0,V,0,default,"), "a default: %s", row);
     TK_CHECK(starts(row_of(out, "trip,enabled,", row, sizeof row), "trip,enabled,on,word,on,default,"),
              "a default of a section the files do not have: %s", row);
     TK_CHECK(starts(row_of(out, "solver,step_budget,", row, sizeof row), "solver,step_budget,1.5e+07,-,1.5e+07,default,"),
@@ -81,7 +81,7 @@ static void test_formats(void)
     TK_CHECK(starts(row_of(out, "run,metrics_from_s,", row, sizeof row), "run,metrics_from_s,2.5,s,2.5,default,"),
              "the metrics window from the start of cutting: %s", row);
     TK_CHECK(starts(row_of(out, "rock,f,", row, sizeof row), "rock,f,(unset),-,(none),default,"), "a key with no default: %s", row);
-    TK_CHECK(starts(row_of(out, "inertia G1,J,", row, sizeof row), "inertia G1,J,90.9,kg m^2,(required),data/r130/drivetrain.ini:"),
+    TK_CHECK(starts(row_of(out, "inertia G1,J_kg_m2,", row, sizeof row), "inertia G1,J_kg_m2,90.9,kg m^2,(required),data/r130/drivetrain.ini:"),
              "a section pattern of the catalogue (inertia *): %.300s", strstr(out, "inertia G1"));
     /* every (section, key) once (no section name of the shipped data holds a comma) */
     snprintf(cmd, sizeof cmd, "%s params data/r130/cutting.ini --format csv | grep -v '^#' | tail -n +2 | cut -d, -f1,2 > %s/keys; "
@@ -95,14 +95,14 @@ static void test_formats(void)
     snprintf(cmd, sizeof cmd, "%s params data/r130/cutting.ini", bin);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "text: exit 0");
     snprintf(want, sizeof want, "data/r130/machine.ini:%d ", line);
-    line_with(out, "inverter ", " f_start ", row, sizeof row);
-    TK_CHECK(strstr(row, " 10 ") && strstr(row, " Hz ") && strstr(row, want) && strstr(row, "switch-on frequency"), "text row of f_start: %s",
+    line_with(out, "inverter ", " f_start_Hz ", row, sizeof row);
+    TK_CHECK(strstr(row, " 10 ") && strstr(row, " Hz ") && strstr(row, want) && strstr(row, "switch-on frequency"), "text row of f_start_Hz: %s",
              row);
     /* Markdown, machine B: a planetary key from its pattern */
-    line = line_of("data/hybrid/drivetrain.ini", "sp_k =");
+    line = line_of("data/hybrid/drivetrain.ini", "sp_k_N_per_m =");
     snprintf(cmd, sizeof cmd, "%s params data/hybrid/shock.ini --format md", bin);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "md: exit 0");
-    snprintf(want, sizeof want, "| planetary stage1 | sp_k | 0.867e9 | N/m | (required) | data/hybrid/drivetrain.ini:%d | mean sun-planet", line);
+    snprintf(want, sizeof want, "| planetary stage1 | sp_k_N_per_m | 0.867e9 | N/m | (required) | data/hybrid/drivetrain.ini:%d | mean sun-planet", line);
     TK_CHECK(strncmp(out, "## Parameters of data/hybrid/shock.ini\n", 39) == 0 && strstr(out, want), "md row '%s' in: %.300s", want, out);
     TK_CHECK(strstr(out, "| load profile | end_s | inf | s | inf | default |") && strstr(out, "| drive | hm | on | word | on |") &&
                  strstr(out, "mean \\| tvms"),
@@ -117,7 +117,7 @@ static void test_bad_input(void)
     TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
     snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[rock]\nrcc = 55\n", cwd);
     tk_write_file(dir, "unknown.ini", text);
-    snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[inverter]\nf_start = 10 Hz\n", cwd);
+    snprintf(text, sizeof text, "include = %s/data/r130/cutting.ini\n[inverter]\nf_start_Hz = 10 Hz\n", cwd);
     tk_write_file(dir, "badvalue.ini", text);
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         int rc1, rc2;
@@ -174,7 +174,7 @@ static void test_docs(void)
     free(doc);
     snprintf(cmd, sizeof cmd, "%s params --catalogue --format csv", bin);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0 && strstr(out, "\nsection,key,unit,meaning,MODELS.md\n") &&
-                 strstr(out, "\ninertia *,J,kg m^2,"),
+                 strstr(out, "\ninertia *,J_kg_m2,kg m^2,"),
              "catalogue as CSV: %.300s", out);
 }
 

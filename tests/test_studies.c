@@ -71,16 +71,16 @@ typedef struct example {
 
 static const example examples[] = {
     {"sweep", "sweep_rock", "sweep",
-     "case,rock.rc,inverter.f_ref,status,mean_head_speed_rad_s,mean_motor_torque_Nm,peak_motor_torque_Nm,mean_rms_current_A,"
+     "case,rock.rc_MPa,inverter.f_ref_Hz,status,mean_head_speed_rad_s,mean_motor_torque_Nm,peak_motor_torque_Nm,mean_rms_current_A,"
      "specific_energy_kWh_m3,output_m3_h",
      8, {"0", "1", "2", "3", "4", "5", "6", "7"}, "ok", ""},
     {"optimise speed", "optimise_speed", "speed_schedule",
-     "rock.rc,inverter.f_ref,mean_head_speed_rad_s,specific_energy_kWh_m3,mean_motor_torque_Nm,peak_motor_torque_Nm,"
-     "amplitude_motor_torque_Nm,mean_rms_current_A,efficiency,output_m3_h,status,nlopt_result,evaluations,variant_inverter.f_ref,"
+     "rock.rc_MPa,inverter.f_ref_Hz,mean_head_speed_rad_s,specific_energy_kWh_m3,mean_motor_torque_Nm,peak_motor_torque_Nm,"
+     "amplitude_motor_torque_Nm,mean_rms_current_A,efficiency,output_m3_h,status,nlopt_result,evaluations,variant_inverter.f_ref_Hz,"
      "variant_cutting.slew_speed_m_s,variant_output_m3_h,variant_specific_energy_kWh_m3,message",
      2, {"30", "60"}, "ok, active limits: ", ",message,"},
     {"optimise coupling", "optimise_coupling", "coupling",
-     "point,coupler1.k,coupler1.c,peak_mesh_force_stage2_sp_N,peak_em_torque_Nm,min_em_speed_rad_s,amplitude_mesh_force_stage2_sp_N,"
+     "point,coupler1.k_Nm_per_rad,coupler1.c_Nms_per_rad,peak_mesh_force_stage2_sp_N,peak_em_torque_Nm,min_em_speed_rad_s,amplitude_mesh_force_stage2_sp_N,"
      "status,note",
      3, {"compare 1", "compare 2", "optimum"}, "ok", ",note,"},
     {"optimise hybrid", "optimise_hybrid", "hybrid",

@@ -20,7 +20,7 @@ finished() {
     exit "$rc"
   fi
 }
-# data_value '{{A/cutting:inverter:f_ref}}': a number of the machine's data (fill_targets.py)
+# data_value '{{A/cutting:inverter:f_ref_Hz}}': a number of the machine's data (fill_targets.py)
 data_value() { echo "$1" | python3 "$(dirname "${BASH_SOURCE[0]}")/fill_targets.py" "$DATA_A" "$DATA_B"; }
 # plot FILE.png <<'GP' ... GP : a gnuplot script drawn into a 1100 x 650 PNG, readable in a
 # report. "OUT/" stands for the study's folder; {{A/targets_cutting:mean torque}} for a published

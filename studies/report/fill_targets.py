@@ -5,7 +5,7 @@ usage: fill_targets.py DATA_A DATA_B  < script  > script
 A token {{A/targets_cutting:mean torque}} becomes the `published` value of section
 [target mean torque] of DATA_A/targets_cutting.ini ({{B/...}}: DATA_B; {{A/FILE:SECTION:KEY}}
 any other key of that section, e.g. to_s, or of any other section of a data file, e.g.
-{{A/motor:motor rating:rated_torque_Nm}} or {{A/cutting:rock:rc}}: a case file is read with its
+{{A/motor:motor rating:rated_torque_Nm}} or {{A/cutting:rock:rc_MPa}}: a case file is read with its
 includes, the including file's values over the included ones, as cutdrive reads it).
 A line that begins with `#?A/targets_cutting ` is kept (without that prefix) only when the
 machine's data has that targets file: published figures are drawn for a machine that has them,
