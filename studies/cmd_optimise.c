@@ -292,6 +292,18 @@ static void result_cell(const cd_opt_problem *p, const cd_opt_result *o, char *b
     cd_row_status_cell(o->row, act, buf, len);
 }
 
+/* A job of the base problem at its parameters' lower bounds: the study's settings, for the
+ * checks that add one key more (a rock, the variant's bound) and load the case. */
+static void base_job(const cd_opt_problem *base, cd_job *job)
+{
+    memset(job, 0, sizeof *job);
+    job->case_path = base->case_path;
+    for (int i = 0; i < base->n_fixed; i++)
+        snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s", base->fixed[i]);
+    for (int i = 0; i < base->n_params; i++)
+        cd_job_add(job, base->params[i].key, base->params[i].min);
+}
+
 /* Every rock strength with the study's settings: a case the base case accepts (bad input, exit
  * 2, before anything runs). */
 static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char *raw_key, const double *rocks, int n_rocks,
@@ -316,12 +328,7 @@ static int check_rocks(const cd_study *s, const cd_opt_problem *base, const char
     for (int r = 0; r < n_rocks; r++) {
         cd_job job;
         char why[512];
-        memset(&job, 0, sizeof job);
-        job.case_path = base->case_path;
-        for (int i = 0; i < base->n_fixed; i++)
-            snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", base->fixed[i]);
-        for (int i = 0; i < base->n_params; i++)
-            cd_job_add(&job, base->params[i].key, base->params[i].min);
+        base_job(base, &job);
         if (cd_job_add(&job, rock_key, rocks[r]) != 0 || cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
             /* a key the case does not have is the rock_key's fault, a value it refuses the rock's */
             int bad_key = strstr(why, "unknown key") || strstr(why, "unknown section") || strstr(why, "no section");
@@ -364,12 +371,7 @@ static int check_variant(const cd_study *s, const cd_opt_problem *base, const ch
     for (int b = 0; b < 2; b++) {
         cd_job job;
         char why[512];
-        memset(&job, 0, sizeof job);
-        job.case_path = base->case_path;
-        for (int i = 0; i < base->n_fixed; i++)
-            snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", base->fixed[i]);
-        for (int i = 0; i < base->n_params; i++)
-            cd_job_add(&job, base->params[i].key, base->params[i].min);
+        base_job(base, &job);
         if (cd_job_add(&job, rock_key, rock) != 0 || cd_job_add(&job, key, v[b]) != 0 ||
             cd_job_load_check(&job, NULL, why, sizeof why) != 0) {
             int bad_key = strstr(why, "unknown key") || strstr(why, "unknown section") || strstr(why, "no section");
