@@ -24,6 +24,7 @@ typedef enum cd_cli_complete {
     CD_CLI_NOTHING,  /* a number, a key=value: nothing to offer */
     CD_CLI_FILE,     /* a file name; `words`: a glob it should match ("*.ini"), or NULL for any */
     CD_CLI_DIR,      /* a folder name */
+    CD_CLI_DIRS,     /* folder names, as many as given: only as the last positional argument */
     CD_CLI_WORDS,    /* one of `words` (separated by spaces) */
     CD_CLI_SIGNALS,  /* a comma-separated list of the signals of the case on the command line */
     CD_CLI_COMMANDS  /* a command name */

@@ -17,6 +17,7 @@ static const cd_cli_option fit_motor_options[] = {CD_CLI_FIT_MOTOR_OPTIONS(CD_CL
 static const cd_cli_option sweep_options[] = {
     CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option optimise_options[] = {CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option merge_options[] = {CD_CLI_MERGE_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option help_options[] = {CD_CLI_HELP_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option init_options[] = {CD_CLI_INIT_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option params_options[] = {CD_CLI_PARAMS_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
@@ -106,21 +107,45 @@ static const cd_cli_command commands[] = {
     {
         "sweep", {NULL, NULL}, cd_cmd_sweep,
         "runs a grid or a list of cases in parallel, a table row each",
-        {"sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]"},
+        {"sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini] [--shard I/N]"},
         "Every point of the study's grid (or list) over case parameters is a case. The cases run in parallel "
         "(and over MPI processes under mpirun, when built with MPI); DIR/sweep.csv and DIR/sweep.md get one row "
         "per case: its parameters, its status and the study's figures. Every value is checked against the base "
         "case before anything runs. DIR/sweep.journal keeps every finished case, so that an interrupted sweep "
-        "resumes where it stopped, unless anything it was made from has changed. The study file's format is in "
+        "resumes where it stopped, unless anything it was made from has changed. With --shard I/N it runs only "
+        "shard I's cases, for one task of a batch system's job array: its folder's table and journal say which "
+        "shard of which study they hold, and cutdrive merge joins the shards. The study file's format is in "
         "studies/study.h.",
         {{CD_CLI_FILE, "*.ini"}},
         sweep_options,
-        {{0, "every case ran ok"},
+        {{0, "every case (of the shard) ran ok"},
          {1, "an output or the journal cannot be written (found before any case runs where it can be)"},
-         {2, "bad input or usage: the study or its base case refused"},
+         {2, "bad input or usage: the study or its base case refused, a --shard that is not I/N"},
          {3, "finished, but some cases failed or warned (their status column says which and why)"},
          {-1, NULL}},
-        {"sweep my_sweep.ini --out results/sweep --threads 2"},
+        {"sweep my_sweep.ini --out results/sweep --threads 2",
+         "sweep my_sweep.ini --out results/sweep_2 --shard 2/8"},
+    },
+    {
+        "merge", {NULL, NULL}, cd_cmd_merge,
+        "joins the shards of a sweep (--shard I/N) into the study's table",
+        {"merge --out DIR SHARD_DIR..."},
+        "Reads the journals of the N shards of one sweep (cutdrive sweep STUDY --out SHARD_DIR --shard I/N, I = 1 "
+        "to N, in any order) and writes DIR/sweep.csv and DIR/sweep.md, byte for byte the tables one unsharded "
+        "sweep of the study writes, and its journal. The shards must be of the same study and base case, made "
+        "from the same inputs by this build, and together hold every case once: a shard missing, given twice, "
+        "unfinished or of another study is refused, naming it. The study is loaded again from the path the "
+        "shards recorded (run merge from the folder the sweep ran in) and must still be what they were made "
+        "from. Failed and warned rows keep their status and reason.",
+        {{CD_CLI_DIRS, NULL}},
+        merge_options,
+        {{0, "every case ran ok"},
+         {1, "DIR, a table or its journal cannot be written"},
+         {2, "bad usage, or the shards do not make up one study: a shard missing, duplicated, unfinished, still "
+             "running, of another study, inputs or build, or the study changed since"},
+         {3, "merged, but some cases failed or warned (their status column says which and why)"},
+         {-1, NULL}},
+        {"merge --out results/sweep results/sweep_1 results/sweep_2"},
     },
     {
         "optimise", {"optimize", NULL}, cd_cmd_optimise,

@@ -93,6 +93,7 @@ static void action(FILE *f, cd_cli_complete complete, const char *words)
         fprintf(f, "_cutdrive_files \"$cur\" \"%s\"", words ? words : "");
         break;
     case CD_CLI_DIR:
+    case CD_CLI_DIRS:
         fputs("_cutdrive_dirs \"$cur\"", f);
         break;
     case CD_CLI_WORDS:
@@ -107,18 +108,14 @@ static void action(FILE *f, cd_cli_complete complete, const char *words)
     }
 }
 
-/* "name|alias" as a case pattern; with suffix (">= 0"), "name:N|alias:N" */
-static void pattern(FILE *f, const cd_cli_command *c, int suffix)
+/* "name|alias" as a case pattern, each with suffix (":N", the N-th argument; ":*", it and every
+ * one after) */
+static void pattern(FILE *f, const cd_cli_command *c, const char *suffix)
 {
-    fputs(c->name, f);
-    if (suffix >= 0)
-        fprintf(f, ":%d", suffix);
+    fprintf(f, "%s%s", c->name, suffix);
     for (int a = 0; a < 2; a++)
-        if (c->aliases[a] && c->aliases[a][0] != '-') {
-            fprintf(f, "|%s", c->aliases[a]);
-            if (suffix >= 0)
-                fprintf(f, ":%d", suffix);
-        }
+        if (c->aliases[a] && c->aliases[a][0] != '-')
+            fprintf(f, "|%s%s", c->aliases[a], suffix);
 }
 
 /* The command's arm: its options, those that take a value, and what each value completes to. */
@@ -126,7 +123,7 @@ static void options_arm(FILE *f, const cd_cli_command *c)
 {
     const cd_cli_option *o = c->options;
     fputs("    ", f);
-    pattern(f, c, -1);
+    pattern(f, c, "");
     fputs(")\n        opts='", f);
     for (int k = 0; o[k].name; k++)
         fprintf(f, "%s ", o[k].name);
@@ -149,8 +146,14 @@ static void options_arm(FILE *f, const cd_cli_command *c)
 static void arguments_arm(FILE *f, const cd_cli_command *c)
 {
     for (int a = 0; a < CD_CLI_MAX_LINES && c->args[a].complete != CD_CLI_NOTHING; a++) {
+        char suffix[16];
+        /* a repeated last argument: this one and every one after it (the arms before come first) */
+        if (c->args[a].complete == CD_CLI_DIRS)
+            snprintf(suffix, sizeof suffix, ":*");
+        else
+            snprintf(suffix, sizeof suffix, ":%d", a);
         fputs("    ", f);
-        pattern(f, c, a);
+        pattern(f, c, suffix);
         fputs(") ", f);
         action(f, c->args[a].complete, c->args[a].words);
         fputs(" ;;\n", f);

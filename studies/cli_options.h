@@ -70,7 +70,15 @@
       "Runs the study on this base case instead of the study file's (another machine's data).")
 #define CD_CLI_SWEEP_ONLY_OPTIONS(X) \
     X(STUDY_FRESH, "--fresh", NULL, NULL, CD_CLI_NOTHING, NULL, \
-      "Starts over: ignores the journal of an interrupted sweep in DIR instead of resuming from it.")
+      "Starts over: ignores the journal of an interrupted sweep in DIR instead of resuming from it.") \
+    X(STUDY_SHARD, "--shard", "I/N", NULL, CD_CLI_NOTHING, NULL, \
+      "Runs shard I of N (1 <= I <= N): the cases k with k mod N = I - 1, for one task of a job array. DIR gets " \
+      "the shard's table and journal; cutdrive merge joins the N shards' folders into the study's table.")
+
+#define CD_CLI_MERGE_OPTIONS(X) \
+    X(MERGE_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, \
+      "The folder for the study's table (created if missing): sweep.csv, sweep.md and sweep.journal, as an unsharded " \
+      "sweep leaves them. It may not be one of the shards' folders.")
 
 #define CD_CLI_HELP_OPTIONS(X) \
     X(HELP_MAN, "--man", NULL, NULL, CD_CLI_NOTHING, NULL, "Writes the manual page (troff) to standard output.") \
@@ -96,6 +104,7 @@ typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simu
 typedef enum cd_bench_option { CD_CLI_BENCH_OPTIONS(CD_CLI_ENUM) } cd_bench_option;
 typedef enum cd_fit_motor_option { CD_CLI_FIT_MOTOR_OPTIONS(CD_CLI_ENUM) } cd_fit_motor_option;
 typedef enum cd_study_option { CD_CLI_STUDY_OPTIONS(CD_CLI_ENUM) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ENUM) } cd_study_option;
+typedef enum cd_merge_option { CD_CLI_MERGE_OPTIONS(CD_CLI_ENUM) } cd_merge_option;
 typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
 typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
 typedef enum cd_params_option { CD_CLI_PARAMS_OPTIONS(CD_CLI_ENUM) } cd_params_option;

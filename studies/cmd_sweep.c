@@ -1,8 +1,8 @@
-/* cmd_sweep: `cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh]` — every point of a grid
- * (or list) over case parameters is a case; the cases run in parallel; DIR/sweep.csv and
- * DIR/sweep.md hold one row per case (parameters, status, the study's metrics, the reason of a
- * failure); DIR/sweep.journal lets an interrupted sweep resume. */
-#include <math.h>
+/* cmd_sweep: `cutdrive sweep STUDY.ini --out DIR [--threads N] [--fresh] [--shard I/N]` — every
+ * point of a grid (or list) over case parameters is a case; the cases run in parallel; DIR/sweep.csv
+ * and DIR/sweep.md hold one row per case (parameters, status, the study's metrics, the reason of a
+ * failure); DIR/sweep.journal lets an interrupted sweep resume. With --shard, only the shard's
+ * cases run (shard.h): its table and journal are the shard's, for `cutdrive merge`. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,106 +12,103 @@
 #include "journal.h"
 #include "result_table.h"
 #include "runner.h"
-#include "study.h"
+#include "shard.h"
+#include "sweep_plan.h"
 
 typedef struct sweep_ctx {
     cd_journal *journal;
+    const cd_shard *shard; /* the run's job j is the study's case cd_shard_case(shard, j) */
 } sweep_ctx;
 
 static void on_done(int index, const cd_job_result *r, void *ctx)
 {
-    cd_journal_append(((sweep_ctx *)ctx)->journal, index, r); /* a failure is kept in the journal, reported at close */
+    sweep_ctx *x = ctx;
+    cd_journal_append(x->journal, cd_shard_case(x->shard, index), r); /* a failure is kept in the journal, reported at close */
 }
 
-static int write_tables(const cd_study *s, const double *points, int n, const cd_job_result *res, const char *out, char *err,
-                        size_t errlen)
+/* Runs the shard's cases not yet done in res[] (indexed by case). A shard's cases are run from
+ * arrays of their own, so that the threads and the MPI ranks deal out its cases evenly: dealt
+ * from the whole study's, every rank's share of one shard could fall on one rank. */
+static int run_cases(const cd_sweep_plan *p, const cd_shard *shard, int threads, cd_job_result *res, sweep_ctx *ctx)
 {
-    cd_table t;
-    int cols = 1 + s->n_params + 1 + s->n_metrics, rc;
-    if (cd_table_init(&t, cols) != 0)
+    int m = cd_shard_size(shard, p->n);
+    cd_job *jobs;
+    cd_job_result *mine;
+    if (shard->count == 0) {
+        cd_run_jobs(p->jobs, p->n, p->s.metric_ptr, p->s.n_metrics, threads, res, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
+        return 0;
+    }
+    jobs = calloc((size_t)(m > 0 ? m : 1), sizeof *jobs);
+    mine = calloc((size_t)(m > 0 ? m : 1), sizeof *mine);
+    if (!jobs || !mine) {
+        free(jobs), free(mine);
         return -1;
-    cd_table_head(&t, 0, "case");
-    for (int i = 0; i < s->n_params; i++)
-        cd_table_head(&t, 1 + i, s->params[i].key);
-    cd_table_head(&t, 1 + s->n_params, "status");
-    for (int k = 0; k < s->n_metrics; k++)
-        cd_table_head(&t, 2 + s->n_params + k, s->metrics[k]);
-    cd_table_note(&t, "cutdrive %s sweep, study %s, base case %s", cd_version(), s->path, s->case_path);
-    for (int i = 0; i < s->n_fixed; i++)
-        cd_table_note(&t, "fixed: %s", s->fixed[i]);
-    {
-        const char *fixed[CD_JOB_MAX_OVERRIDES];
-        for (int i = 0; i < s->n_fixed; i++)
-            fixed[i] = s->fixed[i];
-        cd_table_case_provenance(&t, s->case_path, s->n_fixed, fixed);
     }
-    for (int c = 0; c < n; c++) {
-        int r = cd_table_add_row(&t);
-        char status[1024];
-        if (r < 0) {
-            cd_table_free(&t);
-            snprintf(err, errlen, "out of memory");
-            return -1;
-        }
-        cd_table_set(&t, r, 0, "%d", c);
-        for (int i = 0; i < s->n_params; i++)
-            cd_table_set_number(&t, r, 1 + i, points[c * s->n_params + i]);
-        cd_job_status_cell(&res[c], status, sizeof status);
-        cd_table_set(&t, r, 1 + s->n_params, "%s", status);
-        /* a failed run's figures are those of a run cut short (a trip, a budget): blank, never
-         * a number a reader could take for the case's */
-        for (int k = 0; k < s->n_metrics; k++)
-            cd_table_set_number(&t, r, 2 + s->n_params + k, cd_job_row_status(&res[c]) == CD_ROW_FAILED ? NAN : res[c].values[k]);
+    for (int j = 0; j < m; j++) {
+        jobs[j] = p->jobs[cd_shard_case(shard, j)];
+        mine[j] = res[cd_shard_case(shard, j)];
     }
-    rc = cd_table_write(&t, out, "sweep", s->path, err, errlen);
-    cd_table_free(&t);
-    return rc;
+    cd_run_jobs(jobs, m, p->s.metric_ptr, p->s.n_metrics, threads, mine, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
+    for (int j = 0; j < m; j++)
+        res[cd_shard_case(shard, j)] = mine[j];
+    free(jobs), free(mine);
+    return 0;
+}
+
+/* The journal's tag of a shard (NULL without one): which shard of which study it holds. */
+static int shard_tag(const cd_sweep_plan *p, const cd_shard *shard, char *tag, size_t len, char *err, size_t errlen)
+{
+    cd_shard_info info;
+    if (shard->count == 0)
+        return 0;
+    memset(&info, 0, sizeof info);
+    info.shard = *shard;
+    info.inputs = p->inputs;
+    snprintf(info.study, sizeof info.study, "%s", p->s.path);
+    snprintf(info.case_path, sizeof info.case_path, "%s", p->s.case_path);
+    if (cd_shard_tag_write(&info, tag, len) != 0) {
+        snprintf(err, errlen, "%.400s: a shard's journal records the study's and base case's paths on one line: they may not hold a "
+                              "tab or a line break", p->s.path);
+        return -1;
+    }
+    return 0;
 }
 
 int cd_cmd_sweep(int argc, char **argv)
 {
-    static const char *const modes[] = {"grid", "list", NULL};
     cd_study_args a = {0};
-    cd_study s;
-    char err[1024] = "", note[512] = "";
-    double *points = NULL;
-    cd_job *jobs = NULL;
+    cd_sweep_plan plan;
+    cd_shard shard = {0, 0};
+    char err[1024] = "", note[512] = "", tag[CD_JOURNAL_MAX_TAG] = "", why[256];
     cd_job_result *res = NULL;
     cd_journal journal;
     cd_journal_report jrep;
-    sweep_ctx ctx = {&journal};
-    unsigned long long inputs = 0;
-    int n, list = 0, counts[4] = {0}, status = 2, rank0 = cd_runner_rank() == 0;
+    sweep_ctx ctx = {&journal, &shard};
+    int n, m, counts[4] = {0}, status = 2, rank0 = cd_runner_rank() == 0;
     memset(&journal, 0, sizeof journal);
+    memset(&plan, 0, sizeof plan);
     if (cd_study_args_parse(argc, argv, "sweep", 0, &a, &status) != 0)
         return status;
-    if (cd_study_load(&s, a.study, 0, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive sweep: %s\n", err);
+    if (a.shard && cd_shard_parse(a.shard, &shard, why, sizeof why) != 0) {
+        fprintf(stderr, "cutdrive sweep: --shard %s\n", why);
         return 2;
     }
-    if (a.case_path)
-        snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
-    if (cd_params_get_choice(s.p, "sweep", "mode", modes, &list, err, sizeof err) < 0 ||
-        cd_params_check_unused(s.p, err, sizeof err) != 0 || (n = cd_study_points(&s, list, &points, err, sizeof err)) < 0 ||
-        cd_study_check(&s, 0, &inputs, err, sizeof err) != 0)
+    if (cd_sweep_plan_load(&plan, a.study, a.case_path, err, sizeof err) != 0 ||
+        shard_tag(&plan, &shard, tag, sizeof tag, err, sizeof err) != 0)
         goto done;
-    jobs = calloc((size_t)n, sizeof *jobs);
+    n = plan.n;
+    m = cd_shard_size(&shard, n);
     res = calloc((size_t)n, sizeof *res);
-    if (!jobs || !res) {
+    if (!res) {
         snprintf(err, sizeof err, "out of memory");
         goto done;
     }
-    for (int c = 0; c < n; c++)
-        if (cd_study_job(&s, points + (size_t)c * (size_t)s.n_params, &jobs[c]) != 0) {
-            snprintf(err, sizeof err, "%.400s: case %d: an override does not fit", s.path, c);
-            goto done;
-        }
     /* the output folder and the journal are rank 0's (under MPI the other ranks only run
      * cases); an output that cannot be written is a failed run (1), found before any case runs */
     status = 1;
     if (rank0 && (cd_make_dir(a.out, err, sizeof err) != 0 ||
-                  cd_journal_open(&journal, a.out, "sweep", cd_jobs_hash(jobs, n, s.metric_ptr, s.n_metrics, inputs), n,
-                                  s.n_metrics, a.fresh, res, &jrep, err, sizeof err) != 0)) {
+                  cd_journal_open(&journal, a.out, "sweep", plan.hash, shard.count ? tag : NULL, n, plan.s.n_metrics, a.fresh, res,
+                                  &jrep, err, sizeof err) != 0)) {
         cd_runner_abort(1);
         goto done;
     }
@@ -120,30 +117,38 @@ int cd_cmd_sweep(int argc, char **argv)
     if (rank0) {
         cd_journal_report_line(&jrep, note, sizeof note);
         if (jrep.stale)
-            fprintf(stderr, "cutdrive sweep: %s/sweep.journal holds results of other inputs (case, data files, study or program "
-                            "version changed): set aside as sweep.journal.old, starting over\n", a.out);
+            fprintf(stderr, "cutdrive sweep: %s/sweep.journal holds results of other inputs (case, data files, study, program "
+                            "version or shard changed): set aside as sweep.journal.old, starting over\n", a.out);
         if (note[0])
             fprintf(stderr, "cutdrive sweep: %s\n", note);
         if (jrep.restored)
-            fprintf(stderr, "cutdrive sweep: resuming, %d of %d cases already done (%s/sweep.journal)\n", jrep.restored, n, a.out);
+            fprintf(stderr, "cutdrive sweep: resuming, %d of %d cases already done (%s/sweep.journal)\n", jrep.restored, m, a.out);
     }
-    cd_run_jobs(jobs, n, s.metric_ptr, s.n_metrics, a.threads, res, on_done, &ctx, isatty(2) && rank0);
+    if (run_cases(&plan, &shard, a.threads, res, &ctx) != 0) {
+        snprintf(err, sizeof err, "out of memory");
+        goto done;
+    }
     if (cd_runner_rank() != 0) {
         status = 0;
         goto done;
     }
     for (int c = 0; c < n; c++)
-        counts[cd_job_row_status(&res[c])]++;
-    status = counts[CD_ROW_OK] == n ? 0 : 3;
+        if (cd_shard_has(&shard, c))
+            counts[cd_job_row_status(&res[c])]++;
+    status = counts[CD_ROW_OK] == m ? 0 : 3;
     if (cd_journal_close(&journal, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive sweep: %s\n", err);
         status = 1;
     }
-    if (write_tables(&s, points, n, res, a.out, err, sizeof err) != 0) {
+    if (cd_sweep_write_tables(&plan, &shard, res, a.out, err, sizeof err) != 0) {
         status = 1; /* the message is printed once, below */
         goto done;
     }
-    printf("cutdrive sweep: %d cases: %d ok, %d warning, %d failed%s; %s/sweep.csv, %s/sweep.md\n", n, counts[CD_ROW_OK],
+    if (shard.count)
+        snprintf(note, sizeof note, "shard %d/%d, %d of %d cases", shard.index, shard.count, m, n);
+    else
+        snprintf(note, sizeof note, "%d cases", n);
+    printf("cutdrive sweep: %s: %d ok, %d warning, %d failed%s; %s/sweep.csv, %s/sweep.md\n", note, counts[CD_ROW_OK],
            counts[CD_ROW_WARNING], counts[CD_ROW_FAILED], cd_runner_size() > 1 ? " (MPI)" : "", a.out, a.out);
     err[0] = '\0';
 done:
@@ -154,9 +159,7 @@ done:
     else if (status == 1 && err[0])
         fprintf(stderr, "cutdrive sweep: %s\n", err);
     cd_journal_close(&journal, err, sizeof err);
-    free(points);
-    free(jobs);
     free(res);
-    cd_study_free(&s);
+    cd_sweep_plan_free(&plan);
     return status;
 }

@@ -8,6 +8,7 @@ int cd_cmd_simulate(int argc, char **argv);
 int cd_cmd_bench(int argc, char **argv);
 int cd_cmd_fit_motor(int argc, char **argv);
 int cd_cmd_sweep(int argc, char **argv);
+int cd_cmd_merge(int argc, char **argv);
 int cd_cmd_optimise(int argc, char **argv);
 int cd_cmd_params(int argc, char **argv);
 int cd_cmd_init(int argc, char **argv);

@@ -201,8 +201,9 @@ static void set_aside(const cd_journal *j, const char *text, size_t n)
     }
 }
 
-/* Restores the good records of text into results[] (the header checked by the caller). */
-static void restore(const cd_journal *j, char *text, int n_jobs, cd_job_result *results, cd_journal_report *rep)
+/* Hands each good record of text (after its header line, checked by the caller) to on_record. */
+static void each_record(const cd_journal *j, char *text, int n_jobs, cd_journal_record_fn on_record, void *ctx,
+                        cd_journal_report *rep)
 {
     int lineno = 1;
     char *line = strchr(text, '\n');
@@ -217,19 +218,37 @@ static void restore(const cd_journal *j, char *text, int n_jobs, cd_job_result *
         *nl = '\0';
         if (parse_record(j, line, n_jobs, &index, &r) != 0)
             note_damage(rep, lineno + 1);
-        else {
-            if (!results[index].done)
-                rep->restored++;
-            results[index] = r;
-        }
+        else
+            on_record(index, &r, ctx);
         line = nl + 1;
     }
 }
 
-int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, int n_jobs, int n_keys,
-                    int fresh, cd_job_result *results, cd_journal_report *rep, char *err, size_t errlen)
+typedef struct restore_ctx {
+    cd_job_result *results;
+    cd_journal_report *rep;
+} restore_ctx;
+
+static void restore(int index, const cd_job_result *r, void *ctx)
 {
-    char header[128], *text = NULL;
+    restore_ctx *x = ctx;
+    if (!x->results[index].done)
+        x->rep->restored++;
+    x->results[index] = *r;
+}
+
+/* The header line: the study's hash, its size, the build and the caller's tag. */
+static int format_header(char *buf, size_t len, unsigned long long hash, int n_jobs, int n_keys, const char *tag)
+{
+    int n = snprintf(buf, len, "cutdrive journal 2 %016llx %d %d build %s%s%s\n", hash, n_jobs, n_keys, cd_build_id(),
+                     tag ? "\t" : "", tag ? tag : "");
+    return n > 0 && (size_t)n < len && (!tag || !strpbrk(tag, "\r\n")) ? 0 : -1;
+}
+
+int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, const char *tag, int n_jobs,
+                    int n_keys, int fresh, cd_job_result *results, cd_journal_report *rep, char *err, size_t errlen)
+{
+    char header[CD_JOURNAL_MAX_TAG + 128], *text = NULL;
     size_t len = 0;
     struct stat st;
     int fd;
@@ -238,6 +257,12 @@ int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned l
     j->n_keys = n_keys;
     j->hash = hash;
     snprintf(j->path, sizeof j->path, "%s/%s.journal", dir, name);
+    /* the build id is in the hash already; written out too, so that a journal says which
+     * build made it (and a test can see that another build's journal is not resumed) */
+    if (format_header(header, sizeof header, hash, n_jobs, n_keys, tag) != 0) {
+        snprintf(err, errlen, "%s: the journal's header does not fit a line (its tag is too long)", j->path);
+        return -1;
+    }
     errno = 0;
     fd = open(j->path, O_RDWR | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0666);
     if (fd < 0)
@@ -263,14 +288,12 @@ int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned l
         close(fd);
         return fail(j, err, errlen, "cannot open the journal");
     }
-    /* the build id is in the hash already; written out too, so that a journal says which
-     * build made it (and a test can see that another build's journal is not resumed) */
-    snprintf(header, sizeof header, "cutdrive journal 2 %016llx %d %d build %s\n", hash, n_jobs, n_keys, cd_build_id());
     if (!fresh) {
+        restore_ctx into = {results, rep};
         if (read_all(j->f, &text, &len) != 0)
             return fail(j, err, errlen, "cannot read the journal");
-        if (strncmp(text, header, strlen(header)) == 0)
-            restore(j, text, n_jobs, results, rep);
+        if (strncmp(text, header, strlen(header)) == 0) /* the whole line: the tag too, up to its newline */
+            each_record(j, text, n_jobs, restore, &into, rep);
         else if (len > 0) {
             rep->stale = 1;
             set_aside(j, text, len);
@@ -315,5 +338,112 @@ int cd_journal_close(cd_journal *j, char *err, size_t errlen)
         rc = -1;
         j->write_error[0] = '\0';
     }
+    return rc;
+}
+
+/* ---- reading another run's journal */
+
+/* The header line (text up to its newline) into head. 0, or -1 when it is not a journal's. */
+static int parse_header(const char *text, cd_journal_head *head)
+{
+    static const char lead[] = "cutdrive journal 2 ";
+    const char *p = text + sizeof lead - 1, *nl = strchr(text, '\n');
+    char field[32];
+    size_t len;
+    memset(head, 0, sizeof *head);
+    if (!nl || strncmp(text, lead, sizeof lead - 1) != 0)
+        return -1;
+    /* hash, jobs and keys: three fields, each whole */
+    for (int f = 0; f < 3; f++) {
+        len = strcspn(p, " \t\n");
+        if (len == 0 || len >= sizeof field)
+            return -1;
+        memcpy(field, p, len);
+        field[len] = '\0';
+        if (f == 0) {
+            char *end;
+            head->hash = strtoull(field, &end, 16);
+            if (len != 16 || *end)
+                return -1;
+        } else if (cd_text_int(field, 0, f == 1 ? 1 << 30 : CD_JOB_MAX_VALUES, f == 1 ? &head->n_jobs : &head->n_keys) != 0)
+            return -1;
+        p += len;
+        if (f < 2 && *p++ != ' ')
+            return -1;
+    }
+    if (strncmp(p, " build ", 7) == 0) {
+        p += 7;
+        len = strcspn(p, "\t\n");
+        if (len >= sizeof head->build)
+            return -1;
+        memcpy(head->build, p, len);
+        p += len;
+    }
+    if (*p == '\t') {
+        len = (size_t)(nl - ++p);
+        if (len >= sizeof head->tag)
+            return -1;
+        memcpy(head->tag, p, len);
+        p += len;
+    }
+    return p == nl ? 0 : -1;
+}
+
+int cd_journal_read(const char *dir, const char *name, cd_journal_head *head, cd_journal_record_fn on_record, void *ctx,
+                    cd_journal_report *rep, char *err, size_t errlen)
+{
+    cd_journal j;
+    cd_journal_report none;
+    char *text = NULL;
+    size_t len = 0;
+    struct stat st;
+    int fd, rc = -1;
+    memset(&j, 0, sizeof j);
+    memset(head, 0, sizeof *head);
+    if (!rep)
+        rep = &none;
+    memset(rep, 0, sizeof *rep);
+    snprintf(j.path, sizeof j.path, "%s/%s.journal", dir, name);
+    errno = 0;
+    fd = open(j.path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, errlen, "%s: cannot open the journal: %s", j.path, strerror(errno));
+        return -1;
+    }
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        snprintf(err, errlen, "%s: not a regular file: refused as a journal", j.path);
+        close(fd);
+        return -1;
+    }
+    /* shared: other readers are welcome, a run that still appends to it (exclusive) is not */
+    if (flock(fd, LOCK_SH | LOCK_NB) != 0) {
+        int e = errno;
+        close(fd);
+        if (e == EWOULDBLOCK)
+            snprintf(err, errlen, "%s: locked by a cutdrive run that is still going (wait for it to finish)", j.path);
+        else
+            snprintf(err, errlen, "%s: cannot lock the journal: %s", j.path, strerror(e));
+        return -1;
+    }
+    fcntl(fd, F_SETFL, 0);
+    j.f = fdopen(fd, "r");
+    if (!j.f) {
+        close(fd);
+        return fail(&j, err, errlen, "cannot open the journal");
+    }
+    if (read_all(j.f, &text, &len) != 0)
+        return fail(&j, err, errlen, "cannot read the journal");
+    if (parse_header(text, head) != 0)
+        snprintf(err, errlen, "%s: not a cutdrive journal (its first line is not a journal's header)", j.path);
+    else {
+        if (on_record) {
+            j.hash = head->hash;
+            j.n_keys = head->n_keys;
+            each_record(&j, text, head->n_jobs, on_record, ctx, rep);
+        }
+        rc = 0;
+    }
+    free(text);
+    fclose(j.f); /* releases the lock */
     return rc;
 }

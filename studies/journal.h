@@ -3,7 +3,8 @@
  *
  * DIR/NAME.journal starts with a header naming the study's hash (over the program version and
  * build id, the base case's resolved parameter set, the bytes of every data file it read, every job's
- * overrides and the figure keys) and the build id, then holds one line per finished job, flushed as it finishes:
+ * overrides and the figure keys), the build id and the caller's tag (a shard's: shard.h), then holds
+ * one line per finished job, flushed as it finishes:
  *   CHECK  N  index  status  wall_s  value...  warning  message
  * tab-separated, N the number of fields from index on, CHECK sixteen hex digits of FNV-1a over
  * the rest of the line seeded with the study's hash. A record whose check, field count or any
@@ -44,14 +45,40 @@ typedef struct cd_journal_report {
 } cd_journal_report;
 
 /* Opens (or creates) DIR/NAME.journal, locks it, and marks the jobs of its good records as done
- * in results[] (fresh: starts over, restoring nothing). 0, or -1 with a message (the journal is
- * locked by another run, is not a regular file, or cannot be written). */
-int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, int n_jobs, int n_keys,
-                    int fresh, cd_job_result *results, cd_journal_report *rep, char *err, size_t errlen);
+ * in results[] (fresh: starts over, restoring nothing). Either way the journal is then rewritten
+ * with the records of results[] marked done, so a caller that holds every result (the merge of
+ * a sharded sweep) writes a whole journal with fresh. tag: one more part of the header, a line
+ * of text without line breaks that says what else the records belong to (a shard of the study:
+ * shard.h), or NULL; a journal whose tag differs is of other inputs. 0, or -1 with a message
+ * (the journal is locked by another run, is not a regular file, or cannot be written). */
+int cd_journal_open(cd_journal *j, const char *dir, const char *name, unsigned long long hash, const char *tag, int n_jobs,
+                    int n_keys, int fresh, cd_job_result *results, cd_journal_report *rep, char *err, size_t errlen);
 /* Appends a record; 0, or -1 (the error is kept in write_error; later appends do nothing). */
 int cd_journal_append(cd_journal *j, int index, const cd_job_result *r);
 /* Unlocks and closes (a no-op when not open). 0, or -1 with a message when any write failed. */
 int cd_journal_close(cd_journal *j, char *err, size_t errlen);
+/* ---- reading a journal another run wrote (the merge of a sharded sweep) */
+
+#define CD_JOURNAL_MAX_TAG 4096
+
+/* What a journal's header says. */
+typedef struct cd_journal_head {
+    unsigned long long hash;
+    int n_jobs, n_keys;
+    char build[64]; /* the build id, "" when the header has none */
+    char tag[CD_JOURNAL_MAX_TAG]; /* "" when none */
+} cd_journal_head;
+
+/* Called for each good record, in file order (a job recorded twice comes twice). */
+typedef void (*cd_journal_record_fn)(int index, const cd_job_result *r, void *ctx);
+
+/* Reads DIR/NAME.journal without changing it, under a shared lock (so never while a run holds
+ * it): its header into *head and, when on_record is not NULL, each good record to on_record
+ * (damaged ones counted in rep, which may then be NULL otherwise). 0; or -1 with a message: no
+ * journal, not a regular file, not a journal's header, locked by a run that is still going. */
+int cd_journal_read(const char *dir, const char *name, cd_journal_head *head, cd_journal_record_fn on_record, void *ctx,
+                    cd_journal_report *rep, char *err, size_t errlen);
+
 /* The report as one line ("3 damaged records (lines 4, 7, 9) ignored: those cases run again"). */
 void cd_journal_report_line(const cd_journal_report *rep, char *buf, size_t len);
 

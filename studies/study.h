@@ -51,10 +51,11 @@ typedef struct cd_study {
 } cd_study;
 
 /* The command line of sweep and optimise: [KIND] STUDY.ini --out DIR [--threads N] [--case CASE.ini]
- * [--fresh] (kind: optimise's sub-problem, NULL for sweep; --fresh is sweep's). Their options
- * are the command table's (cli_options.h: CD_CLI_STUDY_OPTIONS). */
+ * [--fresh] [--shard I/N] (kind: optimise's sub-problem, NULL for sweep; --fresh and --shard are
+ * sweep's, the shard's text read by shard.h). Their options are the command table's
+ * (cli_options.h: CD_CLI_STUDY_OPTIONS). */
 typedef struct cd_study_args {
-    const char *kind, *study, *out, *case_path;
+    const char *kind, *study, *out, *case_path, *shard;
     int threads, fresh;
 } cd_study_args;
 

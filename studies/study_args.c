@@ -48,6 +48,9 @@ int cd_study_args_parse(int argc, char **argv, const char *command, int with_kin
         case CD_OPT_STUDY_FRESH: /* sweep's only: the parser gives it to no other command */
             a->fresh = 1;
             break;
+        case CD_OPT_STUDY_SHARD: /* sweep's only; read by shard.h */
+            a->shard = v;
+            break;
         }
     }
     if (!a->study || !a->out) {

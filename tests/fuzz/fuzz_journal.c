@@ -7,7 +7,8 @@
  * restores at most n_jobs jobs, each done with n_keys values; the damage count and the restored
  * count cover the records; after the missing jobs are appended and the journal closed, a
  * reopen restores every job, finds no damage, and gives back exactly what was appended (values
- * bit for bit, NaN as NaN, warning and message texts with tabs and newlines flattened).
+ * bit for bit, NaN as NaN, warning and message texts with tabs and newlines flattened), and so
+ * does cd_journal_read (the merge's reader).
  */
 #include "fuzz_common.h"
 #include "journal.h"
@@ -42,6 +43,25 @@ static int same_text(const char *journalled, const char *given)
     return strcmp(journalled, flat) == 0;
 }
 
+/* cd_journal_read's records against what was appended */
+typedef struct read_back {
+    const cd_job_result *want;
+    int n_jobs, n_keys, records, wrong;
+} read_back;
+
+static void check_record(int index, const cd_job_result *r, void *ctx)
+{
+    read_back *b = ctx;
+    b->records++;
+    if (index < 0 || index >= b->n_jobs || r->status != b->want[index].status || r->n_values != b->n_keys) {
+        b->wrong++;
+        return;
+    }
+    for (int k = 0; k < b->n_keys; k++)
+        if (!((isnan(r->values[k]) && isnan(b->want[index].values[k])) || r->values[k] == b->want[index].values[k]))
+            b->wrong++;
+}
+
 int cd_fuzz_journal(const uint8_t *data, size_t size)
 {
     const char *dir = cd_fuzz_dir("journal");
@@ -73,7 +93,7 @@ int cd_fuzz_journal(const uint8_t *data, size_t size)
         free(text);
     }
     memset(res, 0, sizeof res);
-    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
+    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH, NULL, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
     if (!j.f)
         return 0;
     CD_FUZZ_CHECK(rep.restored >= 0 && rep.restored <= n_jobs && rep.damaged >= 0);
@@ -89,7 +109,7 @@ int cd_fuzz_journal(const uint8_t *data, size_t size)
     CD_FUZZ_CHECK(cd_journal_close(&j, err, sizeof err) == 0);
     /* reopen: everything back, nothing damaged */
     memset(res, 0, sizeof res);
-    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
+    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH, NULL, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
     CD_FUZZ_CHECK(rep.restored == n_jobs && rep.damaged == 0 && !rep.stale);
     for (int i = 0; i < n_jobs; i++) {
         CD_FUZZ_CHECK(res[i].done && res[i].status == want[i].status && res[i].n_values == n_keys);
@@ -98,9 +118,17 @@ int cd_fuzz_journal(const uint8_t *data, size_t size)
         CD_FUZZ_CHECK(same_text(res[i].message, want[i].message) && same_text(res[i].warning, want[i].warning));
     }
     cd_journal_close(&j, err, sizeof err);
+    /* read back as the merge of a sharded sweep reads it: the same header and records */
+    {
+        cd_journal_head head;
+        read_back back = {want, n_jobs, n_keys, 0, 0};
+        CD_FUZZ_CHECK(cd_journal_read(dir, "f", &head, check_record, &back, &rep, err, sizeof err) == 0);
+        CD_FUZZ_CHECK(head.hash == HASH && head.n_jobs == n_jobs && head.n_keys == n_keys && !head.tag[0]);
+        CD_FUZZ_CHECK(back.records == n_jobs && back.wrong == 0 && rep.damaged == 0);
+    }
     /* a journal of another study: set aside, nothing restored */
     memset(res, 0, sizeof res);
-    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH + 1, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
+    CD_FUZZ_CHECK(cd_journal_open(&j, dir, "f", HASH + 1, NULL, n_jobs, n_keys, 0, res, &rep, err, sizeof err) == 0);
     CD_FUZZ_CHECK(rep.restored == 0 && rep.stale);
     cd_journal_close(&j, err, sizeof err);
     {
