@@ -15,7 +15,7 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 
 option(CUTDRIVE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(CUTDRIVE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
-option(CUTDRIVE_MPI "Spread sweeps over MPI processes (Open MPI; tests/mpi_sweep.sh)" OFF)
+option(CUTDRIVE_MPI "Spread sweeps and optimisations over MPI processes (Open MPI; tests/mpi_sweep.sh)" OFF)
 
 find_package(SUNDIALS 6 REQUIRED)
 find_package(NLopt REQUIRED)

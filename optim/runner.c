@@ -132,6 +132,44 @@ void cd_runner_share(cd_job_result *results, int n)
 #endif
 }
 
+int cd_runner_share_int(int v)
+{
+#ifdef CUTDRIVE_HAVE_MPI
+    if (cd_runner_size() > 1)
+        MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+#endif
+    return v;
+}
+
+void cd_run_tasks(int n, int n_threads, cd_task_fn task, void *ctx, void *results, size_t result_size, const char *progress)
+{
+    int rank = cd_runner_rank(), size = cd_runner_size(), mine = 0, done = 0;
+    double t0 = now_s();
+    char *out = results;
+    if (n_threads <= 0)
+        n_threads = omp_get_max_threads();
+    for (int i = rank; i < n; i += size)
+        mine++;
+    /* no rounds, unlike cd_run_jobs: nothing is reported as it finishes, and a task (a whole
+     * optimiser start) is long enough that one exchange at the end costs nothing */
+#pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads)
+    for (int i = 0; i < n; i++) {
+        if (i % size != rank)
+            continue;
+        task(i, out + (size_t)i * result_size, ctx);
+#pragma omp critical(cd_runner_task_progress)
+        if (progress && rank == 0) {
+            done++;
+            fprintf(stderr, "\r  %d / %d %s, %.0f s   %s", done, mine, progress, now_s() - t0, done == mine ? "\n" : "");
+            fflush(stderr);
+        }
+    }
+#ifdef CUTDRIVE_HAVE_MPI
+    for (int i = 0; size > 1 && i < n; i++)
+        MPI_Bcast(out + (size_t)i * result_size, (int)result_size, MPI_BYTE, i % size, MPI_COMM_WORLD);
+#endif
+}
+
 /* Across MPI ranks, in rounds of size x n_threads jobs: each rank runs its jobs of the round
  * (i % size == rank) on its threads, then every result of the round travels from its owner to
  * every rank and rank 0 reports it, so the journal grows round by round as in one process. */

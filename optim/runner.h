@@ -1,5 +1,6 @@
-/* runner: evaluates many cases in parallel on one machine (OpenMP), optionally spread over MPI
- * processes (built with -DCUTDRIVE_MPI=ON: the CUTDRIVE_HAVE_MPI parts of runner.c). Every job
+/* runner: evaluates many cases (or other tasks: cd_run_tasks) in parallel on one machine (OpenMP),
+ * optionally spread over MPI processes (built with -DCUTDRIVE_MPI=ON: the CUTDRIVE_HAVE_MPI parts
+ * of runner.c). Every job
  * loads its own case (its own parameter set, solver, workspace and random stream, keyed by the case's seed), so a job's result is the same whatever
  * the thread count or the order in which jobs finish. A failed job is recorded with its status
  * and reason and does not stop the others.
@@ -67,5 +68,16 @@ int cd_runner_size(void);
 void cd_runner_abort(int code);
 /* Copies rank 0's results to every rank (a resumed journal is read on rank 0). */
 void cd_runner_share(cd_job_result *results, int n);
+/* Rank 0's v, on every rank (what only rank 0 found out, e.g. that its output cannot be written). */
+int cd_runner_share_int(int v);
+
+/* Tasks of any kind (an optimiser's starts): task(i, result, ctx) computes task i into result,
+ * result_size bytes of plain data (no pointers: it travels between processes as bytes). */
+typedef void (*cd_task_fn)(int i, void *result, void *ctx);
+/* Runs tasks 0..n-1 into results (n x result_size bytes) on n_threads threads each (0: OpenMP's
+ * default) and, under MPI, task i on rank i % size; then every rank holds every result. A
+ * task's result must not depend on where it ran. progress: the tasks' name for a progress line
+ * on stderr ("optimiser starts"; rank 0 counts its own), or NULL for none. */
+void cd_run_tasks(int n, int n_threads, cd_task_fn task, void *ctx, void *results, size_t result_size, const char *progress);
 
 #endif

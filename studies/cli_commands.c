@@ -155,13 +155,14 @@ static const cd_cli_command commands[] = {
         "problem per rock strength); coupling, coupler 1's stiffness and damping under the shock; hybrid, the "
         "hydraulic motor's displacement and control. The objective and the limits are summary keys of the base "
         "case. NLopt (COBYLA by default) runs from several deterministic starts in parallel; the tables go into "
-        "DIR (.csv and .md). The study file's sections are described in studies/study.h and "
-        "studies/cmd_optimise.c. It runs in one process, not under mpirun with more than one.",
+        "DIR (.csv and .md). Under mpirun (when built with MPI) the starts of every problem are spread over the "
+        "processes and the first writes the tables: the same tables as one process. The study file's sections "
+        "are described in studies/study.h and studies/cmd_optimise.c.",
         {{CD_CLI_WORDS, "speed coupling hybrid"}, {CD_CLI_FILE, "*.ini"}},
         optimise_options,
         {{0, "every problem has an optimum"},
          {1, "an output cannot be written"},
-         {2, "bad input or usage (or more than one MPI process)"},
+         {2, "bad input or usage"},
          {3, "finished, but some problems have no feasible point (their status names the broken limits)"},
          {-1, NULL}},
         {"optimise speed studies/speed_schedule.ini --out speed --threads 2"},

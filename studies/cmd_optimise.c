@@ -14,10 +14,11 @@
  *   coupling, hybrid: one problem; [compare] points = a b; c d; ... (parameter values, in
  *             [parameter] order) evaluated beside the optimum, e.g. Table 4's coupler groups.
  * Every key, default, check and table column: docs/studies.md.
+ * The starts run in parallel (cd_run_tasks: threads, and MPI processes under mpirun, rank 0
+ * writing the tables); a start's end point does not depend on where it ran.
  */
 #include <errno.h>
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -242,22 +243,26 @@ static void active_list(const cd_opt_problem *pb, const cd_opt_result *r, char *
         snprintf(buf, len, "none");
 }
 
-/* The output folder exists and takes a file: found before the first evaluation, not after. */
+/* The output folder exists and takes a file: found before the first evaluation, not after.
+ * Rank 0 writes the tables, so rank 0 looks; under MPI every rank gets its verdict (the message
+ * is rank 0's). */
 static int writable(const char *dir, char *err, size_t errlen)
 {
     char probe[4200];
-    FILE *f;
-    if (cd_make_dir(dir, err, errlen) != 0)
-        return -1;
-    snprintf(probe, sizeof probe, "%s/.cutdrive_write_test", dir);
-    f = fopen(probe, "w");
-    if (!f || fputs("x\n", f) < 0 || fclose(f) != 0) {
-        snprintf(err, errlen, "%s: cannot write into the output folder: %s", dir, strerror(errno ? errno : EIO));
-        remove(probe);
-        return -1;
+    FILE *f = NULL;
+    int rc = 0;
+    if (cd_runner_rank() == 0) {
+        snprintf(probe, sizeof probe, "%s/.cutdrive_write_test", dir);
+        if (cd_make_dir(dir, err, errlen) != 0)
+            rc = -1;
+        else if (!(f = fopen(probe, "w")) || fputs("x\n", f) < 0 || fclose(f) != 0) {
+            snprintf(err, errlen, "%s: cannot write into the output folder: %s", dir, strerror(errno ? errno : EIO));
+            rc = -1;
+        }
+        if (f)
+            remove(probe);
     }
-    remove(probe);
-    return 0;
+    return cd_runner_share_int(rc);
 }
 
 /* The problem's row: ok, infeasible with the limits the last point broke, failed or warning with
@@ -382,6 +387,17 @@ static int check_variant(const cd_study *s, const cd_opt_problem *base, const ch
 
 /* ---- O1: the head-speed schedule ---- */
 
+typedef struct speed_tasks {
+    const cd_opt_problem *pb; /* the problems, each solved from `starts` starts */
+    int starts;
+} speed_tasks;
+
+static void speed_task(int i, void *result, void *ctx)
+{
+    const speed_tasks *t = ctx;
+    cd_opt_solve_start(&t->pb[i / t->starts], i % t->starts, result);
+}
+
 static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const limit_source *src, const cd_study_args *a, char *err,
                           size_t errlen)
 {
@@ -461,28 +477,25 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const l
         }
     }
     /* every (problem, start) pair is a task: 6 rocks x 3 starts balance far better on a few
-     * threads than 6 whole problems; the merge per problem is the same whatever the order */
+     * threads (and MPI processes) than 6 whole problems; the merge per problem is the same
+     * whatever the order or the place a start ran */
     {
-        int starts = base->starts < 64 ? base->starts : 64, n_tasks = n_prob * starts, done = 0;
+        speed_tasks tasks = {pb, base->starts < 64 ? base->starts : 64};
+        int n_tasks = n_prob * tasks.starts;
         cd_opt_result *parts = calloc((size_t)n_tasks, sizeof *parts);
-        double t0 = omp_get_wtime();
         if (!parts) {
             free(pb), free(res);
             snprintf(err, errlen, "out of memory");
             return -1;
         }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(a->threads > 0 ? a->threads : omp_get_max_threads())
-        for (int i = 0; i < n_tasks; i++) {
-            cd_opt_solve_start(&pb[i / starts], i % starts, &parts[i]);
-#pragma omp critical(cd_optimise_progress)
-            if (isatty(2)) {
-                done++;
-                fprintf(stderr, "\r  %d / %d optimiser starts, %.0f s   %s", done, n_tasks, omp_get_wtime() - t0, done == n_tasks ? "\n" : "");
-            }
-        }
+        cd_run_tasks(n_tasks, a->threads, speed_task, &tasks, parts, sizeof *parts, isatty(2) ? "optimiser starts" : NULL);
         for (int i = 0; i < n_prob; i++)
-            cd_opt_merge(&pb[i], parts + (size_t)i * (size_t)starts, starts, &res[i]);
+            cd_opt_merge(&pb[i], parts + (size_t)i * (size_t)tasks.starts, tasks.starts, &res[i]);
         free(parts);
+    }
+    if (cd_runner_rank() != 0) { /* every rank holds the results; rank 0 writes them */
+        free(pb), free(res);
+        return 0;
     }
     /* the schedule table */
     {
@@ -614,6 +627,31 @@ static int parse_points(const cd_study *s, const cd_opt_problem *pb, const char 
     return n;
 }
 
+typedef struct single_tasks {
+    const cd_opt_problem *pb;
+    const double *pts;  /* the comparison points, CD_OPT_MAX_PARAMS apart */
+    int starts;
+    const double *seed; /* the best comparison point: one more start from it (NULL: none) */
+} single_tasks;
+
+typedef struct start_result {
+    int rc; /* cd_opt_solve_start's */
+    cd_opt_result r;
+} start_result;
+
+static void compare_task(int i, void *result, void *ctx)
+{
+    const single_tasks *t = ctx;
+    cd_opt_evaluate(t->pb, &t->pts[i * CD_OPT_MAX_PARAMS], result);
+}
+
+static void start_task(int i, void *result, void *ctx)
+{
+    const single_tasks *t = ctx;
+    start_result *out = result;
+    out->rc = i < t->starts ? cd_opt_solve_start(t->pb, i, &out->r) : cd_opt_solve_at(t->pb, t->seed, &out->r);
+}
+
 static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const limit_source *src, const cd_study_args *a, char *err,
                            size_t errlen)
 {
@@ -645,31 +683,35 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const li
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    /* the comparison points and the optimiser's starts run in parallel; the best comparison
-     * point then seeds one more start (the optimum is never worse than the points it is shown
-     * beside) */
+    /* the comparison points first (single runs), then the optimiser's starts and one more from
+     * the best comparison point, all in parallel (threads and MPI processes): the optimum is
+     * never worse than the points it is shown beside */
     {
-        int starts = pb->starts < 63 ? pb->starts : 63, bad = 0, best = -1;
-        cd_opt_result parts[64];
-#pragma omp parallel for schedule(dynamic, 1) num_threads(a->threads > 0 ? a->threads : omp_get_max_threads())
-        for (int i = 0; i < n_pts + starts; i++) {
-            if (i < n_pts)
-                cd_opt_evaluate(pb, &pts[i * CD_OPT_MAX_PARAMS], &cmp[i]);
-            else if (cd_opt_solve_start(pb, i - n_pts, &parts[i - n_pts]) != 0)
-                bad = 1;
-        }
+        single_tasks tasks = {pb, pts, pb->starts < 63 ? pb->starts : 63, NULL};
+        start_result parts[64];
+        cd_opt_result ends[64];
+        int best = -1, n_starts;
+        cd_run_tasks(n_pts, a->threads, compare_task, &tasks, cmp, sizeof *cmp, NULL);
         for (int i = 0; i < n_pts; i++)
             if (cmp[i].status == CD_OK && isfinite(cmp[i].values[0]) &&
                 (best < 0 || (pb->maximise ? cmp[i].values[0] > cmp[best].values[0] : cmp[i].values[0] < cmp[best].values[0])))
                 best = i;
-        if (!bad && best >= 0 && cd_opt_solve_at(pb, &pts[best * CD_OPT_MAX_PARAMS], &parts[starts]) != 0)
-            bad = 1;
-        if (bad) {
-            snprintf(err, errlen, "%.300s: %s", s->path, parts[0].message);
-            free(cmp);
-            return -1;
+        tasks.seed = best >= 0 ? &pts[best * CD_OPT_MAX_PARAMS] : NULL;
+        n_starts = tasks.starts + (best >= 0);
+        cd_run_tasks(n_starts, a->threads, start_task, &tasks, parts, sizeof *parts, isatty(2) ? "optimiser starts" : NULL);
+        for (int i = 0; i < n_starts; i++) {
+            if (parts[i].rc != 0) {
+                snprintf(err, errlen, "%.300s: %s", s->path, parts[i].r.message);
+                free(cmp);
+                return -1;
+            }
+            ends[i] = parts[i].r;
         }
-        cd_opt_merge(pb, parts, starts + (best >= 0), &o);
+        cd_opt_merge(pb, ends, n_starts, &o);
+    }
+    if (cd_runner_rank() != 0) { /* every rank holds the results; rank 0 writes them */
+        free(cmp);
+        return 0;
     }
     cols = 1 + pb->n_params + 1 + pb->n_con + pb->n_report + 2;
     if (cd_table_init(&t, cols) != 0) {
@@ -748,26 +790,23 @@ int cd_cmd_optimise(int argc, char **argv)
     limit_source src[CD_OPT_MAX_CON];
     char err[1024] = "";
     unsigned long long inputs;
-    int rc;
+    int rc, rank0 = cd_runner_rank() == 0;
+    /* under mpirun every rank reads and checks the study (all reach the same verdict, so none
+     * waits for another), the starts are spread over the ranks, and rank 0 alone speaks and
+     * writes the tables */
     if (parse_args(argc, argv, &a, &rc) != 0)
         return rc;
-    if (cd_runner_size() > 1) {
-        /* every process would solve the whole problem and write the same files */
-        if (cd_runner_rank() == 0)
-            fprintf(stderr, "cutdrive optimise: runs in one process: start it without mpirun (--threads N spreads the "
-                            "starts over threads)\n");
-        cd_runner_abort(2);
-        return 2;
-    }
     if (cd_study_load(&s, a.study, 1, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        if (rank0)
+            fprintf(stderr, "cutdrive optimise: %s\n", err);
         return 2;
     }
     if (a.case_path)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (load_problem(&s, &pb, src, err, sizeof err) != 0 || check_case(&pb, src, s.path, err, sizeof err) != 0 ||
         cd_study_check(&s, 1, &inputs, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        if (rank0)
+            fprintf(stderr, "cutdrive optimise: %s\n", err);
         cd_study_free(&s);
         return 2;
     }
@@ -775,9 +814,12 @@ int cd_cmd_optimise(int argc, char **argv)
                                       : optimise_single(&s, &pb, src, &a, err, sizeof err);
     cd_study_free(&s);
     if (rc < 0) {
-        fprintf(stderr, "cutdrive optimise: %s\n", err);
+        if (rank0)
+            fprintf(stderr, "cutdrive optimise: %s\n", err);
         return rc == -2 ? 1 : 2; /* -2: the output could not be written */
     }
+    if (!rank0)
+        return 0;
     printf("cutdrive optimise %s: tables in %s/%s.csv and .md%s\n", a.kind, a.out, strcmp(a.kind, "speed") == 0 ? "speed_schedule" : a.kind,
            rc > 0 ? " (some problems have no feasible point: see their status)" : "");
     return rc > 0 ? 3 : 0;

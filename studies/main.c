@@ -13,7 +13,7 @@ static int dispatch(int argc, char **argv);
 int main(int argc, char **argv)
 {
 #ifdef CUTDRIVE_HAVE_MPI
-    /* under mpirun, sweeps spread their cases over the processes (optim/runner.h) */
+    /* under mpirun, sweeps and optimisations spread their work over the processes (optim/runner.h) */
     int rc;
     MPI_Init(&argc, &argv);
     rc = dispatch(argc, argv);

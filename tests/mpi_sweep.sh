@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The MPI runner (issues 7 and 16): over 2 processes a sweep and a shard of a sweep give the
-# same tables as one process.
+# The MPI runner (issues 7 and 16): over 2 processes a sweep, a shard of a sweep and the
+# optimisations give the same tables as one process.
 #   tests/mpi_sweep.sh PATH/TO/cutdrive (built with -DCUTDRIVE_MPI=ON), run from the repository root
 set -euo pipefail
 bin=$1
@@ -32,15 +32,18 @@ same "$out/single/sweep.csv" "$out/merged/sweep.csv" "sweep --shard 1/2 under mp
 same "$out/single/sweep.md" "$out/merged/sweep.md" "sweep --shard 1/2 under mpirun, merged (Markdown)"
 echo "mpi_sweep: shard 1/2 over 2 processes and shard 2/2 merged: the same table as 1 process"
 
-# optimise is not spread over processes (issue 13, item 12): under 2 ranks it is refused, exit 2,
-# before any evaluation and without writing its tables
-rc=0
-timeout 120 mpirun --allow-run-as-root --oversubscribe -np 2 "$bin" optimise speed studies/speed_schedule.ini --out "$out/opt" \
-  >"$out/opt.log" 2>&1 || rc=$?
-if [ "$rc" -ne 2 ] || ! grep -q "runs in one process" "$out/opt.log" || [ -e "$out/opt/speed_schedule.csv" ]; then
-  echo "mpi_sweep: optimise under mpirun -np 2 should be refused with exit 2 (got $rc):" >&2
-  cat "$out/opt.log" >&2
-  exit 1
-fi
-echo "mpi_sweep: optimise under 2 processes refused (exit 2)"
+# optimise: the (problem, start) tasks spread over the ranks, rank 0 writes the tables. speed:
+# two rocks with the output variant (4 problems x 2 starts); coupling: the comparison points, the
+# starts and the start from the best point
+for kind in speed coupling; do
+  table=$([ "$kind" = speed ] && echo speed_schedule || echo "$kind")
+  "$bin" optimise "$kind" "studies/examples/optimise_$kind.ini" --out "$out/opt1_$kind" --threads 1 >/dev/null
+  mpi optimise "$kind" "studies/examples/optimise_$kind.ini" --out "$out/opt2_$kind" --threads 1 >"$out/opt2_$kind.log"
+  same "$out/opt1_$kind/$table.csv" "$out/opt2_$kind/$table.csv" "optimise $kind"
+  same "$out/opt1_$kind/$table.md" "$out/opt2_$kind/$table.md" "optimise $kind (Markdown)"
+  # one report, not one per process
+  n=$(grep -c "cutdrive optimise $kind: tables in" "$out/opt2_$kind.log" || true)
+  [ "$n" -eq 1 ] || { echo "mpi_sweep: optimise $kind under 2 processes reported $n times" >&2; exit 1; }
+  echo "mpi_sweep: optimise $kind over 2 processes: the same table as 1 process"
+done
 rm -rf "$out"
