@@ -1,5 +1,5 @@
-/* case: the public API of cutdrive.h — a parameter set built into machine A, its run loop
- * (breakpoints, output grid, metrics, trace) and the summary. */
+/* case: the public API of cutdrive.h — a parameter set built into a machine, its run loop
+ * (breakpoints, output grid, metrics, trace, the run's end) and the summary. */
 #include "wall_clock.h"
 #include "cutdrive.h"
 
@@ -16,6 +16,8 @@
 #include "machine.h"
 #include "metrics.h"
 #include "params.h"
+#include "replicates.h"
+#include "run_end.h"
 #include "solver.h"
 #include "trace.h"
 
@@ -28,7 +30,10 @@ struct cd_case {
     cd_machine machine;
     cd_solver_settings solver;
     double *atol;
+    /* duration_s: the planned end (end.t_end: a revolutions run's cap) */
     double duration_s, sample_dt, startup_tol, ramp_steps, metrics_from;
+    cd_run_end end;
+    cd_replicate_rule rule; /* [uncertainty] */
     double balance_tol; /* [checks] energy_balance_tol: the largest accepted imbalance, a fraction */
     double stall_speed; /* [checks] stall_head_speed_rad_s: a cutting head slower than this has stalled, rad/s */
     double *signal_mean; /* per-signal means of the last run */
@@ -83,8 +88,10 @@ static int load_run_settings(cd_case *c, char *err, size_t errlen)
     c->metrics_from = NAN; /* the start of cutting, or 0 */
     c->balance_tol = 0.01;
     c->stall_speed = 0.2; /* where the pick forces fade out (README: a stalling head is held) */
-    if (cd_params_get_double_req(p, "run", "duration_s", CD_PARAM_POSITIVE, &c->duration_s, err, errlen) != 0 ||
-        cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
+    if (cd_run_end_load(&c->end, p, &c->machine, err, errlen) != 0)
+        return -1;
+    c->duration_s = c->end.t_end;
+    if (cd_params_get_double(p, "run", "sample_interval_s", CD_PARAM_POSITIVE, &c->sample_dt, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "startup_speed_tolerance", CD_PARAM_POSITIVE, &c->startup_tol, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "steps_per_ramp", CD_PARAM_POSITIVE, &c->ramp_steps, err, errlen) < 0 ||
         cd_params_get_double(p, "run", "metrics_from_s", CD_PARAM_NONNEGATIVE, &c->metrics_from, err, errlen) < 0 ||
@@ -151,6 +158,9 @@ static const struct plausible {
     {"cutting", "strength_cv", 0.0, 2.0, "coefficient of variation of the rock strength"},
     {"cutting", "contact_strength_per_rc", 1.0, 200.0, "contact over compressive strength (20-40 usual)"},
     {"run", "duration_s", 0.0, 3600.0, "s: one run is a cutting cycle, a study runs many"},
+    {"run", "max_duration_s", 0.0, 3600.0, "s: one run is a cutting cycle, a study runs many"},
+    {"cutting", "revolutions", 0.01, 1e5, "head revolutions of one cut"},
+    {"cutting", "volume_m3", 1e-6, 1e3, "m3 of rock of one cut"},
 };
 
 static int check_plausible(cd_params *p, char *err, size_t errlen)
@@ -172,6 +182,21 @@ static int check_plausible(cd_params *p, char *err, size_t errlen)
                 return -1;
             }
         }
+    }
+    return 0;
+}
+
+/* What the case's rule needs of the case: a summary key to stop on, a rock scatter to vary. */
+static int check_rule(cd_case *c, char *err, size_t errlen)
+{
+    char why[160];
+    if (c->rule.until[0] && !cd_case_has_summary_key(c, c->rule.until)) {
+        cd_params_error(c->params, "uncertainty", "until", err, errlen, "'%s' is not a summary key of this case", c->rule.until);
+        return -1;
+    }
+    if (cd_replicate_rule_max(&c->rule) > 1 && cd_case_replicate_override(c, 0, why, sizeof why, NULL) != 0) {
+        cd_params_error(c->params, "uncertainty", c->rule.until[0] ? "until" : "replicates", err, errlen, "%s", why);
+        return -1;
     }
     return 0;
 }
@@ -211,6 +236,8 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
         goto fail;
     }
     if (cd_machine_atol(&c->machine, c->params, c->atol, err, errlen) != 0)
+        goto fail;
+    if (cd_replicate_rule_read(c->params, &c->rule, err, errlen) != 0 || check_rule(c, err, errlen) != 0)
         goto fail;
     if (cd_params_check_unused(c->params, err, errlen) != 0)
         goto fail;
@@ -318,7 +345,24 @@ int cd_case_has_summary_key(const cd_case *c, const char *key)
     cd_summary none;
     double v;
     memset(&none, 0, sizeof none);
-    return cd_summary_get(&none, key, &v) == 0 || cd_machine_has_extra_key(&c->machine, key);
+    return cd_summary_get(&none, key, &v) == 0 || cd_machine_has_extra_key(&c->machine, key) || cd_run_end_has_key(&c->end, key);
+}
+
+void cd_case_replicate_rule(const cd_case *c, cd_replicate_rule *rule) { *rule = c->rule; }
+
+int cd_case_replicate_override(const cd_case *c, int i, char *buf, size_t buflen, unsigned long long *seed0)
+{
+    double seed = c->machine.rock_seed;
+    if (isnan(seed) || !(c->machine.t_cut < c->duration_s) || i < 0) { /* every replicate would be the same run */
+        snprintf(buf, buflen, "the case has no rock-strength scatter to replicate (a pick load's [cutting] seed, cutting within "
+                 "the run)");
+        return -1;
+    }
+    if (seed0)
+        *seed0 = (unsigned long long)seed;
+    /* the key cutting_load.c reads the seed from; the case checks the sum as it checks any seed */
+    snprintf(buf, buflen, "cutting.seed=%llu", (unsigned long long)seed + (unsigned long long)i);
+    return 0;
 }
 
 void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
@@ -328,10 +372,13 @@ void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
 
 static double now_s(void) { return cd_wall_clock_s(); }
 
-/* The run's output grid. */
+/* The run's output grid. A run that ends on equal work ends between two grid times: on a root
+ * (revolutions) or at the time its volume is cut, with one more sample there. */
 typedef struct run_plan {
     double t_cut, t_end;
     long n_samples;
+    int final_sample; /* 1: one more sample at t_end, after the grid's last */
+    int on_root;      /* 1: the run ends where the heads have turned end.revolutions */
 } run_plan;
 
 static run_plan plan_run(const cd_case *c)
@@ -340,7 +387,18 @@ static run_plan plan_run(const cd_case *c)
     pl.t_end = c->duration_s;
     pl.t_cut = c->machine.t_cut;
     pl.n_samples = lround(floor(pl.t_end / c->sample_dt + 1e-9)) + 1;
+    pl.final_sample = c->end.kind == CD_END_VOLUME && pl.t_end - (double)(pl.n_samples - 1) * c->sample_dt > 1e-9 * c->sample_dt;
+    pl.on_root = c->end.kind == CD_END_REVOLUTIONS;
     return pl;
+}
+
+/* The root that ends a revolutions run (cd_ode.root). */
+static int revolutions_root(double t, const double *y, double *g, void *user)
+{
+    const cd_case *c = user;
+    (void)t;
+    *g = cd_run_end_root(&c->end, &c->machine, y);
+    return isfinite(*g) ? 0 : -1;
 }
 
 /* Once cutting runs, no step may be longer than a fraction of the shortest pick ramp. */
@@ -361,7 +419,8 @@ static void limit_step_for_cutting(cd_case *c, cd_solver *s, double t, const dou
 
 /* Advances the solver from *t to t_next. It stops exactly at every input event on the way
  * (ramp end, cut start, load step, switching edges), never stepping across one, and restarts
- * the integrator where the machine says the inputs jump or kink. */
+ * the integrator where the machine says the inputs jump or kink. 0 at t_next; 1 stopped
+ * earlier at the run's end (the revolutions root: *t its time); -1 failed. */
 static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, double t_next,
                       double *y, char *err, size_t errlen)
 {
@@ -369,9 +428,13 @@ static int advance_to(cd_case *c, cd_solver *s, const run_plan *pl, double *t, d
     while (*t < t_next) {
         double ev = cd_machine_next_event(m, *t), stop = ev <= t_next + SNAP_S ? ev : t_next;
         double tstop = fmin(ev, pl->t_end);
-        int flags;
-        if (stop - *t > SNAP_S && cd_solver_advance(s, stop, tstop, y, err, errlen) != 0)
-            return -1;
+        int flags, rc;
+        if (stop - *t > SNAP_S && (rc = cd_solver_advance(s, stop, tstop, y, err, errlen)) != 0) {
+            if (rc < 0)
+                return -1;
+            *t = cd_solver_time(s);
+            return 1;
+        }
         *t = stop;
         if (stop != ev)
             continue;
@@ -441,12 +504,14 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     cd_machine *m = &c->machine;
     static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
     run_plan pl = plan_run(c);
-    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m, m->quad_jumps};
+    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m, m->quad_jumps,
+                  pl.on_root ? revolutions_root : NULL, c};
     cd_solver *s = NULL;
     cd_trace *tr = NULL;
     double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[16] = {0};
     cd_status status = CD_OK;
     long k;
+    int ended_on_root = 0;
 
     if (!opt)
         opt = &no_options;
@@ -477,17 +542,27 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
         status = CD_ERR_SOLVER;
         goto done;
     }
-    for (k = 0; k < pl.n_samples; k++) {
-        double t = (double)k * c->sample_dt;
+    for (k = 0;; k++) {
+        double t = (double)k * c->sample_dt, w = 1.0; /* w: the share of a grid interval the sample stands for */
+        int rc = 0, last = 0;
+        if (k >= pl.n_samples) {
+            if (!pl.final_sample)
+                break;
+            t = pl.t_end, last = 1; /* the volume is cut between two grid times */
+        }
         if (k == 0 && pl.t_cut <= 0.0)
             limit_step_for_cutting(c, s, t, y);
-        if (k > 0 && advance_to(c, s, &pl, &t_now, t, y, err, errlen) != 0) {
+        if (k > 0 && (rc = advance_to(c, s, &pl, &t_now, t, y, err, errlen)) < 0) {
             status = strstr(err, "budget") ? CD_ERR_BUDGET : CD_ERR_SOLVER;
             break;
         }
+        if (rc == 1)
+            t = t_now, last = ended_on_root = 1; /* the heads have turned the run's revolutions */
+        if (last)
+            w = (t - (double)(k - 1) * c->sample_dt) / c->sample_dt;
         cd_machine_signals(m, t, y, sig);
         cd_solver_get_quad(s, energy);
-        cd_metrics_add(&c->metrics, t, sig, energy);
+        cd_metrics_add_part(&c->metrics, t, w, sig, energy);
         if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
             status = CD_ERR_IO;
             break;
@@ -497,15 +572,23 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
             status = CD_ERR_TRIPPED; /* the sample at the trip is the trace's last */
             break;
         }
+        if (last)
+            break;
+    }
+    if (status == CD_OK && pl.on_root && !ended_on_root) {
+        snprintf(err, errlen, "the heads turned %.6g of [cutting] revolutions = %g by [run] max_duration_s = %g s",
+                 cd_machine_heads_turned(m, y) / CD_TWO_PI, c->end.revolutions, pl.t_end);
+        status = CD_ERR_BUDGET;
     }
     fill_solver_stats(s, out);
 done:
     if (c->metrics.sum) {
         cd_metrics_finish(&c->metrics, out);
         for (int i = 0; i < m->n_signals; i++)
-            c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / (double)c->metrics.n_window : NAN;
+            c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / c->metrics.w_window : NAN;
         out->signal_mean = c->signal_mean;
         cd_machine_finish_summary(m, &c->metrics, out);
+        cd_run_end_figures(&c->end, m, y, out);
         if (pl.t_cut < pl.t_end && m->cut_rate_m3_s > 0.0) {
             double rate = m->cut_rate_m3_s;
             out->specific_energy_kWh_m3 = out->mean_electrical_power_W / rate / 3.6e6;

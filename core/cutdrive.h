@@ -91,7 +91,10 @@ typedef struct cd_run_options {
 /* What a run reports (MODELS.md A5). NaN marks "not applicable" (JSON null). Means, peaks
  * and amplitudes (max - min) are taken over the metrics window: the cutting interval when the
  * run cuts, else the whole run; start-up figures over the time before cutting starts. */
-#define CD_SUMMARY_MAX_EXTRA 32
+#define CD_SUMMARY_MAX_EXTRA 34
+/* of which a machine's own figures take at most this many; the others are the run's (the
+ * figures of a run that ends on revolutions or volume: cut_revolutions, cut_volume_m3) */
+#define CD_SUMMARY_MACHINE_EXTRA 32
 
 /* The summary's figures, defined once: X(key, label, unit, scale, format, shown). The struct's
  * fields, the JSON's keys, cd_summary_get and the text table (studies/summary_table.c: `shown`
@@ -145,6 +148,8 @@ typedef struct cd_run_options {
     X(delta_filter_J, "change of filter energy", "J", 1, "%10.5g", 0)
 
 #define CD_SUMMARY_FIELD_(key, label, unit, scale, fmt, shown) double key;
+#define CD_SUMMARY_COUNT_(key, label, unit, scale, fmt, shown) +1
+#define CD_SUMMARY_N_FIGURES (0 CD_SUMMARY_FIGURES(CD_SUMMARY_COUNT_))
 
 typedef struct cd_summary {
     CD_SUMMARY_FIGURES(CD_SUMMARY_FIELD_)
@@ -167,8 +172,12 @@ typedef struct cd_summary {
     char warning[256];
 } cd_summary;
 
-/* Runs the case from rest to [run] duration_s. On failure the summary still holds what was
- * measured up to the failure and the trace file has every sample up to it. */
+/* Runs the case from rest to its end: [run] duration_s, or (equal work) [cutting] revolutions
+ * of the heads or [cutting] volume_m3 of rock since the cut started; those two end between
+ * grid samples, exactly (a root of the solver, a computed time), and add the figures
+ * cut_revolutions and cut_volume_m3 (t_end_s says how long the run was). On failure the
+ * summary still holds what was measured up to the failure and the trace file has every sample
+ * up to it. */
 CD_API cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen);
 
 /* Writes the summary as one JSON object (keys as the struct fields, plus the solver settings
@@ -209,6 +218,104 @@ CD_API unsigned long long cd_case_inputs_hash(const cd_case *c);
 CD_API void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen);
 /* Solver settings in one line ("bdf order 5, rtol 1e-05, dense, analytic Jacobian"). */
 CD_API void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen);
+
+/* ---- Replicates: one design point over many rocks (MODELS.md A4's strength scatter) ----
+ *
+ * Replicate i of a case is the case run with its rock-strength seed ([cutting] seed) at
+ * base + i, base the case's own seed: every design point of a study meets the same N rocks
+ * (common random numbers), and replicate 0 is the case itself. The rule is a fixed count or
+ * sequential: a first round of min_replicates, then rounds of batch, until the 95 % confidence
+ * interval of the figure `until` is at most relative_ci95 of its mean, or max_replicates ran.
+ * The rounds have fixed sizes, so the count a point takes does not depend on threads.
+ * Each figure of the summary (CD_SUMMARY_FIGURES and the machine's own) then has the
+ * statistics of CD_STATISTICS, keyed <figure>_<statistic> (specific_energy_kWh_m3_p95):
+ *   mean   the sample mean
+ *   std    the sample standard deviation (n - 1 in the denominator)
+ *   p5, p50, p95  percentiles by linear interpolation between order statistics (Hyndman and
+ *          Fan's type 7, R's and NumPy's default): x(h) with h = (n - 1) p on the sorted sample
+ *   min, max
+ *   ci95   the half-width of the 95 % confidence interval of the mean, t(0.975, n - 1) std / sqrt(n)
+ *          (Student's t)
+ * A figure that is not finite in some replicate (it does not apply there) has no statistics
+ * (NaN, JSON null). A point with a failed replicate is failed, with that replicate's reason: it
+ * is never averaged over the runs that survived. */
+#define CD_MAX_REPLICATES 1000
+
+#define CD_STATISTICS(X) X(mean) X(std) X(p5) X(p50) X(p95) X(min) X(max) X(ci95)
+#define CD_STATS_FIELD_(name) double name;
+typedef struct cd_stats {
+    CD_STATISTICS(CD_STATS_FIELD_)
+} cd_stats;
+
+/* The statistics of x[0..n-1] (1 <= n <= CD_MAX_REPLICATES; with n = 1 std and ci95 are NaN).
+ * 0, or -1 when n is out of range or a value is not finite (every field NaN). */
+CD_API int cd_stats_compute(const double *x, int n, cd_stats *out);
+/* t(0.975, dof), the quantile of Student's t with dof >= 1 degrees of freedom (to rounding). */
+CD_API double cd_student_t975(int dof);
+
+typedef struct cd_replicate_rule {
+    int replicates;        /* a fixed count, 1..CD_MAX_REPLICATES (1: one run, no statistics) */
+    char until[64];        /* sequential: the summary key whose interval decides; "" for a fixed count */
+    double relative_ci95;  /* stop when its ci95 <= relative_ci95 x |mean| */
+    int min_replicates;    /* the first round, >= 2 */
+    int max_replicates;    /* the cap */
+    int batch;             /* the replicates of each further round */
+} cd_replicate_rule;
+
+/* The rule of the case's [uncertainty] section (replicates = 1 without one). */
+CD_API void cd_case_replicate_rule(const cd_case *c, cd_replicate_rule *rule);
+/* A fixed count of n (copies nothing else). */
+CD_API void cd_replicate_rule_fixed(cd_replicate_rule *rule, int n);
+/* The most runs the rule may take (1: a single run, today's outputs). */
+CD_API int cd_replicate_rule_max(const cd_replicate_rule *rule);
+/* The rule in words ("20 replicates", "until the ci95 of K <= 2 % of its mean, 5..64 in rounds of 5"). */
+CD_API void cd_replicate_rule_describe(const cd_replicate_rule *rule, char *buf, size_t buflen);
+/* The override that makes a case its replicate i ("cutting.seed=<base + i>", written to buf):
+ * 0, or -1 with the reason in buf when the case has no rock-strength scatter to replicate (no
+ * pick load, or none that cuts within the run). *seed0 (may be NULL): the base. */
+CD_API int cd_case_replicate_override(const cd_case *c, int i, char *buf, size_t buflen, unsigned long long *seed0);
+
+#define CD_REPLICATES_MAX_FIGURES (CD_SUMMARY_N_FIGURES + CD_SUMMARY_MAX_EXTRA)
+
+/* The statistics of a point's replicates. */
+typedef struct cd_replicates {
+    int n;                         /* the replicates run */
+    unsigned long long seed0;      /* replicate i ran with seed seed0 + i */
+    int status;                    /* CD_OK, or the cd_status of the first replicate that failed */
+    char message[640];             /* its reason: "replicate I (seed S): ..." */
+    char warning[320];             /* the first replicate's check that fired, likewise ("" none) */
+    int sequential;                /* the rule was sequential ... */
+    int ci95_reached;              /* ... and stopped on its interval (0: capped at max_replicates) */
+    int n_figures;
+    struct {
+        char key[64];
+        cd_stats stats;
+    } figure[CD_REPLICATES_MAX_FIGURES];
+    long steps;                    /* the solver's steps of all replicates */
+    double wall_s;                 /* their run times added */
+} cd_replicates;
+
+/* The statistics of runs[0..n-1], replicate i having run with seed seed0 + i (the figures are
+ * those of runs[0]: the same case whatever its seed). A failed replicate makes every
+ * statistic NaN. */
+CD_API void cd_replicates_compute(const cd_summary *runs, int n, unsigned long long seed0, cd_replicates *out);
+/* A figure of the point by key: "<figure>_<statistic>", "replicates" (the count), "ci95_reached"
+ * (1/0; NaN unless sequential), or a plain figure key (its mean: what an objective of a
+ * replicated optimisation means by it). 0, or -1 for an unknown key. */
+CD_API int cd_replicates_get(const cd_replicates *r, const char *key, double *value);
+/* How many replicates the rule runs next after the n_done of runs (0: stop; *ci95_reached set
+ * when a sequential rule stopped on its interval). The first call has n_done = 0. */
+CD_API int cd_replicates_next_round(const cd_replicate_rule *rule, const cd_summary *runs, int n_done, int *ci95_reached);
+/* 1 when key names a figure of replicates of case c: "<figure>_<statistic>" or a plain figure
+ * of the case (cd_case_has_summary_key), "replicates", "ci95_reached". */
+CD_API int cd_case_has_replicate_key(const cd_case *c, const char *key);
+/* The columns a table shows for key over replicates: a plain figure of case c expands into its
+ * statistics (key_mean ... key_ci95), anything else is itself. Writes up to max keys into out;
+ * returns their count (more than max: nothing written past max). */
+CD_API int cd_replicate_columns(const cd_case *c, const char *key, char (*out)[64], int max);
+/* Writes the point as one JSON object: the rule, the count, the first seed, the status, and
+ * every figure's statistics as <figure>_<statistic>. */
+CD_API int cd_replicates_write_json(const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r, FILE *f);
 
 #ifdef __cplusplus
 }

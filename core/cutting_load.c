@@ -326,6 +326,7 @@ static void picks_traits(const void *data, cd_head_load_traits *tr)
     tr->cut_start_s = cl->start_s;
     tr->cut_rate_m3_s = cl->slew_speed_m_s > 0.0 ? cl->layer_height_m * cl->web_m * cl->slew_speed_m_s : NAN;
     tr->min_ramp_rad = cl->min_ramp_rad;
+    tr->rock_seed = (double)cl->seed; /* a whole number below 9e15: exact in a double */
 }
 
 static void picks_add_torques(const void *data, double t, int n_heads, const cd_head_motion *hm, double *torque,

@@ -133,10 +133,11 @@ int cd_head_load_build(cd_head_load *hl, cd_params *p, const char *default_head,
     hl->cut_start_s = INFINITY;
     hl->cut_rate_m3_s = NAN;
     hl->min_ramp_rad = INFINITY;
+    hl->rock_seed = NAN;
     if (read_terms(hl, p, err, errlen) != 0)
         goto fail;
     for (int i = 0; i < hl->n_terms; i++) {
-        cd_head_load_traits tr = {0, {{0}}, NULL, 0.0, INFINITY, NAN, INFINITY};
+        cd_head_load_traits tr = {0, {{0}}, NULL, 0.0, INFINITY, NAN, INFINITY, NAN};
         hl->kind[i]->traits(hl->data[i], &tr);
         if (merge_heads(hl, &tr, p, err, errlen) != 0)
             goto fail;
@@ -146,6 +147,8 @@ int cd_head_load_build(cd_head_load *hl, cd_params *p, const char *default_head,
         if (!isnan(tr.cut_rate_m3_s))
             hl->cut_rate_m3_s = tr.cut_rate_m3_s;
         hl->min_ramp_rad = fmin(hl->min_ramp_rad, tr.min_ramp_rad);
+        if (!isnan(tr.rock_seed))
+            hl->rock_seed = tr.rock_seed;
     }
     if (hl->n_heads == 0) {
         if (!default_head) {
@@ -201,6 +204,17 @@ void cd_head_load_begin_run(cd_head_load *hl, const double *theta)
         hl->theta_cut[h] = NAN;
     if (hl->cut_start_s <= 0.0)
         cd_head_load_start_cutting(hl, theta);
+}
+
+double cd_head_load_turned(const cd_head_load *hl, const double *theta)
+{
+    double sum = 0.0;
+    if (!hl->cutting || hl->n_heads == 0)
+        return 0.0;
+    /* the mean: geared heads differ only by their twist, which should not pick the end */
+    for (int h = 0; h < hl->n_heads; h++)
+        sum += theta[h] - hl->theta_cut[h];
+    return sum / hl->n_heads;
 }
 
 #define MAX_JUMPS 8

@@ -48,6 +48,7 @@ typedef struct cd_head_load_traits {
     double cut_start_s;    /* it cuts rock from this time (INFINITY: it does not) */
     double cut_rate_m3_s;  /* rock volume cut per second (NaN: none) */
     double min_ramp_rad;   /* shortest rise of its torque in head angle (INFINITY: none) */
+    double rock_seed;      /* the seed of its rock-strength scatter (NaN: it has none): replicates vary it */
 } cd_head_load_traits;
 
 /* One kind of head load. data is the term's own struct (allocated by read, owned by the term). */
@@ -79,6 +80,7 @@ typedef struct cd_head_load {
     int n_feed_states;                           /* 0 or n_heads */
     double feed_filter_s;
     double cut_start_s, cut_rate_m3_s, min_ramp_rad;
+    double rock_seed;                            /* NaN: no term scatters the rock */
     /* run state (cd_head_load_begin_run) */
     int cutting;
     double theta_cut[CD_MAX_HEADS];
@@ -100,6 +102,9 @@ double cd_head_load_prescribed(const cd_head_load *hl, double t);
 void cd_head_load_begin_run(cd_head_load *hl, const double *theta);
 /* Cutting starts at head angles theta (a run that begins mid-cut). */
 void cd_head_load_start_cutting(cd_head_load *hl, const double *theta);
+/* The heads' mean angle turned since cutting started at head angles theta (rad; 0 before the
+ * cut): what a run that ends on [cutting] revolutions counts. */
+double cd_head_load_turned(const cd_head_load *hl, const double *theta);
 /* The first load event after t (INFINITY: none). */
 double cd_head_load_next_event(const cd_head_load *hl, double t);
 /* At t: CD_EVENT_RESTART when the load jumps, CD_EVENT_CUT_STARTED (and the cut recorded at

@@ -78,6 +78,7 @@ double cd_machine_next_event(const cd_machine *m, double t) { return m->ops->nex
 int cd_machine_event(cd_machine *m, double t, const double *y) { return m->ops->event(m->impl, t, y); }
 void cd_machine_signals(cd_machine *m, double t, const double *y, double *sig) { m->ops->signals(m->impl, t, y, sig); }
 void cd_machine_start_cutting(cd_machine *m, const double *y) { m->ops->start_cutting(m->impl, y); }
+double cd_machine_heads_turned(const cd_machine *m, const double *y) { return m->ops->heads_turned(m->impl, y); }
 void cd_machine_describe(const cd_machine *m, char *buf, size_t buflen) { m->ops->describe(m->impl, buf, buflen); }
 int cd_machine_has_extra_key(const cd_machine *m, const char *key) { return m->ops->has_extra_key(m->impl, key); }
 

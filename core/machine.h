@@ -48,6 +48,9 @@ typedef struct cd_machine_ops {
     /* stall protection on each output sample's signals: 1 = tripped (reason in why); NULL: none */
     int (*check_trip)(void *impl, double t, const double *sig, char *why, size_t whylen);
     void (*start_cutting)(void *impl, const double *y);
+    /* the heads' mean angle turned since cutting started, rad (0 before): the run's end when it
+     * ends on [cutting] revolutions (a root of the solver, so it is called inside steps) */
+    double (*heads_turned)(const void *impl, const double *y);
     void (*describe)(const void *impl, char *buf, size_t buflen);
     int (*has_extra_key)(const void *impl, const char *key);
     /* the summary's energy fields and the machine's own figures (cd_summary_add_extra) */
@@ -71,6 +74,7 @@ struct cd_machine {
     double w_startup;      /* rotor speed that counts as "set speed reached", before tolerance */
     double cut_rate_m3_s;  /* rock volume cut per second (NaN: no cutting) */
     double min_ramp_rad;   /* shortest pick ramp (INFINITY: no pick load) */
+    double rock_seed;      /* the seed of the rock-strength scatter (NaN: none): replicates vary it */
     int quad_jumps;        /* the exact integrals' integrands jump between steps (cd_ode) */
 };
 
@@ -90,6 +94,8 @@ void cd_machine_signals(cd_machine *m, double t, const double *y, double *sig);
 /* Stall protection, once per output sample with that sample's signals: 1 when the drive trips
  * at t (the reason in why), else 0. */
 int cd_machine_check_trip(cd_machine *m, double t, const double *sig, char *why, size_t whylen);
+/* The heads' mean angle turned since cutting started, rad (0 before the cut). */
+double cd_machine_heads_turned(const cd_machine *m, const double *y);
 /* Marks cutting started at y (for cd_case_start_cutting). */
 void cd_machine_start_cutting(cd_machine *m, const double *y);
 /* One line naming the drive's configuration. */
@@ -101,7 +107,8 @@ int cd_machine_has_extra_key(const cd_machine *m, const char *key);
 void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s);
 
 /* For the machines' finish_summary: appends a machine figure to s->extra. 0, or -1 when the
- * summary already holds CD_SUMMARY_MAX_EXTRA of them (the caller's machine lists too many). */
+ * summary already holds CD_SUMMARY_MAX_EXTRA of them (the caller's machine lists too many).
+ * A machine lists at most CD_SUMMARY_MACHINE_EXTRA: the rest is the run's own (case.c). */
 int cd_summary_add_extra(cd_summary *s, const char *key, double v);
 
 #endif

@@ -607,6 +607,13 @@ int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *
     return 0;
 }
 
+double cd_machine_a_heads_turned(const cd_machine_a *m, const double *y)
+{
+    double theta[CD_MAX_HEADS];
+    head_angles(m, y, theta);
+    return cd_head_load_turned(&m->load, theta);
+}
+
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y)
 {
     double theta[CD_MAX_HEADS];

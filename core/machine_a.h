@@ -142,6 +142,8 @@ int cd_machine_a_event(cd_machine_a *m, double t, const double *y);
 int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *why, size_t whylen);
 /* Marks the start of cutting at state y (records the head angles). */
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y);
+/* The heads' mean angle turned since cutting started, rad (0 before the cut). */
+double cd_machine_a_heads_turned(const cd_machine_a *m, const double *y);
 /* All signals at (t, y) into sig[n_signals]. */
 void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *sig);
 

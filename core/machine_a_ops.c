@@ -26,6 +26,7 @@ static int check_trip(void *impl, double t, const double *sig, char *why, size_t
     return cd_machine_a_check_trip(impl, t, sig, why, whylen);
 }
 static void start_cutting(void *impl, const double *y) { cd_machine_a_start_cutting(impl, y); }
+static double heads_turned(const void *impl, const double *y) { return cd_machine_a_heads_turned(impl, y); }
 
 static void publish(void *impl, cd_machine *m)
 {
@@ -43,6 +44,7 @@ static void publish(void *impl, cd_machine *m)
     m->w_startup = CD_TWO_PI * a->inv.f_ref / a->motor.circuit.pole_pairs;
     m->cut_rate_m3_s = a->load.cut_rate_m3_s;
     m->min_ramp_rad = a->load.min_ramp_rad;
+    m->rock_seed = a->load.rock_seed;
     /* a switching inverter's pulse-train voltage reaches the power integrands unsmoothed
      * wherever the run restarts at its edges (no filter, LC); behind the exact first-order
      * filter the terminal power is continuous */
@@ -119,6 +121,7 @@ const cd_machine_ops cd_machine_a_ops = {
     .signals = signals,
     .check_trip = check_trip,
     .start_cutting = start_cutting,
+    .heads_turned = heads_turned,
     .describe = describe,
     .has_extra_key = has_extra_key,
     .finish_summary = finish_summary,

@@ -356,6 +356,12 @@ void cd_machine_b_begin_run(cd_machine_b *m, const double *y0)
 
 double cd_machine_b_next_event(const cd_machine_b *m, double t) { return cd_head_load_next_event(&m->load, t); }
 
+double cd_machine_b_heads_turned(const cd_machine_b *m, const double *y)
+{
+    double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof);
+    return cd_head_load_turned(&m->load, &theta);
+}
+
 void cd_machine_b_start_cutting(cd_machine_b *m, const double *y)
 {
     double theta = cd_drivetrain_angle(&m->dt, y, m->head_dof);

@@ -61,6 +61,8 @@ double cd_machine_b_next_event(const cd_machine_b *m, double t);
 int cd_machine_b_event(cd_machine_b *m, double t, const double *y);
 /* Marks the start of cutting at state y (records the head angle). */
 void cd_machine_b_start_cutting(cd_machine_b *m, const double *y);
+/* The head's angle turned since cutting started, rad (0 before the cut). */
+double cd_machine_b_heads_turned(const cd_machine_b *m, const double *y);
 void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *sig);
 
 #endif

@@ -44,10 +44,10 @@ static int build(void *impl, cd_params *p, char *err, size_t errlen)
         return -1;
     /* every figure is reported or the case is refused: none is dropped silently */
     n = mesh_groups(impl, groups, MAX_GROUPS);
-    if (n > MAX_GROUPS || N_B_KEYS + 2 * (size_t)n > CD_SUMMARY_MAX_EXTRA) {
+    if (n > MAX_GROUPS || N_B_KEYS + 2 * (size_t)n > CD_SUMMARY_MACHINE_EXTRA) {
         snprintf(err, errlen, "machine B: %d mesh groups give %zu summary figures, more than the %d a summary holds "
-                 "(at most %d groups)", n, N_B_KEYS + 2 * (size_t)n, CD_SUMMARY_MAX_EXTRA,
-                 (int)((CD_SUMMARY_MAX_EXTRA - N_B_KEYS) / 2) < MAX_GROUPS ? (int)((CD_SUMMARY_MAX_EXTRA - N_B_KEYS) / 2) : MAX_GROUPS);
+                 "(at most %d groups)", n, N_B_KEYS + 2 * (size_t)n, CD_SUMMARY_MACHINE_EXTRA,
+                 (int)((CD_SUMMARY_MACHINE_EXTRA - N_B_KEYS) / 2) < MAX_GROUPS ? (int)((CD_SUMMARY_MACHINE_EXTRA - N_B_KEYS) / 2) : MAX_GROUPS);
         cd_machine_b_free(impl);
         return -1;
     }
@@ -64,6 +64,7 @@ static double next_event(const void *impl, double t) { return cd_machine_b_next_
 static int event(void *impl, double t, const double *y) { return cd_machine_b_event(impl, t, y); }
 static void signals(void *impl, double t, const double *y, double *sig) { cd_machine_b_signals(impl, t, y, sig); }
 static void start_cutting(void *impl, const double *y) { cd_machine_b_start_cutting(impl, y); }
+static double heads_turned(const void *impl, const double *y) { return cd_machine_b_heads_turned(impl, y); }
 
 static void publish(void *impl, cd_machine *m)
 {
@@ -79,6 +80,7 @@ static void publish(void *impl, cd_machine *m)
     m->f_min_Hz = b->em.f_hz;
     m->w_startup = b->em.w_sync;
     m->cut_rate_m3_s = b->load.cut_rate_m3_s;
+    m->rock_seed = b->load.rock_seed;
     m->min_ramp_rad = b->load.min_ramp_rad;
     m->quad_jumps = 0;
 }
@@ -184,6 +186,7 @@ const cd_machine_ops cd_machine_b_ops = {
     .signals = signals,
     .check_trip = NULL, /* the EM runs on the mains, no inverter to trip */
     .start_cutting = start_cutting,
+    .heads_turned = heads_turned,
     .describe = describe,
     .has_extra_key = has_extra_key,
     .finish_summary = finish_summary,

@@ -86,7 +86,7 @@ static double rms_current(cd_metrics *m, const double *sig)
     return sqrt(fmax(0.0, (m->cum - old) / (double)have));
 }
 
-static void add_probe(cd_metrics *m, int i, double t, const double *sig, double rms)
+static void add_probe(cd_metrics *m, int i, double t, double w, const double *sig, double rms)
 {
     cd_probe *p = &m->probes[i];
     double v;
@@ -95,8 +95,8 @@ static void add_probe(cd_metrics *m, int i, double t, const double *sig, double 
     v = p->signal < 0 ? rms : sig[p->signal];
     switch (p->stat) {
     case CD_STAT_MEAN:
-        m->probe_acc[2 * i] += v;
-        m->probe_acc[2 * i + 1] += 1.0;
+        m->probe_acc[2 * i] += w * v;
+        m->probe_acc[2 * i + 1] += w;
         p->value = m->probe_acc[2 * i] / m->probe_acc[2 * i + 1];
         break;
     case CD_STAT_MAX:
@@ -123,6 +123,11 @@ static void add_probe(cd_metrics *m, int i, double t, const double *sig, double 
 
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy)
 {
+    cd_metrics_add_part(m, t, 1.0, sig, energy); /* w = 1 multiplies exactly: a full sample's sums are unchanged */
+}
+
+void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, const double *energy)
+{
     const cd_metric_map *mp = &m->map;
     const int energy_signal[4] = {mp->kinetic, mp->spring, mp->magnetic, mp->filter_energy};
     double rms = rms_current(m, sig);
@@ -131,7 +136,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
     for (int e = 0; e < 2; e++) { /* smooth flows: trapezoidal on the output grid */
         double p = mp->smooth_power[e] >= 0 ? sig[mp->smooth_power[e]] : 0.0;
         if (m->n_samples > 0)
-            m->smooth[e] += 0.5 * (m->prev[e] + p) * m->dt;
+            m->smooth[e] += 0.5 * (m->prev[e] + p) * (w * m->dt);
         m->prev[e] = p;
     }
     for (int e = 0; e < 4; e++) {
@@ -147,7 +152,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
             m->startup_time = t;
     }
     for (int i = 0; i < m->n_probes; i++)
-        add_probe(m, i, t, sig, rms);
+        add_probe(m, i, t, w, sig, rms);
     if (t < m->window_from - 1e-12)
         return;
     if (m->n_window == 0) {
@@ -156,15 +161,17 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
     }
     m->t_window_last = t;
     m->n_window++;
+    m->w_window += w;
     for (int i = 0; i < m->n_sig; i++) {
-        m->sum[i] += sig[i];
+        m->sum[i] += w * sig[i];
         if (sig[i] < m->min[i])
             m->min[i] = sig[i];
         if (sig[i] > m->max[i])
             m->max[i] = sig[i];
     }
     if (!isnan(rms)) {
-        m->rms_sum += rms;
+        m->rms_sum += w * rms;
+        m->rms_weight += w;
         m->rms_count++;
         if (rms > m->rms_max)
             m->rms_max = rms;
@@ -176,7 +183,7 @@ void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *en
 void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
 {
     const cd_metric_map *mp = &m->map;
-    double n = (double)m->n_window;
+    double n = m->w_window;
 #define MEAN(sig) (m->n_window && (sig) >= 0 ? m->sum[sig] / n : NAN)
 #define MAXV(sig) (m->n_window && (sig) >= 0 ? m->max[sig] : NAN)
 #define MINV(sig) (m->n_window && (sig) >= 0 ? m->min[sig] : NAN)
@@ -187,7 +194,7 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->mean_rotor_speed_rad_s = MEAN(mp->rotor_speed);
     s->amplitude_rotor_speed_rad_s = MAXV(mp->rotor_speed) - MINV(mp->rotor_speed);
     s->mean_head_speed_rad_s = MEAN(mp->head_speed);
-    s->mean_rms_current_A = m->rms_count ? m->rms_sum / (double)m->rms_count : NAN;
+    s->mean_rms_current_A = m->rms_count ? m->rms_sum / m->rms_weight : NAN;
     s->peak_rms_current_A = m->rms_count ? m->rms_max : NAN;
     s->peak_phase_current_A = m->n_window && m->rms_count ? m->peak_phase : NAN;
     /* from the exact energy integral: in the switching mode the sampled power is a pulse train */

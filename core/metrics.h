@@ -13,11 +13,12 @@ typedef struct cd_metrics {
     double dt, window_from, t_cut;
     double *sum, *min, *max; /* per signal over the metrics window */
     long n_window;
+    double w_window; /* the window's samples, each weighted by the share of a grid interval it stands for */
     /* RMS current over one electrical period: cumulative mean-square ring */
     double *ring;
     long ring_len, k;
     double cum;
-    double rms_sum, rms_max;
+    double rms_sum, rms_max, rms_weight;
     long rms_count;
     double peak_phase, startup_peak_torque, startup_peak_phase;
     double startup_speed, startup_time;
@@ -43,6 +44,10 @@ void cd_metrics_free(cd_metrics *m);
 double cd_metrics_window_mean(const cd_metrics *m, int quad);
 /* sig: the signals at t; energy[n_quad]: the machine's exact integrals from 0 to t. */
 void cd_metrics_add(cd_metrics *m, double t, const double *sig, const double *energy);
+/* The same for a sample that stands for w (0 < w <= 1) of a grid interval: the last sample of
+ * a run that ends between two grid times (on a root, or on a computed end). It counts w in
+ * the means and the smooth integrals, fully in the peaks. */
+void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, const double *energy);
 /* Fills the metric fields of s (not the solver fields). */
 void cd_metrics_finish(const cd_metrics *m, cd_summary *s);
 

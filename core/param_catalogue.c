@@ -166,12 +166,23 @@ static const cd_param_doc catalogue[] = {
     {"load step", "stall_speed_rad_s", "rad/s", "head speed below which the prescribed torque fades out", ""},
 
     /* case.c */
-    {"run", "duration_s", "s", "simulated time, from rest", "A5"},
+    {"run", "duration_s", "s", "simulated time, from rest (one of duration_s, [cutting] revolutions, [cutting] volume_m3 ends the run)", "A5"},
+    {"cutting", "revolutions", "rev", "ends the run when the heads have turned this much since the cut started (equal work)", "A5"},
+    {"cutting", "volume_m3", "m^3", "ends the run when the cut (cut rate x time cutting) reaches this volume (equal work)", "A5"},
+    {"run", "max_duration_s", "s", "a run that ends on revolutions fails if they are not turned by then (default 3600)", "A5"},
     {"run", "sample_interval_s", "s", "output grid of the metrics and the trace", "A5"},
     {"run", "startup_speed_tolerance", "-", "start-up ends when the head is within this fraction of its set speed", "A5"},
     {"run", "metrics_from_s", "s", "start of the window of means, peaks and amplitudes (default: the start of cutting, or 0)", "A5"},
     {"checks", "energy_balance_tol", "-", "largest accepted energy imbalance of the drivetrain, a fraction (else a warning)", ""},
     {"checks", "stall_head_speed_rad_s", "rad/s", "a cutting head whose mean speed is below this has stalled (a warning)", ""},
+
+    /* replicates.c: a case's (or a study's) runs over many rocks */
+    {"uncertainty", "replicates", "-", "runs over seeds [cutting] seed + 0 .. N-1, each figure then its statistics (default 1)", "A4"},
+    {"uncertainty", "until", "name", "sequential instead: replicate until the ci95 of this summary key is narrow enough", "A4"},
+    {"uncertainty", "relative_ci95", "-", "with until: stop once the ci95 half-width is at most this fraction of the mean", "A4"},
+    {"uncertainty", "min_replicates", "-", "with until: the first round of replicates (default 5)", "A4"},
+    {"uncertainty", "max_replicates", "-", "with until: the most replicates (default 64)", "A4"},
+    {"uncertainty", "batch", "-", "with until: the replicates of each further round (default min_replicates)", "A4"},
 
     /* solver.c, case.c, machine_a.c, machine_b.c */
     {"solver", "method", "word", "bdf | adams", ""},

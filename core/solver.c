@@ -28,7 +28,7 @@ struct cd_solver {
     SUNLinearSolver LS;
     double *jac_work; /* dense n x n buffer for the band solver's Jacobian */
     long reinits;
-    double wall_s;
+    double wall_s, t_reached;
     cd_solver_stats before_reinit; /* CVodeReInit zeroes CVODE's counters: keep the sum here */
     char msg[256]; /* last CVODE error message */
 };
@@ -131,6 +131,12 @@ static int quad_adapter(realtype t, N_Vector y, N_Vector qdot, void *user)
 {
     cd_solver *s = user;
     return s->ode.quad(t, N_VGetArrayPointer(y), N_VGetArrayPointer(qdot), s->ode.user);
+}
+
+static int root_adapter(realtype t, N_Vector y, realtype *g, void *user)
+{
+    cd_solver *s = user;
+    return s->ode.root(t, N_VGetArrayPointer(y), g, s->ode.root_user);
 }
 
 static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
@@ -271,6 +277,14 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
     }
     if (setup_linear_solver(s, err, errlen) != 0)
         goto fail;
+    if (ode->root) {
+        int rising = 1; /* the first upward crossing: a head that rings back across it does not end twice */
+        if (CVodeRootInit(s->cvode, 1, root_adapter) != CV_SUCCESS || CVodeSetRootDirection(s->cvode, &rising) != CV_SUCCESS) {
+            snprintf(err, errlen, "CVodeRootInit failed: %s", s->msg);
+            goto fail;
+        }
+    }
+    s->t_reached = t0;
     if (ode->n_quad > 0) {
         s->q = N_VNew_Serial(ode->n_quad, s->ctx);
         if (!s->q) {
@@ -334,6 +348,7 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
         CVodeSetStopTime(s->cvode, tstop);
     flag = CVode(s->cvode, tout, s->y, &t_reached, CV_NORMAL);
     s->wall_s += now_s() - t0;
+    s->t_reached = t_reached;
     if (flag < 0) {
         const char *why = flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR
                               ? " (the model's derivative was not finite: check the parameters for absurd values)"
@@ -363,8 +378,10 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
                  t_reached, s->wall_s, s->set.wall_budget_s);
         return -1;
     }
-    return 0;
+    return flag == CV_ROOT_RETURN ? 1 : 0;
 }
+
+double cd_solver_time(const cd_solver *s) { return s->t_reached; }
 
 void cd_solver_get_quad(cd_solver *s, double *q)
 {

@@ -31,6 +31,12 @@ typedef struct cd_ode {
      * grow with it (the no-filter PWM start-up's terminal energy came out 3.5 % high at rtol
      * 1e-5). 0: outside the error test (smooth integrands: the steps of y suffice). */
     int quad_error_control;
+    /* Optional: the integration stops where g = root(t, y) first rises through zero (CVODE's
+     * root finding on its interpolant, so the time is found to rounding, not to a step). NULL:
+     * none. root_user is passed to it (borrowed). For an end that depends on the state (the
+     * heads' revolutions), not on time. */
+    int (*root)(double t, const double *y, double *g, void *root_user);
+    void *root_user;
 } cd_ode;
 
 typedef enum { CD_METHOD_BDF, CD_METHOD_ADAMS } cd_method;
@@ -72,8 +78,11 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
                             double t0, const double *y0, char *err, size_t errlen);
 void cd_solver_destroy(cd_solver *s); /* NULL is a no-op */
 /* Integrates to tout (never past tstop when tstop is finite) and writes y(tout).
- * 0 ok; < 0 failure with the reason in err. */
+ * 0 ok; 1 stopped earlier at the root of cd_ode.root (y is y there, cd_solver_time its time);
+ * < 0 failure with the reason in err. */
 int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *err, size_t errlen);
+/* The time the last cd_solver_advance reached. */
+double cd_solver_time(const cd_solver *s);
 /* Restarts at (t, y): for a known kink of the inputs. */
 int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t errlen);
 int cd_solver_set_hmax(cd_solver *s, double hmax);

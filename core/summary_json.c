@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cutdrive.h"
+#include "summary.h"
 
 static void num(FILE *f, const char *key, double v, int last)
 {
@@ -45,6 +46,19 @@ static size_t summary_fields(const cd_summary *s, summary_field *out)
     return n;
 }
 
+size_t cd_summary_figures(const cd_summary *s, const char **keys, double *values, size_t max)
+{
+#define FIGURE_(key, label, unit, scale, fmt, shown) {#key, s->key},
+    const summary_field fixed[] = {CD_SUMMARY_FIGURES(FIGURE_)};
+#undef FIGURE_
+    size_t n = 0;
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0] && n < max; i++, n++)
+        keys[n] = fixed[i].key, values[n] = fixed[i].v;
+    for (int i = 0; i < s->n_extra && i < CD_SUMMARY_MAX_EXTRA && n < max; i++, n++)
+        keys[n] = s->extra[i].key, values[n] = s->extra[i].value;
+    return n;
+}
+
 int cd_summary_get(const cd_summary *s, const char *key, double *value)
 {
     summary_field fields[MAX_FIELDS];
@@ -57,20 +71,19 @@ int cd_summary_get(const cd_summary *s, const char *key, double *value)
     return -1;
 }
 
-int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
+/* The head both objects share: version, status, reason, check, solver, drive. */
+static void head(FILE *f, const cd_case *c, int status, const char *message, const char *warning)
 {
     char solver[256], drive[256];
-    summary_field fields[MAX_FIELDS];
-    size_t n_fields = summary_fields(s, fields);
     /* every string through cd_json_write_string, the program's own words too: one way */
     fprintf(f, "{\n  \"cutdrive_version\": ");
     cd_json_write_string(f, cd_version());
     fprintf(f, ",\n  \"status\": ");
-    cd_json_write_string(f, cd_status_str((cd_status)s->status));
+    cd_json_write_string(f, cd_status_str((cd_status)status));
     fprintf(f, ",\n  \"message\": ");
-    cd_json_write_string(f, s->message);
+    cd_json_write_string(f, message);
     fprintf(f, ",\n  \"warning\": ");
-    cd_json_write_string(f, s->warning);
+    cd_json_write_string(f, warning);
     cd_case_solver_description(c, solver, sizeof solver);
     fprintf(f, ",\n  \"solver\": ");
     cd_json_write_string(f, solver);
@@ -78,6 +91,13 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
     fprintf(f, ",\n  \"drive\": ");
     cd_json_write_string(f, drive);
     fprintf(f, ",\n");
+}
+
+int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
+{
+    summary_field fields[MAX_FIELDS];
+    size_t n_fields = summary_fields(s, fields);
+    head(f, c, s->status, s->message, s->warning);
     for (size_t i = 0; i < n_fields; i++)
         num(f, fields[i].key, fields[i].v, 0);
     fprintf(f, "  \"signals\": {\n");
@@ -96,5 +116,30 @@ int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f)
         fprintf(f, "%s\n", i + 1 < cd_case_n_signals(c) ? "," : "");
     }
     fprintf(f, "  }\n}\n");
+    return ferror(f) ? -1 : 0;
+}
+
+int cd_replicates_write_json(const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r, FILE *f)
+{
+    char words[256];
+    head(f, c, r->status, r->message, r->warning);
+    cd_replicate_rule_describe(rule, words, sizeof words);
+    fprintf(f, "  \"rule\": ");
+    cd_json_write_string(f, words);
+    fprintf(f, ",\n  \"replicates\": %d,\n  \"seed_first\": %llu,\n", r->n, r->seed0);
+    num(f, "ci95_reached", r->sequential ? r->ci95_reached : NAN, 0);
+    for (int k = 0; k < r->n_figures; k++) {
+#define STAT_JSON_(name) \
+    {                                                                                  \
+        char key[96];                                                                  \
+        snprintf(key, sizeof key, "%s_%s", r->figure[k].key, #name);                   \
+        num(f, key, r->figure[k].stats.name, 0);                                       \
+    }
+        CD_STATISTICS(STAT_JSON_) /* cutdrive.h: the one list of the statistics */
+#undef STAT_JSON_
+    }
+    num(f, "steps", (double)r->steps, 0);
+    num(f, "wall_s", r->wall_s, 1);
+    fprintf(f, "}\n");
     return ferror(f) ? -1 : 0;
 }

@@ -54,6 +54,7 @@ void cd_opt_evaluate(const cd_opt_problem *pb, const double *x, cd_job_result *r
     int n_keys = eval_keys(pb, keys);
     memset(&job, 0, sizeof job);
     job.case_path = pb->case_path;
+    job.rule = pb->rule;
     for (int i = 0; i < pb->n_fixed; i++)
         snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", pb->fixed[i]);
     for (int i = 0; i < pb->n_params; i++) {

@@ -52,6 +52,9 @@ typedef struct cd_opt_problem {
     double xtol;                         /* in the unit box */
     int max_evals;                       /* per start */
     int starts;
+    /* every evaluation over these replicates (runner.h: replicates = 0, the case's own rule);
+     * keys may then name statistics, a plain figure being its mean */
+    cd_replicate_rule rule;
 } cd_opt_problem;
 
 typedef struct cd_opt_result {

@@ -1,6 +1,7 @@
 /* runner: parallel case evaluation (see runner.h). */
 #include "wall_clock.h"
 #include "runner.h"
+#include "replicate_runner.h"
 
 #include <math.h>
 #include <omp.h>
@@ -15,12 +16,43 @@
 
 static double now_s(void) { return cd_wall_clock_s(); }
 
+/* A job of more than one run: its replicates and their statistics. */
+static void run_replicated(const cd_job *job, const char *const *over, const cd_replicate_rule *rule, const char *const *keys,
+                           int n_threads, cd_job_result *r)
+{
+    cd_summary *runs = malloc((size_t)cd_replicate_rule_max(rule) * sizeof *runs);
+    cd_replicates *rs = malloc(sizeof *rs);
+    char err[512];
+    if (!runs || !rs) {
+        r->status = CD_ERR_MEMORY;
+        snprintf(r->message, sizeof r->message, "out of memory");
+    } else if (cd_run_replicates(job->case_path, job->n_overrides, over, rule, n_threads, runs, rs, err, sizeof err) != 0) {
+        r->status = CD_ERR_INPUT;
+        snprintf(r->message, sizeof r->message, "%s", err);
+    } else {
+        r->status = rs->status;
+        snprintf(r->message, sizeof r->message, "%.*s", (int)sizeof r->message - 1, rs->message);
+        snprintf(r->warning, sizeof r->warning, "%.*s", (int)sizeof r->warning - 1, rs->warning);
+        for (int k = 0; k < r->n_values; k++)
+            if (cd_replicates_get(rs, keys[k], &r->values[k]) != 0)
+                r->values[k] = NAN;
+    }
+    free(runs);
+    free(rs);
+}
+
 void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_result *r)
+{
+    cd_run_job_threads(job, keys, n_keys, 1, r);
+}
+
+void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, int n_threads, cd_job_result *r)
 {
     const char *over[CD_JOB_MAX_OVERRIDES];
     char err[512];
     cd_case *c;
     cd_summary s;
+    cd_replicate_rule rule = job->rule;
     double t0 = now_s();
     memset(r, 0, sizeof *r);
     r->n_values = n_keys < CD_JOB_MAX_VALUES ? n_keys : CD_JOB_MAX_VALUES;
@@ -33,6 +65,14 @@ void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_r
     if (!c) {
         r->status = CD_ERR_INPUT;
         snprintf(r->message, sizeof r->message, "%s", err);
+        r->wall_s = now_s() - t0;
+        return;
+    }
+    if (rule.replicates == 0)
+        cd_case_replicate_rule(c, &rule);
+    if (cd_replicate_rule_max(&rule) > 1) {
+        cd_case_destroy(c); /* each replicate loads its own */
+        run_replicated(job, over, &rule, keys, n_threads, r);
         r->wall_s = now_s() - t0;
         return;
     }
@@ -171,19 +211,25 @@ static int run_distributed(const cd_job *jobs, int n_jobs, const char *const *ke
 int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
                 cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress)
 {
-    int failed = 0, finished = 0, todo = 0;
+    int failed = 0, finished = 0, todo = 0, replicated = 0, outer, inner;
     double t0 = now_s();
-    for (int i = 0; i < n_jobs; i++)
+    for (int i = 0; i < n_jobs; i++) {
         todo += !results[i].done;
+        replicated |= cd_replicate_rule_max(&jobs[i].rule) > 1;
+    }
     if (n_threads <= 0)
         n_threads = omp_get_max_threads();
     if (cd_runner_size() > 1)
         return run_distributed(jobs, n_jobs, keys, n_keys, n_threads, results, on_done, ctx);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(n_threads) reduction(+ : failed)
+    /* the threads go to the jobs, or to the replicates of each job when the jobs are too few
+     * to keep them busy; either way every result is the same */
+    inner = replicated && todo < n_threads ? n_threads : 1;
+    outer = inner > 1 ? 1 : n_threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(outer) reduction(+ : failed)
     for (int i = 0; i < n_jobs; i++) {
         if (results[i].done)
             continue;
-        cd_run_job(&jobs[i], keys, n_keys, &results[i]);
+        cd_run_job_threads(&jobs[i], keys, n_keys, inner, &results[i]);
         failed += results[i].status != CD_OK;
 #pragma omp critical(cd_runner_report)
         {

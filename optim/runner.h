@@ -12,12 +12,15 @@
 #include "cutdrive.h"
 
 #define CD_JOB_MAX_OVERRIDES 16
-#define CD_JOB_MAX_VALUES 48
+#define CD_JOB_MAX_VALUES 128 /* a replicated figure is 8 columns (CD_STATISTICS) */
 
 typedef struct cd_job {
     const char *case_path;                    /* borrowed */
     int n_overrides;
     char overrides[CD_JOB_MAX_OVERRIDES][160]; /* "section.key=value" */
+    /* how often to run it (cutdrive.h, replicates); replicates = 0: the case's own [uncertainty]
+     * rule. With more than one run the values are of cd_replicates_get (replicate_runner.h). */
+    cd_replicate_rule rule;
 } cd_job;
 
 /* What a job reports: its status and reason, and the requested summary figures. */
@@ -48,11 +51,15 @@ void cd_job_status_cell(const cd_job_result *r, char *buf, size_t len);
 /* Called after each job, in completion order, one at a time (for streaming output). */
 typedef void (*cd_job_done_fn)(int index, const cd_job_result *r, void *ctx);
 
-/* Runs one job: load, run, pick the figures of keys[n_keys]. */
+/* Runs one job: load, run, pick the figures of keys[n_keys]; a replicated job runs its
+ * replicates on one thread. */
 void cd_run_job(const cd_job *job, const char *const *keys, int n_keys, cd_job_result *r);
-/* Runs the jobs not yet done (results[i].done == 0) on n_threads threads (0: OpenMP's default).
- * progress: print a progress line to stderr (callers pass isatty(2)). Returns the number of
- * failed jobs. */
+/* The same, a replicated job's replicates on n_threads threads. */
+void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, int n_threads, cd_job_result *r);
+/* Runs the jobs not yet done (results[i].done == 0) on n_threads threads (0: OpenMP's default):
+ * the jobs in parallel, or, when there are fewer jobs than threads and they are replicated, one
+ * job after the other with its replicates in parallel. progress: print a progress line to
+ * stderr (callers pass isatty(2)). Returns the number of failed jobs. */
 int cd_run_jobs(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys, int n_threads,
                 cd_job_result *results, cd_job_done_fn on_done, void *ctx, int progress);
 

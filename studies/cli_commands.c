@@ -48,11 +48,14 @@ static const cd_cli_command commands[] = {
         "runs one case: its summary table, JSON figures, trace, comparison",
         {"simulate CASE.ini [--set SECTION.KEY=VALUE]... [--summary FILE|-] [--trace FILE] "
          "[--trace-columns NAME,...] [--trace-every N] [--compare TARGETS.ini] [--report DIR/NAME] "
-         "[--list-signals] [--quiet]"},
+         "[--list-signals] [--quiet]",
+         "simulate CASE.ini --replicates N [--threads N] [--set SECTION.KEY=VALUE]... [--summary FILE|-] "
+         "[--report DIR/NAME] [--quiet]"},
         "Loads the case (its INI files, their includes and the --set overrides), refuses implausible values, "
         "runs it and prints the table of its figures (MODELS.md A5). CASE.ini - reads the case from standard "
         "input. Outputs are written under a temporary name and renamed when complete: an interrupted run leaves "
-        "the old files and no .tmp behind.",
+        "the old files and no .tmp behind. With --replicates N (or the case's [uncertainty] section) the case runs "
+        "over N seeds of its rock scatter in parallel, and the table and the JSON give each figure's statistics.",
         {{CD_CLI_FILE, "*.ini"}},
         simulate_options,
         {{0, "the run finished and passed its checks"},
@@ -106,7 +109,7 @@ static const cd_cli_command commands[] = {
     {
         "sweep", {NULL, NULL}, cd_cmd_sweep,
         "runs a grid or a list of cases in parallel, a table row each",
-        {"sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini]"},
+        {"sweep STUDY.ini --out DIR [--threads N] [--fresh] [--case CASE.ini] [--replicates N]"},
         "Every point of the study's grid (or list) over case parameters is a case. The cases run in parallel "
         "(and over MPI processes under mpirun, when built with MPI); DIR/sweep.csv and DIR/sweep.md get one row "
         "per case: its parameters, its status and the study's figures. Every value is checked against the base "
@@ -125,7 +128,7 @@ static const cd_cli_command commands[] = {
     {
         "optimise", {"optimize", NULL}, cd_cmd_optimise,
         "solves a design problem with NLopt (speed, coupling, hybrid)",
-        {"optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini]"},
+        {"optimise speed|coupling|hybrid STUDY.ini --out DIR [--threads N] [--case CASE.ini] [--replicates N]"},
         "Solves the design problems of MODELS.md O1-O3 over a study file: speed, the head-speed schedule (one "
         "problem per rock strength); coupling, coupler 1's stiffness and damping under the shock; hybrid, the "
         "hydraulic motor's displacement and control. The objective and the limits are summary keys of the base "

@@ -32,6 +32,12 @@
       "program version and the resolved parameters.") \
     X(SIMULATE_LIST_SIGNALS, "--list-signals", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Lists the case's signals, one NAME [UNIT] a line, and exits without running.") \
+    X(SIMULATE_REPLICATES, "--replicates", "N", NULL, CD_CLI_NOTHING, NULL, \
+      "Runs the case over N seeds of its rock scatter, 1..1000 ([cutting] seed + 0 .. N-1; replaces the case's " \
+      "[uncertainty] rule): every figure then has its mean, std, p5, p50, p95, min, max and ci95 (not with --trace or " \
+      "--compare).") \
+    X(SIMULATE_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, \
+      "Runs the replicates on N threads, 1..1024 (default: every core); the figures do not depend on it.") \
     X(SIMULATE_QUIET, "--quiet", NULL, NULL, CD_CLI_NOTHING, NULL, "Leaves out the summary table.")
 
 #define CD_CLI_BENCH_OPTIONS(X) \
@@ -67,7 +73,10 @@
     X(STUDY_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, "The folder for the tables (created if missing).") \
     X(STUDY_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, "Runs on N threads, 1..1024 (default: every core).") \
     X(STUDY_CASE, "--case", "CASE.ini", NULL, CD_CLI_FILE, "*.ini", \
-      "Runs the study on this base case instead of the study file's (another machine's data).")
+      "Runs the study on this base case instead of the study file's (another machine's data).") \
+    X(STUDY_REPLICATES, "--replicates", "N", NULL, CD_CLI_NOTHING, NULL, \
+      "Runs every point over the same N seeds of the rock scatter, 1..1000 (replaces any [uncertainty] rule); each " \
+      "figure becomes its statistics (FIGURE_mean ... FIGURE_ci95).")
 #define CD_CLI_SWEEP_ONLY_OPTIONS(X) \
     X(STUDY_FRESH, "--fresh", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Starts over: ignores the journal of an interrupted sweep in DIR instead of resuming from it.")

@@ -196,20 +196,26 @@ static int check_case(cd_opt_problem *pb, limit_source *src, const char *study, 
         snprintf(err, errlen, "%.300s: the base case refuses the study's settings: %s", study, why);
         return -1;
     }
-    if (!cd_case_has_summary_key(c, pb->objective))
+    /* over replicates a key may name a statistic (robust design: peak_motor_torque_Nm_p95) */
+    int (*known)(const cd_case *, const char *) = cd_replicate_rule_max(&pb->rule) > 1 ? cd_case_has_replicate_key
+                                                                                        : cd_case_has_summary_key;
+    if (!known(c, pb->objective))
         bad = 0;
     for (int i = 0; bad < 0 && i < pb->n_con; i++)
-        if (!cd_case_has_summary_key(c, pb->con[i].key))
+        if (!known(c, pb->con[i].key))
             bad = 1 + i;
     if (bad < 0 && resolve_limits(c, pb, src, study, err, errlen) != 0) {
         cd_case_destroy(c);
         return -1;
     }
-    cd_case_destroy(c);
     if (bad >= 0) {
-        snprintf(err, errlen, "%.300s: '%s' is not a summary key of this case", study, bad == 0 ? pb->objective : pb->con[bad - 1].key);
-        return -1;
+        const char *key = bad == 0 ? pb->objective : pb->con[bad - 1].key;
+        snprintf(err, errlen, "%.300s: '%s' is not a summary key of this case%s", study, key,
+                 cd_case_has_replicate_key(c, key) ? " (a statistic of replicates: give [uncertainty] or --replicates)" : "");
     }
+    cd_case_destroy(c);
+    if (bad >= 0)
+        return -1;
     return 0;
 }
 
@@ -221,6 +227,11 @@ static void table_preamble(cd_table *t, const char *kind, const cd_study *s, con
     cd_table_note(t, "cutdrive %s optimise %s, study %s, base case %s; objective %s (%s), NLopt %s, %d starts", cd_version(), kind,
                   s->path, pb->case_path, pb->objective, pb->maximise ? "max" : "min", cd_opt_algorithm_name(pb->algorithm),
                   pb->starts);
+    if (cd_replicate_rule_max(&pb->rule) > 1) {
+        char words[256];
+        cd_replicate_rule_describe(&pb->rule, words, sizeof words);
+        cd_table_note(t, "every evaluation over %s (the same seeds at every point); a plain figure is its mean over them", words);
+    }
     for (int i = 0; i < pb->n_con; i++)
         cd_table_note(t, "constraint: %s", src[i].note);
     for (int i = 0; i < pb->n_fixed; i++) {
@@ -765,8 +776,8 @@ int cd_cmd_optimise(int argc, char **argv)
     }
     if (a.case_path)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
-    if (load_problem(&s, &pb, src, err, sizeof err) != 0 || check_case(&pb, src, s.path, err, sizeof err) != 0 ||
-        cd_study_check(&s, 1, &inputs, err, sizeof err) != 0) {
+    if (load_problem(&s, &pb, src, err, sizeof err) != 0 || cd_study_resolve_rule(&s, a.replicates, err, sizeof err) != 0 ||
+        (pb.rule = s.rule, check_case(&pb, src, s.path, err, sizeof err)) != 0 || cd_study_check(&s, 1, &inputs, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive optimise: %s\n", err);
         cd_study_free(&s);
         return 2;

@@ -27,16 +27,21 @@ static int write_tables(const cd_study *s, const double *points, int n, const cd
                         size_t errlen)
 {
     cd_table t;
-    int cols = 1 + s->n_params + 1 + s->n_metrics, rc;
+    int cols = 1 + s->n_params + 1 + s->n_columns, rc;
     if (cd_table_init(&t, cols) != 0)
         return -1;
     cd_table_head(&t, 0, "case");
     for (int i = 0; i < s->n_params; i++)
         cd_table_head(&t, 1 + i, s->params[i].key);
     cd_table_head(&t, 1 + s->n_params, "status");
-    for (int k = 0; k < s->n_metrics; k++)
-        cd_table_head(&t, 2 + s->n_params + k, s->metrics[k]);
+    for (int k = 0; k < s->n_columns; k++)
+        cd_table_head(&t, 2 + s->n_params + k, s->columns[k]);
     cd_table_note(&t, "cutdrive %s sweep, study %s, base case %s", cd_version(), s->path, s->case_path);
+    if (cd_replicate_rule_max(&s->rule) > 1) {
+        char words[256];
+        cd_replicate_rule_describe(&s->rule, words, sizeof words);
+        cd_table_note(&t, "every point over %s, replicate i with [cutting] seed = the case's + i: the same rocks at every point", words);
+    }
     for (int i = 0; i < s->n_fixed; i++)
         cd_table_note(&t, "fixed: %s", s->fixed[i]);
     {
@@ -60,7 +65,7 @@ static int write_tables(const cd_study *s, const double *points, int n, const cd
         cd_table_set(&t, r, 1 + s->n_params, "%s", status);
         /* a failed run's figures are those of a run cut short (a trip, a budget): blank, never
          * a number a reader could take for the case's */
-        for (int k = 0; k < s->n_metrics; k++)
+        for (int k = 0; k < s->n_columns; k++)
             cd_table_set_number(&t, r, 2 + s->n_params + k, cd_job_row_status(&res[c]) == CD_ROW_FAILED ? NAN : res[c].values[k]);
     }
     rc = cd_table_write(&t, out, "sweep", s->path, err, errlen);
@@ -93,7 +98,7 @@ int cd_cmd_sweep(int argc, char **argv)
         snprintf(s.case_path, sizeof s.case_path, "%s", a.case_path);
     if (cd_params_get_choice(s.p, "sweep", "mode", modes, &list, err, sizeof err) < 0 ||
         cd_params_check_unused(s.p, err, sizeof err) != 0 || (n = cd_study_points(&s, list, &points, err, sizeof err)) < 0 ||
-        cd_study_check(&s, 0, &inputs, err, sizeof err) != 0)
+        cd_study_resolve_rule(&s, a.replicates, err, sizeof err) != 0 || cd_study_check(&s, 0, &inputs, err, sizeof err) != 0)
         goto done;
     jobs = calloc((size_t)n, sizeof *jobs);
     res = calloc((size_t)n, sizeof *res);
@@ -110,8 +115,8 @@ int cd_cmd_sweep(int argc, char **argv)
      * cases); an output that cannot be written is a failed run (1), found before any case runs */
     status = 1;
     if (rank0 && (cd_make_dir(a.out, err, sizeof err) != 0 ||
-                  cd_journal_open(&journal, a.out, "sweep", cd_jobs_hash(jobs, n, s.metric_ptr, s.n_metrics, inputs), n,
-                                  s.n_metrics, a.fresh, res, &jrep, err, sizeof err) != 0)) {
+                  cd_journal_open(&journal, a.out, "sweep", cd_jobs_hash(jobs, n, s.column_ptr, s.n_columns, inputs), n,
+                                  s.n_columns, a.fresh, res, &jrep, err, sizeof err) != 0)) {
         cd_runner_abort(1);
         goto done;
     }
@@ -127,7 +132,7 @@ int cd_cmd_sweep(int argc, char **argv)
         if (jrep.restored)
             fprintf(stderr, "cutdrive sweep: resuming, %d of %d cases already done (%s/sweep.journal)\n", jrep.restored, n, a.out);
     }
-    cd_run_jobs(jobs, n, s.metric_ptr, s.n_metrics, a.threads, res, on_done, &ctx, isatty(2) && rank0);
+    cd_run_jobs(jobs, n, s.column_ptr, s.n_columns, a.threads, res, on_done, &ctx, isatty(2) && rank0);
     if (cd_runner_rank() != 0) {
         status = 0;
         goto done;

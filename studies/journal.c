@@ -39,6 +39,11 @@ unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *cons
         h = fnv(h, jobs[i].case_path);
         for (int k = 0; k < jobs[i].n_overrides; k++)
             h = fnv(h, jobs[i].overrides[k]);
+        if (cd_replicate_rule_max(&jobs[i].rule) > 1) { /* 20 replicates of a point are not 10 */
+            char rule[256];
+            cd_replicate_rule_describe(&jobs[i].rule, rule, sizeof rule);
+            h = fnv(h, rule);
+        }
     }
     for (int k = 0; k < n_keys; k++)
         h = fnv(h, keys[k]);

@@ -31,7 +31,7 @@ typedef struct cd_journal {
 } cd_journal;
 
 /* The study's hash: FNV-1a over inputs (cd_case_inputs_hash of the base case), the jobs' case
- * paths and overrides and the figure keys. */
+ * paths, overrides and replicate rules (of more than one run) and the figure keys. */
 unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *const *keys, int n_keys,
                                 unsigned long long inputs);
 

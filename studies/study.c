@@ -1,5 +1,6 @@
 /* study: study-file reader shared by sweep and optimise (see study.h). */
 #include "text.h"
+#include "replicates.h"
 #include "study.h"
 
 #include <math.h>
@@ -23,6 +24,7 @@ int cd_study_job(const cd_study *s, const double *x, cd_job *job)
 {
     memset(job, 0, sizeof *job);
     job->case_path = s->case_path;
+    job->rule = s->rule;
     for (int i = 0; i < s->n_fixed; i++)
         snprintf(job->overrides[job->n_overrides++], sizeof job->overrides[0], "%s", s->fixed[i]);
     for (int i = 0; i < s->n_params; i++)
@@ -263,8 +265,9 @@ int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t err
         goto fail;
     }
     if (load_fixed(s, err, errlen) != 0 || load_params(s, mode, err, errlen) != 0 || check_fixed(s, err, errlen) != 0 ||
-        load_metrics(s, err, errlen) != 0)
+        load_metrics(s, err, errlen) != 0 || cd_replicate_rule_read(s->p, &s->rule, err, errlen) != 0)
         goto fail;
+    s->rule_given = cd_params_has_section(s->p, "uncertainty");
     return 0;
 fail:
     cd_study_free(s);
@@ -309,7 +312,84 @@ static int check_value(const cd_study *s, const double *x, int i, double v, cons
     return 0;
 }
 
-int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen)
+/* The base case with the study's fixed settings (the caller destroys it), or NULL with err. */
+static cd_case *load_base(const cd_study *s, char *err, size_t errlen)
+{
+    const char *over[CD_JOB_MAX_OVERRIDES];
+    char why[512];
+    cd_case *c;
+    for (int i = 0; i < s->n_fixed; i++)
+        over[i] = s->fixed[i];
+    c = cd_case_load(s->case_path, s->n_fixed, over, why, sizeof why);
+    if (!c)
+        snprintf(err, errlen, "%s: the base case refuses the study's settings: %s", s->path, why);
+    return c;
+}
+
+int cd_study_resolve_rule(cd_study *s, int n_cli, char *err, size_t errlen)
+{
+    char seed[160];
+    cd_case *c;
+    int rc = -1;
+    for (int i = 0; i < s->n_params; i++)
+        if (strncmp(s->params[i].key, "uncertainty.", strlen("uncertainty.")) == 0) {
+            char sec[80];
+            snprintf(sec, sizeof sec, "parameter %s", s->params[i].name);
+            cd_params_error(s->p, sec, "key", err, errlen, "'%s': the replicate rule is one for the whole table: the study's "
+                            "[uncertainty] section or --replicates", s->params[i].key);
+            return -1;
+        }
+    for (int i = 0; i < s->n_fixed; i++) {
+        char lhs[sizeof s->fixed[0]], norm[sizeof s->fixed[0]];
+        snprintf(lhs, sizeof lhs, "%.*s", (int)strcspn(s->fixed[i], "="), s->fixed[i]);
+        if (cd_params_normalise_key(lhs, norm, sizeof norm) == 0 && strncmp(norm, "uncertainty.", strlen("uncertainty.")) == 0) {
+            cd_params_error(s->p, "study", "set", err, errlen, "'%s': the replicate rule is the study's [uncertainty] section "
+                            "or --replicates", s->fixed[i]);
+            return -1;
+        }
+    }
+    if (!(c = load_base(s, err, errlen)))
+        return -1;
+    if (n_cli > 0)
+        cd_replicate_rule_fixed(&s->rule, n_cli);
+    else if (!s->rule_given)
+        cd_case_replicate_rule(c, &s->rule); /* checked when the case loaded */
+    if (s->rule.until[0] && !cd_case_has_summary_key(c, s->rule.until))
+        cd_params_error(s->p, "uncertainty", "until", err, errlen, "'%s' is not a summary key of this case", s->rule.until);
+    else if (cd_replicate_rule_max(&s->rule) > 1 && cd_case_replicate_override(c, 0, seed, sizeof seed, NULL) != 0)
+        snprintf(err, errlen, "%s: %s %s", s->path, n_cli > 0 ? "--replicates:" : "[uncertainty]:", seed);
+    else
+        rc = 0;
+    cd_case_destroy(c);
+    return rc;
+}
+
+/* The figures' columns: the metrics as they are, or over replicates the count and each plain
+ * figure's statistics (cd_replicate_columns). */
+static int make_columns(cd_study *s, const cd_case *c, char *err, size_t errlen)
+{
+    int replicated = cd_replicate_rule_max(&s->rule) > 1, n = 0;
+    static const char *const counts[] = {"replicates", "ci95_reached"};
+    for (int k = 0; replicated && k < (s->rule.until[0] ? 2 : 1); k++)
+        snprintf(s->columns[n++], sizeof s->columns[0], "%s", counts[k]);
+    for (int k = 0; k < s->n_metrics; k++) {
+        int got = replicated ? cd_replicate_columns(c, s->metrics[k], s->columns + n, CD_JOB_MAX_VALUES - n) : 1;
+        if (n + got > CD_JOB_MAX_VALUES) {
+            snprintf(err, errlen, "%s: [study] metrics: over replicates a figure is %d columns (name a statistic to take one: "
+                     "%s_p95): more than %d columns", s->path, got, s->metrics[k], CD_JOB_MAX_VALUES);
+            return -1;
+        }
+        if (!replicated)
+            snprintf(s->columns[n], sizeof s->columns[0], "%s", s->metrics[k]);
+        n += got;
+    }
+    s->n_columns = n;
+    for (int k = 0; k < n; k++)
+        s->column_ptr[k] = s->columns[k];
+    return 0;
+}
+
+int cd_study_check(cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen)
 {
     cd_job job;
     char why[512];
@@ -331,11 +411,18 @@ int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char
     }
     *inputs = cd_case_inputs_hash(c);
     for (int k = 0; k < s->n_metrics; k++)
-        if (!cd_case_has_summary_key(c, s->metrics[k])) {
-            snprintf(err, errlen, "%s: [study] metrics: '%s' is not a summary key of this case", s->path, s->metrics[k]);
+        if (!(cd_replicate_rule_max(&s->rule) > 1 ? cd_case_has_replicate_key : cd_case_has_summary_key)(c, s->metrics[k])) {
+            snprintf(err, errlen, "%s: [study] metrics: '%s' is not a summary key of this case%s", s->path, s->metrics[k],
+                     cd_replicate_rule_max(&s->rule) > 1   ? " (over replicates: a figure, or a figure_statistic)"
+                     : cd_case_has_replicate_key(c, s->metrics[k]) ? " (a statistic of replicates: give [uncertainty] or --replicates)"
+                                                                     : "");
             cd_case_destroy(c);
             return -1;
         }
+    if (make_columns(s, c, err, errlen) != 0) {
+        cd_case_destroy(c);
+        return -1;
+    }
     cd_case_destroy(c);
     /* every value of every parameter, before anything runs: a value the case refuses is bad
      * input found now, not a failed row after the sweep */

@@ -11,6 +11,8 @@
  *   min = 10                           ; optimise: bounds
  *   max = 100
  *   scale = linear | log               ; log: ranges and the optimiser work in log10
+ *   [uncertainty]                      ; optional: every point over replicates (cutdrive.h),
+ *   replicates = 20                    ; as a case's [uncertainty] takes it
  * The lists are text.h's: every item a plain number (no unit, hex or NaN), none left empty.
  * Every parameter is checked against the base case when the study loads: an unknown key, a value
  * the case refuses, reversed bounds or a key that `set` also sets are errors naming the study
@@ -21,6 +23,7 @@
 
 #include <stddef.h>
 
+#include "cutdrive.h"
 #include "params.h"
 #include "runner.h"
 
@@ -48,6 +51,15 @@ typedef struct cd_study {
     int n_metrics;
     char metrics[CD_STUDY_MAX_METRICS][64];
     const char *metric_ptr[CD_STUDY_MAX_METRICS];
+    /* how often every point runs (cd_study_resolve_rule): --replicates, else the study file's
+     * [uncertainty] (rule_given), else the base case's */
+    cd_replicate_rule rule;
+    int rule_given;
+    /* the figures' columns (cd_study_check): the metrics; over replicates "replicates" (and
+     * "ci95_reached" for a sequential rule), then each plain figure as its statistics */
+    int n_columns;
+    char columns[CD_JOB_MAX_VALUES][64];
+    const char *column_ptr[CD_JOB_MAX_VALUES];
 } cd_study;
 
 /* The command line of sweep and optimise: [KIND] STUDY.ini --out DIR [--threads N] [--case CASE.ini]
@@ -56,6 +68,7 @@ typedef struct cd_study {
 typedef struct cd_study_args {
     const char *kind, *study, *out, *case_path;
     int threads, fresh;
+    int replicates; /* --replicates N; 0 when not given */
 } cd_study_args;
 
 /* Parses the arguments of command ("sweep", or "optimise" with with_kind: its first word is the
@@ -70,8 +83,8 @@ void cd_study_free(cd_study *s);
  * with list the parameters' value lists side by side (as many values each). *points: n x
  * n_params values, the caller frees it. The count n (1..100000), or -1 with a message. */
 int cd_study_points(const cd_study *s, int list, double **points, char *err, size_t errlen);
-/* The job of the base case with the fixed overrides and parameter values x[n_params]. 0, or -1
- * when an override does not fit (never run a job cut short). */
+/* The job of the base case with the fixed overrides and parameter values x[n_params], run by
+ * the study's rule. 0, or -1 when an override does not fit (never run a job cut short). */
 int cd_study_job(const cd_study *s, const double *x, cd_job *job);
 /* The index of the [study] set override that sets key (a normalised "section.key"), or -1. */
 int cd_study_fixed_index(const cd_study *s, const char *key);
@@ -80,10 +93,16 @@ int cd_job_add(cd_job *job, const char *key, double value);
 /* Loads the job's case (and destroys it): 0 with the case's cd_case_inputs_hash in *inputs
  * (may be NULL), or -1 with the case's error in why. */
 int cd_job_load_check(const cd_job *job, unsigned long long *inputs, char *why, size_t whylen);
+/* The rule every point runs by: n_cli > 0 (--replicates N) a fixed count; else the study file's
+ * [uncertainty]; else the base case's. A rule of more than one run needs a rock scatter in the
+ * base case and an 'until' that is its summary key; no [parameter] or set may touch
+ * [uncertainty] (the rule is one for the whole table). 0, or -1 with a message. */
+int cd_study_resolve_rule(cd_study *s, int n_cli, char *err, size_t errlen);
 /* Checks the study against the base case before anything runs: the case loads with the study's
- * settings, the metrics are its summary keys, and it accepts every value of every parameter
- * (mode 0, sweep) or both bounds (mode 1, optimise). *inputs: the base case's
- * cd_case_inputs_hash (the resume key's data part). 0, or -1 naming the study's line. */
-int cd_study_check(const cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen);
+ * settings, the metrics are its summary keys (over replicates also <figure>_<statistic>), and it
+ * accepts every value of every parameter (mode 0, sweep) or both bounds (mode 1, optimise).
+ * Fills the columns. *inputs: the base case's cd_case_inputs_hash (the resume key's data part).
+ * 0, or -1 naming the study's line. */
+int cd_study_check(cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen);
 
 #endif

@@ -45,6 +45,12 @@ int cd_study_args_parse(int argc, char **argv, const char *command, int with_kin
                 return -1;
             }
             break;
+        case CD_OPT_STUDY_REPLICATES:
+            if (cd_text_int(v, 1, CD_MAX_REPLICATES, &a->replicates) != 0) {
+                fprintf(stderr, "cutdrive %s: --replicates needs 1..%d\n", command, CD_MAX_REPLICATES);
+                return -1;
+            }
+            break;
         case CD_OPT_STUDY_FRESH: /* sweep's only: the parser gives it to no other command */
             a->fresh = 1;
             break;

@@ -55,6 +55,75 @@ void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s)
             1e3 * s->wall_s, 1e3 * s->solver_wall_s);
 }
 
+/* The statistics as the tables show them, in cutdrive.h's one order. */
+#define STAT_NAME_(name) #name,
+static const char *const stat_names[] = {CD_STATISTICS(STAT_NAME_)};
+#undef STAT_NAME_
+#define N_STATS (sizeof stat_names / sizeof stat_names[0])
+
+static double stat_of(const cd_stats *st, size_t k)
+{
+#define STAT_VALUE_(name) st->name,
+    const double v[] = {CD_STATISTICS(STAT_VALUE_)};
+#undef STAT_VALUE_
+    return v[k];
+}
+
+/* The statistics of the figure called key, or NULL. */
+static const cd_stats *stats_of(const cd_replicates *r, const char *key)
+{
+    for (int k = 0; k < r->n_figures; k++)
+        if (strcmp(r->figure[k].key, key) == 0)
+            return &r->figure[k].stats;
+    return NULL;
+}
+
+/* The run's own figures beyond the fixed list (the machine's, the equal-work ones): in r after them. */
+static int first_extra(const cd_replicates *r) { return r->n_figures < (int)N_FIGURES ? r->n_figures : (int)N_FIGURES; }
+
+void cd_print_replicates_table(FILE *f, const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r)
+{
+    char solver[256], drive[256], words[256];
+    cd_case_solver_description(c, solver, sizeof solver);
+    cd_case_drive_description(c, drive, sizeof drive);
+    cd_replicate_rule_describe(rule, words, sizeof words);
+    fprintf(f, "cutdrive %s — %d replicates %s (seeds %llu .. %llu; %s%s)\n", cd_version(), r->n,
+            cd_status_str((cd_status)r->status), r->seed0, r->seed0 + (unsigned long long)(r->n > 0 ? r->n - 1 : 0), words,
+            !r->sequential ? "" : r->ci95_reached ? ": interval reached" : ": capped, interval not reached");
+    fprintf(f, "  drive: %s\n", drive);
+    if (r->status != CD_OK)
+        fprintf(f, "  reason: %s\n", r->message);
+    if (r->warning[0])
+        fprintf(f, "  warning: %s\n", r->warning);
+    fprintf(f, "  %-34s", "");
+    for (size_t k = 0; k < N_STATS; k++)
+        fprintf(f, " %10s", stat_names[k]);
+    fprintf(f, "\n");
+    for (size_t i = 0; i < N_FIGURES; i++) {
+        const cd_stats *st = stats_of(r, figures[i].key);
+        if (!figures[i].shown || !st)
+            continue;
+        fprintf(f, "  %-34s", figures[i].label);
+        for (size_t k = 0; k < N_STATS; k++) {
+            double v = stat_of(st, k) * figures[i].scale;
+            fputc(' ', f);
+            if (isfinite(v))
+                fprintf(f, figures[i].fmt, v);
+            else
+                fprintf(f, "%10s", "n/a");
+        }
+        fprintf(f, " %s\n", figures[i].unit);
+    }
+    for (int i = first_extra(r); i < r->n_figures; i++) {
+        fprintf(f, "  %-34s", r->figure[i].key);
+        for (size_t k = 0; k < N_STATS; k++)
+            fprintf(f, " %10.5g", stat_of(&r->figure[i].stats, k));
+        fprintf(f, "\n");
+    }
+    fprintf(f, "  solver: %s\n", solver);
+    fprintf(f, "  steps %ld over the replicates, their run times %.1f ms in all\n", r->steps, 1e3 * r->wall_s);
+}
+
 /* The header every report table carries: program, case, drive, solver; the resolved parameters
  * (with where each came from) in the CSV. */
 static void provenance(cd_table *t, const cd_case *c, const char *case_path)
@@ -92,6 +161,44 @@ int cd_summary_report(const char *dir, const char *name, const cd_case *c, const
         int r = cd_table_add_row(&t);
         cd_table_set(&t, r, 0, "%s", s->extra[i].key);
         cd_table_set_number(&t, r, 1, s->extra[i].value);
+    }
+    rc = cd_table_write(&t, dir, name, case_path, err, errlen);
+    cd_table_free(&t);
+    return rc;
+}
+
+int cd_replicates_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_replicate_rule *rule,
+                         const cd_replicates *r, char *err, size_t errlen)
+{
+    cd_table t;
+    char words[256];
+    int rc;
+    if (cd_table_init(&t, 2 + (int)N_STATS) != 0)
+        return -1;
+    cd_table_head(&t, 0, "figure");
+    cd_table_head(&t, 1, "unit");
+    for (size_t k = 0; k < N_STATS; k++)
+        cd_table_head(&t, 2 + (int)k, stat_names[k]);
+    cd_replicate_rule_describe(rule, words, sizeof words);
+    cd_table_note(&t, "%d replicates %s, seeds %llu .. %llu (%s)", r->n, cd_status_str((cd_status)r->status), r->seed0,
+                  r->seed0 + (unsigned long long)(r->n > 0 ? r->n - 1 : 0), words);
+    provenance(&t, c, case_path);
+    for (size_t i = 0; i < N_FIGURES; i++) {
+        const cd_stats *st = stats_of(r, figures[i].key);
+        int row;
+        if (!figures[i].shown || !st)
+            continue;
+        row = cd_table_add_row(&t);
+        cd_table_set(&t, row, 0, "%s", figures[i].label);
+        cd_table_set(&t, row, 1, "%s", figures[i].unit);
+        for (size_t k = 0; k < N_STATS; k++)
+            cd_table_set_number(&t, row, 2 + (int)k, stat_of(st, k) * figures[i].scale);
+    }
+    for (int i = first_extra(r); i < r->n_figures; i++) {
+        int row = cd_table_add_row(&t);
+        cd_table_set(&t, row, 0, "%s", r->figure[i].key);
+        for (size_t k = 0; k < N_STATS; k++)
+            cd_table_set_number(&t, row, 2 + (int)k, stat_of(&r->figure[i].stats, k));
     }
     rc = cd_table_write(&t, dir, name, case_path, err, errlen);
     cd_table_free(&t);

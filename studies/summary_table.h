@@ -8,6 +8,9 @@
 #include "cutdrive.h"
 
 void cd_print_summary_table(FILE *f, const cd_case *c, const cd_summary *s);
+/* The same for a point run over replicates: each figure's statistics (CD_STATISTICS), in the
+ * figure's unit and format. */
+void cd_print_replicates_table(FILE *f, const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r);
 
 /* A targets file: sections [target NAME] with published, tolerance (relative, e.g. 0.1) or
  * tolerance_abs, and either metric = SUMMARY_KEY or signal = NAME, stat = mean|max|min|
@@ -24,6 +27,9 @@ int cd_targets_print(FILE *f, const cd_targets *t, const cd_summary *s);
  * published-versus-simulated comparison. 0 or -1 with a message. */
 int cd_summary_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_summary *s,
                       char *err, size_t errlen);
+/* The replicates' figures: one row per figure, a column per statistic. */
+int cd_replicates_report(const char *dir, const char *name, const cd_case *c, const char *case_path, const cd_replicate_rule *rule,
+                         const cd_replicates *r, char *err, size_t errlen);
 int cd_targets_report(const char *dir, const char *name, const cd_targets *t, const cd_case *c, const char *case_path,
                       const cd_summary *s, char *err, size_t errlen);
 
