@@ -81,15 +81,24 @@ static const cd_stats *stats_of(const cd_replicates *r, const char *key)
 /* The run's own figures beyond the fixed list (the machine's, the equal-work ones): in r after them. */
 static int first_extra(const cd_replicates *r) { return r->n_figures < (int)N_FIGURES ? r->n_figures : (int)N_FIGURES; }
 
+/* "20 replicates ok, seeds 1 .. 20" and, for a sequential rule, the rule and how it stopped. */
+static void point_line(const cd_replicate_rule *rule, const cd_replicates *r, char *buf, size_t len)
+{
+    char words[256] = "";
+    if (r->sequential)
+        cd_replicate_rule_describe(rule, words, sizeof words);
+    snprintf(buf, len, "%d replicates %s, seeds %llu .. %llu%s%s%s", r->n, cd_status_str((cd_status)r->status), r->seed0,
+             r->seed0 + (unsigned long long)(r->n > 0 ? r->n - 1 : 0), r->sequential ? " (" : "", words,
+             !r->sequential ? "" : r->ci95_reached ? ": interval reached)" : ": capped, interval not reached)");
+}
+
 void cd_print_replicates_table(FILE *f, const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r)
 {
-    char solver[256], drive[256], words[256];
+    char solver[256], drive[256], words[512];
     cd_case_solver_description(c, solver, sizeof solver);
     cd_case_drive_description(c, drive, sizeof drive);
-    cd_replicate_rule_describe(rule, words, sizeof words);
-    fprintf(f, "cutdrive %s — %d replicates %s (seeds %llu .. %llu; %s%s)\n", cd_version(), r->n,
-            cd_status_str((cd_status)r->status), r->seed0, r->seed0 + (unsigned long long)(r->n > 0 ? r->n - 1 : 0), words,
-            !r->sequential ? "" : r->ci95_reached ? ": interval reached" : ": capped, interval not reached");
+    point_line(rule, r, words, sizeof words);
+    fprintf(f, "cutdrive %s — %s\n", cd_version(), words);
     fprintf(f, "  drive: %s\n", drive);
     if (r->status != CD_OK)
         fprintf(f, "  reason: %s\n", r->message);
@@ -171,7 +180,7 @@ int cd_replicates_report(const char *dir, const char *name, const cd_case *c, co
                          const cd_replicates *r, char *err, size_t errlen)
 {
     cd_table t;
-    char words[256];
+    char words[512];
     int rc;
     if (cd_table_init(&t, 2 + (int)N_STATS) != 0)
         return -1;
@@ -179,9 +188,8 @@ int cd_replicates_report(const char *dir, const char *name, const cd_case *c, co
     cd_table_head(&t, 1, "unit");
     for (size_t k = 0; k < N_STATS; k++)
         cd_table_head(&t, 2 + (int)k, stat_names[k]);
-    cd_replicate_rule_describe(rule, words, sizeof words);
-    cd_table_note(&t, "%d replicates %s, seeds %llu .. %llu (%s)", r->n, cd_status_str((cd_status)r->status), r->seed0,
-                  r->seed0 + (unsigned long long)(r->n > 0 ? r->n - 1 : 0), words);
+    point_line(rule, r, words, sizeof words);
+    cd_table_note(&t, "%s", words);
     provenance(&t, c, case_path);
     for (size_t i = 0; i < N_FIGURES; i++) {
         const cd_stats *st = stats_of(r, figures[i].key);

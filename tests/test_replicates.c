@@ -322,8 +322,15 @@ static void test_commands(void)
         rc = sh(cmd, out, sizeof out);
         TK_CHECK(rc == 0, "replicated sweeps on %d threads: exit %d\n%s", t, rc, out);
     }
+    {
+        char p1[512], p2[512], *f1, *f2;
+        snprintf(p1, sizeof p1, "%s/two_1/sweep.csv", dir);
+        snprintf(p2, sizeof p2, "%s/two_2/sweep.csv", dir);
+        f1 = tk_read_file(p1), f2 = tk_read_file(p2);
+        TK_CHECK(f1 && f2 && strcmp(f1, f2) == 0, "two points: the same bytes on 1 and 2 threads, head included");
+        free(f1), free(f2);
+    }
     a = table_body("two_1/sweep.csv"), b = table_body("two_2/sweep.csv");
-    TK_CHECK(a && b && strcmp(a, b) == 0, "two points: the same table on 1 and 2 threads");
     {
         const char *head = "case,rock.rc,status,replicates,specific_energy_kWh_m3_mean,specific_energy_kWh_m3_std,"
                            "specific_energy_kWh_m3_p5,specific_energy_kWh_m3_p50,specific_energy_kWh_m3_p95,specific_energy_kWh_m3_min,"

@@ -65,7 +65,7 @@ static void test_revolutions(void)
             continue;
         }
         TK_CLOSE(figure(&s, "cut_revolutions"), revs, 1e-9, 0, "the heads turned the revolutions, to rounding");
-        TK_CLOSE(turned_in_trace(trace, t_cut) / CD_TWO_PI, revs, 2e-4, 0, "... and by the trace's head speed");
+        TK_CLOSE(turned_in_trace(trace, t_cut) / CD_TWO_PI, revs, 1e-5, 0, "... and by the trace's head speed");
         TK_CHECK(fabs(s.t_end_s / 5e-4 - round(s.t_end_s / 5e-4)) > 1e-6, "it ends between grid samples (t = %.9g s)", s.t_end_s);
         cut_time[i] = s.t_end_s - t_cut;
         speed[i] = figure(&s, "mean_head_speed_rad_s");
