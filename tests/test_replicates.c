@@ -7,6 +7,7 @@
  *  - replicate i is the case with [cutting] seed + i, on any thread count (common random numbers:
  *    two sweep points meet the same rocks), byte-identical tables on 1 and 2 threads;
  *  - replicates = 1 is the plain run;
+ *  - an optimiser's evaluation over replicates answers statistic keys (robust limits);
  *  - every error path of the rule (replicates = 0, a bad until, both keys, ...).
  * The runs are short: 0.3 s of cutting after the 2.5-s start-up. */
 #include <math.h>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include "cutdrive.h"
+#include "design_opt.h"
 #include "machine.h" /* cd_summary_add_extra: a machine's own figure in a made-up summary */
 #include "replicate_runner.h"
 #include "testkit.h"
@@ -184,6 +186,32 @@ static void test_runner(void)
                      strstr(err, "no rock-strength scatter"),
                  "the start-up case: %s", err);
     }
+}
+
+/* An optimiser's evaluation over replicates: its keys are the point's statistics. */
+static void test_evaluation(void)
+{
+    static cd_summary runs[3];
+    static cd_replicates r;
+    const char *over[] = {SHORT, "inverter.f_ref=45"};
+    double x = 45.0, v = NAN;
+    char err[512];
+    cd_job_result res;
+    cd_opt_problem pb;
+    cd_opt_problem_init(&pb, CASE);
+    snprintf(pb.fixed[pb.n_fixed++], sizeof pb.fixed[0], SHORT);
+    snprintf(pb.params[0].key, sizeof pb.params[0].key, "inverter.f_ref");
+    pb.params[0].min = 30, pb.params[0].max = 60, pb.n_params = 1;
+    snprintf(pb.objective, sizeof pb.objective, "specific_energy_kWh_m3");
+    snprintf(pb.con[0].key, sizeof pb.con[0].key, "peak_motor_torque_Nm_p95");
+    pb.con[0].limit = 3000, pb.con[0].upper = 1, pb.n_con = 1;
+    cd_replicate_rule_fixed(&pb.rule, 3);
+    cd_opt_evaluate(&pb, &x, &res);
+    TK_CHECK(cd_run_replicates(CASE, 2, over, &pb.rule, 1, runs, &r, err, sizeof err) == 0, "the point's replicates: %s", err);
+    TK_CHECK(res.status == CD_OK && cd_replicates_get(&r, "specific_energy_kWh_m3_mean", &v) == 0 && res.values[0] == v,
+             "the objective (a plain figure) is the mean over the replicates: %g, %g", res.values[0], v);
+    TK_CHECK(cd_replicates_get(&r, "peak_motor_torque_Nm_p95", &v) == 0 && res.values[1] == v, "a robust limit: the p95 %g, %g",
+             res.values[1], v);
 }
 
 /* ---- the rule read from a case ---- */
@@ -437,6 +465,7 @@ int main(void)
     test_point();
     test_rule();
     test_runner();
+    test_evaluation();
     test_commands();
     return tk_finish();
 }
