@@ -264,7 +264,7 @@ typedef struct cd_replicate_rule {
 
 /* The rule of the case's [uncertainty] section (replicates = 1 without one). */
 CD_API void cd_case_replicate_rule(const cd_case *c, cd_replicate_rule *rule);
-/* A fixed count of n (copies nothing else). */
+/* Makes rule a fixed count of n (its other fields cleared). */
 CD_API void cd_replicate_rule_fixed(cd_replicate_rule *rule, int n);
 /* The most runs the rule may take (1: a single run, today's outputs). */
 CD_API int cd_replicate_rule_max(const cd_replicate_rule *rule);
