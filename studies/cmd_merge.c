@@ -21,6 +21,7 @@
 #include "runner.h"
 #include "shard.h"
 #include "sweep_plan.h"
+#include "text.h"
 
 /* What the merge keeps of each shard's journal header (the paths are compared with the first's
  * as they are read, not kept: a job array may have many shards). */
@@ -50,7 +51,7 @@ static void take(int index, const cd_job_result *r, void *ctx)
 }
 
 /* --out DIR and the shards' folders (into dirs[], as many as argc). 0, or -1 with *status. */
-static int parse_args(int argc, char **argv, const char **out, const char **dirs, int *n_dirs, int *status)
+static int parse_args(int argc, char **argv, const char **out, const char **dirs, int *n_dirs, int *replicates, int *status)
 {
     cd_cli_parser p;
     const char *v;
@@ -71,6 +72,12 @@ static int parse_args(int argc, char **argv, const char **out, const char **dirs
         switch ((cd_merge_option)o) {
         case CD_OPT_MERGE_OUT:
             *out = v;
+            break;
+        case CD_OPT_MERGE_REPLICATES:
+            if (cd_text_int(v, 1, CD_MAX_REPLICATES, replicates) != 0) {
+                fprintf(stderr, "cutdrive merge: --replicates needs 1..%d\n", CD_MAX_REPLICATES);
+                return -1;
+            }
             break;
         }
     }
@@ -225,11 +232,11 @@ int cd_cmd_merge(int argc, char **argv)
     const cd_shard whole = {0, 0};
     cd_job_result *res = NULL;
     char err[2048] = "", build[64] = "";
-    int n_dirs = 0, status = 2, counts[4] = {0};
+    int n_dirs = 0, status = 2, counts[4] = {0}, replicates = 0;
     memset(&plan, 0, sizeof plan);
     memset(&journal, 0, sizeof journal);
     memset(&first, 0, sizeof first);
-    if (!dirs || parse_args(argc, argv, &out, dirs, &n_dirs, &status) != 0) {
+    if (!dirs || parse_args(argc, argv, &out, dirs, &n_dirs, &replicates, &status) != 0) {
         free(dirs);
         return status;
     }
@@ -254,7 +261,7 @@ int cd_cmd_merge(int argc, char **argv)
     }
     if (check_cover(sd, n_dirs, first.shard.count, err, sizeof err) != 0)
         goto done;
-    if (cd_sweep_plan_load(&plan, first.study, first.case_path, err, sizeof err) != 0) {
+    if (cd_sweep_plan_load(&plan, first.study, first.case_path, replicates, err, sizeof err) != 0) {
         char why[sizeof err];
         snprintf(why, sizeof why, "%s", err);
         snprintf(err, sizeof err, "cannot load the study the shards ran, %.300s (named in %s/sweep.journal; its paths are relative to the "
@@ -266,7 +273,7 @@ int cd_cmd_merge(int argc, char **argv)
                  "run the shards again", first.study, plan.inputs, first.inputs);
         goto done;
     }
-    if (plan.hash != sd[0].hash || plan.n != sd[0].n_jobs || plan.s.n_metrics != sd[0].n_keys) {
+    if (plan.hash != sd[0].hash || plan.n != sd[0].n_jobs || plan.s.n_columns != sd[0].n_keys) {
         snprintf(err, sizeof err, "%s: the study's cases or figures changed since the shards ran: run the shards again", first.study);
         goto done;
     }
@@ -280,7 +287,7 @@ int cd_cmd_merge(int argc, char **argv)
     /* the output: the folder an unsharded sweep leaves (its journal whole, then its tables) */
     status = 1;
     if (cd_make_dir(out, err, sizeof err) != 0 ||
-        cd_journal_open(&journal, out, "sweep", plan.hash, NULL, plan.n, plan.s.n_metrics, 1, res, &jrep, err, sizeof err) != 0 ||
+        cd_journal_open(&journal, out, "sweep", plan.hash, NULL, plan.n, plan.s.n_columns, 1, res, &jrep, err, sizeof err) != 0 ||
         cd_journal_close(&journal, err, sizeof err) != 0 || cd_sweep_write_tables(&plan, &whole, res, out, err, sizeof err) != 0)
         goto done;
     for (int c = 0; c < plan.n; c++)

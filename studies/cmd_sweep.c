@@ -35,7 +35,7 @@ static int run_cases(const cd_sweep_plan *p, const cd_shard *shard, int threads,
     cd_job *jobs;
     cd_job_result *mine;
     if (shard->count == 0) {
-        cd_run_jobs(p->jobs, p->n, p->s.metric_ptr, p->s.n_metrics, threads, res, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
+        cd_run_jobs(p->jobs, p->n, p->s.column_ptr, p->s.n_columns, threads, res, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
         return 0;
     }
     jobs = calloc((size_t)(m > 0 ? m : 1), sizeof *jobs);
@@ -48,7 +48,7 @@ static int run_cases(const cd_sweep_plan *p, const cd_shard *shard, int threads,
         jobs[j] = p->jobs[cd_shard_case(shard, j)];
         mine[j] = res[cd_shard_case(shard, j)];
     }
-    cd_run_jobs(jobs, m, p->s.metric_ptr, p->s.n_metrics, threads, mine, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
+    cd_run_jobs(jobs, m, p->s.column_ptr, p->s.n_columns, threads, mine, on_done, ctx, isatty(2) && cd_runner_rank() == 0);
     for (int j = 0; j < m; j++)
         res[cd_shard_case(shard, j)] = mine[j];
     free(jobs), free(mine);
@@ -93,7 +93,7 @@ int cd_cmd_sweep(int argc, char **argv)
         fprintf(stderr, "cutdrive sweep: --shard %s\n", why);
         return 2;
     }
-    if (cd_sweep_plan_load(&plan, a.study, a.case_path, err, sizeof err) != 0 ||
+    if (cd_sweep_plan_load(&plan, a.study, a.case_path, a.replicates, err, sizeof err) != 0 ||
         shard_tag(&plan, &shard, tag, sizeof tag, err, sizeof err) != 0)
         goto done;
     n = plan.n;
@@ -109,7 +109,7 @@ int cd_cmd_sweep(int argc, char **argv)
      * cases); an output that cannot be written is a failed run (1), found before any case runs */
     status = 1;
     if (rank0 && (cd_make_dir(a.out, err, sizeof err) != 0 ||
-                  cd_journal_open(&journal, a.out, "sweep", plan.hash, shard.count ? tag : NULL, n, plan.s.n_metrics, a.fresh, res,
+                  cd_journal_open(&journal, a.out, "sweep", plan.hash, shard.count ? tag : NULL, n, plan.s.n_columns, a.fresh, res,
                                   &jrep, err, sizeof err) != 0)) {
         cd_runner_abort(1);
         goto done;
