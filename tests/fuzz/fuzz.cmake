@@ -26,11 +26,11 @@ function(cutdrive_add_fuzzer name)
 endfunction()
 
 cutdrive_add_fuzzer(fuzz_params ${CUTDRIVE_FUZZ_DIR}/fuzz_params.c ${PROJECT_SOURCE_DIR}/core/params.c
-  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c)
+  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c ${PROJECT_SOURCE_DIR}/core/param_catalogue.c)
 target_link_libraries(fuzz_params PRIVATE m)
 
 cutdrive_add_fuzzer(fuzz_csv ${CUTDRIVE_FUZZ_DIR}/fuzz_csv.c ${PROJECT_SOURCE_DIR}/core/csv.c
-  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c)
+  ${PROJECT_SOURCE_DIR}/core/input_file.c ${PROJECT_SOURCE_DIR}/core/text.c ${PROJECT_SOURCE_DIR}/core/param_catalogue.c)
 target_link_libraries(fuzz_csv PRIVATE m)
 
 file(GLOB CUTDRIVE_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.c)
@@ -43,9 +43,10 @@ cutdrive_add_fuzzer(fuzz_study ${CUTDRIVE_FUZZ_DIR}/fuzz_study.c ${PROJECT_SOURC
 target_include_directories(fuzz_study PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
 target_link_libraries(fuzz_study PRIVATE ${CUTDRIVE_SUNDIALS_LIBS})
 
+# (the journal's key names the replicate rule: on all of core/, as fuzz_study)
 cutdrive_add_fuzzer(fuzz_journal ${CUTDRIVE_FUZZ_DIR}/fuzz_journal.c ${PROJECT_SOURCE_DIR}/studies/journal.c
-  ${PROJECT_SOURCE_DIR}/core/text.c ${PROJECT_SOURCE_DIR}/core/build_id.c)
+  ${CUTDRIVE_FUZZ_CORE_SOURCES})
 target_include_directories(fuzz_journal PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/optim)
-target_link_libraries(fuzz_journal PRIVATE m)
+target_link_libraries(fuzz_journal PRIVATE m ${CUTDRIVE_SUNDIALS_LIBS})
 
 add_custom_target(fuzzers DEPENDS fuzz_params fuzz_csv fuzz_case fuzz_study fuzz_journal)
