@@ -89,10 +89,10 @@ int cd_replicate_rule_read(cd_params *p, cd_replicate_rule *r, char *err, size_t
     return cd_params_get_int(p, "uncertainty", "batch", 1, CD_MAX_REPLICATES, &r->batch, err, errlen) < 0 ? -1 : 0;
 }
 
-/* "replicate I of N (seed S)" */
+/* "replicate I of N (seed S)", I from 1 (the i-th run, i from 0, has seed seed0 + i) */
 static void which(char *buf, size_t len, int i, int n, unsigned long long seed0)
 {
-    snprintf(buf, len, "replicate %d of %d (seed %llu)", i, n, seed0 + (unsigned long long)i);
+    snprintf(buf, len, "replicate %d of %d (seed %llu)", i + 1, n, seed0 + (unsigned long long)i); /* counted from 1 */
 }
 
 void cd_replicates_compute(const cd_summary *runs, int n, unsigned long long seed0, cd_replicates *out)

@@ -106,9 +106,9 @@ static void test_point(void)
     snprintf(runs[2].message, sizeof runs[2].message, "tripped at t = 3 s");
     snprintf(runs[3].warning, sizeof runs[3].warning, "stalled");
     cd_replicates_compute(runs, 5, 7, &r);
-    TK_CHECK(r.status == CD_ERR_TRIPPED && strstr(r.message, "replicate 2 of 5 (seed 9)") && strstr(r.message, "tripped at t = 3 s"),
+    TK_CHECK(r.status == CD_ERR_TRIPPED && strstr(r.message, "replicate 3 of 5 (seed 9)") && strstr(r.message, "tripped at t = 3 s"),
              "the failed replicate named: %s", r.message);
-    TK_CHECK(strstr(r.warning, "replicate 3 of 5 (seed 10): stalled") != NULL, "the warned replicate named: %s", r.warning);
+    TK_CHECK(strstr(r.warning, "replicate 4 of 5 (seed 10): stalled") != NULL, "the warned replicate named: %s", r.warning);
     TK_CHECK(cd_replicates_get(&r, "specific_energy_kWh_m3_mean", &v) == 0 && isnan(v), "a failed point has no statistics");
 
     /* the rounds of a sequential rule: 3, then 2 by 2, up to 7 */
