@@ -17,6 +17,7 @@ static const cd_cli_option fit_motor_options[] = {CD_CLI_FIT_MOTOR_OPTIONS(CD_CL
 static const cd_cli_option sweep_options[] = {
     CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option optimise_options[] = {CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option uncertainty_options[] = {CD_CLI_STUDY_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option merge_options[] = {CD_CLI_MERGE_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option help_options[] = {CD_CLI_HELP_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option init_options[] = {CD_CLI_INIT_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
@@ -166,6 +167,29 @@ static const cd_cli_command commands[] = {
          {3, "finished, but some problems have no feasible point (their status names the broken limits)"},
          {-1, NULL}},
         {"optimise speed studies/speed_schedule.ini --out speed --threads 2"},
+    },
+    {
+        "uncertainty", {NULL, NULL}, cd_cmd_uncertainty,
+        "the study's figures under uncertain inputs, and their Sobol' indices",
+        {"uncertainty STUDY.ini --out DIR [--threads N] [--case CASE.ini]"},
+        "Gives each uncertain input of the study a distribution ([uncertain NAME]: normal, lognormal, uniform or "
+        "triangular on any numeric key) and runs the base case over a deterministic design of them ([sampling]: "
+        "Sobol' points or a Latin hypercube of N samples). DIR/samples.csv and .md get one row per run (its "
+        "inputs, its status, the study's figures), DIR/uncertainty.csv and .md one row per figure: mean, std, p5, "
+        "p50, p95, min, max and ci95 of the mean, over the runs that ran ok. With sensitivity = on the runs are "
+        "the Saltelli design, N (k + 2) runs for k inputs, and every figure also gets its first-order and total "
+        "Sobol' index to each input with bootstrap 95 % intervals; they are refused, saying why, when a run of "
+        "the design failed. The runs go in parallel (and over MPI processes under mpirun); the tables do not "
+        "depend on the thread count. Every key is in docs/studies.md.",
+        {{CD_CLI_FILE, "*.ini"}},
+        uncertainty_options,
+        {{0, "every run ran ok"},
+         {1, "the output folder or a table cannot be written (the folder is checked before any run)"},
+         {2, "bad input or usage: the study or its base case refused, before anything runs"},
+         {3, "finished, but some runs failed or warned: the samples' status column says which and why, the "
+             "statistics say how many runs they are over, and Sobol' indices are refused"},
+         {-1, NULL}},
+        {"uncertainty studies/examples/uncertainty_rock.ini --out results/uq"},
     },
     {
         "init", {NULL, NULL}, cd_cmd_init,

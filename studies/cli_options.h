@@ -62,7 +62,8 @@
     X(FIT_MOTOR_NO_TIMINGS, "--no-timings", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Leaves every wall time out of the outputs, so that a rerun writes the same bytes.")
 
-/* sweep's and optimise's options (study.h's cd_study_args); --fresh is sweep's only */
+/* sweep's, optimise's and uncertainty's options (study.h's cd_study_args); --fresh and --shard are
+ * sweep's only */
 #define CD_CLI_STUDY_OPTIONS(X) \
     X(STUDY_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, "The folder for the tables (created if missing).") \
     X(STUDY_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, "Runs on N threads, 1..1024 (default: every core).") \

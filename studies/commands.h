@@ -10,6 +10,7 @@ int cd_cmd_fit_motor(int argc, char **argv);
 int cd_cmd_sweep(int argc, char **argv);
 int cd_cmd_merge(int argc, char **argv);
 int cd_cmd_optimise(int argc, char **argv);
+int cd_cmd_uncertainty(int argc, char **argv);
 int cd_cmd_params(int argc, char **argv);
 int cd_cmd_init(int argc, char **argv);
 int cd_cmd_version(int argc, char **argv);

@@ -84,6 +84,35 @@ static int load_bounds(cd_study *s, cd_study_param *pp, const char *sec, char *e
     return 0;
 }
 
+int cd_study_read_key(const cd_study *s, const char *sec, const char *const *taken, const char *const *taken_sec, int n_taken,
+                      char *key, size_t keylen, char *err, size_t errlen)
+{
+    const char *raw;
+    if (cd_params_get_string(s->p, sec, "key", &raw, err, errlen) != 0 || !strchr(raw, '.')) {
+        cd_params_error(s->p, sec, "key", err, errlen, "needs 'key = section.key' (a key --set takes)");
+        return -1;
+    }
+    if (strlen(raw) >= CD_STUDY_MAX_KEY) {
+        cd_params_error(s->p, sec, "key", err, errlen, "longer than %d characters", CD_STUDY_MAX_KEY - 1);
+        return -1;
+    }
+    /* compared and stored as --set reads it: "inverter. f_ref" is "inverter.f_ref_Hz" */
+    if (keylen < CD_STUDY_MAX_KEY || cd_params_normalise_key(raw, key, keylen) != 0) {
+        cd_params_error(s->p, sec, "key", err, errlen, "'%s': needs a section and a key around the '.', shorter "
+                        "than %d characters", raw, CD_STUDY_MAX_KEY);
+        return -1;
+    }
+    for (int k = 0; k < n_taken; k++)
+        if (strcmp(taken[k], key) == 0) {
+            char first[CD_ERR_LEN];
+            snprintf(first, sizeof first, "%s", cd_params_where(s->p, taken_sec[k], "key"));
+            cd_params_error(s->p, sec, "key", err, errlen, "'%s' is already varied by [%s] (%s): a key may be varied once", key,
+                            taken_sec[k], first);
+            return -1;
+        }
+    return 0;
+}
+
 static int load_params(cd_study *s, int mode, char *err, size_t errlen)
 {
     static const char *const scales[] = {"linear", "log", NULL};
@@ -93,34 +122,21 @@ static int load_params(cd_study *s, int mode, char *err, size_t errlen)
         snprintf(err, errlen, "%s: more than %d [parameter] sections", s->path, CD_STUDY_MAX_PARAMS);
         return -1;
     }
+    if (mode == 2 && n > 0) { /* (its values would be read as a sweep's, and then not be used) */
+        cd_params_error(s->p, secs[0], NULL, err, errlen, "an uncertainty study takes [uncertain NAME] sections, not [parameter] "
+                        "(those are a sweep's or an optimisation's)");
+        return -1;
+    }
     for (size_t i = 0; i < n; i++) {
         cd_study_param *pp = &s->params[s->n_params++];
-        const char *raw;
+        const char *taken[CD_STUDY_MAX_PARAMS];
         char key[CD_STUDY_MAX_KEY];
         memset(pp, 0, sizeof *pp);
         snprintf(pp->name, sizeof pp->name, "%s", secs[i] + strlen("parameter "));
-        if (cd_params_get_string(s->p, secs[i], "key", &raw, err, errlen) != 0 || !strchr(raw, '.')) {
-            cd_params_error(s->p, secs[i], "key", err, errlen, "needs 'key = section.key' (a key --set takes)");
+        for (size_t k = 0; k < i; k++)
+            taken[k] = s->params[k].key;
+        if (cd_study_read_key(s, secs[i], taken, secs, (int)i, key, sizeof key, err, errlen) != 0)
             return -1;
-        }
-        if (strlen(raw) >= CD_STUDY_MAX_KEY) {
-            cd_params_error(s->p, secs[i], "key", err, errlen, "longer than %d characters", CD_STUDY_MAX_KEY - 1);
-            return -1;
-        }
-        /* compared and stored as --set reads it: "inverter. f_ref" is "inverter.f_ref_Hz" */
-        if (cd_params_normalise_key(raw, key, sizeof key) != 0) {
-            cd_params_error(s->p, secs[i], "key", err, errlen, "'%s': needs a section and a key around the '.', shorter "
-                            "than %d characters", raw, CD_STUDY_MAX_KEY);
-            return -1;
-        }
-        for (int k = 0; k < s->n_params - 1; k++)
-            if (strcmp(s->params[k].key, key) == 0) {
-                char first[CD_ERR_LEN];
-                snprintf(first, sizeof first, "%s", cd_params_where(s->p, secs[k], "key"));
-                cd_params_error(s->p, secs[i], "key", err, errlen, "'%s' is already varied by [%s] (%s): a key may be varied once",
-                                key, secs[k], first);
-                return -1;
-            }
         snprintf(pp->key, sizeof pp->key, "%s", key);
         if (cd_params_get_choice(s->p, secs[i], "scale", scales, &pp->log, err, errlen) < 0)
             return -1;
@@ -195,18 +211,24 @@ int cd_study_fixed_index(const cd_study *s, const char *key)
     return -1;
 }
 
+int cd_study_key_not_fixed(const cd_study *s, const char *key, const char *sec, char *err, size_t errlen)
+{
+    int k = cd_study_fixed_index(s, key);
+    if (k < 0)
+        return 0;
+    cd_params_error(s->p, "study", "set", err, errlen, "'%s' sets %s, which [%s] varies (%s): a key is set or varied, not both",
+                    s->fixed[k], key, sec, cd_params_where(s->p, sec, "key"));
+    return -1;
+}
+
 /* A key both set and varied: the varied value is applied last, so the set one would be ignored. */
 static int check_fixed(cd_study *s, char *err, size_t errlen)
 {
     for (int i = 0; i < s->n_params; i++) {
         char sec[80];
-        int k = cd_study_fixed_index(s, s->params[i].key);
-        if (k < 0)
-            continue;
         snprintf(sec, sizeof sec, "parameter %s", s->params[i].name);
-        cd_params_error(s->p, "study", "set", err, errlen, "'%s' sets %s, which [%s] varies (%s): a key is set or varied, not both",
-                        s->fixed[k], s->params[i].key, sec, cd_params_where(s->p, sec, "key"));
-        return -1;
+        if (cd_study_key_not_fixed(s, s->params[i].key, sec, err, errlen) != 0)
+            return -1;
     }
     return 0;
 }

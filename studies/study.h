@@ -1,4 +1,5 @@
-/* study: the study files of `cutdrive sweep` and `cutdrive optimise` (INI, read by params.h).
+/* study: the study files of `cutdrive sweep`, `cutdrive optimise` and `cutdrive uncertainty` (INI,
+ * read by params.h; the uncertainty study's own sections: uncertainty_plan.h).
  *
  *   [study]
  *   case = ../data/r130/cutting.ini   ; the base case, relative to the study file
@@ -64,7 +65,8 @@ typedef struct cd_study_args {
  * --help, 2 after a usage error (printed as "cutdrive COMMAND: ..." or the usage). */
 int cd_study_args_parse(int argc, char **argv, const char *command, int with_kind, cd_study_args *a, int *status);
 
-/* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max). */
+/* mode: 0 sweep (parameters need values or range), 1 optimise (parameters need min and max),
+ * 2 uncertainty (no [parameter] sections: uncertainty_plan.h reads its own). */
 int cd_study_load(cd_study *s, const char *path, int mode, char *err, size_t errlen);
 void cd_study_free(cd_study *s);
 /* A sweep's points (mode 0 study): the grid's cartesian product, first parameter slowest, or
@@ -76,6 +78,14 @@ int cd_study_points(const cd_study *s, int list, double **points, char *err, siz
 int cd_study_job(const cd_study *s, const double *x, cd_job *job);
 /* The index of the [study] set override that sets key (a normalised "section.key"), or -1. */
 int cd_study_fixed_index(const cd_study *s, const char *key);
+/* Reads [sec] key, the key a section varies: a key --set takes (section.key), shorter than
+ * CD_STUDY_MAX_KEY, normalised into key (keylen >= CD_STUDY_MAX_KEY), and none of taken[0..n_taken-1]
+ * (the keys of sections taken_sec[], read before it). 0, or -1 naming the study's line. */
+int cd_study_read_key(const cd_study *s, const char *sec, const char *const *taken, const char *const *taken_sec, int n_taken,
+                      char *key, size_t keylen, char *err, size_t errlen);
+/* 0 when [study] set does not set key, which section sec varies; else -1 naming both lines (the
+ * varied value would win and the set one be ignored). */
+int cd_study_key_not_fixed(const cd_study *s, const char *key, const char *sec, char *err, size_t errlen);
 /* Adds one more override to a job ("section.key=value"). 0, or -1 when it does not fit. */
 int cd_job_add(cd_job *job, const char *key, double value);
 /* Loads the job's case (and destroys it): 0 with the case's cd_case_inputs_hash in *inputs

@@ -119,3 +119,25 @@ char *tk_read_file(const char *path)
     fclose(f);
     return buf;
 }
+
+int tk_program_begin(const char *name, const char **bin, char *dir, size_t dirlen)
+{
+    if (!(*bin = getenv("CUTDRIVE_BIN"))) {
+        fprintf(stderr, "CUTDRIVE_BIN is not set (run through ctest)\n");
+        return -1;
+    }
+    snprintf(dir, dirlen, "/tmp/cutdrive_%s_XXXXXX", name);
+    if (!mkdtemp(dir)) {
+        fprintf(stderr, "%s: cannot make a folder for the test's files\n", dir);
+        return -1;
+    }
+    return 0;
+}
+
+int tk_program_end(const char *dir)
+{
+    char cmd[1100], out[256];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    tk_run(cmd, out, sizeof out);
+    return tk_finish();
+}

@@ -23,6 +23,12 @@ int tk_run(const char *cmd, char *buf, size_t buflen);
 void tk_write_file(const char *dir, const char *name, const char *text);
 char *tk_read_file(const char *path);
 
+/* A test of the program: *bin = $CUTDRIVE_BIN (ctest sets it) and dir (dirlen bytes) a fresh
+ * folder /tmp/cutdrive_NAME_XXXXXX for its files. 0, or -1 (said on stderr). */
+int tk_program_begin(const char *name, const char **bin, char *dir, size_t dirlen);
+/* Removes that folder and what it holds, then returns tk_finish(). */
+int tk_program_end(const char *dir);
+
 /* A case loaded through the public API (a failed load is a failed check; NULL returned). */
 struct cd_case;
 struct cd_case *tk_load_case(const char *path, int n_overrides, const char *const *overrides);
