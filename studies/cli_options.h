@@ -68,12 +68,15 @@
     X(FIT_MOTOR_NO_TIMINGS, "--no-timings", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Leaves every wall time out of the outputs, so that a rerun writes the same bytes.")
 
-/* sweep's and optimise's options (study.h's cd_study_args); --fresh is sweep's only */
+/* sweep's, optimise's and uncertainty's options (study.h's cd_study_args); --fresh and --shard are
+ * sweep's only */
 #define CD_CLI_STUDY_OPTIONS(X) \
     X(STUDY_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, "The folder for the tables (created if missing).") \
     X(STUDY_THREADS, "--threads", "N", NULL, CD_CLI_NOTHING, NULL, "Runs on N threads, 1..1024 (default: every core).") \
     X(STUDY_CASE, "--case", "CASE.ini", NULL, CD_CLI_FILE, "*.ini", \
-      "Runs the study on this base case instead of the study file's (another machine's data).") \
+      "Runs the study on this base case instead of the study file's (another machine's data).")
+/* sweep's and optimise's: an uncertainty study's runs are its samples */
+#define CD_CLI_REPLICATE_OPTIONS(X) \
     X(STUDY_REPLICATES, "--replicates", "N", NULL, CD_CLI_NOTHING, NULL, \
       "Runs every point over the same N seeds of the rock scatter, 1..1000 (replaces any [uncertainty] rule); each " \
       "figure becomes its statistics (FIGURE_mean ... FIGURE_ci95).")
@@ -114,7 +117,9 @@
 typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simulate_option;
 typedef enum cd_bench_option { CD_CLI_BENCH_OPTIONS(CD_CLI_ENUM) } cd_bench_option;
 typedef enum cd_fit_motor_option { CD_CLI_FIT_MOTOR_OPTIONS(CD_CLI_ENUM) } cd_fit_motor_option;
-typedef enum cd_study_option { CD_CLI_STUDY_OPTIONS(CD_CLI_ENUM) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ENUM) } cd_study_option;
+typedef enum cd_study_option {
+    CD_CLI_STUDY_OPTIONS(CD_CLI_ENUM) CD_CLI_REPLICATE_OPTIONS(CD_CLI_ENUM) CD_CLI_SWEEP_ONLY_OPTIONS(CD_CLI_ENUM)
+} cd_study_option;
 typedef enum cd_merge_option { CD_CLI_MERGE_OPTIONS(CD_CLI_ENUM) } cd_merge_option;
 typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
 typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
