@@ -20,6 +20,8 @@ option(CUTDRIVE_MPI "Spread sweeps and optimisations over MPI processes (Open MP
 find_package(SUNDIALS 6 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
+# LAPACK (Debian's liblapack-dev): the drivetrain's modal analysis, dsygv and dgeev (core/modes.c)
+find_package(LAPACK REQUIRED)
 
 # Debian's SUNDIALS config exports *_shared targets; give them the plain names.
 foreach(comp cvodes nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
@@ -30,7 +32,7 @@ endforeach()
 
 # CVODES: CVODE plus the quadratures the run integrates its energy flows with
 set(CUTDRIVE_SUNDIALS_LIBS SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
-  SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband m)
+  SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband LAPACK::LAPACK m)
 
 set(CUTDRIVE_WARNINGS -Wall -Wextra -Wshadow -Wpedantic -Wno-unused-parameter)
 if(CUTDRIVE_SANITIZE)

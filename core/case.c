@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "cd_math.h"
+#include "case_view.h"
 #include "machine.h"
 #include "metrics.h"
 #include "params.h"
@@ -235,6 +236,7 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
+    cd_machine_initial_state(&c->machine, c->y); /* cd_case_state before any run */
     if (cd_machine_atol(&c->machine, c->params, c->atol, err, errlen) != 0)
         goto fail;
     if (cd_replicate_rule_read(c->params, &c->rule, err, errlen) != 0 || check_rule(c, err, errlen) != 0)
@@ -262,6 +264,23 @@ int cd_case_rhs(cd_case *c, double t, const double *y, double *ydot)
     return cd_machine_rhs(t, y, ydot, &c->machine);
 }
 void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_start_cutting(&c->machine, y); }
+
+const cd_drivetrain *cd_case_drivetrain(const cd_case *c) { return c->machine.drivetrain; }
+const double *cd_case_state(const cd_case *c) { return c->y; }
+
+int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac)
+{
+    int n = c->machine.n_states, rc;
+    double *ydot = malloc((size_t)n * sizeof(double));
+    if (!ydot)
+        return -1;
+    memset(jac, 0, (size_t)n * (size_t)n * sizeof(double));
+    rc = cd_machine_rhs(t, y, ydot, &c->machine);
+    if (rc == 0)
+        rc = cd_machine_jac(t, y, ydot, jac, n, &c->machine);
+    free(ydot);
+    return rc;
+}
 int cd_case_n_signals(const cd_case *c) { return c->machine.n_signals; }
 const char *cd_case_signal_name(const cd_case *c, int i)
 {

@@ -76,6 +76,9 @@ struct cd_machine {
     double min_ramp_rad;   /* shortest pick ramp (INFINITY: no pick load) */
     double rock_seed;      /* the seed of the rock-strength scatter (NaN: none): replicates vary it */
     int quad_jumps;        /* the exact integrals' integrands jump between steps (cd_ode) */
+    /* the machine's drivetrain, whose block (drivetrain.h's layout) is states 0 .. 2 n_dof - 1:
+     * what the modal analysis reads (modes.h); borrowed from impl */
+    const struct cd_drivetrain *drivetrain;
 };
 
 int cd_machine_build(cd_machine *m, cd_params *p, char *err, size_t errlen);

@@ -49,6 +49,7 @@ static void publish(void *impl, cd_machine *m)
      * wherever the run restarts at its edges (no filter, LC); behind the exact first-order
      * filter the terminal power is continuous */
     m->quad_jumps = a->restart_on_edge;
+    m->drivetrain = &a->dt;
 }
 
 static void describe(const void *impl, char *buf, size_t buflen)

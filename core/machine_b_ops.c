@@ -94,6 +94,7 @@ static void publish(void *impl, cd_machine *m)
     m->rock_seed = b->load.rock_seed;
     m->min_ramp_rad = b->load.min_ramp_rad;
     m->quad_jumps = 0;
+    m->drivetrain = &b->dt;
 }
 
 static void describe(const void *impl, char *buf, size_t buflen)

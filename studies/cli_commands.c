@@ -21,6 +21,7 @@ static const cd_cli_option merge_options[] = {CD_CLI_MERGE_OPTIONS(CD_CLI_ROW) C
 static const cd_cli_option help_options[] = {CD_CLI_HELP_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option init_options[] = {CD_CLI_INIT_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option params_options[] = {CD_CLI_PARAMS_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option modes_options[] = {CD_CLI_MODES_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option no_options[] = {CD_CLI_LAST_ROW};
 
 const char cd_cli_program_summary[] = "batch simulation of roadheader cutting-head drives";
@@ -169,6 +170,30 @@ static const cd_cli_command commands[] = {
          {3, "finished, but some problems have no feasible point (their status names the broken limits)"},
          {-1, NULL}},
         {"optimise speed studies/speed_schedule.ini --out speed --threads 2"},
+    },
+    {
+        "modes", {NULL, NULL}, cd_cmd_modes,
+        "the drivetrain's torsional modes and the Campbell diagram",
+        {"modes CASE.ini --out DIR [--set SECTION.KEY=VALUE]... [--drivetrain-only] [--campbell F0,F1,N]",
+         "modes CASE.ini --out DIR --at-time T [--set SECTION.KEY=VALUE]..."},
+        "Loads the case as simulate does and writes its drivetrain's torsional modes: by default (--drivetrain-only) "
+        "the undamped natural frequencies and mode shapes from its inertias and stiffnesses (LAPACK dsygv; the "
+        "rigid-body mode at 0 Hz named as such); with --at-time T the oscillatory modes of the whole machine "
+        "linearised at the state its run reaches at T (LAPACK dgeev on the analytic Jacobian), with their damping "
+        "ratios. DIR/modes.csv, .md and .json hold one row a mode: its frequency, its damping ratio, the share of "
+        "its kinetic energy in each inertia (which DOF moves) and of its strain energy in each element (which "
+        "shaft or mesh is strained). A line a mode on standard output names the inertia and the element with the "
+        "largest share.",
+        {{CD_CLI_FILE, "*.ini"}},
+        modes_options,
+        {{0, "the modes are written"},
+         {1, "the run to T failed, LAPACK failed, or an output cannot be written"},
+         {2, "bad input or usage: the case refused, no --out, a bad --at-time or --campbell, or the run ends "
+             "before T"},
+         {-1, NULL}},
+        {"modes data/r130/cutting.ini --out modes",
+         "modes data/r130/cutting.ini --out modes_lin --at-time 3",
+         "modes data/r130/cutting.ini --out campbell --campbell 10,60,51"},
     },
     {
         "init", {NULL, NULL}, cd_cmd_init,

@@ -109,6 +109,20 @@
     X(PARAMS_CATALOGUE, "--catalogue", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Lists every key the models know instead of a case's (docs/parameters.md is its --format md).")
 
+#define CD_CLI_MODES_OPTIONS(X) \
+    X(MODES_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
+      "Overrides one parameter, as simulate does; repeat it for more.") \
+    X(MODES_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, \
+      "The folder for modes.csv, modes.md and modes.json (and campbell.csv and .md; created if missing).") \
+    X(MODES_DRIVETRAIN_ONLY, "--drivetrain-only", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "The undamped modes of the drivetrain alone, from its inertias and (mean) stiffnesses (the default).") \
+    X(MODES_AT_TIME, "--at-time", "T", NULL, CD_CLI_NOTHING, NULL, \
+      "Runs the case to T seconds and takes the modes of the whole machine linearised there (motor, control, " \
+      "hydraulics and dampers included): each complex pair's frequency and damping ratio.") \
+    X(MODES_CAMPBELL, "--campbell", "F0,F1,N", NULL, CD_CLI_NOTHING, NULL, \
+      "Also the Campbell diagram over N reference frequencies F0..F1 Hz ([inverter] f_ref_Hz): every crossing of " \
+      "a drivetrain mode with an excitation order (supply, motor and head rotation, pick passing, gear meshes).")
+
 #define CD_CLI_ENUM(id, name, arg, needs, complete, words, help) CD_OPT_##id,
 
 typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simulate_option;
@@ -118,6 +132,7 @@ typedef enum cd_study_option { CD_CLI_STUDY_OPTIONS(CD_CLI_ENUM) CD_CLI_SWEEP_ON
 typedef enum cd_merge_option { CD_CLI_MERGE_OPTIONS(CD_CLI_ENUM) } cd_merge_option;
 typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
 typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
+typedef enum cd_modes_option { CD_CLI_MODES_OPTIONS(CD_CLI_ENUM) } cd_modes_option;
 typedef enum cd_params_option { CD_CLI_PARAMS_OPTIONS(CD_CLI_ENUM) } cd_params_option;
 
 #endif

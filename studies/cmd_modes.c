@@ -1,0 +1,327 @@
+/* cmd_modes: `cutdrive modes CASE.ini --out DIR [--drivetrain-only | --at-time T]` — the
+ * torsional modes of a case's drivetrain (core/modes.h; issue 17): undamped from its inertias
+ * and stiffnesses, or linearised from the whole machine's Jacobian at the state its run reaches
+ * at time T. DIR/modes.csv and .md (one row a mode, with the energy shares by inertia and
+ * element) and DIR/modes.json; with --campbell also DIR/campbell.csv and .md
+ * (cmd_modes_campbell.c). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atomic_file.h"
+#include "case_view.h"
+#include "cli.h"
+#include "commands.h"
+#include "cutdrive.h"
+#include "modes.h"
+#include "modes_campbell.h"
+#include "result_table.h"
+#include "text.h"
+
+#define MAX_OVERRIDES 256
+
+typedef struct modes_args {
+    const char *case_path, *out, *at_time_word, *campbell_word;
+    const char *overrides[MAX_OVERRIDES + 1]; /* + run.duration_s for --at-time */
+    int n_over, n_user, drivetrain_only; /* n_user: the --set ones */
+    double at_time;
+    char duration_override[64];
+} modes_args;
+
+/* 0, CD_CLI_STOP's status, or 2 with the message printed */
+static int parse(int argc, char **argv, modes_args *a)
+{
+    cd_cli_parser p;
+    const char *word;
+    int o;
+    cd_cli_begin(&p, "modes", argc, argv);
+    while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
+        if (o == CD_CLI_STOP)
+            return p.status == 0 ? -1 : p.status;
+        if (o == CD_CLI_WORD) {
+            if (a->case_path) {
+                fprintf(stderr, "cutdrive modes: unexpected argument '%s' (one case; see cutdrive modes --help)\n", word);
+                return 2;
+            }
+            a->case_path = word;
+            continue;
+        }
+        switch ((cd_modes_option)o) {
+        case CD_OPT_MODES_SET:
+            if (a->n_over >= MAX_OVERRIDES) {
+                fprintf(stderr, "cutdrive modes: at most %d --set options\n", MAX_OVERRIDES);
+                return 2;
+            }
+            a->overrides[a->n_over++] = word;
+            break;
+        case CD_OPT_MODES_OUT: a->out = word; break;
+        case CD_OPT_MODES_DRIVETRAIN_ONLY: a->drivetrain_only = 1; break;
+        case CD_OPT_MODES_AT_TIME: a->at_time_word = word; break;
+        case CD_OPT_MODES_CAMPBELL: a->campbell_word = word; break;
+        }
+    }
+    if (!a->case_path) {
+        fprintf(stderr, "cutdrive modes: no case file given (see cutdrive modes --help)\n");
+        return 2;
+    }
+    if (!a->out) {
+        fprintf(stderr, "cutdrive modes: no --out DIR given (the folder for modes.csv, .md and .json)\n");
+        return 2;
+    }
+    if (a->at_time_word && (a->drivetrain_only || a->campbell_word)) {
+        fprintf(stderr, "cutdrive modes: --at-time is the linearised machine; it takes neither --drivetrain-only nor "
+                        "--campbell\n");
+        return 2;
+    }
+    a->n_user = a->n_over;
+    if (a->at_time_word) {
+        if (cd_text_double(a->at_time_word, &a->at_time) != 0 || !(a->at_time > 0.0)) {
+            fprintf(stderr, "cutdrive modes: --at-time '%s': a time in seconds > 0\n", a->at_time_word);
+            return 2;
+        }
+        /* the run ends at T: the state there is the one linearised */
+        snprintf(a->duration_override, sizeof a->duration_override, "run.duration_s=%.17g", a->at_time);
+        a->overrides[a->n_over++] = a->duration_override;
+    }
+    return 0;
+}
+
+/* The modes as a table: mode, frequency_Hz, damping_ratio, then kinetic_share_DOF and
+ * strain_share_ELEMENT (blank where a mode strains nothing). */
+static int fill_table(cd_table *t, const cd_modes *m, const cd_drivetrain *dt)
+{
+    int cols = 3 + dt->n_dof + dt->n_elements;
+    char head[64];
+    if (cd_table_init(t, cols) != 0)
+        return -1;
+    cd_table_head(t, 0, "mode");
+    cd_table_head(t, 1, "frequency_Hz");
+    cd_table_head(t, 2, "damping_ratio");
+    for (int k = 0; k < dt->n_dof; k++) {
+        snprintf(head, sizeof head, "kinetic_share_%s", dt->dof_name[k]);
+        cd_table_head(t, 3 + k, head);
+    }
+    for (int e = 0; e < dt->n_elements; e++) {
+        snprintf(head, sizeof head, "strain_share_%s", dt->elements[e].name);
+        cd_table_head(t, 3 + dt->n_dof + e, head);
+    }
+    for (int i = 0, number = 0; i < m->n; i++) {
+        int r = cd_table_add_row(t);
+        if (r < 0)
+            return -1;
+        if (m->mode[i].rigid)
+            cd_table_set(t, r, 0, "rigid-body");
+        else
+            cd_table_set(t, r, 0, "%d", ++number);
+        cd_table_set_number(t, r, 1, m->mode[i].frequency_Hz);
+        cd_table_set_number(t, r, 2, m->mode[i].damping_ratio);
+        for (int k = 0; k < dt->n_dof; k++)
+            cd_table_set_number(t, r, 3 + k, m->kinetic[(size_t)i * (size_t)dt->n_dof + (size_t)k]);
+        for (int e = 0; e < dt->n_elements; e++)
+            cd_table_set_number(t, r, 3 + dt->n_dof + e, m->strain[(size_t)i * (size_t)dt->n_elements + (size_t)e]);
+    }
+    return 0;
+}
+
+static void json_number(FILE *f, double v)
+{
+    if (isfinite(v))
+        fprintf(f, "%.17g", v);
+    else
+        fputs("null", f);
+}
+
+static void json_shares(FILE *f, const char *key, const double *v, int n, const char *names, size_t stride)
+{
+    fprintf(f, ", ");
+    cd_json_write_string(f, key);
+    fputs(": {", f);
+    for (int i = 0; i < n; i++) {
+        fputs(i ? ", " : "", f);
+        cd_json_write_string(f, names + (size_t)i * stride);
+        fputs(": ", f);
+        json_number(f, v[i]);
+    }
+    fputc('}', f);
+}
+
+static int write_json(const char *dir, const modes_args *a, const cd_modes *m, const cd_drivetrain *dt, char *err,
+                      size_t errlen)
+{
+    char path[4096];
+    cd_atomic_file af;
+    FILE *f;
+    snprintf(path, sizeof path, "%s/modes.json", dir);
+    if (cd_atomic_open(&af, path, err, errlen) != 0)
+        return -1;
+    f = af.f;
+    fprintf(f, "{\"program\": \"cutdrive %s\", \"build\": \"%s\", \"case\": ", cd_version(), cd_build_id());
+    cd_json_write_string(f, a->case_path);
+    fprintf(f, ", \"analysis\": \"%s\", \"at_time_s\": ", a->at_time_word ? "linearised" : "drivetrain");
+    json_number(f, a->at_time_word ? a->at_time : NAN);
+    fputs(", \"modes\": [", f);
+    for (int i = 0, number = 0; i < m->n; i++) {
+        const cd_mode *md = &m->mode[i];
+        fprintf(f, "%s\n  {\"mode\": ", i ? "," : "");
+        if (md->rigid)
+            fputs("\"rigid-body\"", f);
+        else
+            fprintf(f, "%d", ++number);
+        fputs(", \"frequency_Hz\": ", f);
+        json_number(f, md->frequency_Hz);
+        fputs(", \"damping_ratio\": ", f);
+        json_number(f, md->damping_ratio);
+        fputs(", \"eigenvalue_re_per_s\": ", f);
+        json_number(f, md->lambda_re);
+        fputs(", \"eigenvalue_im_per_s\": ", f);
+        json_number(f, md->lambda_im);
+        json_shares(f, "kinetic_share", m->kinetic + (size_t)i * (size_t)dt->n_dof, dt->n_dof, dt->dof_name[0],
+                    sizeof dt->dof_name[0]);
+        json_shares(f, "strain_share", m->strain + (size_t)i * (size_t)dt->n_elements, dt->n_elements,
+                    dt->elements[0].name, sizeof dt->elements[0]);
+        fputc('}', f);
+    }
+    fputs("\n]}\n", f);
+    if (ferror(f)) {
+        cd_atomic_abort(&af);
+        snprintf(err, errlen, "cannot write %.900s", path);
+        return -1;
+    }
+    return cd_atomic_commit(&af, err, errlen);
+}
+
+/* One line a mode on standard output: its frequency and what moves and strains most. */
+static void print_modes(const cd_modes *m, const cd_drivetrain *dt)
+{
+    printf("%-10s %12s %10s  %-12s %s\n", "mode", "f_Hz", "zeta", "moves most", "strains most");
+    for (int i = 0, number = 0; i < m->n; i++) {
+        const double *kin = m->kinetic + (size_t)i * (size_t)dt->n_dof, *str = m->strain + (size_t)i * (size_t)dt->n_elements;
+        int kb = 0, eb = -1;
+        char label[16];
+        for (int k = 1; k < dt->n_dof; k++)
+            if (kin[k] > kin[kb])
+                kb = k;
+        for (int e = 0; e < dt->n_elements; e++)
+            if (isfinite(str[e]) && (eb < 0 || str[e] > str[eb]))
+                eb = e;
+        if (m->mode[i].rigid)
+            snprintf(label, sizeof label, "rigid-body");
+        else
+            snprintf(label, sizeof label, "%d", ++number);
+        printf("%-10s %12.4f %10.4f  %-12s %s\n", label, m->mode[i].frequency_Hz, m->mode[i].damping_ratio,
+               dt->dof_name[kb], eb >= 0 ? dt->elements[eb].name : "-");
+    }
+}
+
+/* Runs the case to a->at_time and takes the modes of its Jacobian there. 0, 1 (the run or
+ * LAPACK failed), 2 (the run ended before T) with the message printed. */
+static int linearised(cd_case *c, const modes_args *a, cd_modes *m)
+{
+    const cd_drivetrain *dt = cd_case_drivetrain(c);
+    int n = cd_case_n_states(c), rc = 1;
+    double *jac = malloc((size_t)n * (size_t)n * sizeof(double));
+    char err[1024];
+    cd_summary s;
+    cd_status st;
+    if (!jac) {
+        fprintf(stderr, "cutdrive modes: out of memory\n");
+        return 1;
+    }
+    st = cd_case_run(c, NULL, &s, err, sizeof err);
+    if (st != CD_OK) {
+        fprintf(stderr, "cutdrive modes: the run to %g s failed: %s\n", a->at_time, err[0] ? err : cd_status_str(st));
+    } else if (fabs(s.t_end_s - a->at_time) > 1e-9 * fmax(1.0, a->at_time)) {
+        fprintf(stderr, "cutdrive modes: --at-time %g: the case's run ends at %g s, before it (its [cutting] "
+                        "revolutions or volume_m3)\n", a->at_time, s.t_end_s);
+        rc = 2;
+    } else if (cd_case_jacobian(c, a->at_time, cd_case_state(c), jac) != 0) {
+        fprintf(stderr, "cutdrive modes: the machine's Jacobian at %g s is not finite\n", a->at_time);
+    } else if (cd_modes_linearised(dt, jac, n, n, m, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: %s\n", err);
+    } else
+        rc = 0;
+    free(jac);
+    return rc;
+}
+
+int cd_cmd_modes(int argc, char **argv)
+{
+    modes_args a;
+    cd_case *c = NULL;
+    cd_modes m;
+    cd_table t;
+    const cd_drivetrain *dt;
+    char err[1024], title[1200], desc[512];
+    int rc;
+    double pole_pairs = 0.0;
+    cd_campbell_range range;
+
+    memset(&a, 0, sizeof a);
+    memset(&m, 0, sizeof m);
+    memset(&t, 0, sizeof t);
+    if ((rc = parse(argc, argv, &a)) != 0)
+        return rc < 0 ? 0 : rc;
+    if (a.campbell_word && cd_campbell_parse(a.campbell_word, &range, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: --campbell '%s': %s\n", a.campbell_word, err);
+        return 2;
+    }
+    c = cd_case_load(a.case_path, a.n_over, a.overrides, err, sizeof err);
+    if (!c) {
+        fprintf(stderr, "cutdrive: %s\n", err); /* as simulate says it */
+        return 2;
+    }
+    cd_print_case_notes("modes", c);
+    if (a.campbell_word && cd_campbell_pole_pairs(c, &pole_pairs, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: --campbell: %s: %s\n", a.case_path, err);
+        cd_case_destroy(c);
+        return 2;
+    }
+    dt = cd_case_drivetrain(c);
+    if (cd_make_dir(a.out, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: %s\n", err);
+        cd_case_destroy(c);
+        return 1;
+    }
+    if (a.at_time_word)
+        rc = linearised(c, &a, &m);
+    else if (cd_modes_undamped(dt, &m, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: %s\n", err);
+        rc = 1;
+    }
+    if (rc != 0)
+        goto done;
+    if (fill_table(&t, &m, dt) != 0) {
+        fprintf(stderr, "cutdrive modes: out of memory\n");
+        rc = 1;
+        goto done;
+    }
+    cd_case_drive_description(c, desc, sizeof desc);
+    cd_table_note(&t, "cutdrive %s modes %s, build %s: %s", cd_version(), a.case_path, cd_build_id(), desc);
+    if (a.at_time_word)
+        cd_table_note(&t, "linearised machine: the eigenvalues of the whole state Jacobian at the run's state at t = %g "
+                          "s (LAPACK dgeev), one row per complex pair; shares from the eigenvector's drivetrain part",
+                      a.at_time);
+    else
+        cd_table_note(&t, "drivetrain only: undamped K x = w^2 J x (LAPACK dsygv), mean mesh stiffnesses; damping_ratio 0");
+    cd_table_note(&t, "kinetic_share_DOF: the inertia's share of the mode's kinetic energy; strain_share_ELEMENT: the "
+                      "element's share of its strain energy (blank: the rigid-body mode strains nothing)");
+    for (int i = 0; i < a.n_user; i++)
+        cd_table_note(&t, "--set %s", a.overrides[i]);
+    cd_table_params(&t, c, "resolved parameters:");
+    snprintf(title, sizeof title, "Torsional modes of %s", a.case_path);
+    if (cd_table_write(&t, a.out, "modes", title, err, sizeof err) != 0 ||
+        write_json(a.out, &a, &m, dt, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: %s\n", err);
+        rc = 1;
+        goto done;
+    }
+    print_modes(&m, dt);
+    if (a.campbell_word)
+        rc = cd_campbell_write(c, pole_pairs, a.case_path, a.n_user, a.overrides, &range, a.out);
+done:
+    cd_table_free(&t);
+    cd_modes_free(&m);
+    cd_case_destroy(c);
+    return rc;
+}
