@@ -23,10 +23,11 @@
 
 typedef struct modes_args {
     const char *case_path, *out, *at_time_word, *campbell_word;
-    const char *overrides[MAX_OVERRIDES + 1]; /* + run.duration_s for --at-time */
+    const char *overrides[MAX_OVERRIDES + 2]; /* + run.duration_s and metrics_from_s for --at-time */
     int n_over, n_user, drivetrain_only; /* n_user: the --set ones */
     double at_time;
     char duration_override[64];
+    char metrics_override[32];
 } modes_args;
 
 /* 0, CD_CLI_STOP's status, or 2 with the message printed */
@@ -83,6 +84,9 @@ static int parse(int argc, char **argv, modes_args *a)
         /* the run ends at T: the state there is the one linearised */
         snprintf(a->duration_override, sizeof a->duration_override, "run.duration_s=%.17g", a->at_time);
         a->overrides[a->n_over++] = a->duration_override;
+        /* the run's figures are not wanted, and a metrics window past T would refuse the case */
+        snprintf(a->metrics_override, sizeof a->metrics_override, "run.metrics_from_s=0");
+        a->overrides[a->n_over++] = a->metrics_override;
     }
     return 0;
 }

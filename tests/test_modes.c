@@ -214,6 +214,8 @@ static void test_errors(void)
         {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 10,60", "three numbers", 2},
         {"data/hybrid/steady.ini --out build/test_modes_out/e --campbell 10,60,5", "f_ref_Hz", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --set 'inertia M.J_kg_m2=-1'", "J_kg_m2", 2},
+        {"data/r130/cutting.ini --out build/test_modes_out/e --at-time 20 --set cutting.revolutions=0.5",
+         "exactly one of [run] duration_s", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-tim 1", "did you mean '--at-time'", 2},
     };
     char cmd[4096], out[8192];
