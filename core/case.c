@@ -268,6 +268,13 @@ void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_start_cutti
 const cd_drivetrain *cd_case_drivetrain(const cd_case *c) { return c->machine.drivetrain; }
 const double *cd_case_state(const cd_case *c) { return c->y; }
 
+int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes)
+{
+    for (int h = 0; h < c->machine.n_heads; h++)
+        head_dof[h] = c->machine.head_dof[h], pick_passes[h] = c->machine.pick_passes[h];
+    return c->machine.n_heads;
+}
+
 int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac)
 {
     int n = c->machine.n_states, rc;

@@ -327,6 +327,18 @@ static void picks_traits(const void *data, cd_head_load_traits *tr)
     tr->cut_rate_m3_s = cl->slew_speed_m_s > 0.0 ? cl->layer_height_m * cl->web_m * cl->slew_speed_m_s : NAN;
     tr->min_ramp_rad = cl->min_ramp_rad;
     tr->rock_seed = (double)cl->seed; /* a whole number below 9e15: exact in a double */
+    /* picks at one angle enter together: one pass of the excitation */
+    for (int i = 0; i < cl->n_picks; i++) {
+        const cd_pick *pk = &cl->picks[i];
+        int seen = 0;
+        if (!pk->in_layer || pk->head < 0 || pk->head >= CD_MAX_HEADS)
+            continue;
+        for (int j = 0; j < i && !seen; j++) {
+            double d = remainder(cl->picks[j].angle - pk->angle, CD_TWO_PI);
+            seen = cl->picks[j].in_layer && cl->picks[j].head == pk->head && fabs(d) < 1e-9;
+        }
+        tr->pick_passes[pk->head] += !seen;
+    }
 }
 
 static void picks_add_torques(const void *data, double t, int n_heads, const cd_head_motion *hm, double *torque,

@@ -137,7 +137,7 @@ int cd_head_load_build(cd_head_load *hl, cd_params *p, const char *default_head,
     if (read_terms(hl, p, err, errlen) != 0)
         goto fail;
     for (int i = 0; i < hl->n_terms; i++) {
-        cd_head_load_traits tr = {0, {{0}}, NULL, 0.0, INFINITY, NAN, INFINITY, NAN};
+        cd_head_load_traits tr = {0, {{0}}, NULL, 0.0, INFINITY, NAN, INFINITY, NAN, {0}};
         hl->kind[i]->traits(hl->data[i], &tr);
         if (merge_heads(hl, &tr, p, err, errlen) != 0)
             goto fail;
@@ -149,6 +149,8 @@ int cd_head_load_build(cd_head_load *hl, cd_params *p, const char *default_head,
         hl->min_ramp_rad = fmin(hl->min_ramp_rad, tr.min_ramp_rad);
         if (!isnan(tr.rock_seed))
             hl->rock_seed = tr.rock_seed;
+        for (int h = 0; h < tr.n_heads; h++) /* merge_heads: the same heads in the same order */
+            hl->pick_passes[h] += tr.pick_passes[h];
     }
     if (hl->n_heads == 0) {
         if (!default_head) {

@@ -49,6 +49,10 @@ typedef struct cd_head_load_traits {
     double cut_rate_m3_s;  /* rock volume cut per second (NaN: none) */
     double min_ramp_rad;   /* shortest rise of its torque in head angle (INFINITY: none) */
     double rock_seed;      /* the seed of its rock-strength scatter (NaN: it has none): replicates vary it */
+    /* per head (in head_dof's order): the pick entries into the rock per revolution, the
+     * distinct angles of the picks in the cut layer (0: no picks), an excitation order of the
+     * Campbell diagram */
+    int pick_passes[CD_MAX_HEADS];
 } cd_head_load_traits;
 
 /* One kind of head load. data is the term's own struct (allocated by read, owned by the term). */
@@ -81,6 +85,7 @@ typedef struct cd_head_load {
     double feed_filter_s;
     double cut_start_s, cut_rate_m3_s, min_ramp_rad;
     double rock_seed;                            /* NaN: no term scatters the rock */
+    int pick_passes[CD_MAX_HEADS];               /* the terms' pick_passes, summed per head */
     /* run state (cd_head_load_begin_run) */
     int cutting;
     double theta_cut[CD_MAX_HEADS];

@@ -12,6 +12,7 @@
 
 #include "cutdrive.h"
 #include "event.h"
+#include "head_load.h"
 #include "params.h"
 
 struct cd_metrics;
@@ -79,6 +80,9 @@ struct cd_machine {
     /* the machine's drivetrain, whose block (drivetrain.h's layout) is states 0 .. 2 n_dof - 1:
      * what the modal analysis reads (modes.h); borrowed from impl */
     const struct cd_drivetrain *drivetrain;
+    /* its loaded heads: their DOFs in the drivetrain and their pick passes per revolution
+     * (cd_head_load_traits.pick_passes; 0: no picks) */
+    int n_heads, head_dof[CD_MAX_HEADS], pick_passes[CD_MAX_HEADS];
 };
 
 int cd_machine_build(cd_machine *m, cd_params *p, char *err, size_t errlen);

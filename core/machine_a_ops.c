@@ -50,6 +50,9 @@ static void publish(void *impl, cd_machine *m)
      * filter the terminal power is continuous */
     m->quad_jumps = a->restart_on_edge;
     m->drivetrain = &a->dt;
+    m->n_heads = a->load.n_heads;
+    for (int h = 0; h < a->load.n_heads; h++)
+        m->head_dof[h] = a->head_dof[h], m->pick_passes[h] = a->load.pick_passes[h];
 }
 
 static void describe(const void *impl, char *buf, size_t buflen)

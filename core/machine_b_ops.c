@@ -95,6 +95,8 @@ static void publish(void *impl, cd_machine *m)
     m->min_ramp_rad = b->load.min_ramp_rad;
     m->quad_jumps = 0;
     m->drivetrain = &b->dt;
+    m->n_heads = 1;
+    m->head_dof[0] = b->head_dof, m->pick_passes[0] = b->load.pick_passes[0];
 }
 
 static void describe(const void *impl, char *buf, size_t buflen)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "case_view.h"
+#include "head_load.h"
 #include "cd_math.h"
 #include "cutdrive.h"
 #include "modes.h"
@@ -56,21 +57,37 @@ static void add(excitation *x, int *n, double per_f_ref, const char *fmt, const 
     (*n)++;
 }
 
+/* 1 when an earlier excitation has the same order (heads that turn alike: one line) */
+static int repeats(const excitation *x, int n, double per_f_ref)
+{
+    for (int i = 0; i < n; i++)
+        if (fabs(x[i].per_f_ref - per_f_ref) <= 1e-12 * per_f_ref)
+            return 1;
+    return 0;
+}
+
 /* The excitation orders of dt driven at w_input = 2 pi f_ref / pole_pairs: the supply, the
- * input (motor) rotation, each head's rotation, and each distinct toothed mesh (a stage's
- * planets share their teeth and phase DOF: one line). */
-static int excitations(const cd_drivetrain *dt, double pole_pairs, const int *heads, int n_heads, excitation *x)
+ * input (motor) rotation, each head's rotation and pick passing, and each distinct toothed mesh
+ * (a stage's planets share their teeth and phase DOF: one line). */
+static int excitations(const cd_drivetrain *dt, double pole_pairs, const int *heads, const int *passes, int n_heads,
+                       excitation *x)
 {
     int n = 0;
     double input_rev = 1.0 / pole_pairs; /* input revolutions per second per Hz of f_ref */
+    char name[64];
     add(x, &n, 1.0, "%ssupply f_ref", "");
     add(x, &n, input_rev, "%s rotation", dt->dof_name[dt->input_dof]);
-    for (int h = 0; h < n_heads; h++)
-        add(x, &n, input_rev / fabs(dt->ratio[heads[h]]), "%s rotation", dt->dof_name[heads[h]]);
+    for (int h = 0; h < n_heads; h++) {
+        double rev = input_rev / fabs(dt->ratio[heads[h]]);
+        if (!repeats(x, n, rev))
+            add(x, &n, rev, "%s rotation", dt->dof_name[heads[h]]);
+        snprintf(name, sizeof name, "%.24s pick passing (%d a rev)", dt->dof_name[heads[h]], passes[h]);
+        if (passes[h] > 0 && !repeats(x, n, passes[h] * rev))
+            add(x, &n, passes[h] * rev, "%s", name);
+    }
     for (int e = 0; e < dt->n_elements; e++) {
         const cd_tvms *tv = &dt->elements[e].tvms;
         int seen = 0;
-        char name[64];
         if (!tv->on || !(tv->teeth > 0.0))
             continue;
         for (int p = 0; p < e; p++)
@@ -81,27 +98,6 @@ static int excitations(const cd_drivetrain *dt, double pole_pairs, const int *he
         snprintf(name, sizeof name, "%.20s mesh (z %g)", dt->elements[e].group[0] ? dt->elements[e].group : dt->elements[e].name,
                  tv->teeth);
         add(x, &n, tv->teeth * input_rev / fabs(dt->ratio[tv->phase_dof]), "%s", name);
-    }
-    return n;
-}
-
-/* The heads: the leaves (one element each) at the largest reduction. Heads that turn at one
- * speed (the R-130's two) are one line: the first is kept. */
-static int head_dofs(const cd_drivetrain *dt, int *heads)
-{
-    int n = 0;
-    double rmax = 0.0;
-    for (int k = 0; k < dt->n_dof; k++)
-        rmax = fmax(rmax, fabs(dt->ratio[k]));
-    for (int k = 0; k < dt->n_dof && n < 8; k++) {
-        int touches = 0, same = 0;
-        for (int e = 0; e < dt->n_elements; e++)
-            for (int t = 0; t < dt->elements[e].n_terms; t++)
-                touches += dt->elements[e].dof[t] == k;
-        for (int h = 0; h < n; h++)
-            same |= fabs(dt->ratio[heads[h]]) == fabs(dt->ratio[k]);
-        if (touches == 1 && !same && fabs(dt->ratio[k]) >= rmax * (1.0 - 1e-9))
-            heads[n++] = k;
     }
     return n;
 }
@@ -124,7 +120,7 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
     char err[1024], title[1200];
     const cd_drivetrain *dt;
     excitation x[MAX_EXCITATIONS];
-    int heads[8], n_heads, nx, rc = 1;
+    int heads[CD_MAX_HEADS], passes[CD_MAX_HEADS], n_heads, nx, rc = 1;
     cd_modes m;
     cd_table cross, lines;
 
@@ -136,8 +132,8 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
         fprintf(stderr, "cutdrive modes: %s\n", err);
         goto done;
     }
-    n_heads = head_dofs(dt, heads);
-    nx = excitations(dt, pole_pairs, heads, n_heads, x);
+    n_heads = cd_case_heads(c, heads, passes);
+    nx = excitations(dt, pole_pairs, heads, passes, n_heads, x);
     if (cd_table_init(&cross, 5) != 0 || cd_table_init(&lines, 1 + nx + m.n) != 0) {
         fprintf(stderr, "cutdrive modes: out of memory\n");
         goto done;
@@ -154,6 +150,8 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
         for (char *s = h; *s; s++)
             if (*s == ' ' || *s == '(' || *s == ')')
                 *s = '_';
+        for (char *s = strstr(h, "__"); s; s = strstr(h, "__")) /* "(40 a rev)_" leaves doubles */
+            memmove(s, s + 1, strlen(s));
         cd_table_head(&lines, 1 + i, h);
     }
     for (int k = 0, number = 0; k < m.n; k++) {
@@ -200,8 +198,8 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
         cd_table_note(t, "modes: undamped drivetrain (LAPACK dsygv, mean mesh stiffnesses), independent of f_ref; "
                          "excitations at the rigid-body speeds of the synchronous motor speed 2 pi f_ref / %g (slip left out)",
                       pole_pairs);
-        cd_table_note(t, "meshes without teeth in the data (the R-130's fixed-axis stages) give no mesh line; pick "
-                         "passing is not among the orders yet");
+        cd_table_note(t, "pick passing: the distinct angles of a head's picks in the cut layer per revolution; meshes "
+                         "without teeth in the data (the R-130's fixed-axis stages) give no mesh line");
         for (int i = 0; i < n_overrides; i++)
             cd_table_note(t, "--set %s", overrides[i]);
         cd_table_params(t, c, "resolved parameters:");

@@ -1,7 +1,8 @@
 /* modes_campbell: the Campbell diagram of a case's drivetrain over a range of the inverter's
  * reference frequency (cutdrive modes --campbell; issue 17). The undamped modes do not depend
  * on f_ref; the excitations scale with it: the supply frequency f_ref itself, the motor's and
- * every head's rotation, and each gear mesh whose data give its teeth (time-varying meshes: z x
+ * every head's rotation, each head's pick passing (cd_head_load_traits.pick_passes), and each
+ * gear mesh whose data give its teeth (time-varying meshes: z x
  * the speed of the DOF that drives their phase). Speeds are the rigid-body ones at the motor's
  * synchronous speed 2 pi f_ref / pole_pairs (the slip, a few per cent, is left out). */
 #ifndef CUTDRIVE_MODES_CAMPBELL_H

@@ -148,6 +148,35 @@ static void test_damped_pair(void)
     cd_drivetrain_free(&dt);
 }
 
+static void test_r130_referred(void)
+{
+    /* the R-130 network (MODELS.md A1) in physical coordinates and referred to the motor shaft
+     * (cd_drivetrain_referred, the paper's form) has the same frequencies */
+    cd_drivetrain phys, ref;
+    cd_modes a, b;
+    char err[1024];
+    cd_params *p = cd_params_create();
+    int ok = cd_params_load_file(p, "data/r130/drivetrain.ini", err, sizeof err) == 0 &&
+             cd_drivetrain_load(&phys, p, err, sizeof err) == 0;
+    cd_params_destroy(p);
+    TK_CHECK(ok, "R-130 drivetrain loads: %s", ok ? "" : err);
+    if (!ok)
+        return;
+    TK_CHECK(cd_drivetrain_referred(&phys, &ref, err, sizeof err) == 0, "referred network: %s", err);
+    TK_CHECK(cd_modes_undamped(&phys, &a, err, sizeof err) == 0 && cd_modes_undamped(&ref, &b, err, sizeof err) == 0 &&
+                 a.n == 15 && b.n == 15, "R-130: 15 modes each way");
+    if (a.n == 15 && b.n == 15) {
+        TK_CHECK(a.mode[0].rigid && b.mode[0].rigid, "R-130: the rigid-body mode first");
+        for (int i = 1; i < 15; i++)
+            TK_CLOSE(a.mode[i].frequency_Hz, b.mode[i].frequency_Hz, 1e-9, 0, "R-130 physical = referred frequency");
+        check_sums(&a, "R-130 shares");
+    }
+    cd_modes_free(&a);
+    cd_modes_free(&b);
+    cd_drivetrain_free(&phys);
+    cd_drivetrain_free(&ref);
+}
+
 static const char *bin;
 
 static void test_command(void)
@@ -197,8 +226,23 @@ static void test_command(void)
     TK_CHECK(text && strstr(text, ",supply f_ref,"), "the supply frequency crosses a mode in 10..60 Hz");
     free(text);
     text = tk_read_file("build/test_modes_out/camp/campbell_lines.csv");
-    TK_CHECK(text && strstr(text, "\nf_ref_Hz,supply_f_ref_Hz,M_rotation_Hz,G1_rotation_Hz,mode_rigid_body_Hz,mode_1_Hz"),
-             "campbell_lines.csv columns");
+    TK_CHECK(text && strstr(text, "\nf_ref_Hz,supply_f_ref_Hz,M_rotation_Hz,G1_rotation_Hz,G1_pick_passing_8_a_rev_Hz,"
+                            "mode_rigid_body_Hz,mode_1_Hz"),
+             "campbell_lines.csv columns: the two heads turn alike (one line), 8 pick angles of G1 in the layer");
+    free(text);
+    /* 8 passes a head revolution at 2 pi f_ref / 2 / 16.8: mode 1 (20.36 Hz) near f_ref = 85.5 Hz */
+    snprintf(cmd, sizeof cmd, "%s modes data/r130/cutting.ini --out %s/camp2 --campbell 60,100,5", bin, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes --campbell 60,100,5 exits 0: %.300s", out);
+    text = tk_read_file("build/test_modes_out/camp2/campbell.csv");
+    {
+        const char *hit = text ? strstr(text, ",G1 pick passing (8 a rev),1,") : NULL;
+        double f_cross = NAN;
+        while (hit && hit > text && hit[-1] != '\n')
+            hit--;
+        if (hit)
+            f_cross = strtod(hit, NULL);
+        TK_CHECK(hit && f_cross > 80 && f_cross < 90, "pick passing crosses mode 1 near f_ref = 85 Hz (%g)", f_cross);
+    }
     free(text);
 }
 
@@ -234,6 +278,7 @@ int main(void)
     test_geared();
     test_three_dof();
     test_damped_pair();
+    test_r130_referred();
     bin = getenv("CUTDRIVE_BIN");
     if (!bin) {
         fprintf(stderr, "CUTDRIVE_BIN is not set (run through ctest)\n");
