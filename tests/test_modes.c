@@ -212,6 +212,14 @@ static void test_command(void)
     TK_CHECK(text && strstr(text, "| mode | frequency_Hz | damping_ratio |"), "modes.md written");
     free(text);
 
+    /* machine B: its planetary meshes are line-of-action elements, strained in their own modes */
+    snprintf(cmd, sizeof cmd, "%s modes data/hybrid/steady.ini --out %s/b", bin, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes on machine B exits 0: %.300s", out);
+    text = tk_read_file("build/test_modes_out/b/modes.csv");
+    TK_CHECK(text && strstr(text, ",strain_share_stage1_sp1,") && strstr(text, "\nrigid-body,0,"),
+             "machine B's modes.csv: a planetary mesh's strain share, the rigid-body mode");
+    free(text);
+
     snprintf(cmd, sizeof cmd, "%s modes data/r130/cutting.ini --out %s/lin --at-time 0.5", bin, dir);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes --at-time 0.5 exits 0: %.300s", out);
     text = tk_read_file("build/test_modes_out/lin/modes.json");
