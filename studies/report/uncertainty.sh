@@ -3,7 +3,8 @@
 # motor torque, the RMS current and the specific energy against the head speed (every set
 # frequency over the same 10 rocks: common seeds), and the speed schedule chosen over 5 rocks
 # (studies/speed_schedule_robust.ini: least mean specific energy, P95 peak torque within the
-# limit) beside the one chosen on one rock.
+# limit) beside the one chosen on one rock, and the Sobol' indices of the figures to the rock's
+# strength, its scatter and the slewing speed (cutdrive uncertainty on studies/examples/).
 . "$(dirname "$0")/common.sh"
 case_rel=$(realpath --relative-to="$OUT" "$DATA_A")/cutting.ini
 step "distributions against the head speed: 6 set frequencies x 10 rocks"
@@ -26,6 +27,8 @@ finished "$CUTDRIVE" optimise speed studies/speed_schedule_robust.ini --out "$OU
 sed -e '/^\[uncertainty\]/,/^$/d' -e 's/peak_motor_torque_Nm_p95/peak_motor_torque_Nm/' studies/speed_schedule_robust.ini \
   | sed "s#^case = .*#case = $case_rel#" > "$OUT/single_seed.ini"
 finished "$CUTDRIVE" optimise speed "$OUT/single_seed.ini" --out "$OUT/single" >/dev/null
+step "Sobol' indices: rock strength, its scatter and the slewing speed (studies/examples/uncertainty_rock.ini)"
+finished "$CUTDRIVE" uncertainty studies/examples/uncertainty_rock.ini --out "$OUT/sensitivity" --case "$DATA_A/cutting.ini" >/dev/null
 python3 "$(dirname "$0")/columns.py" "$OUT/distributions/sweep.csv" \
   "inverter.f_ref_Hz,mean_head_speed_rad_s_mean,peak_motor_torque_Nm_min,peak_motor_torque_Nm_p5,peak_motor_torque_Nm_p50,peak_motor_torque_Nm_p95,peak_motor_torque_Nm_max,mean_rms_current_A_min,mean_rms_current_A_p5,mean_rms_current_A_p50,mean_rms_current_A_p95,mean_rms_current_A_max,specific_energy_kWh_m3_min,specific_energy_kWh_m3_p5,specific_energy_kWh_m3_p50,specific_energy_kWh_m3_p95,specific_energy_kWh_m3_max" \
   > "$OUT/distributions.dat"
