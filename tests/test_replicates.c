@@ -452,6 +452,19 @@ static void test_commands(void)
     }
 }
 
+/* O2 over replicates: the shipped robust example minimises a P95 over common rocks (machine B). */
+static void test_robust_o2(void)
+{
+    char cmd[2048], out[8192], cwd[1024], *table;
+    TK_CHECK(getcwd(cwd, sizeof cwd) != NULL, "getcwd");
+    snprintf(cmd, sizeof cmd, "%s optimise coupling %s/studies/examples/optimise_coupling_robust.ini --out o2r --threads 2", bin, cwd);
+    TK_CHECK(sh(cmd, out, sizeof out) == 0 && strstr(out, "peak_mesh_force_stage2_sp_N_p95 = "),
+             "the robust O2 example runs and reports its P95 objective: %s", out);
+    table = table_body("o2r/coupling.csv");
+    TK_CHECK(table && strstr(table, "peak_mesh_force_stage2_sp_N_p95"), "its table names the statistic: %.300s", table ? table : "(none)");
+    free(table);
+}
+
 int main(void)
 {
     bin = getenv("CUTDRIVE_BIN");
@@ -467,5 +480,6 @@ int main(void)
     test_runner();
     test_evaluation();
     test_commands();
+    test_robust_o2();
     return tk_finish();
 }
