@@ -149,7 +149,7 @@ static const struct plausible {
     {"inertia ", "c_ground_Nms_per_rad", 0.0, 1e4, "N m s/rad of bearing and churning loss to ground"},
     {"shaft ", "k_Nm_per_rad", 1.0, 1e12, "N m/rad: from the softest flexible coupling to a stiff gear shaft"},
     {"shaft ", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of a shaft or coupling damper"},
-    {"mesh ", "k_Nm_per_rad", 1.0, 1e12, "N m/rad of a gear mesh referred to its driving wheel"},
+    {"mesh ", "k_Nm_per_rad", 1.0, 1e12, "N m/rad of a gear mesh referred to its driven wheel"},
     {"mesh ", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of a gear mesh"},
     {"coupler1", "k_Nm_per_rad", 1.0, 1e12, "N m/rad of machine B's EM coupler ([B] Table 4: 1e3 .. 1e6)"},
     {"coupler1", "c_Nms_per_rad", 0.0, 1e8, "N m s/rad of machine B's EM coupler ([B] Table 4: 0 .. 1e3)"},

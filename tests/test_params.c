@@ -789,9 +789,13 @@ static void test_renamed_keys(void)
             char row[256];
             snprintf(row, sizeof row, "| `[%s]` | `%s` | `%s` |", r[i].section, r[i].former, r[i].key);
             TK_CHECK(strstr(readme, row) != NULL, "README's renamed keys list %s", row);
-            TK_CHECK(cd_param_doc_find(strcmp(r[i].section, "inertia *") == 0 ? "inertia X" : r[i].section, r[i].key) != NULL ||
-                         strchr(r[i].section, '*'),
-                     "the catalogue documents %s", r[i].key);
+            /* a pattern's section ("inertia *") as a concrete one ("inertia X") */
+            char section[128];
+            size_t len = strlen(r[i].section);
+            snprintf(section, sizeof section, "%s", r[i].section);
+            if (len >= 2 && strcmp(r[i].section + len - 2, " *") == 0)
+                section[len - 1] = 'X';
+            TK_CHECK(cd_param_doc_find(section, r[i].key) != NULL, "the catalogue documents [%s] %s", section, r[i].key);
         }
     }
 }
