@@ -267,6 +267,7 @@ void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_start_cutti
 
 const cd_drivetrain *cd_case_drivetrain(const cd_case *c) { return c->machine.drivetrain; }
 const double *cd_case_state(const cd_case *c) { return c->y; }
+int cd_case_has_section(const cd_case *c, const char *section) { return cd_params_has_section(c->params, section); }
 
 int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes)
 {

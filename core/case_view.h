@@ -13,6 +13,8 @@ const cd_drivetrain *cd_case_drivetrain(const cd_case *c);
 /* The loaded heads: their count, and into head_dof and pick_passes (CD_MAX_HEADS entries each)
  * their drivetrain DOFs and pick passes per revolution (0: no picks). */
 int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes);
+/* 1 when the case's parameters hold [section], else 0 (a study's question, like cd_case_param_value). */
+int cd_case_has_section(const cd_case *c, const char *section);
 /* The state the last cd_case_run ended in (the initial state before any run); borrowed,
  * cd_case_n_states entries. */
 const double *cd_case_state(const cd_case *c);

@@ -199,12 +199,15 @@ static const cd_cli_command commands[] = {
         "modes", {NULL, NULL}, cd_cmd_modes,
         "the drivetrain's torsional modes and the Campbell diagram",
         {"modes CASE.ini --out DIR [--set SECTION.KEY=VALUE]... [--drivetrain-only] [--campbell F0,F1,N]",
-         "modes CASE.ini --out DIR --at-time T [--set SECTION.KEY=VALUE]..."},
+         "modes CASE.ini --out DIR --at-time T [--set SECTION.KEY=VALUE]... [--frf F0,F1,N]",
+         "modes CASE.ini --out DIR --steady LOAD_Nm [--set SECTION.KEY=VALUE]... [--frf F0,F1,N]"},
         "Loads the case as simulate does and writes its drivetrain's torsional modes: by default (--drivetrain-only) "
         "the undamped natural frequencies and mode shapes from its inertias and stiffnesses (LAPACK dsygv; the "
         "rigid-body mode at 0 Hz named as such); with --at-time T the oscillatory modes of the whole machine "
         "linearised at the state its run reaches at T (LAPACK dgeev on the analytic Jacobian), with their damping "
-        "ratios. DIR/modes.csv, .md and .json hold one row a mode: its frequency, its damping ratio, the share of "
+        "ratios; with --steady LOAD_Nm the same at the steady state under a constant head torque. With either, "
+        "--frf adds the frequency response from the head torque to each element torque, mesh force and motor "
+        "torque (gain and phase). DIR/modes.csv, .md and .json hold one row a mode: its frequency, its damping ratio, the share of "
         "its kinetic energy in each inertia (which DOF moves) and of its strain energy in each element (which "
         "shaft or mesh is strained). A line a mode on standard output names the inertia and the element with the "
         "largest share.",
@@ -212,12 +215,13 @@ static const cd_cli_command commands[] = {
         modes_options,
         {{0, "the modes are written"},
          {1, "the run to T failed, LAPACK failed, or an output cannot be written"},
-         {2, "bad input or usage: the case refused, no --out, a bad --at-time or --campbell, or the run ends "
-             "before T"},
+         {2, "bad input or usage: the case refused, no --out, a bad --at-time, --steady, --frf or --campbell, "
+             "the run ends before T, or it has not settled under --steady"},
          {-1, NULL}},
         {"modes data/r130/cutting.ini --out modes",
          "modes data/r130/cutting.ini --out modes_lin --at-time 3",
-         "modes data/r130/cutting.ini --out campbell --campbell 10,60,51"},
+         "modes data/r130/cutting.ini --out campbell --campbell 10,60,51",
+         "modes data/r130/cutting.ini --out frf --steady 2e4 --frf 1,1e3,200"},
     },
     {
         "init", {NULL, NULL}, cd_cmd_init,

@@ -116,12 +116,19 @@
     X(MODES_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
       "Overrides one parameter, as simulate does; repeat it for more.") \
     X(MODES_OUT, "--out", "DIR", NULL, CD_CLI_DIR, NULL, \
-      "The folder for modes.csv, modes.md and modes.json (and campbell.csv and .md; created if missing).") \
+      "The folder for modes.csv, modes.md and modes.json (and campbell.csv, frf.csv and their .md; created if missing).") \
     X(MODES_DRIVETRAIN_ONLY, "--drivetrain-only", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "The undamped modes of the drivetrain alone, from its inertias and (mean) stiffnesses (the default).") \
     X(MODES_AT_TIME, "--at-time", "T", NULL, CD_CLI_NOTHING, NULL, \
       "Runs the case to T seconds and takes the modes of the whole machine linearised there (motor, control, " \
       "hydraulics and dampers included): each complex pair's frequency and damping ratio.") \
+    X(MODES_STEADY, "--steady", "LOAD_Nm", NULL, CD_CLI_NOTHING, NULL, \
+      "Linearises the machine at its steady state under a constant total head torque of LOAD_Nm instead: the " \
+      "picks off, the load on from the case's start of cutting (or throughout, for a [load profile]), the " \
+      "run to the case's end, refused if it has not settled there.") \
+    X(MODES_FRF, "--frf", "F0,F1,N", NULL, CD_CLI_NOTHING, NULL, \
+      "With --at-time or --steady, also the frequency response from the head torque to every element torque, " \
+      "mesh force and motor torque on N log-spaced frequencies F0..F1 Hz: DIR/frf.csv and .md.") \
     X(MODES_CAMPBELL, "--campbell", "F0,F1,N", NULL, CD_CLI_NOTHING, NULL, \
       "Also the Campbell diagram over N reference frequencies F0..F1 Hz ([inverter] f_ref_Hz): every crossing of " \
       "a drivetrain mode with an excitation order (supply, motor and head rotation, pick passing, gear meshes).")

@@ -1,10 +1,12 @@
-/* cmd_modes: `cutdrive modes CASE.ini --out DIR [--drivetrain-only | --at-time T]` — the
- * torsional modes of a case's drivetrain (core/modes.h; issue 17): undamped from its inertias
- * and stiffnesses, or linearised from the whole machine's Jacobian at the state its run reaches
- * at time T. DIR/modes.csv and .md (one row a mode, with the energy shares by inertia and
- * element) and DIR/modes.json; with --campbell also DIR/campbell.csv and .md
- * (cmd_modes_campbell.c). */
+/* cmd_modes: `cutdrive modes CASE.ini --out DIR [--drivetrain-only | --at-time T | --steady LOAD_Nm]`
+ * — the torsional modes of a case's drivetrain (core/modes.h; issue 17): undamped from its
+ * inertias and stiffnesses, or linearised from the whole machine's Jacobian at an operating
+ * point: the state its run reaches at time T, or its steady state under a constant head torque.
+ * DIR/modes.csv and .md (one row a mode, with the energy shares by inertia and element) and
+ * DIR/modes.json; with --campbell also DIR/campbell*.csv (modes_campbell.c), with --frf the
+ * frequency response DIR/frf.csv (modes_frf.c). */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,19 +18,35 @@
 #include "cutdrive.h"
 #include "modes.h"
 #include "modes_campbell.h"
+#include "modes_frf.h"
 #include "result_table.h"
 #include "text.h"
 
 #define MAX_OVERRIDES 256
 
+/* --steady's load: the picks off, a constant load profile (steady_overrides) */
+#define STEADY_OVERRIDES 5
+
 typedef struct modes_args {
-    const char *case_path, *out, *at_time_word, *campbell_word;
-    const char *overrides[MAX_OVERRIDES + 2]; /* + run.duration_s and metrics_from_s for --at-time */
+    const char *case_path, *out, *at_time_word, *steady_word, *campbell_word, *frf_word;
+    /* + run.duration_s and metrics_from_s for --at-time, or --steady's load */
+    const char *overrides[MAX_OVERRIDES + STEADY_OVERRIDES];
     int n_over, n_user, drivetrain_only; /* n_user: the --set ones */
-    double at_time;
-    char duration_override[64];
-    char metrics_override[32];
+    double at_time, steady_load_Nm;
+    char added[STEADY_OVERRIDES][80];
 } modes_args;
+
+/* Appends an override the command itself adds (printf-formatted; the slots are sized for them). */
+static void add_override(modes_args *a, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void add_override(modes_args *a, const char *fmt, ...)
+{
+    int slot = a->n_over - a->n_user;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->added[slot], sizeof a->added[slot], fmt, ap);
+    va_end(ap);
+    a->overrides[a->n_over++] = a->added[slot];
+}
 
 /* 0, CD_CLI_STOP's status, or 2 with the message printed */
 static int parse(int argc, char **argv, modes_args *a)
@@ -59,6 +77,8 @@ static int parse(int argc, char **argv, modes_args *a)
         case CD_OPT_MODES_OUT: a->out = word; break;
         case CD_OPT_MODES_DRIVETRAIN_ONLY: a->drivetrain_only = 1; break;
         case CD_OPT_MODES_AT_TIME: a->at_time_word = word; break;
+        case CD_OPT_MODES_STEADY: a->steady_word = word; break;
+        case CD_OPT_MODES_FRF: a->frf_word = word; break;
         case CD_OPT_MODES_CAMPBELL: a->campbell_word = word; break;
         }
     }
@@ -70,24 +90,72 @@ static int parse(int argc, char **argv, modes_args *a)
         fprintf(stderr, "cutdrive modes: no --out DIR given (the folder for modes.csv, .md and .json)\n");
         return 2;
     }
-    if (a->at_time_word && (a->drivetrain_only || a->campbell_word)) {
-        fprintf(stderr, "cutdrive modes: --at-time is the linearised machine; it takes neither --drivetrain-only nor "
-                        "--campbell\n");
+    if (a->at_time_word && a->steady_word) {
+        fprintf(stderr, "cutdrive modes: --at-time and --steady are two operating points: give one\n");
+        return 2;
+    }
+    if ((a->at_time_word || a->steady_word) && (a->drivetrain_only || a->campbell_word)) {
+        fprintf(stderr, "cutdrive modes: --%s is the linearised machine; it takes neither --drivetrain-only nor "
+                        "--campbell\n", a->at_time_word ? "at-time" : "steady");
+        return 2;
+    }
+    if (a->frf_word && !a->at_time_word && !a->steady_word) {
+        fprintf(stderr, "cutdrive modes: --frf needs an operating point to linearise at: --at-time T or --steady "
+                        "LOAD_Nm\n");
         return 2;
     }
     a->n_user = a->n_over;
+    if (a->steady_word && (cd_text_double(a->steady_word, &a->steady_load_Nm) != 0 || !(a->steady_load_Nm >= 0.0) ||
+                           !isfinite(a->steady_load_Nm))) {
+        fprintf(stderr, "cutdrive modes: --steady '%s': a total head torque in N m >= 0\n", a->steady_word);
+        return 2;
+    }
     if (a->at_time_word) {
         if (cd_text_double(a->at_time_word, &a->at_time) != 0 || !(a->at_time > 0.0)) {
             fprintf(stderr, "cutdrive modes: --at-time '%s': a time in seconds > 0\n", a->at_time_word);
             return 2;
         }
-        /* the run ends at T: the state there is the one linearised */
-        snprintf(a->duration_override, sizeof a->duration_override, "run.duration_s=%.17g", a->at_time);
-        a->overrides[a->n_over++] = a->duration_override;
-        /* the run's figures are not wanted, and a metrics window past T would refuse the case */
-        snprintf(a->metrics_override, sizeof a->metrics_override, "run.metrics_from_s=0");
-        a->overrides[a->n_over++] = a->metrics_override;
+        /* the run ends at T: the state there is the one linearised; the run's figures are not
+         * wanted, and a metrics window past T would refuse the case */
+        add_override(a, "run.duration_s=%.17g", a->at_time);
+        add_override(a, "run.metrics_from_s=0");
     }
+    return 0;
+}
+
+/* --steady's load, from what the case holds (probed with the user's overrides): its picks off
+ * ([cutting] start_s past any run), and a constant load: a [load profile] of its own held at
+ * LOAD throughout (the machines start from the operating point it prescribes), or a new step
+ * profile 0 -> LOAD at the case's start of cutting (after its start-up). 0, or 2 with the
+ * message printed. */
+static int steady_overrides(modes_args *a)
+{
+    char err[1024];
+    double cut_start = 0.0;
+    cd_case *probe = cd_case_load(a->case_path, a->n_user, a->overrides, err, sizeof err);
+    int has_profile, has_cutting, csv_profile;
+    if (!probe) {
+        fprintf(stderr, "cutdrive: %s\n", err); /* as simulate says it */
+        return 2;
+    }
+    has_profile = cd_case_has_section(probe, "load profile");
+    has_cutting = cd_case_param_value(probe, "cutting.start_s", &cut_start) == 0;
+    csv_profile = has_profile && cd_case_param_value(probe, "load profile.initial_Nm", &(double){0}) != 0;
+    if (cd_case_has_section(probe, "load step") || csv_profile) {
+        fprintf(stderr, "cutdrive modes: --steady: %s: the case's %s is not a constant load; --steady replaces only a "
+                        "[load profile] kind = step (or none)\n", a->case_path,
+                cd_case_has_section(probe, "load step") ? "[load step]" : "[load profile] series");
+        cd_case_destroy(probe);
+        return 2;
+    }
+    cd_case_destroy(probe);
+    if (has_cutting)
+        add_override(a, "cutting.start_s=1e9"); /* never within the run, as start-up cases say it */
+    add_override(a, "load profile.kind=step");
+    add_override(a, "load profile.initial_Nm=%.17g", has_profile ? a->steady_load_Nm : 0.0);
+    add_override(a, "load profile.final_Nm=%.17g", a->steady_load_Nm);
+    if (!has_profile)
+        add_override(a, "load profile.at_s=%.17g", has_cutting ? cut_start : 0.0);
     return 0;
 }
 
@@ -162,8 +230,10 @@ static int write_json(const char *dir, const modes_args *a, const cd_modes *m, c
     f = af.f;
     fprintf(f, "{\"program\": \"cutdrive %s\", \"build\": \"%s\", \"case\": ", cd_version(), cd_build_id());
     cd_json_write_string(f, a->case_path);
-    fprintf(f, ", \"analysis\": \"%s\", \"at_time_s\": ", a->at_time_word ? "linearised" : "drivetrain");
-    json_number(f, a->at_time_word ? a->at_time : NAN);
+    fprintf(f, ", \"analysis\": \"%s\", \"at_time_s\": ", a->at_time_word || a->steady_word ? "linearised" : "drivetrain");
+    json_number(f, a->at_time_word || a->steady_word ? a->at_time : NAN);
+    fputs(", \"steady_load_Nm\": ", f);
+    json_number(f, a->steady_word ? a->steady_load_Nm : NAN);
     fputs(", \"modes\": [", f);
     for (int i = 0, number = 0; i < m->n; i++) {
         const cd_mode *md = &m->mode[i];
@@ -218,35 +288,100 @@ static void print_modes(const cd_modes *m, const cd_drivetrain *dt)
     }
 }
 
-/* Runs the case to a->at_time and takes the modes of its Jacobian there. 0, 1 (the run or
- * LAPACK failed), 2 (the run ended before T) with the message printed. */
-static int linearised(cd_case *c, const modes_args *a, cd_modes *m)
+/* How far from steady the drivetrain is at (t, y): its largest acceleration relative to the
+ * input's speed, per second. A machine at its steady state under a constant load turns at
+ * constant speeds; a drive still ringing after its load step shows its acceleration here. */
+static double unsteadiness(cd_case *c, double t, const double *y)
 {
     const cd_drivetrain *dt = cd_case_drivetrain(c);
-    int n = cd_case_n_states(c), rc = 1;
-    double *jac = malloc((size_t)n * (size_t)n * sizeof(double));
+    int n = cd_case_n_states(c);
+    double *ydot = malloc((size_t)n * sizeof *ydot), worst = INFINITY;
+    if (ydot && cd_case_rhs(c, t, y, ydot) == 0) {
+        double w_in = fabs(y[dt->n_dof + dt->input_dof]);
+        worst = 0.0;
+        for (int k = 0; k < dt->n_dof; k++) /* each DOF against its own rigid-body speed */
+            worst = fmax(worst, fabs(ydot[dt->n_dof + k]) * fabs(dt->ratio[k]) / fmax(w_in, 1e-9));
+    }
+    free(ydot);
+    return worst;
+}
+
+/* The most a drive may still accelerate, relative to its speed per second, to count as steady
+ * under --steady: a 0.1 %/s drift moves the linearised modes by far less than that. */
+#define STEADY_RATE_PER_S 1e-3
+
+/* Runs the case to its operating point and takes its Jacobian there (jac, n x n): at
+ * a->at_time, or (--steady) at the end of the run, which must have settled. a->at_time is set
+ * to the time linearised at. 0, 1 (the run failed, a Jacobian not finite), 2 (the run ended
+ * before T, or has not settled) with the message printed. */
+static int operating_point(cd_case *c, modes_args *a, double *jac)
+{
     char err[1024];
     cd_summary s;
-    cd_status st;
+    cd_status st = cd_case_run(c, NULL, &s, err, sizeof err);
+    double drift;
+    if (st != CD_OK) {
+        fprintf(stderr, "cutdrive modes: the run to the operating point failed: %s\n", err[0] ? err : cd_status_str(st));
+        return 1;
+    }
+    if (a->at_time_word && fabs(s.t_end_s - a->at_time) > 1e-9 * fmax(1.0, a->at_time)) {
+        fprintf(stderr, "cutdrive modes: --at-time %g: the case's run ends at %g s, before it (its [cutting] "
+                        "revolutions or volume_m3)\n", a->at_time, s.t_end_s);
+        return 2;
+    }
+    a->at_time = s.t_end_s;
+    if (a->steady_word && !((drift = unsteadiness(c, a->at_time, cd_case_state(c))) <= STEADY_RATE_PER_S)) {
+        fprintf(stderr, "cutdrive modes: --steady %g: %s has not settled at the end of its run (t = %g s): the drive "
+                        "still accelerates by %.3g of its speed per second (at most %g counts as steady); lengthen "
+                        "run.duration_s, or check that the drive can carry the load\n",
+                a->steady_load_Nm, a->case_path, a->at_time, drift, STEADY_RATE_PER_S);
+        return 2;
+    }
+    if (cd_case_jacobian(c, a->at_time, cd_case_state(c), jac) != 0) {
+        fprintf(stderr, "cutdrive modes: the machine's Jacobian at %g s is not finite\n", a->at_time);
+        return 1;
+    }
+    return 0;
+}
+
+/* The modes at the operating point, and with --frf its frequency response. 0, or 1/2 with the
+ * message printed. */
+static int linearised(cd_case *c, modes_args *a, cd_modes *m, const char *const *notes, int n_notes)
+{
+    int n = cd_case_n_states(c), rc;
+    double *jac = malloc((size_t)n * (size_t)n * sizeof(double));
+    char err[1024];
+    cd_frequency_range range;
     if (!jac) {
         fprintf(stderr, "cutdrive modes: out of memory\n");
         return 1;
     }
-    st = cd_case_run(c, NULL, &s, err, sizeof err);
-    if (st != CD_OK) {
-        fprintf(stderr, "cutdrive modes: the run to %g s failed: %s\n", a->at_time, err[0] ? err : cd_status_str(st));
-    } else if (fabs(s.t_end_s - a->at_time) > 1e-9 * fmax(1.0, a->at_time)) {
-        fprintf(stderr, "cutdrive modes: --at-time %g: the case's run ends at %g s, before it (its [cutting] "
-                        "revolutions or volume_m3)\n", a->at_time, s.t_end_s);
-        rc = 2;
-    } else if (cd_case_jacobian(c, a->at_time, cd_case_state(c), jac) != 0) {
-        fprintf(stderr, "cutdrive modes: the machine's Jacobian at %g s is not finite\n", a->at_time);
-    } else if (cd_modes_linearised(dt, jac, n, n, m, err, sizeof err) != 0) {
+    if ((rc = operating_point(c, a, jac)) == 0 && cd_modes_linearised(cd_case_drivetrain(c), jac, n, n, m, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive modes: %s\n", err);
-    } else
-        rc = 0;
+        rc = 1;
+    }
+    if (rc == 0 && a->frf_word) {
+        cd_frequency_range_parse(a->frf_word, &range, err, sizeof err); /* checked before the run */
+        rc = cd_frf_write(c, a->at_time, cd_case_state(c), jac, &range, notes, n_notes, a->out);
+    }
     free(jac);
     return rc;
+}
+
+/* The provenance lines every table of the command carries: the program, the case, the drive,
+ * the analysis and the overrides. */
+static int provenance(const modes_args *a, const cd_case *c, char (*line)[1400], int max)
+{
+    char desc[512];
+    int n = 0;
+    cd_case_drive_description(c, desc, sizeof desc);
+    snprintf(line[n++], sizeof line[0], "cutdrive %s modes %s, build %s: %s", cd_version(), a->case_path, cd_build_id(), desc);
+    if (a->steady_word)
+        snprintf(line[n++], sizeof line[0], "operating point: the steady state under a constant total head torque of %g "
+                                            "N m (the picks off), at the end of the run", a->steady_load_Nm);
+    for (int i = 0; i < a->n_user && n < max; i++)
+        snprintf(line[n++], sizeof line[0], "--set %s", a->overrides[i]);
+    return n;
 }
 
 int cd_cmd_modes(int argc, char **argv)
@@ -256,20 +391,27 @@ int cd_cmd_modes(int argc, char **argv)
     cd_modes m;
     cd_table t;
     const cd_drivetrain *dt;
-    char err[1024], title[1200], desc[512];
-    int rc;
+    char err[1024], title[1200], (*lines)[1400] = NULL;
+    const char *notes[MAX_OVERRIDES + 2];
+    int rc, n_notes;
     double pole_pairs = 0.0;
-    cd_campbell_range range;
+    cd_frequency_range range;
 
     memset(&a, 0, sizeof a);
     memset(&m, 0, sizeof m);
     memset(&t, 0, sizeof t);
     if ((rc = parse(argc, argv, &a)) != 0)
         return rc < 0 ? 0 : rc;
-    if (a.campbell_word && cd_campbell_parse(a.campbell_word, &range, err, sizeof err) != 0) {
+    if (a.campbell_word && cd_frequency_range_parse(a.campbell_word, &range, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive modes: --campbell '%s': %s\n", a.campbell_word, err);
         return 2;
     }
+    if (a.frf_word && cd_frequency_range_parse(a.frf_word, &range, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: --frf '%s': %s\n", a.frf_word, err);
+        return 2;
+    }
+    if (a.steady_word && (rc = steady_overrides(&a)) != 0)
+        return rc;
     c = cd_case_load(a.case_path, a.n_over, a.overrides, err, sizeof err);
     if (!c) {
         fprintf(stderr, "cutdrive: %s\n", err); /* as simulate says it */
@@ -282,13 +424,21 @@ int cd_cmd_modes(int argc, char **argv)
         return 2;
     }
     dt = cd_case_drivetrain(c);
+    if (!(lines = malloc((MAX_OVERRIDES + 2) * sizeof *lines))) {
+        fprintf(stderr, "cutdrive modes: out of memory\n");
+        rc = 1;
+        goto done;
+    }
+    n_notes = provenance(&a, c, lines, MAX_OVERRIDES + 2);
+    for (int i = 0; i < n_notes; i++)
+        notes[i] = lines[i];
     if (cd_make_dir(a.out, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive modes: %s\n", err);
-        cd_case_destroy(c);
-        return 1;
+        rc = 1;
+        goto done;
     }
-    if (a.at_time_word)
-        rc = linearised(c, &a, &m);
+    if (a.at_time_word || a.steady_word)
+        rc = linearised(c, &a, &m, notes, n_notes);
     else if (cd_modes_undamped(dt, &m, err, sizeof err) != 0) {
         fprintf(stderr, "cutdrive modes: %s\n", err);
         rc = 1;
@@ -300,9 +450,8 @@ int cd_cmd_modes(int argc, char **argv)
         rc = 1;
         goto done;
     }
-    cd_case_drive_description(c, desc, sizeof desc);
-    cd_table_note(&t, "cutdrive %s modes %s, build %s: %s", cd_version(), a.case_path, cd_build_id(), desc);
-    if (a.at_time_word)
+    cd_table_note(&t, "%s", notes[0]);
+    if (a.at_time_word || a.steady_word)
         cd_table_note(&t, "linearised machine: the eigenvalues of the whole state Jacobian at the run's state at t = %g "
                           "s (LAPACK dgeev), one row per complex pair; shares from the eigenvector's drivetrain part",
                       a.at_time);
@@ -310,8 +459,8 @@ int cd_cmd_modes(int argc, char **argv)
         cd_table_note(&t, "drivetrain only: undamped K x = w^2 J x (LAPACK dsygv), mean mesh stiffnesses; damping_ratio 0");
     cd_table_note(&t, "kinetic_share_DOF: the inertia's share of the mode's kinetic energy; strain_share_ELEMENT: the "
                       "element's share of its strain energy (blank: the rigid-body mode strains nothing)");
-    for (int i = 0; i < a.n_user; i++)
-        cd_table_note(&t, "--set %s", a.overrides[i]);
+    for (int i = 1; i < n_notes; i++)
+        cd_table_note(&t, "%s", notes[i]);
     cd_table_params(&t, c, "resolved parameters:");
     snprintf(title, sizeof title, "Torsional modes of %s", a.case_path);
     if (cd_table_write(&t, a.out, "modes", title, err, sizeof err) != 0 ||
@@ -324,6 +473,7 @@ int cd_cmd_modes(int argc, char **argv)
     if (a.campbell_word)
         rc = cd_campbell_write(c, pole_pairs, a.case_path, a.n_user, a.overrides, &range, a.out);
 done:
+    free(lines);
     cd_table_free(&t);
     cd_modes_free(&m);
     cd_case_destroy(c);

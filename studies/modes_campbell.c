@@ -23,31 +23,6 @@ typedef struct excitation {
     double per_f_ref; /* Hz per Hz */
 } excitation;
 
-int cd_campbell_parse(const char *s, cd_campbell_range *r, char *err, size_t errlen)
-{
-    double v[3];
-    cd_text_list_error e;
-    int n = cd_text_number_list(s, ",", v, 3, &e);
-    if (n < 0) {
-        snprintf(err, errlen, "%s", e.why);
-        return -1;
-    }
-    if (n != 3) {
-        snprintf(err, errlen, "three numbers F0,F1,N");
-        return -1;
-    }
-    if (!(v[0] > 0.0 && v[1] > v[0])) {
-        snprintf(err, errlen, "the range needs 0 < F0 < F1 (Hz)");
-        return -1;
-    }
-    if (v[2] != floor(v[2]) || v[2] < 2 || v[2] > 10000) {
-        snprintf(err, errlen, "N is a whole number of grid points, 2..10000");
-        return -1;
-    }
-    r->f0_Hz = v[0], r->f1_Hz = v[1], r->n = (int)v[2];
-    return 0;
-}
-
 static void add(excitation *x, int *n, double per_f_ref, const char *fmt, const char *name)
 {
     if (*n >= MAX_EXCITATIONS || !(per_f_ref > 0.0))
@@ -115,7 +90,7 @@ int cd_campbell_pole_pairs(const cd_case *c, double *pole_pairs, char *err, size
 }
 
 int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path, int n_overrides,
-                      const char *const *overrides, const cd_campbell_range *r, const char *dir)
+                      const char *const *overrides, const cd_frequency_range *r, const char *dir)
 {
     char err[1024], title[1200];
     const cd_drivetrain *dt;
@@ -182,7 +157,7 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
         }
     }
     for (int g = 0; g < r->n; g++) {
-        double f = r->f0_Hz + (r->f1_Hz - r->f0_Hz) * g / (r->n - 1);
+        double f = cd_frequency_range_point(r, g, 0);
         int row = cd_table_add_row(&lines);
         if (row < 0)
             goto oom;

@@ -10,13 +10,8 @@
 
 #include <stddef.h>
 
-typedef struct cd_campbell_range {
-    double f0_Hz, f1_Hz;
-    int n;
-} cd_campbell_range;
+#include "frequency_range.h"
 
-/* "F0,F1,N" with 0 < F0 < F1 and 2 <= N <= 10000. 0, or -1 with the reason in err. */
-int cd_campbell_parse(const char *s, cd_campbell_range *r, char *err, size_t errlen);
 struct cd_case;
 /* The case's pole pairs, which turn f_ref into the motor's synchronous speed: 0, or -1 with
  * the reason in err (a case without [inverter] f_ref_Hz or [motor] pole_pairs: its speed does
@@ -27,6 +22,6 @@ int cd_campbell_pole_pairs(const struct cd_case *c, double *pole_pairs, char *er
  * loaded case c (borrowed; case_path and the overrides for the provenance). 0, or 1 (memory,
  * an output) with the message printed. */
 int cd_campbell_write(const struct cd_case *c, double pole_pairs, const char *case_path, int n_overrides,
-                      const char *const *overrides, const cd_campbell_range *r, const char *dir);
+                      const char *const *overrides, const cd_frequency_range *r, const char *dir);
 
 #endif
