@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
+#include "head_load.h"
 #include "modes.h"
 #include "modes_campbell.h"
 #include "modes_frf.h"
@@ -141,6 +142,14 @@ static int steady_overrides(modes_args *a)
     has_profile = cd_case_has_section(probe, "load profile");
     has_cutting = cd_case_param_value(probe, "cutting.start_s", &cut_start) == 0;
     csv_profile = has_profile && cd_case_param_value(probe, "load profile.initial_Nm", &(double){0}) != 0;
+    for (int e = 0; e < cd_case_drivetrain(probe)->n_elements; e++)
+        if (cd_case_drivetrain(probe)->elements[e].tvms.on) {
+            fprintf(stderr, "cutdrive modes: --steady: %s: mesh %s has a time-varying stiffness, so the drive has a "
+                            "periodic state, never a steady one; --set mesh.model=mean, or linearise at an instant "
+                            "with --at-time T\n", a->case_path, cd_case_drivetrain(probe)->elements[e].name);
+            cd_case_destroy(probe);
+            return 2;
+        }
     if (cd_case_has_section(probe, "load step") || csv_profile) {
         fprintf(stderr, "cutdrive modes: --steady: %s: the case's %s is not a constant load; --steady replaces only a "
                         "[load profile] kind = step (or none)\n", a->case_path,
@@ -228,7 +237,7 @@ static int write_json(const char *dir, const modes_args *a, const cd_modes *m, c
     if (cd_atomic_open(&af, path, err, errlen) != 0)
         return -1;
     f = af.f;
-    fprintf(f, "{\"program\": \"cutdrive %s\", \"build\": \"%s\", \"case\": ", cd_version(), cd_build_id());
+    fprintf(f, "{\"program\": \"cutdrive %s\", \"case\": ", cd_version());
     cd_json_write_string(f, a->case_path);
     fprintf(f, ", \"analysis\": \"%s\", \"at_time_s\": ", a->at_time_word || a->steady_word ? "linearised" : "drivetrain");
     json_number(f, a->at_time_word || a->steady_word ? a->at_time : NAN);
@@ -288,27 +297,30 @@ static void print_modes(const cd_modes *m, const cd_drivetrain *dt)
     }
 }
 
-/* How far from steady the drivetrain is at (t, y): its largest acceleration relative to the
- * input's speed, per second. A machine at its steady state under a constant load turns at
- * constant speeds; a drive still ringing after its load step shows its acceleration here. */
+/* How far from steady the drive is at (t, y): the largest acceleration of the motor and the
+ * heads relative to their speeds, per second. A drive still starting, stalling or settling
+ * after its load step shows it here; the gears' own ringing, orders of magnitude smaller in
+ * speed but fast, does not move the operating point and is left out. */
 static double unsteadiness(cd_case *c, double t, const double *y)
 {
     const cd_drivetrain *dt = cd_case_drivetrain(c);
-    int n = cd_case_n_states(c);
+    int n = cd_case_n_states(c), dof[CD_MAX_HEADS + 1], passes[CD_MAX_HEADS], n_dof;
     double *ydot = malloc((size_t)n * sizeof *ydot), worst = INFINITY;
+    n_dof = 1 + cd_case_heads(c, dof + 1, passes);
+    dof[0] = dt->input_dof;
     if (ydot && cd_case_rhs(c, t, y, ydot) == 0) {
-        double w_in = fabs(y[dt->n_dof + dt->input_dof]);
         worst = 0.0;
-        for (int k = 0; k < dt->n_dof; k++) /* each DOF against its own rigid-body speed */
-            worst = fmax(worst, fabs(ydot[dt->n_dof + k]) * fabs(dt->ratio[k]) / fmax(w_in, 1e-9));
+        for (int i = 0; i < n_dof; i++)
+            worst = fmax(worst, fabs(ydot[dt->n_dof + dof[i]]) / fmax(fabs(y[dt->n_dof + dof[i]]), 1e-9));
     }
     free(ydot);
     return worst;
 }
 
-/* The most a drive may still accelerate, relative to its speed per second, to count as steady
- * under --steady: a 0.1 %/s drift moves the linearised modes by far less than that. */
-#define STEADY_RATE_PER_S 1e-3
+/* The most the motor or a head may still accelerate, relative to its speed per second, to count
+ * as steady under --steady: a 1 %/s drift moves the operating point, and with it the linearised
+ * modes, by far less than the modes' own spacing. */
+#define STEADY_RATE_PER_S 1e-2
 
 /* Runs the case to its operating point and takes its Jacobian there (jac, n x n): at
  * a->at_time, or (--steady) at the end of the run, which must have settled. a->at_time is set
@@ -331,8 +343,8 @@ static int operating_point(cd_case *c, modes_args *a, double *jac)
     }
     a->at_time = s.t_end_s;
     if (a->steady_word && !((drift = unsteadiness(c, a->at_time, cd_case_state(c))) <= STEADY_RATE_PER_S)) {
-        fprintf(stderr, "cutdrive modes: --steady %g: %s has not settled at the end of its run (t = %g s): the drive "
-                        "still accelerates by %.3g of its speed per second (at most %g counts as steady); lengthen "
+        fprintf(stderr, "cutdrive modes: --steady %g: %s has not settled at the end of its run (t = %g s): the motor "
+                        "or a head still accelerates by %.3g of its speed per second (at most %g counts as steady); lengthen "
                         "run.duration_s, or check that the drive can carry the load\n",
                 a->steady_load_Nm, a->case_path, a->at_time, drift, STEADY_RATE_PER_S);
         return 2;
@@ -375,7 +387,7 @@ static int provenance(const modes_args *a, const cd_case *c, char (*line)[1400],
     char desc[512];
     int n = 0;
     cd_case_drive_description(c, desc, sizeof desc);
-    snprintf(line[n++], sizeof line[0], "cutdrive %s modes %s, build %s: %s", cd_version(), a->case_path, cd_build_id(), desc);
+    snprintf(line[n++], sizeof line[0], "cutdrive %s modes %s: %s", cd_version(), a->case_path, desc);
     if (a->steady_word)
         snprintf(line[n++], sizeof line[0], "operating point: the steady state under a constant total head torque of %g "
                                             "N m (the picks off), at the end of the run", a->steady_load_Nm);

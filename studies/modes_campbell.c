@@ -168,8 +168,7 @@ int cd_campbell_write(const cd_case *c, double pole_pairs, const char *case_path
             cd_table_set_number(&lines, row, 1 + nx + k, m.mode[k].frequency_Hz);
     }
     for (cd_table *t = &cross; t; t = t == &cross ? &lines : NULL) {
-        cd_table_note(t, "cutdrive %s modes %s --campbell %g,%g,%d, build %s", cd_version(), case_path, r->f0_Hz, r->f1_Hz,
-                      r->n, cd_build_id());
+        cd_table_note(t, "cutdrive %s modes %s --campbell %g,%g,%d", cd_version(), case_path, r->f0_Hz, r->f1_Hz, r->n);
         cd_table_note(t, "modes: undamped drivetrain (LAPACK dsygv, mean mesh stiffnesses), independent of f_ref; "
                          "excitations at the rigid-body speeds of the synchronous motor speed 2 pi f_ref / %g (slip left out)",
                       pole_pairs);

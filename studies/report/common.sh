@@ -7,6 +7,10 @@ set -euo pipefail
 : "${DATA_B:=data/hybrid}"
 : "${OUT:?OUT, the report folder of the study, is not set}"
 mkdir -p "$OUT"
+# [B] Table 4: the seven groups of coupler 1 (stiffness N m/rad, damping N m s/rad), in order;
+# the coupling and modes studies run them
+TABLE4_K="1e4, 1e4, 1e3, 1e4, 1e5, 1e6, 1e4"
+TABLE4_C="0, 10, 1e2, 1e2, 1e2, 1e2, 1e3"
 study=$(basename "$OUT")
 step() { printf '[%s] %s\n' "$study" "$*" >&2; }
 # finished COMMAND...: runs a sweep or optimisation whose table is the result even when some of

@@ -12,10 +12,10 @@ metrics = amplitude_mesh_force_stage1_sp_N, amplitude_mesh_force_stage2_sp_N, pe
 mode = list
 [parameter k]
 key = coupler1.k_Nm_per_rad
-values = 1e4, 1e4, 1e3, 1e4, 1e5, 1e6, 1e4
+values = $TABLE4_K
 [parameter c]
 key = coupler1.c_Nms_per_rad
-values = 0, 10, 1e2, 1e2, 1e2, 1e2, 1e3
+values = $TABLE4_C
 INI
 sed -e 's#steady.ini#shock.ini#' -e 's#mean_em_power_W#peak_em_torque_Nm#' "$OUT/table4_steady.ini" > "$OUT/table4_shock.ini"
 "$CUTDRIVE" sweep "$OUT/table4_steady.ini" --out "$OUT/steady" --fresh >/dev/null
