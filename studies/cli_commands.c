@@ -198,7 +198,8 @@ static const cd_cli_command commands[] = {
     {
         "modes", {NULL, NULL}, cd_cmd_modes,
         "the drivetrain's torsional modes and the Campbell diagram",
-        {"modes CASE.ini --out DIR [--set SECTION.KEY=VALUE]... [--drivetrain-only] [--campbell F0,F1,N]",
+        {"modes CASE.ini --out DIR [--set SECTION.KEY=VALUE]... [--drivetrain-only] [--campbell F0,F1,N | "
+         "--campbell-speed W0,W1,N]",
          "modes CASE.ini --out DIR --at-time T [--set SECTION.KEY=VALUE]... [--frf F0,F1,N]",
          "modes CASE.ini --out DIR --steady LOAD_Nm [--set SECTION.KEY=VALUE]... [--frf F0,F1,N]"},
         "Loads the case as simulate does and writes its drivetrain's torsional modes: by default (--drivetrain-only) "
@@ -219,9 +220,9 @@ static const cd_cli_command commands[] = {
              "the run ends before T, or it has not settled under --steady"},
          {-1, NULL}},
         {"modes data/r130/cutting.ini --out modes",
-         "modes data/r130/cutting.ini --out modes_lin --at-time 3",
          "modes data/r130/cutting.ini --out campbell --campbell 10,60,51",
-         "modes data/r130/cutting.ini --out frf --steady 2e4 --frf 1,1e3,200"},
+         "modes data/r130/cutting.ini --out frf --steady 2e4 --frf 1,1e3,200",
+         "modes data/hybrid/steady.ini --out b --campbell-speed 1,8,71"},
     },
     {
         "init", {NULL, NULL}, cd_cmd_init,

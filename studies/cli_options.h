@@ -131,7 +131,11 @@
       "mesh force and motor torque on N log-spaced frequencies F0..F1 Hz: DIR/frf.csv and .md.") \
     X(MODES_CAMPBELL, "--campbell", "F0,F1,N", NULL, CD_CLI_NOTHING, NULL, \
       "Also the Campbell diagram over N reference frequencies F0..F1 Hz ([inverter] f_ref_Hz): every crossing of " \
-      "a drivetrain mode with an excitation order (supply, motor and head rotation, pick passing, gear meshes).")
+      "a drivetrain mode with an excitation order (supply, motor and head rotation, pick passing, gear meshes, " \
+      "twice the rated slip frequency).") \
+    X(MODES_CAMPBELL_SPEED, "--campbell-speed", "W0,W1,N", NULL, CD_CLI_NOTHING, NULL, \
+      "The Campbell diagram over N head speeds W0..W1 rad/s instead: for any machine, machine B's too (the supply " \
+      "line then reads the motor's synchronous frequency at that speed, as an inverter would set it).")
 
 #define CD_CLI_ENUM(id, name, arg, needs, complete, words, help) CD_OPT_##id,
 

@@ -29,10 +29,10 @@
 #define STEADY_OVERRIDES 5
 
 typedef struct modes_args {
-    const char *case_path, *out, *at_time_word, *steady_word, *campbell_word, *frf_word;
+    const char *case_path, *out, *at_time_word, *steady_word, *campbell_word, *campbell_speed_word, *frf_word;
     /* + run.duration_s and metrics_from_s for --at-time, or --steady's load */
     const char *overrides[MAX_OVERRIDES + STEADY_OVERRIDES];
-    int n_over, n_user, drivetrain_only; /* n_user: the --set ones */
+    int n_over, n_user, drivetrain_only, campbell_over_speed; /* n_user: the --set ones */
     double at_time, steady_load_Nm;
     char added[STEADY_OVERRIDES][80];
 } modes_args;
@@ -81,6 +81,7 @@ static int parse(int argc, char **argv, modes_args *a)
         case CD_OPT_MODES_STEADY: a->steady_word = word; break;
         case CD_OPT_MODES_FRF: a->frf_word = word; break;
         case CD_OPT_MODES_CAMPBELL: a->campbell_word = word; break;
+        case CD_OPT_MODES_CAMPBELL_SPEED: a->campbell_speed_word = word; break;
         }
     }
     if (!a->case_path) {
@@ -91,13 +92,19 @@ static int parse(int argc, char **argv, modes_args *a)
         fprintf(stderr, "cutdrive modes: no --out DIR given (the folder for modes.csv, .md and .json)\n");
         return 2;
     }
+    if (a->campbell_word && a->campbell_speed_word) {
+        fprintf(stderr, "cutdrive modes: --campbell and --campbell-speed are two axes of one diagram: give one\n");
+        return 2;
+    }
+    if (a->campbell_speed_word)
+        a->campbell_word = a->campbell_speed_word, a->campbell_over_speed = 1;
     if (a->at_time_word && a->steady_word) {
         fprintf(stderr, "cutdrive modes: --at-time and --steady are two operating points: give one\n");
         return 2;
     }
     if ((a->at_time_word || a->steady_word) && (a->drivetrain_only || a->campbell_word)) {
         fprintf(stderr, "cutdrive modes: --%s is the linearised machine; it takes neither --drivetrain-only nor "
-                        "--campbell\n", a->at_time_word ? "at-time" : "steady");
+                        "a Campbell diagram\n", a->at_time_word ? "at-time" : "steady");
         return 2;
     }
     if (a->frf_word && !a->at_time_word && !a->steady_word) {
@@ -406,7 +413,7 @@ int cd_cmd_modes(int argc, char **argv)
     char err[1024], title[1200], (*lines)[1400] = NULL;
     const char *notes[MAX_OVERRIDES + 2];
     int rc, n_notes;
-    double pole_pairs = 0.0;
+    cd_campbell_axis axis;
     cd_frequency_range range;
 
     memset(&a, 0, sizeof a);
@@ -415,7 +422,7 @@ int cd_cmd_modes(int argc, char **argv)
     if ((rc = parse(argc, argv, &a)) != 0)
         return rc < 0 ? 0 : rc;
     if (a.campbell_word && cd_frequency_range_parse(a.campbell_word, &range, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive modes: --campbell '%s': %s\n", a.campbell_word, err);
+        fprintf(stderr, "cutdrive modes: --campbell%s '%s': %s\n", a.campbell_over_speed ? "-speed" : "", a.campbell_word, err);
         return 2;
     }
     if (a.frf_word && cd_frequency_range_parse(a.frf_word, &range, err, sizeof err) != 0) {
@@ -430,8 +437,8 @@ int cd_cmd_modes(int argc, char **argv)
         return 2;
     }
     cd_print_case_notes("modes", c);
-    if (a.campbell_word && cd_campbell_pole_pairs(c, &pole_pairs, err, sizeof err) != 0) {
-        fprintf(stderr, "cutdrive modes: --campbell: %s: %s\n", a.case_path, err);
+    if (a.campbell_word && cd_campbell_axis_of(c, a.campbell_over_speed, &axis, err, sizeof err) != 0) {
+        fprintf(stderr, "cutdrive modes: --campbell%s: %s: %s\n", a.campbell_over_speed ? "-speed" : "", a.case_path, err);
         cd_case_destroy(c);
         return 2;
     }
@@ -483,7 +490,7 @@ int cd_cmd_modes(int argc, char **argv)
     }
     print_modes(&m, dt);
     if (a.campbell_word)
-        rc = cd_campbell_write(c, pole_pairs, a.case_path, a.n_user, a.overrides, &range, a.out);
+        rc = cd_campbell_write(c, &axis, a.case_path, a.n_user, a.overrides, &range, a.out);
 done:
     free(lines);
     cd_table_free(&t);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "case_view.h"
 #include "drivetrain.h"
 #include "modes.h"
 #include "params.h"
@@ -230,12 +231,12 @@ static void test_command(void)
     snprintf(cmd, sizeof cmd, "%s modes data/r130/cutting.ini --out %s/camp --campbell 10,60,11", bin, dir);
     TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes --campbell exits 0: %.300s", out);
     text = tk_read_file("build/test_modes_out/camp/campbell.csv");
-    TK_CHECK(text && strstr(text, "\nf_ref_Hz,excitation,mode,frequency_Hz,head_speed_rad_s\n"), "campbell.csv columns");
-    TK_CHECK(text && strstr(text, ",supply f_ref,"), "the supply frequency crosses a mode in 10..60 Hz");
+    TK_CHECK(text && strstr(text, "\nf_ref_Hz,excitation,mode,frequency_Hz,speed_margin,head_speed_rad_s\n"), "campbell.csv columns");
+    TK_CHECK(text && strstr(text, ",supply (synchronous),"), "the supply frequency crosses a mode in 10..60 Hz");
     free(text);
     text = tk_read_file("build/test_modes_out/camp/campbell_lines.csv");
-    TK_CHECK(text && strstr(text, "\nf_ref_Hz,supply_f_ref_Hz,M_rotation_Hz,G1_rotation_Hz,G1_pick_passing_8_a_rev_Hz,"
-                            "mode_rigid_body_Hz,mode_1_Hz"),
+    TK_CHECK(text && strstr(text, "\nf_ref_Hz,supply_synchronous_Hz,M_rotation_Hz,G1_rotation_Hz,G1_pick_passing_8_a_rev_Hz,"
+                            "twice_the_rated_slip_frequency_Hz,mode_rigid_body_Hz,mode_1_Hz"),
              "campbell_lines.csv columns: the two heads turn alike (one line), 8 pick angles of G1 in the layer");
     free(text);
     /* 8 passes a head revolution at 2 pi f_ref / 2 / 16.8: mode 1 (20.36 Hz) near f_ref = 85.5 Hz */
@@ -254,6 +255,38 @@ static void test_command(void)
     free(text);
 }
 
+/* Machine B over its head speed: the EM's once-per-revolution line meets mode 1 where
+ * n_head x speed / 2 pi equals the mode's frequency (the ratio from the drivetrain, the mode from
+ * modes.csv), and its margin is that speed over the case's synchronous one, less 1. */
+static void test_campbell_speed(void)
+{
+    char cmd[4096], out[16384], *text;
+    const char *dir = "build/test_modes_out/speed";
+    cd_case *c = tk_load_case("data/hybrid/steady.ini", 0, NULL);
+    int heads[4], passes[4];
+    double n_head = NAN, at = NAN, f = NAN, margin = NAN;
+    if (c && cd_case_heads(c, heads, passes) > 0)
+        n_head = fabs(cd_case_drivetrain(c)->ratio[heads[0]]);
+    cd_case_destroy(c);
+    snprintf(cmd, sizeof cmd, "%s modes data/hybrid/steady.ini --out %s --campbell-speed 1,8,71", bin, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes --campbell-speed on machine B exits 0: %.300s", out);
+    text = tk_read_file("build/test_modes_out/speed/campbell.csv");
+    TK_CHECK(text && strstr(text, "\nhead_speed_rad_s,excitation,mode,frequency_Hz,speed_margin\n"),
+             "campbell.csv over the head speed: its columns");
+    if (text) {
+        const char *hit = strstr(text, ",EM rotation,1,");
+        while (hit && hit > text && hit[-1] != '\n')
+            hit--;
+        if (hit)
+            sscanf(hit, "%lf,EM rotation,1,%lf,%lf", &at, &f, &margin);
+        free(text);
+    }
+    tk_close(at * n_head / TWO_PI, f, 2e-5, 0.0, /* the table's 6 digits */ "EM rotation meets mode 1 where n x w / 2 pi = f_mode", __FILE__, __LINE__);
+    /* the case's own head speed: synchronous at 50 Hz, 3 pole pairs */
+    tk_close(margin, at / (TWO_PI * 50.0 / 3.0 / n_head) - 1.0, 2e-5, 1e-6, "speed margin from the synchronous speed",
+             __FILE__, __LINE__);
+}
+
 static void test_errors(void)
 {
     static const struct { const char *args, *says; int status; } bad[] = {
@@ -264,7 +297,9 @@ static void test_errors(void)
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-time 1 --drivetrain-only", "takes neither", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 60,10,5", "0 < F0 < F1", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 10,60", "three numbers", 2},
-        {"data/hybrid/steady.ini --out build/test_modes_out/e --campbell 10,60,5", "f_ref_Hz", 2},
+        {"data/hybrid/steady.ini --out build/test_modes_out/e --campbell 10,60,5", "--campbell-speed W0,W1,N", 2},
+        {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 10,60,5 --campbell-speed 1,5,5", "give one", 2},
+        {"data/r130/cutting.ini --out build/test_modes_out/e --campbell-speed 5,1,5", "0 < F0 < F1", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --set 'inertia M.J_kg_m2=-1'", "J_kg_m2", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-time 20 --set cutting.revolutions=0.5",
          "exactly one of [run] duration_s", 2},
@@ -293,6 +328,7 @@ int main(void)
         return 1;
     }
     test_command();
+    test_campbell_speed();
     test_errors();
     return tk_finish();
 }

@@ -32,7 +32,13 @@ t_b=$(data_value '{{B/steady:run:duration_s}}')
 # as the drive has no steady state to take: without the picks' damping the heads ring on their
 # couplers, and the hybrid's pump stroke chatters at some loads (cutdrive modes --steady says so)
 cut_b=(--at-time "$t_b" --set mesh.model=mean)
-"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_drivetrain" >/dev/null
+# the Campbell diagram over 0.25-2 x the head speed of its steady cut (the hybrid's EM is
+# grid-fed: the supply line reads what an inverter would set at each speed)
+"$CUTDRIVE" simulate "$DATA_B/steady.ini" --summary "$OUT/b_cut.json" --quiet >/dev/null
+w_b=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["mean_head_speed_rad_s"])' "$OUT/b_cut.json")
+rm "$OUT/b_cut.json"
+"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_drivetrain" \
+  --campbell-speed "$(python3 -c "print('%g,%g,71' % (0.25 * $w_b, 2 * $w_b))")" >/dev/null
 "$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_cut_hm_on" "${cut_b[@]}" --frf 0.5,5000,300 >/dev/null &
 "$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_cut_hm_off" "${cut_b[@]}" --set drive.hm=off --frf 0.5,5000,300 >/dev/null
 wait
@@ -67,16 +73,22 @@ set title "strain energy share by element"
 plot "OUT/a_strain.dat" matrix rowheaders columnheaders with image
 unset multiplot
 GP
-plot "$OUT/a_campbell.png" <<'GP'
-set title "Machine A Campbell diagram: drivetrain modes against the excitation orders (crossings marked)"
-set xlabel "inverter reference frequency f_ref (Hz)"; set ylabel "frequency (Hz)"
-stats "OUT/a_drivetrain/campbell_lines.csv" using 1 nooutput
-set xrange [STATS_min:STATS_max]; set yrange [0:2.5 * STATS_max]
-lines = system("head -n 400 OUT/a_drivetrain/campbell_lines.csv | grep -v '^#' | head -n 1")
-n = words(system("echo '" . lines . "' | tr ',' ' '"))
-plot for [i=2:n] "OUT/a_drivetrain/campbell_lines.csv" using 1:i with lines title columnhead(i), \
-     "OUT/a_drivetrain/campbell.csv" using "f_ref_Hz":"frequency_Hz" with points pt 7 ps 1.5 lc "black" title "crossing"
+# campbell_plot PNG FOLDER TITLE XLABEL: the lines of FOLDER/campbell_lines.csv, crossings marked
+campbell_plot() {
+  plot "$1" <<GP
+set title "$3: drivetrain modes against the excitation orders (crossings marked)"
+set xlabel "$4"; set ylabel "frequency (Hz)"
+stats "$2/campbell_lines.csv" using 1 nooutput
+set xrange [STATS_min:STATS_max]
+n = words(system("awk '!/^#/ {print; exit}' $2/campbell_lines.csv | tr ',' ' '"))
+stats "$2/campbell_lines.csv" using 2 nooutput
+set yrange [0:1.5 * STATS_max]
+plot for [i=2:n] "$2/campbell_lines.csv" using 1:i with lines title columnhead(i), \
+     "$2/campbell.csv" using 1:"frequency_Hz" with points pt 7 ps 1.5 lc "black" title "crossing"
 GP
+}
+campbell_plot "$OUT/a_campbell.png" "$OUT/a_drivetrain" "Machine A Campbell diagram" "inverter reference frequency f_ref (Hz)"
+campbell_plot "$OUT/b_campbell.png" "$OUT/b_drivetrain" "Machine B Campbell diagram" "head speed (rad/s)"
 plot "$OUT/a_frf.png" <<'GP'
 set multiplot layout 2,1 title "Machine A at its steady cut: response from the head torque (linearised)"
 set logscale x; set logscale y; set xrange [0.5:2000]; set format y "%g"
