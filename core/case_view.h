@@ -22,4 +22,11 @@ const double *cd_case_state(const cd_case *c);
  * cd_case_n_states; zeroed first). 0, or the callback's non-zero return. */
 int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac);
 
+/* The machine's true linearisation d(ydot)/dy at (t, y) into jac (as cd_case_jacobian) by
+ * central differences of its right-hand side (numdiff.h): with what the analytic Jacobian leaves
+ * out for Newton's sake, the head load's stiffness and damping among them. 0, or -1. */
+int cd_case_linearisation(cd_case *c, double t, const double *y, double *jac);
+/* The same of its signals: jac[j * n_signals + s] = d signal_s / d y_j. 0, or -1. */
+int cd_case_signal_linearisation(cd_case *c, double t, const double *y, double *jac);
+
 #endif

@@ -43,10 +43,9 @@ int cd_frf(const double *jac, int n, int ld, const double *b, const double *c, i
             goto done;
         }
         for (int o = 0; o < n_out; o++) {
-            const double *row = c + (size_t)o * (size_t)n;
             double complex y = 0.0;
             for (int k = 0; k < n; k++)
-                y += row[k] * x[k];
+                y += c[(size_t)k * (size_t)n_out + (size_t)o] * x[k];
             h[(size_t)i * (size_t)n_out + (size_t)o] = y;
         }
     }

@@ -15,7 +15,8 @@
 #include <stddef.h>
 
 /* h[i * n_out + o] = H_o(j 2 pi freq_Hz[i]) for the Jacobian jac (n x n, column-major, leading
- * dimension ld), the input column b (n) and the output rows c (n_out x n, row-major). Every
+ * dimension ld), the input column b (n) and the output matrix c (n_out x n, column-major:
+ * c[k * n_out + o] = d output_o / d state_k). Every
  * frequency must be > 0. 0, or -1 with a message (memory, a singular system at a frequency:
  * an undamped mode exactly there). */
 int cd_frf(const double *jac, int n, int ld, const double *b, const double *c, int n_out, const double *freq_Hz,

@@ -205,7 +205,7 @@ static const cd_cli_command commands[] = {
         "Loads the case as simulate does and writes its drivetrain's torsional modes: by default (--drivetrain-only) "
         "the undamped natural frequencies and mode shapes from its inertias and stiffnesses (LAPACK dsygv; the "
         "rigid-body mode at 0 Hz named as such); with --at-time T the oscillatory modes of the whole machine "
-        "linearised at the state its run reaches at T (LAPACK dgeev on the analytic Jacobian), with their damping "
+        "linearised at the state its run reaches at T (LAPACK dgeev on its linearisation, the head load included), with their damping "
         "ratios; with --steady LOAD_Nm the same at the steady state under a constant head torque. With either, "
         "--frf adds the frequency response from the head torque to each element torque, mesh force and motor "
         "torque (gain and phase). DIR/modes.csv, .md and .json hold one row a mode: its frequency, its damping ratio, the share of "

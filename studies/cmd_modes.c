@@ -356,8 +356,9 @@ static int operating_point(cd_case *c, modes_args *a, double *jac)
                 a->steady_load_Nm, a->case_path, a->at_time, drift, STEADY_RATE_PER_S);
         return 2;
     }
-    if (cd_case_jacobian(c, a->at_time, cd_case_state(c), jac) != 0) {
-        fprintf(stderr, "cutdrive modes: the machine's Jacobian at %g s is not finite\n", a->at_time);
+    if (cd_case_linearisation(c, a->at_time, cd_case_state(c), jac) != 0) {
+        fprintf(stderr, "cutdrive modes: the machine cannot be linearised at %g s (out of memory, or its right-hand "
+                        "side failed there)\n", a->at_time);
         return 1;
     }
     return 0;
@@ -471,8 +472,9 @@ int cd_cmd_modes(int argc, char **argv)
     }
     cd_table_note(&t, "%s", notes[0]);
     if (a.at_time_word || a.steady_word)
-        cd_table_note(&t, "linearised machine: the eigenvalues of the whole state Jacobian at the run's state at t = %g "
-                          "s (LAPACK dgeev), one row per complex pair; shares from the eigenvector's drivetrain part",
+        cd_table_note(&t, "linearised machine: the eigenvalues of its linearisation at the run's state at t = %g s "
+                          "(central differences of the right-hand side, head load included; LAPACK dgeev), one row "
+                          "per complex pair; shares from the eigenvector's drivetrain part",
                       a.at_time);
     else
         cd_table_note(&t, "drivetrain only: undamped K x = w^2 J x (LAPACK dsygv), mean mesh stiffnesses; damping_ratio 0");

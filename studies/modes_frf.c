@@ -37,29 +37,19 @@ static int input_column(const cd_case *c, double *b, int n, char *err, size_t er
     return 0;
 }
 
-/* rows[o * n + j] = d(signal_o)/dy_j by central differences, the step scaled to the state (a
- * twist of 1e-4 rad and a pressure of 1e7 Pa alike); signals are linear in most states, so the
- * difference is exact but for rounding. */
-static int output_rows(cd_case *c, double t, const double *y, int n, const int *out, int n_out, double *rows)
+/* c[j * n_out + o] = d(signal out[o]) / dy_j, from the case's linearised signals */
+static int output_matrix(cd_case *c, double t, const double *y, int n, const int *out, int n_out, double *cm)
 {
     int ns = cd_case_n_signals(c);
-    double *yp = malloc((size_t)n * sizeof *yp), *sp = malloc((size_t)ns * sizeof *sp), *sm = malloc((size_t)ns * sizeof *sm);
-    if (!yp || !sp || !sm) {
-        free(yp), free(sp), free(sm);
+    double *all = malloc((size_t)ns * (size_t)n * sizeof *all);
+    if (!all || cd_case_signal_linearisation(c, t, y, all) != 0) {
+        free(all);
         return -1;
     }
-    memcpy(yp, y, (size_t)n * sizeof *yp);
-    for (int j = 0; j < n; j++) {
-        double h = 1e-7 * fmax(fabs(y[j]), 1e-3);
-        yp[j] = y[j] + h;
-        cd_case_signals(c, t, yp, sp);
-        yp[j] = y[j] - h;
-        cd_case_signals(c, t, yp, sm);
-        yp[j] = y[j];
+    for (int j = 0; j < n; j++)
         for (int o = 0; o < n_out; o++)
-            rows[(size_t)o * (size_t)n + (size_t)j] = (sp[out[o]] - sm[out[o]]) / (2.0 * h);
-    }
-    free(yp), free(sp), free(sm);
+            cm[(size_t)j * (size_t)n_out + (size_t)o] = all[(size_t)j * (size_t)ns + (size_t)out[o]];
+    free(all);
     return 0;
 }
 
@@ -89,7 +79,7 @@ int cd_frf_write(cd_case *c, double t, const double *y, const double *jac, const
     if (input_column(c, b, n, err, sizeof err) != 0)
         goto failed;
     if (!(rows = malloc((size_t)n_out * (size_t)n * sizeof *rows)) ||
-        !(h = malloc((size_t)r->n * (size_t)n_out * sizeof *h)) || output_rows(c, t, y, n, out, n_out, rows) != 0)
+        !(h = malloc((size_t)r->n * (size_t)n_out * sizeof *h)) || output_matrix(c, t, y, n, out, n_out, rows) != 0)
         goto oom;
     for (int i = 0; i < r->n; i++)
         freq[i] = cd_frequency_range_point(r, i, 1);
@@ -121,7 +111,7 @@ int cd_frf_write(cd_case *c, double t, const double *y, const double *jac, const
         cd_table_note(&tab, "%s", notes[k]);
     cd_table_note(&tab, "input: an added load torque on the heads (their total, shared equally), linearised at t = %g s; "
                         "outputs: the case's torque and force signals, gain per N m of head torque, phase lead in degrees "
-                        "(LAPACK zgesv on jw I - A, logarithmic grid)", t);
+                        "(LAPACK zgesv on jw I - A, A and the outputs by central differences; logarithmic grid)", t);
     cd_table_params(&tab, c, "resolved parameters:");
     snprintf(title, sizeof title, "Frequency response from the head torque, linearised at t = %g s", t);
     if (cd_table_write(&tab, dir, "frf", title, err, sizeof err) != 0)

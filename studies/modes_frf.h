@@ -5,8 +5,9 @@
  * The input is an added load torque on the heads, their total, shared equally as a
  * [load profile] shares it; it enters the heads' speed equations only (drivetrain.h). The
  * outputs are the case's torque and force signals (unit N m or N) but the head load itself,
- * each linearised about the state by central differences of the signals, so that every signal
- * is read as the machine computes it (time-varying meshes at their instantaneous stiffness). */
+ * each linearised about the state by central differences of the signals
+ * (cd_case_signal_linearisation), so that every signal is read as the machine computes it
+ * (time-varying meshes at their instantaneous stiffness). */
 #ifndef CUTDRIVE_MODES_FRF_H
 #define CUTDRIVE_MODES_FRF_H
 

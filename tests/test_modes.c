@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "case_view.h"
+#include "cutdrive.h"
 #include "drivetrain.h"
 #include "modes.h"
 #include "params.h"
@@ -255,6 +256,42 @@ static void test_command(void)
     free(text);
 }
 
+/* The modes of the linearised machine (cd_case_linearisation: central differences of the
+ * right-hand side) against those of the solver's analytic Jacobian, at the state a run reaches at
+ * T, where the analytic one leaves nothing out (no pick engaged, mean mesh stiffnesses): each
+ * checks the other, machine B's Jacobian included. */
+static void test_linearised_against_analytic(const char *case_path, const char *const *overrides, int n_over)
+{
+    cd_case *c = tk_load_case(case_path, n_over, overrides);
+    cd_summary s;
+    cd_modes exact, diff;
+    int n, ok = 1;
+    double *jac, *fd;
+    char err[256] = "";
+    if (!c || !tk_run_case(c, NULL, &s)) {
+        cd_case_destroy(c);
+        return;
+    }
+    n = cd_case_n_states(c);
+    jac = calloc((size_t)n * (size_t)n, sizeof *jac), fd = calloc((size_t)n * (size_t)n, sizeof *fd);
+    memset(&exact, 0, sizeof exact), memset(&diff, 0, sizeof diff);
+    if (jac && fd && cd_case_jacobian(c, s.t_end_s, cd_case_state(c), jac) == 0 &&
+        cd_case_linearisation(c, s.t_end_s, cd_case_state(c), fd) == 0) {
+        TK_CHECK(cd_modes_linearised(cd_case_drivetrain(c), jac, n, n, &exact, err, sizeof err) == 0 &&
+                     cd_modes_linearised(cd_case_drivetrain(c), fd, n, n, &diff, err, sizeof err) == 0,
+                 "%s: both linearisations solve: %s", case_path, err);
+        for (int m = 0; m < exact.n && m < diff.n; m++)
+            ok &= fabs(exact.mode[m].frequency_Hz - diff.mode[m].frequency_Hz) <= 1e-4 * exact.mode[m].frequency_Hz &&
+                  fabs(exact.mode[m].damping_ratio - diff.mode[m].damping_ratio) <= 1e-4;
+        TK_CHECK(ok && exact.n == diff.n && exact.n >= 3,
+                 "%s: the %d modes of the analytic Jacobian equal the linearisation's (%d)", case_path, exact.n, diff.n);
+    } else
+        TK_CHECK(0, "%s: the Jacobians at %g s", case_path, s.t_end_s);
+    cd_modes_free(&exact), cd_modes_free(&diff);
+    free(jac), free(fd);
+    cd_case_destroy(c);
+}
+
 /* Machine B over its head speed: the EM's once-per-revolution line meets mode 1 where
  * n_head x speed / 2 pi equals the mode's frequency (the ratio from the drivetrain, the mode from
  * modes.csv), and its margin is that speed over the case's synchronous one, less 1. */
@@ -326,6 +363,15 @@ int main(void)
     if (!bin) {
         fprintf(stderr, "CUTDRIVE_BIN is not set (run through ctest)\n");
         return 1;
+    }
+    {
+        /* machine A idling before its cut begins; machine B under its prescribed 60 kN m, the
+         * traditional drive: the hybrid's analytic Jacobian leaves out the displacement
+         * control's dependence on the EM speed (through the EM torque it integrates) */
+        static const char *const a_idle[] = {"run.duration_s=2.2", "run.metrics_from_s=0"};
+        static const char *const b_load[] = {"run.duration_s=1.5", "mesh.model=mean", "run.metrics_from_s=0", "drive.hm=off"};
+        test_linearised_against_analytic("data/r130/cutting.ini", a_idle, 2);
+        test_linearised_against_analytic("data/hybrid/shock.ini", b_load, 4);
     }
     test_command();
     test_campbell_speed();
