@@ -161,6 +161,10 @@ static const struct plausible {
     {"run", "duration_s", 0.0, 3600.0, "s: one run is a cutting cycle, a study runs many"},
     {"run", "max_duration_s", 0.0, 3600.0, "s: one run is a cutting cycle, a study runs many"},
     {"cutting", "revolutions", 0.01, 1e5, "head revolutions of one cut"},
+    {"pump", "bulk_modulus_Pa", 1e8, 2.5e9, "Pa: oil with much air in soft hoses .. degassed oil in steel pipe"},
+    {"hydraulic motor", "bulk_modulus_Pa", 1e8, 2.5e9, "Pa: oil with much air in soft hoses .. degassed oil in steel pipe"},
+    {"pump", "line_volume_m3", 1e-5, 0.1, "m3 of oil between pump and valve"},
+    {"hydraulic motor", "volume_m3", 1e-5, 0.1, "m3 of oil between valve and motor"},
     {"cutting", "volume_m3", 1e-6, 1e3, "m3 of rock of one cut"},
 };
 

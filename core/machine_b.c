@@ -15,7 +15,7 @@ static const struct { const char *name, *unit; } fixed_signals[CD_B_N_FIXED] = {
     {"pump_flow", "m3_s"}, {"hm_flow", "m3_s"}, {"pump_stroke", "1"}, {"hm_displacement", "1"}, {"working_mode", "1"},
     {"total_power", "W"}, {"motor_torque", "Nm"}, {"head_load_torque", "Nm"}, {"head_speed", "rad_s"},
     {"head_power", "W"}, {"damping_power", "W"}, {"kinetic_energy", "J"}, {"spring_energy", "J"},
-    {"engaged_picks", "1"},
+    {"engaged_picks", "1"}, {"compression_energy", "J"},
 };
 
 void cd_machine_b_free(cd_machine_b *m)
@@ -61,8 +61,9 @@ static int build_load(cd_machine_b *m, cd_params *p, char *err, size_t errlen)
 static int name_layout(cd_machine_b *m)
 {
     static const char *const hyd[CD_HYDRAULICS_N_STATES] = {"valve_spool", "valve_spool_speed", "pump_stroke",
-                                                            "pump_pressure", "hm_pressure", "hm_displacement"};
-    static const char *const hyd_unit[CD_HYDRAULICS_N_STATES] = {"m", "m/s", "1", "Pa", "Pa", "1"};
+                                                            "pump_pressure", "hm_pressure", "hm_displacement",
+                                                            "hm_control_integral"};
+    static const char *const hyd_unit[CD_HYDRAULICS_N_STATES] = {"m", "m/s", "1", "Pa", "Pa", "1", "1"};
     int n = m->dt.n_dof;
     m->state_name = calloc((size_t)m->n_states, sizeof *m->state_name);
     m->state_unit = calloc((size_t)m->n_states, sizeof *m->state_unit);
@@ -162,6 +163,13 @@ fail:
 static double em_speed_for(const cd_em_static *em, double torque)
 {
     double lo = em->w_sync * 0.5, hi = em->w_sync;
+    if (cd_em_static_torque(em, lo, NULL) <= torque) {
+        /* half the synchronous speed is past breakdown for this load (the torque there is
+         * below it): bracket from the breakdown slip R2' / sqrt(R1^2 + (X1 + X2')^2) instead,
+         * where the stable branch starts */
+        double s_b = em->r2 / sqrt(em->r1 * em->r1 + (em->x1 + em->x2) * (em->x1 + em->x2));
+        lo = em->w_sync * (1.0 - fmin(s_b, 0.5));
+    }
     for (int i = 0; i < 100; i++) { /* Me falls from near breakdown to 0 between lo and hi */
         double mid = 0.5 * (lo + hi);
         if (cd_em_static_torque(em, mid, NULL) > torque)
@@ -216,6 +224,7 @@ int cd_machine_b_atol(const cd_machine_b *m, cd_params *p, double *atol, char *e
         a[CD_HYD_PS] = a_pressure;
         a[CD_HYD_PL] = a_pressure;
         a[CD_HYD_EM] = 1e-6;
+        a[CD_HYD_EI] = 1e-6;
     }
     if (m->load.n_feed_states > 0)
         atol[m->off_feed] = a_speed;
@@ -317,7 +326,15 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
                 JAC(i, j) = (fp[i] - ydot[i]) / h;
             yp[j] = y[j];
         }
-        JAC(m->off_hyd + CD_HYD_PL, n + m->hm_dof) -= pt.hyd.displacement * 4.0 * m->hyd.beta / m->hyd.v_m;
+        JAC(m->off_hyd + CD_HYD_PL, n + m->hm_dof) -= pt.hyd.displacement * 4.0 * m->hyd.beta_m / m->hyd.v_m;
+        /* the displacement control's response to the EM's speed, through its torque */
+        {
+            double dh[CD_HYDRAULICS_N_STATES], dl[CD_HYDRAULICS_N_STATES], h = 1e-6 * fmax(fabs(pt.me), 1.0);
+            cd_hydraulics_rhs(&m->hyd, y + m->off_hyd, pt.w_hm, pt.me + h, dh, NULL);
+            cd_hydraulics_rhs(&m->hyd, y + m->off_hyd, pt.w_hm, pt.me, dl, NULL);
+            for (int i = CD_HYD_EM; i <= CD_HYD_EI; i++)
+                JAC(m->off_hyd + i, n + m->em_dof) += (dh[i] - dl[i]) / h * pt.dme_dw;
+        }
     }
     return 0;
 }
@@ -332,6 +349,9 @@ static void point_powers(cd_machine_b *m, const double *y, const point_b *pt, do
     p[CD_B_Q_EM] = pt->me * pt->w_em;
     p[CD_B_Q_HM] = pt->hyd.hm_torque * pt->w_hm;
     p[CD_B_Q_HEADS] = pt->head_load * pt->w_head;
+    p[CD_B_Q_PUMP] = pt->hyd.pump_power;
+    p[CD_B_Q_THROTTLING] = pt->hyd.throttling_power;
+    p[CD_B_Q_LEAKAGE] = pt->hyd.leakage_power;
     cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
     cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, spring, &p[CD_B_Q_DAMPING]);
 }
@@ -407,6 +427,7 @@ void cd_machine_b_signals(cd_machine_b *m, double t, const double *y, double *si
     sig[CD_B_DAMPING_POWER] = q[CD_B_Q_DAMPING];
     sig[CD_B_KINETIC_ENERGY] = cd_drivetrain_kinetic_energy(&m->dt, y);
     sig[CD_B_ENGAGED_PICKS] = pt.engaged;
+    sig[CD_B_COMPRESSION_ENERGY] = m->hybrid ? cd_hydraulics_compression_energy(&m->hyd, y + m->off_hyd) : 0.0;
     for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers */
         sig[CD_B_N_FIXED + e] = cd_drivetrain_element_stiffness(&m->dt, y, e) * m->delta[e] + m->dt.elements[e].c * m->rate[e];
     for (int k = 0; k < m->dt.n_dof; k++)

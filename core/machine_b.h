@@ -8,7 +8,7 @@
  * Sections: [drive] hm = on|off, em = DOF, hm_dof = DOF, head = DOF; [electric motor]; [pump],
  * [hydraulic motor], [displacement control]; [cutting] + [rock] and/or [load profile]; the
  * drivetrain's sections.
- * State vector: [drivetrain (2 n_dof) | hydraulics (6, hybrid only) | feed speed (pick load only)].
+ * State vector: [drivetrain (2 n_dof) | hydraulics (7, hybrid only) | feed speed (pick load only)].
  * Signals: the fixed ones below, then the load in every drivetrain element (force_<mesh> N,
  * torque_<shaft> N m), then every DOF's speed (speed_<DOF>).
  */
@@ -27,12 +27,14 @@ typedef enum {
     CD_B_HM_TORQUE, CD_B_HM_SPEED, CD_B_HM_POWER, CD_B_HM_PRESSURE, CD_B_PUMP_PRESSURE,
     CD_B_PUMP_FLOW, CD_B_HM_FLOW, CD_B_PUMP_STROKE, CD_B_HM_DISPLACEMENT, CD_B_MODE,
     CD_B_TOTAL_POWER, CD_B_COUPLER_TORQUE, CD_B_HEAD_LOAD, CD_B_HEAD_SPEED, CD_B_HEAD_POWER,
-    CD_B_DAMPING_POWER, CD_B_KINETIC_ENERGY, CD_B_SPRING_ENERGY, CD_B_ENGAGED_PICKS,
+    CD_B_DAMPING_POWER, CD_B_KINETIC_ENERGY, CD_B_SPRING_ENERGY, CD_B_ENGAGED_PICKS, CD_B_COMPRESSION_ENERGY,
     CD_B_N_FIXED
 } cd_signal_b;
 
-/* exactly integrated power flows of machine B */
-enum { CD_B_Q_EM_INPUT, CD_B_Q_EM, CD_B_Q_HM, CD_B_Q_HEADS, CD_B_Q_DAMPING, CD_B_N_QUAD };
+/* exactly integrated power flows of machine B; the hydraulic ones (pump, throttling, leakage)
+ * close the circuit's balance with the HM's work and the oil's compression energy (hydraulics.h) */
+enum { CD_B_Q_EM_INPUT, CD_B_Q_EM, CD_B_Q_HM, CD_B_Q_HEADS, CD_B_Q_DAMPING, CD_B_Q_PUMP, CD_B_Q_THROTTLING,
+       CD_B_Q_LEAKAGE, CD_B_N_QUAD };
 
 typedef struct cd_machine_b {
     cd_drivetrain dt;

@@ -14,17 +14,20 @@
 
 /* Machine B's own figures: each a statistic of one signal over the metrics window, or the HM's
  * exactly integrated energy. (The head load's mean is the common mean_head_load_torque_Nm.) */
-typedef enum { B_MEAN, B_MAX, B_MIN, B_ENERGY_HM } b_stat;
+typedef enum { B_MEAN, B_MAX, B_MIN, B_ENERGY } b_stat;
 static const struct {
     const char *key;
-    int signal;
+    int signal; /* the signal of a statistic, the quadrature of an energy */
     b_stat stat;
 } b_figures[] = {
     {"mean_em_torque_Nm", CD_B_EM_TORQUE, B_MEAN},  {"peak_em_torque_Nm", CD_B_EM_TORQUE, B_MAX},
     {"min_em_speed_rad_s", CD_B_EM_SPEED, B_MIN},   {"mean_em_power_W", CD_B_EM_POWER, B_MEAN},
     {"mean_hm_power_W", CD_B_HM_POWER, B_MEAN},     {"peak_hm_power_W", CD_B_HM_POWER, B_MAX},
-    {"peak_total_power_W", CD_B_TOTAL_POWER, B_MAX}, {"energy_hm_J", -1, B_ENERGY_HM},
+    {"peak_total_power_W", CD_B_TOTAL_POWER, B_MAX}, {"energy_hm_J", CD_B_Q_HM, B_ENERGY},
     {"peak_hm_speed_rad_s", CD_B_HM_SPEED, B_MAX},
+    /* the hydraulic balance: pump work = HM work + throttling + leakage + compression energy gained */
+    {"energy_pump_J", CD_B_Q_PUMP, B_ENERGY}, {"energy_throttling_J", CD_B_Q_THROTTLING, B_ENERGY},
+    {"energy_leakage_J", CD_B_Q_LEAKAGE, B_ENERGY},
 };
 #define N_B_KEYS (sizeof b_figures / sizeof b_figures[0])
 
@@ -146,7 +149,7 @@ static void extra_figures(const cd_machine_b *b, const double *q, cd_summary *s)
         int k = b_figures[i].signal;
         b_stat st = b_figures[i].stat;
         cd_summary_add_extra(s, b_figures[i].key,
-                             st == B_MEAN ? mean[k] : st == B_MAX ? mx[k] : st == B_MIN ? mn[k] : q[CD_B_Q_HM]);
+                             st == B_MEAN ? mean[k] : st == B_MAX ? mx[k] : st == B_MIN ? mn[k] : q[k]);
     }
     for (int i = 0; i < n_groups; i++) {
         double peak = -INFINITY, amp = -INFINITY;

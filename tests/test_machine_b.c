@@ -138,13 +138,14 @@ static void test_power_balance(void)
     }
 }
 
-/* The hydraulics at one state: torque = p_L D, flow = D w, the valve law. */
+/* The hydraulics at one state: torque = p_L D, flow = D w, the valve law, the leakage, the PI
+ * displacement control's direction. */
 static void test_hydraulic_relations(void)
 {
     cd_hydraulics h;
     cd_params *p = cd_params_create();
     char err[512];
-    double x[CD_HYDRAULICS_N_STATES] = {0, 0, 0.5, 20e6, 18e6, 0.6}, dx[CD_HYDRAULICS_N_STATES];
+    double x[CD_HYDRAULICS_N_STATES] = {0, 0, 0.5, 20e6, 18e6, 0.6, 0.6}, dx[CD_HYDRAULICS_N_STATES];
     cd_hyd_out o;
     TK_CHECK(cd_params_load_file(p, "data/hybrid/machine.ini", err, sizeof err) == 0, "%s", err);
     TK_CHECK(cd_hydraulics_load(&h, p, 2184.0, err, sizeof err) == 0, "%s", err);
@@ -152,36 +153,111 @@ static void test_hydraulic_relations(void)
     TK_CLOSE(o.hm_torque, 18e6 * 0.6 * 80e-6 / CD_TWO_PI, 1e-12, 0, "HM torque = p_L D_m (D_m = 0.6 x 80 cm^3/rev)");
     TK_CLOSE(o.hm_flow, 0.6 * 80e-6 / CD_TWO_PI * 160.0, 1e-12, 0, "HM flow = D_m w_m (m^3/s)");
     TK_CLOSE(o.q_pump, 0.5 * 125e-6 * 1480.0 / 60.0, 1e-12, 0, "pump flow = stroke x V_gmax x n (m^3/s)");
-    TK_CLOSE(dx[CD_HYD_PL], (o.q_load - o.hm_flow) * 4.0 * 1.4e9 / 1e-3, 1e-12, 0, "HM chamber: (V_m / 4 beta) p_L' = Q_L - D w");
-    TK_CHECK(dx[CD_HYD_EM] > 0.0, "EM above its rating: the HM swivels out");
+    TK_CHECK(h.leak_m > 0.0 && h.leak_p > 0.0, "the shipped data give both units a leakage");
+    TK_CLOSE(dx[CD_HYD_PL], (o.q_load - o.hm_flow - h.leak_m * 18e6) * 4.0 * h.beta_m / h.v_m, 1e-12, 0,
+             "HM chamber: (V_m / 4 beta_e) p_L' = Q_L - D w - C_m p_L");
+    TK_CLOSE(dx[CD_HYD_PS], (o.q_pump - o.q_load - o.q_relief - h.leak_p * 20e6) * h.beta_p / h.v_t, 1e-12, 0,
+             "pump line: (V_t / beta_p) p_s' = Q_p - Q_L - Q_relief - C_p p_s");
+    TK_CHECK(dx[CD_HYD_EM] > 0.0 && dx[CD_HYD_EI] > 0.0, "EM above its rating: the HM swivels out, the integral grows");
+    TK_CLOSE(dx[CD_HYD_EM], fmin(1.0 / h.t_stroke_m, (fmin(1.0, 0.6 + h.k_p * (2400.0 / 2184.0 - 1.0)) - 0.6) / h.t_servo), 1e-12, 0,
+             "the servo follows the PI command e_i + k_p err (1/s)");
     cd_hydraulics_rhs(&h, x, 160.0, 2000.0, dx, &o);
-    TK_CHECK(dx[CD_HYD_EM] < 0.0, "EM below its rating: the HM swivels back");
+    TK_CHECK(dx[CD_HYD_EM] < 0.0 && dx[CD_HYD_EI] < 0.0, "EM below its rating: the HM swivels back");
+    x[CD_HYD_EI] = 0.0;
+    cd_hydraulics_rhs(&h, x, 160.0, 2000.0, dx, &o);
+    TK_CHECK(dx[CD_HYD_EI] == 0.0, "light load: the integral stays at 0 (no wind-up below the threshold)");
     cd_params_destroy(p);
 }
 
-/* Idle HM: the pump's cut-off holds 25 MPa with no flow; under the shock the pump delivers its
- * set 70 kW; light, normal and heavy load give the three working modes. */
+/* Idle HM: the pump's cut-off holds 25 MPa with only the leakage's flow; under the shock the HM
+ * runs at full displacement. */
 static void test_pump_and_modes(void)
 {
-    static const char *const light[] = {"load profile.initial_Nm=40000", "load profile.final_Nm=40000", "run.duration_s=3"};
     const char *path = "data/hybrid/shock.ini";
     int ps = signal_of(path, 0, NULL, "pump_pressure"), ep = signal_of(path, 0, NULL, "pump_stroke"),
-        mode = signal_of(path, 0, NULL, "working_mode"), hm = signal_of(path, 0, NULL, "hm_power"), emt = signal_of(path, 0, NULL, "em_torque");
-    cd_probe pr[6] = {{ps, CD_STAT_MEAN, 1.0, 1.9, 0}, {ep, CD_STAT_MAX, 1.0, 1.9, 0}, {mode, CD_STAT_MAX, 4.6, 5.0, 0},
-                      {mode, CD_STAT_MIN, 2.3, 2.6, 0}, {hm, CD_STAT_MEAN, 4.6, 5.0, 0}, {emt, CD_STAT_MEAN, 4.6, 5.0, 0}};
-    cd_probe pl[2] = {{mode, CD_STAT_MAX, 1.0, 3.0, 0}, {hm, CD_STAT_MAX, 1.0, 3.0, 0}};
-    cd_summary s, l;
-    if (!run_probed(path, 0, NULL, pr, 6, NULL, NULL, &s) || !run_probed(path, 3, light, pl, 2, NULL, NULL, &l))
+        mode = signal_of(path, 0, NULL, "working_mode"), hm = signal_of(path, 0, NULL, "hm_power"),
+        emt = signal_of(path, 0, NULL, "em_torque"), pl = signal_of(path, 0, NULL, "hm_pressure");
+    cd_probe pr[7] = {{ps, CD_STAT_MEAN, 1.0, 1.9, 0}, {ep, CD_STAT_MEAN, 1.0, 1.9, 0}, {mode, CD_STAT_MAX, 4.6, 5.0, 0},
+                      {mode, CD_STAT_MIN, 2.01, 2.05, 0}, {hm, CD_STAT_MEAN, 4.6, 5.0, 0}, {emt, CD_STAT_MEAN, 4.6, 5.0, 0},
+                      {pl, CD_STAT_MEAN, 1.0, 1.9, 0}};
+    cd_hydraulics h;
+    cd_params *p = cd_params_create();
+    char err[512];
+    cd_summary s;
+    TK_CHECK(cd_params_load_file(p, "data/hybrid/machine.ini", err, sizeof err) == 0 &&
+                 cd_hydraulics_load(&h, p, 2184.0, err, sizeof err) == 0, "%s", err);
+    cd_params_destroy(p);
+    if (!run_probed(path, 0, NULL, pr, 7, NULL, NULL, &s))
         return;
     printf("  before the shock: pump %.2f MPa at stroke %.4f; after: mode %g, HM %.1f kW, EM %.0f N m\n", pr[0].value / 1e6,
            pr[1].value, pr[2].value, pr[4].value / 1e3, pr[5].value);
     TK_CLOSE(pr[0].value, 25e6, 0.03, 0, "idle HM: the cut-off holds the circuit at 25 MPa (Pa)");
-    TK_CHECK(pr[1].value < 0.02, "idle HM: the cut-off strokes the pump back to (almost) no flow");
+    TK_CLOSE(pr[1].value, (h.leak_p * pr[0].value + h.leak_m * pr[6].value) / (h.v_gmax * h.n_pump), 0.05, 0,
+             "idle HM: the cut-off strokes the pump back to the leakage's flow");
     TK_CHECK(pr[3].value == 1.0, "just after the shock: normal mode, the HM follows the load");
     TK_CHECK(pr[2].value == 2.0, "80 kN m: heavy mode, the HM at full displacement");
     TK_CLOSE(pr[4].value, 318.3 * 1.0 * 160.0, 0.15, 0, "HM at full displacement near 25 MPa: ~50 kW (W)");
     TK_CHECK(pr[5].value > 2184.0, "heavy load: the EM carries the rest above its rating");
-    TK_CHECK(pl[0].value == 0.0 && pl[1].value < 1.0, "40 kN m: light mode, the HM does not work (max %.3g W)", pl[1].value);
+}
+
+/* B4's working modes by steady head load: below the rated 60 kN m the EM alone (light), at it
+ * the EM alone at its rated torque (the light/normal boundary, HM at D_min), above it the HM
+ * holding the EM at its rating (normal), above the HM's reach (60 + 13.6 kN m) heavy. */
+static void test_modes_by_load(void)
+{
+    static const struct { double load; int mode; const char *what; } cases[] = {
+        {50e3, 0, "below rated: light, the EM alone"},
+        {60e3, 0, "at rated: the light/normal boundary, HM at D_min, EM at its rated torque"},
+        {66e3, 1, "above rated: normal, the HM follows the load, the EM at its rating"},
+        {78e3, 2, "above the HM's reach: heavy, HM at D_max, the EM above its rating"},
+    };
+    const char *path = "data/hybrid/shock.ini";
+    int mode = signal_of(path, 0, NULL, "working_mode"), disp = signal_of(path, 0, NULL, "hm_displacement"),
+        emt = signal_of(path, 0, NULL, "em_torque"), hm = signal_of(path, 0, NULL, "hm_power");
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char a[64], b[64];
+        const char *over[5] = {a, b, "run.duration_s=3", "mesh.model=mean", "run.metrics_from_s=0.5"};
+        cd_probe pr[5] = {{mode, CD_STAT_MIN, 2.5, 3.0, 0}, {mode, CD_STAT_MAX, 2.5, 3.0, 0}, {disp, CD_STAT_MEAN, 2.5, 3.0, 0},
+                          {emt, CD_STAT_MEAN, 2.5, 3.0, 0}, {hm, CD_STAT_MEAN, 2.5, 3.0, 0}};
+        cd_summary s;
+        snprintf(a, sizeof a, "load profile.initial_Nm=%g", cases[i].load);
+        snprintf(b, sizeof b, "load profile.final_Nm=%g", cases[i].load);
+        if (!run_probed(path, 5, over, pr, 5, NULL, NULL, &s))
+            continue;
+        printf("  %.0f kN m: mode %g..%g, displacement %.4f, EM %.1f N m, HM %.2f kW\n", cases[i].load / 1e3, pr[0].value,
+               pr[1].value, pr[2].value, pr[3].value, pr[4].value / 1e3);
+        TK_CHECK(pr[0].value == cases[i].mode && pr[1].value == cases[i].mode, "%.0f kN m, %s", cases[i].load / 1e3, cases[i].what);
+        if (cases[i].mode == 0)
+            TK_CHECK(pr[2].value < 1e-3 && fabs(pr[4].value) < 100.0, "%.0f kN m: HM at D_min, no HM power", cases[i].load / 1e3);
+        if (cases[i].load == 60e3 || cases[i].mode == 1)
+            TK_CHECK(fabs(pr[3].value / 2184.0 - 1.0) < 2e-3, "%.0f kN m: the EM at its rated torque (%.1f N m)", cases[i].load / 1e3,
+                     pr[3].value);
+        if (cases[i].mode == 0 && cases[i].load < 60e3)
+            TK_CHECK(pr[3].value < 2184.0 * 0.95, "%.0f kN m: the EM below its rating", cases[i].load / 1e3);
+        if (cases[i].mode == 2)
+            TK_CHECK(pr[2].value > 0.999 && pr[3].value > 2184.0 * 1.02, "%.0f kN m: HM at D_max, the EM overloaded", cases[i].load / 1e3);
+    }
+}
+
+/* B4's energy: the pump's hydraulic work = HM work + throttling + leakage + the oil's compression
+ * energy gained, through [B]'s shock (the circuit pressurises from rest, idles, then drives). */
+static void test_hydraulic_energy(void)
+{
+    static const char *const over[] = {"mesh.model=mean", "run.duration_s=3"};
+    const char *path = "data/hybrid/shock.ini";
+    int e = signal_of(path, 0, NULL, "compression_energy");
+    cd_probe pr[2] = {{e, CD_STAT_MEAN, 0.0, 0.0, 0}, {e, CD_STAT_MEAN, 3.0, 3.0, 0}};
+    cd_summary s;
+    if (!run_probed(path, 2, over, pr, 2, NULL, NULL, &s))
+        return;
+    {
+        double pump = extra(&s, "energy_pump_J"), hm = extra(&s, "energy_hm_J"), thr = extra(&s, "energy_throttling_J"),
+               leak = extra(&s, "energy_leakage_J"), de = pr[1].value - pr[0].value;
+        printf("  pump %.1f J = HM %.1f + throttling %.1f + leakage %.1f + compression %.1f J (off by %.2g)\n", pump, hm, thr,
+               leak, de, (hm + thr + leak + de - pump) / pump);
+        TK_CHECK(hm > 0.0 && thr > 0.0 && leak > 0.0 && de > 0.0, "every term of the balance is at work");
+        TK_CLOSE(hm + thr + leak + de, pump, 1e-4, 0, "hydraulic energy balance (J)");
+    }
 }
 
 /* TARGETS.md machine B: the steady cuts at f = 7 and f = 8. */
@@ -321,6 +397,8 @@ int main(void)
     test_kinematics();
     test_power_balance();
     test_pump_and_modes();
+    test_modes_by_load();
+    test_hydraulic_energy();
     test_shock();
     test_targets();
     return tk_finish();
