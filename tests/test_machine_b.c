@@ -371,6 +371,10 @@ static void test_bad_inputs(void)
         {"planetary stage2.sp_eps=2.5", "sp_eps"},
         {"coupler1.k_Nm_per_rad=0", "k"},
         {"load profile.kind=ramp", "kind"},
+        {"hydraulic motor.bulk_modulus_Pa=1e11", "plausible range"},
+        {"hydraulic motor.leakage_m3_per_s_Pa=-1e-12", "leakage_m3_per_s_Pa"},
+        {"displacement control.servo_time_constant_s=0.5", "servo_time_constant_s"},
+        {"displacement control.proportional_gain=-1", "proportional_gain"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char err[1024] = "";

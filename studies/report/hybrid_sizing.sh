@@ -3,6 +3,31 @@
 . "$(dirname "$0")/common.sh"
 step "O3 optimisation"
 "$CUTDRIVE" optimise hybrid studies/hybrid_motor.ini --out "$OUT" --case "$DATA_B/shock.ini" >/dev/null
+# what hybrid.md's rows are, and the optimum of the model before issue 22 beside today's (its
+# figures are a record of that report, not recomputed: that model is gone)
+cat > "$OUT/o3_rows.md" <<'MD'
+## O3: the rows of hybrid.md, and the old optimum
+
+- compare 1-3: [B]'s 80 cm^3/rev, half and one and a half of it, with the shipped PI control
+  (integral time 0.025 s, threshold 1, proportional gain 4).
+- compare 4: the old optimum (111.334 cm^3, 0.0209871 s, threshold 0.8, integral law) in today's
+  model (PI structure with k_p = 0, leakage, the data's oil volumes): the HM already carries
+  20 % of the EM's rating before the shock, which B4's light mode and [B]'s f = 7 cut exclude.
+- compare 5: the same with the threshold at the rated load, where B4 puts it.
+- optimum: today's O3, the threshold bounded to 1 .. 1.2 (the HM joins at the rated load or
+  later) and the proportional gain free in 0 .. 10.
+
+The old optimum as the report of commit 70a8e27 gave it (integral law, threshold free in
+0.8 .. 1.2, no leakage, V_m 1 L, beta 1.4 GPa): 111.334 cm^3, 0.0209871 s, threshold 0.8 at its
+bound; mean EM torque 2130.01 N m, peak EM torque 2573.1 N m, peak HM power 67629.4 W. Its low
+EM torques came from the HM running before the shock (the threshold at 0.8); with the working
+point corrected the mean EM torque cannot fall below what the HM's share after the shock gives.
+The displacement optimum is near 111 cm^3 in both: there the HM at full displacement and the
+cut-off pressure, with the leakage and the valve's drop, draws the pump's set 70 kW; above it the
+pump's power control lowers the pressure (the HM's torque no longer grows), and once the HM asks
+more flow than the pump's 185 L/min less the leakage (about 119 cm^3) the circuit pressure
+collapses (compare 3, and the sweep below).
+MD
 cat > "$OUT/displacement.ini" <<INI
 [study]
 case = $(realpath --relative-to="$OUT" "$DATA_B")/shock.ini
