@@ -63,7 +63,7 @@ steprun step_on_66_soft "hybrid, 66 -> 68 kN m, soft oil path" 66000 --set pump.
 wait
 step "figures"
 python3 "$(dirname "$0")/shock_figures.py" "$OUT" "$("$CUTDRIVE" version | cut -d' ' -f1-2), case $DATA_B/shock.ini (studies/report/hybrid_shock.sh)"
-rm -f "$OUT"/var_*.json "$OUT"/step_*.json
+rm -f "$OUT"/var_*.json "$OUT"/step_*.json "$OUT"/variants.txt "$OUT"/steps.txt
 step plots
 plot "$OUT/em.png" <<'GP'
 set multiplot layout 2,1 title "Machine B, 60 -> 80 kN m shock at 2 s (time-varying mesh stiffness)"
