@@ -228,9 +228,10 @@ lines += ['Where it comes from (cushioning_sources.md):', '',
           '- **The displacement control\'s speed** sets how much of the EM\'s peak the HM takes: the PI law with the '
           'swash plate\'s 0.1-s stroke gives an EM rise of %.2f of the traditional drive\'s, a 0.2-s stroke %.2f, the old '
           'integral law %.2f (its HM arrives after the peak). On a small step, where the stroke rate does not limit the '
-          'swash plate, the HM takes most of the EM\'s overshoot (step_response.md: peak response %.2f against %.2f).'
+          'swash plate, the HM takes %.0f %% of the EM\'s overshoot (step_response.md: peak response %.2f against %.2f) and '
+          'then the whole step.'
           % (by_label('hybrid, as shipped')[3], by_label('HM stroke time 0.2 s (B4\'s upper end)')[3], old[3],
-             trows[1][3], trows[0][3]),
+             100 * (trows[0][3] - trows[1][3]) / (trows[0][3] - 1.0), trows[1][3], trows[0][3]),
           '- **The oil\'s compliance** does next to nothing: at the shock the HM is at D_min (its torque p_L D_m is '
           'zero whatever the pressure), and once it works the supply sits at its cut-off, so the oil can raise the HM\'s '
           'pressure only within the cut-off-to-relief band (25-26 MPa) before the pump and relief take the flow. The '
