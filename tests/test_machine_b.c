@@ -240,22 +240,26 @@ static void test_modes_by_load(void)
 }
 
 /* B4's energy: the pump's hydraulic work = HM work + throttling + leakage + the oil's compression
- * energy gained, through [B]'s shock (the circuit pressurises from rest, idles, then drives). */
+ * energy gained, through [B]'s shock (the circuit pressurises from rest, idles, then drives) and
+ * through the f = 8 cut (the HM following a fluctuating load in normal mode). */
 static void test_hydraulic_energy(void)
 {
-    static const char *const over[] = {"mesh.model=mean", "run.duration_s=3"};
-    const char *path = "data/hybrid/shock.ini";
-    int e = signal_of(path, 0, NULL, "compression_energy");
-    cd_probe pr[2] = {{e, CD_STAT_MEAN, 0.0, 0.0, 0}, {e, CD_STAT_MEAN, 3.0, 3.0, 0}};
-    cd_summary s;
-    if (!run_probed(path, 2, over, pr, 2, NULL, NULL, &s))
-        return;
-    {
-        double pump = extra(&s, "energy_pump_J"), hm = extra(&s, "energy_hm_J"), thr = extra(&s, "energy_throttling_J"),
-               leak = extra(&s, "energy_leakage_J"), de = pr[1].value - pr[0].value;
-        printf("  pump %.1f J = HM %.1f + throttling %.1f + leakage %.1f + compression %.1f J (off by %.2g)\n", pump, hm, thr,
-               leak, de, (hm + thr + leak + de - pump) / pump);
-        TK_CHECK(hm > 0.0 && thr > 0.0 && leak > 0.0 && de > 0.0, "every term of the balance is at work");
+    static const char *const shock[] = {"mesh.model=mean", "run.duration_s=3"};
+    static const char *const cut[] = {"run.duration_s=3.5"};
+    static const struct { const char *path; int n; const char *const *over; double end; } cases[] = {
+        {"data/hybrid/shock.ini", 2, shock, 3.0}, {"data/hybrid/steady.ini", 1, cut, 3.5}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        int e = signal_of(cases[i].path, 0, NULL, "compression_energy");
+        cd_probe pr[2] = {{e, CD_STAT_MEAN, 0.0, 0.0, 0}, {e, CD_STAT_MEAN, cases[i].end, cases[i].end, 0}};
+        cd_summary s;
+        double pump, hm, thr, leak, de;
+        if (!run_probed(cases[i].path, cases[i].n, cases[i].over, pr, 2, NULL, NULL, &s))
+            continue;
+        pump = extra(&s, "energy_pump_J"), hm = extra(&s, "energy_hm_J"), thr = extra(&s, "energy_throttling_J"),
+        leak = extra(&s, "energy_leakage_J"), de = pr[1].value - pr[0].value;
+        printf("  %s: pump %.1f J = HM %.1f + throttling %.1f + leakage %.1f + compression %.1f J (off by %.2g)\n",
+               cases[i].path, pump, hm, thr, leak, de, (hm + thr + leak + de - pump) / pump);
+        TK_CHECK(hm > 0.0 && thr > 0.0 && leak > 0.0 && de > 0.0, "%s: every term of the balance is at work", cases[i].path);
         TK_CLOSE(hm + thr + leak + de, pump, 1e-4, 0, "hydraulic energy balance (J)");
     }
 }
