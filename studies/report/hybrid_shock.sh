@@ -21,45 +21,45 @@ done
 # bounds allow; they are experiments, not data.
 step "shock: variants of the hybrid"
 printf '# name\tlabel\n' > "$OUT/variants.txt"
-variant() { # variant NAME LABEL [--set ...]
+variant() { # variant NAME LABEL [--set ...]: listed now (the list's order is the calls'), run in the background
   local name=$1 label=$2; shift 2
   printf '%s\t%s\n' "$name" "$label" >> "$OUT/variants.txt"
   "$CUTDRIVE" simulate $DATA_B/shock.ini --set mesh.model=mean "$@" --summary "$OUT/$name.json" \
-    --trace "$OUT/trace_$name.csv" --trace-columns "$cols" --quiet
+    --trace "$OUT/trace_$name.csv" --trace-columns "$cols" --quiet &
 }
-variant var_old_law "integral law of the old data (k_p = 0, T_i = 0.1 s)" \
-  --set "displacement control.proportional_gain=0" --set "displacement control.time_constant_s=0.1" &
-variant var_slow_stroke "HM stroke time 0.2 s (B4's upper end)" --set "displacement control.stroke_time_s=0.2" &
+variant var_old_law "integral law of the old data (k_p = 0, T_i = 0.1 s; the servo of today)" \
+  --set "displacement control.proportional_gain=0" --set "displacement control.time_constant_s=0.1"
+variant var_slow_stroke "HM stroke time 0.2 s (B4's upper end)" --set "displacement control.stroke_time_s=0.2"
 wait
 variant var_stiff_oil "incompressible limit (V 1e-5 m3, beta 2.5 GPa, both sides)" --set pump.line_volume_m3=1e-5 \
-  --set "hydraulic motor.volume_m3=1e-5" --set pump.bulk_modulus_Pa=2.5e9 --set "hydraulic motor.bulk_modulus_Pa=2.5e9" &
+  --set "hydraulic motor.volume_m3=1e-5" --set pump.bulk_modulus_Pa=2.5e9 --set "hydraulic motor.bulk_modulus_Pa=2.5e9"
 variant var_soft_oil "soft oil path (V_m 8 L, V_t 4 L, beta 0.5 GPa)" --set pump.line_volume_m3=4e-3 \
-  --set "hydraulic motor.volume_m3=8e-3" --set pump.bulk_modulus_Pa=0.5e9 --set "hydraulic motor.bulk_modulus_Pa=0.5e9" &
+  --set "hydraulic motor.volume_m3=8e-3" --set pump.bulk_modulus_Pa=0.5e9 --set "hydraulic motor.bulk_modulus_Pa=0.5e9"
 wait
-variant var_no_leak "no leakage ([B]'s assumption)" --set pump.leakage_m3_per_s_Pa=0 --set "hydraulic motor.leakage_m3_per_s_Pa=0" &
-variant var_threshold "threshold 0.9 (the HM sharing before the shock)" --set "displacement control.torque_threshold=0.9" &
+variant var_no_leak "no leakage ([B]'s assumption)" --set pump.leakage_m3_per_s_Pa=0 --set "hydraulic motor.leakage_m3_per_s_Pa=0"
+variant var_threshold "threshold 0.9 (the HM sharing before the shock)" --set "displacement control.torque_threshold=0.9"
 wait
 # step responses: a 2 kN m head-torque step at 2 s, from the light/normal boundary (60 kN m) and
 # from inside normal load (66 kN m, the HM carrying part of the load through the oil)
 step "step responses"
 printf '# name\tlabel\n' > "$OUT/steps.txt"
-steprun() { # steprun NAME LABEL FROM_Nm [--set ...]
+steprun() { # steprun NAME LABEL FROM_Nm [--set ...]: listed now, run in the background
   local name=$1 label=$2 from=$3; shift 3
   printf '%s\t%s\n' "$name" "$label" >> "$OUT/steps.txt"
   "$CUTDRIVE" simulate $DATA_B/shock.ini --set mesh.model=mean --set "load profile.initial_Nm=$from" \
     --set "load profile.final_Nm=$((from + 2000))" --set run.duration_s=3 "$@" --summary "$OUT/$name.json" \
-    --trace "$OUT/trace_$name.csv" --trace-columns "$cols" --quiet
+    --trace "$OUT/trace_$name.csv" --trace-columns "$cols" --quiet &
 }
-steprun step_off_60 "traditional, 60 -> 62 kN m" 60000 --set drive.hm=off &
-steprun step_on_60 "hybrid, 60 -> 62 kN m (from the light/normal boundary)" 60000 &
+steprun step_off_60 "traditional, 60 -> 62 kN m" 60000 --set drive.hm=off
+steprun step_on_60 "hybrid, 60 -> 62 kN m (from the light/normal boundary)" 60000
 wait
-steprun step_off_66 "traditional, 66 -> 68 kN m" 66000 --set drive.hm=off &
-steprun step_on_66 "hybrid, 66 -> 68 kN m (normal load)" 66000 &
+steprun step_off_66 "traditional, 66 -> 68 kN m" 66000 --set drive.hm=off
+steprun step_on_66 "hybrid, 66 -> 68 kN m (normal load)" 66000
 wait
 steprun step_on_66_stiff "hybrid, 66 -> 68 kN m, incompressible limit" 66000 --set pump.line_volume_m3=1e-5 \
-  --set "hydraulic motor.volume_m3=1e-5" --set pump.bulk_modulus_Pa=2.5e9 --set "hydraulic motor.bulk_modulus_Pa=2.5e9" &
+  --set "hydraulic motor.volume_m3=1e-5" --set pump.bulk_modulus_Pa=2.5e9 --set "hydraulic motor.bulk_modulus_Pa=2.5e9"
 steprun step_on_66_soft "hybrid, 66 -> 68 kN m, soft oil path" 66000 --set pump.line_volume_m3=4e-3 \
-  --set "hydraulic motor.volume_m3=8e-3" --set pump.bulk_modulus_Pa=0.5e9 --set "hydraulic motor.bulk_modulus_Pa=0.5e9" &
+  --set "hydraulic motor.volume_m3=8e-3" --set pump.bulk_modulus_Pa=0.5e9 --set "hydraulic motor.bulk_modulus_Pa=0.5e9"
 wait
 step "figures"
 python3 "$(dirname "$0")/shock_figures.py" "$OUT" "$("$CUTDRIVE" version | cut -d' ' -f1-2), case $DATA_B/shock.ini (studies/report/hybrid_shock.sh)"

@@ -152,7 +152,7 @@ with open('%s/steps.txt' % out) as f:
         if line.strip() and not line.startswith('#'):
             name, label = line.rstrip('\n').split('\t')
             steps.append((name, label))
-trows = []
+trows, step_by_name = [], {}
 for name, label in steps:
     tr = read_trace(name)
     ts, l0, l1 = step_time(tr)
@@ -174,6 +174,7 @@ for name, label in steps:
     def at(tq):
         return min(resp, key=lambda p: abs(p[0] - tq))[1]
     trows.append([label, l0 / 1e3, l1 / 1e3, peak[1], peak[0] * 1e3, at(0.05), at(0.2), resp[-1][1]])
+    step_by_name[name] = trows[-1]
 write_table('step_response', 'Machine B, head-torque step to EM torque: step responses with and without the HM',
             ['response: EM torque increment over (head torque step x EM torque / head torque before the step); '
              '1 = the EM carries the whole step, 0 = none of it',
@@ -188,6 +189,11 @@ hv, tv = runs[('on', 'tvms')], runs[('off', 'tvms')]
 
 def pct(a, b):
     return 100.0 * (a / b - 1.0)
+
+
+def step_peak(name):
+    """The peak response of a step run, by its name in hybrid_shock.sh."""
+    return step_by_name[name][3]
 
 
 def by_label(label):
@@ -217,7 +223,7 @@ best = min(hm.mesh[label][2] / tm.mesh[label][2] for label, _ in MESHES)
 sig = 1.0 - best >= SIGNIFICANT
 lines += ['', '**Does "significantly" hold?** %s The hybrid lowers the mesh-force rise by %.1f-%.1f %% (mean stiffness); '
           'the criterion here is %.0f %%.' % ('Yes.' if sig else 'No.', 100 * (1 - worst), 100 * (1 - best), 100 * SIGNIFICANT), '']
-old = by_label('integral law of the old data (k_p = 0, T_i = 0.1 s)')
+old = by_label('integral law of the old data (k_p = 0, T_i = 0.1 s; the servo of today)')
 stiff = by_label('incompressible limit (V 1e-5 m3, beta 2.5 GPa, both sides)')
 soft = by_label('soft oil path (V_m 8 L, V_t 4 L, beta 0.5 GPa)')
 thr = by_label('threshold 0.9 (the HM sharing before the shock)')
@@ -231,7 +237,8 @@ lines += ['Where it comes from (cushioning_sources.md):', '',
           'swash plate, the HM takes %.0f %% of the EM\'s overshoot (step_response.md: peak response %.2f against %.2f) and '
           'then the whole step.'
           % (by_label('hybrid, as shipped')[3], by_label('HM stroke time 0.2 s (B4\'s upper end)')[3], old[3],
-             100 * (trows[0][3] - trows[1][3]) / (trows[0][3] - 1.0), trows[1][3], trows[0][3]),
+             100 * (step_peak('step_off_60') - step_peak('step_on_60')) / (step_peak('step_off_60') - 1.0),
+             step_peak('step_on_60'), step_peak('step_off_60')),
           '- **The oil\'s compliance** does next to nothing: at the shock the HM is at D_min (its torque p_L D_m is '
           'zero whatever the pressure), and once it works the supply sits at its cut-off, so the oil can raise the HM\'s '
           'pressure only within the cut-off-to-relief band (25-26 MPa) before the pump and relief take the flow. The '
@@ -239,7 +246,7 @@ lines += ['Where it comes from (cushioning_sources.md):', '',
           'path %.3f and %.3f, the shipped path %.3f and %.3f; in the step responses from normal load (the HM carrying '
           'load through the oil) the peak response is %.3f stiff, %.3f shipped, %.3f soft.'
           % (stiff[3], stiff[8], soft[3], soft[8], by_label('hybrid, as shipped')[3], by_label('hybrid, as shipped')[8],
-             trows[4][3], trows[3][3], trows[5][3]),
+             step_peak('step_on_66_stiff'), step_peak('step_on_66'), step_peak('step_on_66_soft')),
           '- **The EM\'s lower working point** (the HM sharing before the shock, threshold 0.9) lowers the EM\'s '
           'peak to %.0f N m (rise %.2f of the traditional), but it contradicts [B]\'s f = 7 cut (the HM would work '
           'below the rated load), and the stage-2 mesh force rises by %.3f of the traditional drive\'s (shipped: %.3f).'
