@@ -366,11 +366,11 @@ int main(void)
     }
     {
         /* machine A idling before its cut begins; machine B under its prescribed 60 kN m, the
-         * traditional drive: the hybrid's analytic Jacobian leaves out the displacement
-         * control's dependence on the EM speed (through the EM torque it integrates) */
+         * hybrid and the traditional drive */
         static const char *const a_idle[] = {"run.duration_s=2.2", "run.metrics_from_s=0"};
         static const char *const b_load[] = {"run.duration_s=1.5", "mesh.model=mean", "run.metrics_from_s=0", "drive.hm=off"};
         test_linearised_against_analytic("data/r130/cutting.ini", a_idle, 2);
+        test_linearised_against_analytic("data/hybrid/shock.ini", b_load, 3);
         test_linearised_against_analytic("data/hybrid/shock.ini", b_load, 4);
     }
     test_command();
