@@ -33,7 +33,7 @@ typedef struct modes_args {
     /* + run.duration_s and metrics_from_s for --at-time, or --steady's load */
     const char *overrides[MAX_OVERRIDES + STEADY_OVERRIDES];
     int n_over, n_user, drivetrain_only, campbell_over_speed; /* n_user: the --set ones */
-    double at_time, steady_load_Nm;
+    double at_time, steady_load_Nm, steady_on_s; /* steady_on_s: when --steady's load is on */
     char added[STEADY_OVERRIDES][80];
 } modes_args;
 
@@ -157,6 +157,14 @@ static int steady_overrides(modes_args *a)
             cd_case_destroy(probe);
             return 2;
         }
+    if (cd_case_param_value(probe, "run.duration_s", &(double){0}) != 0 ||
+        cd_case_param_value(probe, "cutting.revolutions", &(double){0}) == 0 ||
+        cd_case_param_value(probe, "cutting.volume_m3", &(double){0}) == 0) {
+        fprintf(stderr, "cutdrive modes: --steady: %s: the run must end at a time ([run] duration_s), not on "
+                        "[cutting] revolutions or volume_m3: with the picks off it would never cut\n", a->case_path);
+        cd_case_destroy(probe);
+        return 2;
+    }
     if (cd_case_has_section(probe, "load step") || csv_profile) {
         fprintf(stderr, "cutdrive modes: --steady: %s: the case's %s is not a constant load; --steady replaces only a "
                         "[load profile] kind = step (or none)\n", a->case_path,
@@ -170,8 +178,9 @@ static int steady_overrides(modes_args *a)
     add_override(a, "load profile.kind=step");
     add_override(a, "load profile.initial_Nm=%.17g", has_profile ? a->steady_load_Nm : 0.0);
     add_override(a, "load profile.final_Nm=%.17g", a->steady_load_Nm);
+    a->steady_on_s = !has_profile && has_cutting ? cut_start : 0.0;
     if (!has_profile)
-        add_override(a, "load profile.at_s=%.17g", has_cutting ? cut_start : 0.0);
+        add_override(a, "load profile.at_s=%.17g", a->steady_on_s);
     return 0;
 }
 
@@ -304,30 +313,49 @@ static void print_modes(const cd_modes *m, const cd_drivetrain *dt)
     }
 }
 
-/* How far from steady the drive is at (t, y): the largest acceleration of the motor and the
- * heads relative to their speeds, per second. A drive still starting, stalling or settling
- * after its load step shows it here; the gears' own ringing, orders of magnitude smaller in
- * speed but fast, does not move the operating point and is left out. */
-static double unsteadiness(cd_case *c, double t, const double *y)
+/* --steady's test of a steady state: the drive's speeds (the heads' and the motor's) averaged
+ * over the run's last two half-seconds, whose difference is the drift. Means, not the state at
+ * the end: the gears' and the pump's small fast ringing (a 1e-4 jitter) does not move the
+ * operating point, a drive still settling or stalling does. */
+#define STEADY_WINDOW_S 0.5
+/* The most the speeds may still drift, relative to themselves per second, to count as steady:
+ * a 1 %/s drift moves the operating point, and with it the modes, by far less than their own
+ * spacing. */
+#define STEADY_RATE_PER_S 1e-2
+#define STEADY_SPEEDS 3
+
+static const char *const steady_speed_signals[STEADY_SPEEDS] = {"head_speed", "rotor_speed", "em_speed"};
+
+/* Probes for the speeds the case has over [T - 2w, T - w] and [T - w, T]: their count. */
+static int steady_probes(const cd_case *c, double t_end, cd_probe *probe)
 {
-    const cd_drivetrain *dt = cd_case_drivetrain(c);
-    int n = cd_case_n_states(c), dof[CD_MAX_HEADS + 1], passes[CD_MAX_HEADS], n_dof;
-    double *ydot = malloc((size_t)n * sizeof *ydot), worst = INFINITY;
-    n_dof = 1 + cd_case_heads(c, dof + 1, passes);
-    dof[0] = dt->input_dof;
-    if (ydot && cd_case_rhs(c, t, y, ydot) == 0) {
-        worst = 0.0;
-        for (int i = 0; i < n_dof; i++)
-            worst = fmax(worst, fabs(ydot[dt->n_dof + dof[i]]) / fmax(fabs(y[dt->n_dof + dof[i]]), 1e-9));
+    int n = 0;
+    for (int i = 0; i < STEADY_SPEEDS; i++) {
+        int sig = cd_case_find_signal(c, steady_speed_signals[i]);
+        if (sig < 0)
+            continue;
+        for (int w = 0; w < 2; w++) {
+            cd_probe *p = &probe[n++];
+            p->signal = sig, p->stat = CD_STAT_MEAN;
+            p->t0 = t_end - (2 - w) * STEADY_WINDOW_S, p->t1 = t_end - (1 - w) * STEADY_WINDOW_S;
+        }
     }
-    free(ydot);
-    return worst;
+    return n;
 }
 
-/* The most the motor or a head may still accelerate, relative to its speed per second, to count
- * as steady under --steady: a 1 %/s drift moves the operating point, and with it the linearised
- * modes, by far less than the modes' own spacing. */
-#define STEADY_RATE_PER_S 1e-2
+/* The largest drift of the probed speeds, relative, per second (INFINITY: a window held no
+ * sample, the run is too short to tell). */
+static double drift_of(const cd_probe *probe, int n)
+{
+    double worst = n > 0 ? 0.0 : INFINITY;
+    for (int i = 0; i + 1 < n; i += 2) {
+        double early = probe[i].value, late = probe[i + 1].value;
+        if (!isfinite(early) || !isfinite(late) || late == 0.0)
+            return INFINITY;
+        worst = fmax(worst, fabs(late - early) / STEADY_WINDOW_S / fabs(late));
+    }
+    return worst;
+}
 
 /* Runs the case to its operating point and takes its Jacobian there (jac, n x n): at
  * a->at_time, or (--steady) at the end of the run, which must have settled. a->at_time is set
@@ -337,8 +365,20 @@ static int operating_point(cd_case *c, modes_args *a, double *jac)
 {
     char err[1024];
     cd_summary s;
-    cd_status st = cd_case_run(c, NULL, &s, err, sizeof err);
-    double drift;
+    cd_probe probe[2 * STEADY_SPEEDS];
+    cd_run_options opt = {.trace_every = 1, .probes = probe};
+    double t_end = NAN, drift;
+    cd_status st;
+    if (a->steady_word && cd_case_param_value(c, "run.duration_s", &t_end) == 0 &&
+        t_end - 2 * STEADY_WINDOW_S < a->steady_on_s) {
+        fprintf(stderr, "cutdrive modes: --steady %g: %s's run ends %g s after the load comes on (at %g s): too soon "
+                        "to tell a steady state (its last %g s must follow the load); lengthen run.duration_s\n",
+                a->steady_load_Nm, a->case_path, t_end - a->steady_on_s, a->steady_on_s, 2 * STEADY_WINDOW_S);
+        return 2;
+    }
+    if (a->steady_word && isfinite(t_end))
+        opt.n_probes = steady_probes(c, t_end, probe);
+    st = cd_case_run(c, &opt, &s, err, sizeof err);
     if (st != CD_OK) {
         fprintf(stderr, "cutdrive modes: the run to the operating point failed: %s\n", err[0] ? err : cd_status_str(st));
         return 1;
@@ -349,11 +389,12 @@ static int operating_point(cd_case *c, modes_args *a, double *jac)
         return 2;
     }
     a->at_time = s.t_end_s;
-    if (a->steady_word && !((drift = unsteadiness(c, a->at_time, cd_case_state(c))) <= STEADY_RATE_PER_S)) {
-        fprintf(stderr, "cutdrive modes: --steady %g: %s has not settled at the end of its run (t = %g s): the motor "
-                        "or a head still accelerates by %.3g of its speed per second (at most %g counts as steady); lengthen "
+    if (a->steady_word && !((drift = drift_of(probe, opt.n_probes)) <= STEADY_RATE_PER_S)) {
+        fprintf(stderr, "cutdrive modes: --steady %g: %s has not settled at the end of its run (t = %g s): the motor's "
+                        "or a head's mean speed over its last %g s moved by %.3g of itself per second (at most %g counts "
+                        "as steady); lengthen "
                         "run.duration_s, or check that the drive can carry the load\n",
-                a->steady_load_Nm, a->case_path, a->at_time, drift, STEADY_RATE_PER_S);
+                a->steady_load_Nm, a->case_path, a->at_time, 2 * STEADY_WINDOW_S, drift, STEADY_RATE_PER_S);
         return 2;
     }
     if (cd_case_linearisation(c, a->at_time, cd_case_state(c), jac) != 0) {

@@ -178,7 +178,10 @@ static void test_errors(void)
         {"data/r130/cutting.ini --steady -5", "--steady '-5'"},
         {"data/r130/cutting.ini --steady 1e4 --campbell 10,60,5", "takes neither"},
         {"data/r130/cutting.ini --steady 1e4 --frf 10,1,5", "0 < F0 < F1"},
-        {"data/r130/cutting.ini --steady 1e4 --set run.duration_s=2.6", "has not settled"},
+        {"data/r130/cutting.ini --steady 1e4 --set run.duration_s=3", "too soon"},
+        {"data/r130/cutting.ini --steady 1e4 --set run.duration_s=1.2 --set cutting.start_s=0", "has not settled"},
+        {"data/r130/cutting.ini --steady 1e4 --set cutting.revolutions=3", "must end at a time"},
+        {"data/hybrid/steady.ini --steady 6e4", "time-varying stiffness"},
         {"data/r130/cutting.ini --steady 1e6", "run to the operating point failed"},
     };
     char cmd[2048], out[8192];

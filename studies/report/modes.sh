@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # modes: the torsional modes of both drives (cutdrive modes): machine A's drivetrain modes and
 # their energy shares, its Campbell diagram over f_ref, its modes and frequency response from
-# the head torque at the steady cut; machine B's modes, its frequency response cutting with and
-# without the HM, and how Table 4's coupler-1 groups move the modes.
+# the head torque at the steady cut; machine B's modes, its frequency response at its steady
+# state with and without the HM, and how Table 4's coupler-1 groups move the modes.
 . "$(dirname "$0")/common.sh"
 # a fresh folder: no table of an earlier run survives into this one
 find "$OUT" -mindepth 1 -delete
@@ -26,32 +26,32 @@ $tables peaks "$OUT/a_steady/frf.csv" "$OUT/a_frf_peaks"
 $tables shares "$OUT/a_drivetrain/modes.csv" kinetic > "$OUT/a_kinetic.dat"
 $tables shares "$OUT/a_drivetrain/modes.csv" strain > "$OUT/a_strain.dat"
 
-step "machine B: drivetrain, the cut with and without the HM, Table 4 groups"
-t_b=$(data_value '{{B/steady:run:duration_s}}')
-# linearised at the end of the steady cut (mean mesh stiffness: the modes of the mean network),
-# as the drive has no steady state to take: without the picks' damping the heads ring on their
-# couplers, and the hybrid's pump stroke chatters at some loads (cutdrive modes --steady says so)
-cut_b=(--at-time "$t_b" --set mesh.model=mean)
-# the Campbell diagram over 0.25-2 x the head speed of its steady cut (the hybrid's EM is
-# grid-fed: the supply line reads what an inverter would set at each speed)
+step "machine B: drivetrain, the steady state with and without the HM, Table 4 groups"
 "$CUTDRIVE" simulate "$DATA_B/steady.ini" --summary "$OUT/b_cut.json" --quiet >/dev/null
+load_b=$(mean_load "$OUT/b_cut.json")
 w_b=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["mean_head_speed_rad_s"])' "$OUT/b_cut.json")
 rm "$OUT/b_cut.json"
+# the Campbell diagram over 0.25-2 x the head speed of its steady cut (the hybrid's EM is
+# grid-fed: the supply line reads what an inverter would set at each speed)
 "$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_drivetrain" \
   --campbell-speed "$(python3 -c "print('%g,%g,71' % (0.25 * $w_b, 2 * $w_b))")" >/dev/null
-"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_cut_hm_on" "${cut_b[@]}" --frf 0.5,5000,300 >/dev/null &
-"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_cut_hm_off" "${cut_b[@]}" --set drive.hm=off --frf 0.5,5000,300 >/dev/null
+# linearised at its steady state under the steady cut's mean head load (mean mesh stiffness:
+# the time-varying one rings for ever), the picks off: without their damping a coupler with none
+# of its own may ring or grow (Table 4's group 1)
+steady_b=(--steady "$load_b" --set mesh.model=mean)
+"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_steady_hm_on" "${steady_b[@]}" --frf 0.5,5000,300 >/dev/null &
+"$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$OUT/b_steady_hm_off" "${steady_b[@]}" --set drive.hm=off --frf 0.5,5000,300 >/dev/null
 wait
 $tables summary "$OUT/b_drivetrain/modes.csv" "$OUT/b_drivetrain_modes"
-$tables summary "$OUT/b_cut_hm_on/modes.csv" "$OUT/b_cut_hm_on_modes"
-$tables peaks "$OUT/b_cut_hm_on/frf.csv" "$OUT/b_frf_peaks_hm_on"
-$tables peaks "$OUT/b_cut_hm_off/frf.csv" "$OUT/b_frf_peaks_hm_off"
+$tables summary "$OUT/b_steady_hm_on/modes.csv" "$OUT/b_steady_hm_on_modes"
+$tables peaks "$OUT/b_steady_hm_on/frf.csv" "$OUT/b_frf_peaks_hm_on"
+$tables peaks "$OUT/b_steady_hm_off/frf.csv" "$OUT/b_frf_peaks_hm_off"
 IFS=', ' read -r -a ks <<< "$TABLE4_K"
 IFS=', ' read -r -a cs <<< "$TABLE4_C"
 designs=()
 for i in "${!ks[@]}"; do
   g=$OUT/b_group$((i + 1))
-  "$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$g" "${cut_b[@]}" \
+  "$CUTDRIVE" modes "$DATA_B/steady.ini" --out "$g" "${steady_b[@]}" \
     --set coupler1.k_Nm_per_rad="${ks[$i]}" --set coupler1.c_Nms_per_rad="${cs[$i]}" >/dev/null &
   designs+=("$g:${ks[$i]}:${cs[$i]}")
   [ $((i % 2)) -eq 1 ] && wait
@@ -105,22 +105,22 @@ plot "OUT/a_steady/frf.csv" using "frequency_Hz":"motor_torque_phase_deg" with l
 unset multiplot
 GP
 plot "$OUT/b_frf.png" <<'GP'
-set multiplot layout 2,1 title "Machine B cutting (f = {{B/steady:rock:f}}, mean mesh stiffness): response from the head torque, hybrid and traditional"
+set multiplot layout 2,1 title "Machine B at its steady state under the f = {{B/steady:rock:f}} cut's mean load (mean mesh stiffness): response from the head torque"
 set logscale x; set logscale y; set xrange [0.5:5000]; set format y "%g"
 set ylabel "gain (N m per N m)"; set yrange [1e-8:*]
-plot "OUT/b_cut_hm_on/frf.csv" using "frequency_Hz":"em_torque_gain_Nm_per_Nm" with lines title "EM torque, hybrid", \
-     "OUT/b_cut_hm_off/frf.csv" using "frequency_Hz":"em_torque_gain_Nm_per_Nm" with lines title "EM torque, traditional", \
-     "OUT/b_cut_hm_on/frf.csv" using "frequency_Hz":"hm_torque_gain_Nm_per_Nm" with lines title "HM torque, hybrid"
-set ylabel "gain (N per N m)"; set xlabel "frequency (Hz)"
-plot "OUT/b_cut_hm_on/frf.csv" using "frequency_Hz":"force_stage2_sp1_gain_N_per_Nm" with lines title "stage 2 sun-planet 1, hybrid", \
-     "OUT/b_cut_hm_off/frf.csv" using "frequency_Hz":"force_stage2_sp1_gain_N_per_Nm" with lines title "stage 2 sun-planet 1, traditional", \
-     "OUT/b_cut_hm_on/frf.csv" using "frequency_Hz":"force_stage1_sp1_gain_N_per_Nm" with lines title "stage 1 sun-planet 1, hybrid", \
-     "OUT/b_cut_hm_off/frf.csv" using "frequency_Hz":"force_stage1_sp1_gain_N_per_Nm" with lines title "stage 1 sun-planet 1, traditional"
+plot "OUT/b_steady_hm_on/frf.csv" using "frequency_Hz":"em_torque_gain_Nm_per_Nm" with lines title "EM torque, hybrid", \
+     "OUT/b_steady_hm_off/frf.csv" using "frequency_Hz":"em_torque_gain_Nm_per_Nm" with lines title "EM torque, traditional", \
+     "OUT/b_steady_hm_on/frf.csv" using "frequency_Hz":"hm_torque_gain_Nm_per_Nm" with lines title "HM torque, hybrid"
+set ylabel "gain (N per N m)"; set xlabel "frequency (Hz)"; set yrange [*:*]
+plot "OUT/b_steady_hm_on/frf.csv" using "frequency_Hz":"force_stage2_sp1_gain_N_per_Nm" with lines title "stage 2 sun-planet 1, hybrid", \
+     "OUT/b_steady_hm_off/frf.csv" using "frequency_Hz":"force_stage2_sp1_gain_N_per_Nm" with lines title "stage 2 sun-planet 1, traditional", \
+     "OUT/b_steady_hm_on/frf.csv" using "frequency_Hz":"force_stage1_sp1_gain_N_per_Nm" with lines title "stage 1 sun-planet 1, hybrid", \
+     "OUT/b_steady_hm_off/frf.csv" using "frequency_Hz":"force_stage1_sp1_gain_N_per_Nm" with lines title "stage 1 sun-planet 1, traditional"
 unset multiplot
 GP
 python3 "$(dirname "$0")/columns.py" "$OUT/b_table4_groups.csv" group,mode_1_Hz,mode_2_Hz,coupler1_mode_Hz,coupler1_mode_damping_ratio > "$OUT/b_groups.dat"
 plot "$OUT/b_groups.png" <<'GP'
-set multiplot layout 1,2 title "Machine B, coupler 1 groups of Table 4: the modes they move (linearised at the end of the steady cut)"
+set multiplot layout 1,2 title "Machine B, coupler 1 groups of Table 4: the modes they move (steady state under the cut's mean load)"
 set datafile separator whitespace; set xlabel "Table 4 group"; set xtics 1; set xrange [0.5:7.5]
 set ylabel "frequency (Hz)"; set logscale y
 plot "OUT/b_groups.dat" using 1:2 with linespoints pt 7 title "mode 1", "" using 1:3 with linespoints pt 5 title "mode 2", \

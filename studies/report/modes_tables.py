@@ -126,7 +126,8 @@ def groups(out, element, designs):
         table.append([len(table) + 1, number(k), number(c)] + first + mode)
     write(out, 'Modes by design of %s' % element,
           ['%s_mode: the oscillatory mode with the largest share of its strain energy in %s; "overdamped" '
-           'where no oscillatory mode has half of it (its own mode is a real, decaying pair)' % (element, element)],
+           'where no oscillatory mode has half of it (its own mode is a real, decaying pair); a negative damping '
+           'ratio is a mode that grows: the drive is unstable there' % (element, element)],
           ['group', 'k_Nm_per_rad', 'c_Nms_per_rad'] + ['mode_%d_Hz' % (i + 1) for i in range(width)] +
           ['%s_mode' % element, '%s_mode_Hz' % element, '%s_mode_damping_ratio' % element,
            '%s_strain_share' % element], table)
