@@ -324,6 +324,26 @@ static void test_campbell_speed(void)
              __FILE__, __LINE__);
 }
 
+/* Table 4's undamped coupler (group 1) on the hybrid at its steady f = 8 load: the HM's
+ * displacement control feeds the head's mode on coupler 1; the shipped gain must leave it
+ * damped (at gain 1 it grew, damping ratio -0.012, into a limit cycle while cutting). */
+static void test_hybrid_coupler_mode_damped(void)
+{
+    char cmd[4096], out[16384], *text;
+    double f = NAN, zeta = NAN;
+    snprintf(cmd, sizeof cmd, "%s modes data/hybrid/steady.ini --out build/test_modes_out/g1 --steady 68787 "
+             "--set mesh.model=mean --set coupler1.c_Nms_per_rad=0", bin);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "modes --steady of the hybrid with an undamped coupler: %.300s", out);
+    text = tk_read_file("build/test_modes_out/g1/modes.csv");
+    if (text) {
+        const char *row = strstr(text, "\n1,");
+        if (row)
+            sscanf(row + 3, "%lf,%lf", &f, &zeta);
+        free(text);
+    }
+    TK_CHECK(f > 10 && f < 20 && zeta > 0.01, "the hybrid's coupler-1 mode (%g Hz) is damped: zeta %g > 0.01", f, zeta);
+}
+
 static void test_errors(void)
 {
     static const struct { const char *args, *says; int status; } bad[] = {
@@ -375,6 +395,7 @@ int main(void)
     }
     test_command();
     test_campbell_speed();
+    test_hybrid_coupler_mode_damped();
     test_errors();
     return tk_finish();
 }
