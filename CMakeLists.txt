@@ -79,6 +79,16 @@ target_include_directories(cutdrive_optim PUBLIC ${PROJECT_SOURCE_DIR}/optim)
 target_compile_options(cutdrive_optim PRIVATE ${CUTDRIVE_WARNINGS})
 target_link_libraries(cutdrive_optim PUBLIC cutdrive_core NLopt::nlopt OpenMP::OpenMP_C)
 
+# ---- libcutdrive_batch: many runs at once for programs that drive studies (the Python module):
+# the case runner and the design optimiser behind optim/cutdrive_batch.h. It links libcutdrive.so
+# for the core (the runner uses only the public API) and exports only what its header declares.
+add_library(cutdrive_batch SHARED ${PROJECT_SOURCE_DIR}/optim/batch.c ${PROJECT_SOURCE_DIR}/optim/runner.c
+  ${PROJECT_SOURCE_DIR}/optim/replicate_runner.c ${PROJECT_SOURCE_DIR}/optim/design_opt.c)
+set_target_properties(cutdrive_batch PROPERTIES C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN")
+target_include_directories(cutdrive_batch PRIVATE ${PROJECT_SOURCE_DIR}/optim ${PROJECT_SOURCE_DIR}/core)
+target_compile_options(cutdrive_batch PRIVATE ${CUTDRIVE_WARNINGS})
+target_link_libraries(cutdrive_batch PRIVATE cutdrive_shared NLopt::nlopt OpenMP::OpenMP_C)
+
 # ---- the shipped machines' data files, compiled into the program for `cutdrive init`
 # (studies/cmd_init.c): every file a case of machine A (r130/) or B (hybrid/) needs, not the
 # published targets
@@ -130,6 +140,9 @@ include(GNUInstallDirs)
 set_target_properties(cutdrive_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 install(TARGETS cutdrive_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/core/cutdrive.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(cutdrive_batch PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS cutdrive_batch LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/optim/cutdrive_batch.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cutdrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
@@ -137,6 +150,12 @@ install(FILES ${PROJECT_BINARY_DIR}/cutdrive.bash-completion DESTINATION ${CMAKE
 file(RELATIVE_PATH CUTDRIVE_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(${PROJECT_SOURCE_DIR}/core/cutdrive.pc.in ${PROJECT_BINARY_DIR}/cutdrive.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---- the Python module (python/cutdrive, pure Python over the two libraries through ctypes):
+# copied into BUILD/python/cutdrive with a _paths.py that says where the libraries are relative
+# to the package (PYTHONPATH=BUILD/python uses the build tree), and installed under Debian's
+# P/lib/python3/dist-packages/cutdrive with the relative way to P/lib (no LD_LIBRARY_PATH)
+include(${PROJECT_SOURCE_DIR}/python/python.cmake)
 
 # ---- tests
 enable_testing()

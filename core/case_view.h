@@ -1,5 +1,5 @@
 /* case_view: what the program's analyses (not the library's users) read of a loaded case:
- * its machine's drivetrain, the state its last run ended in and the machine's Jacobian there.
+ * its machine's drivetrain and the state its last run ended in.
  * Internal: not in cutdrive.h, so the shared library does not export it. */
 #ifndef CUTDRIVE_CASE_VIEW_H
 #define CUTDRIVE_CASE_VIEW_H
@@ -16,8 +16,6 @@ int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes);
 /* The state the last cd_case_run ended in (the initial state before any run); borrowed,
  * cd_case_n_states entries. */
 const double *cd_case_state(const cd_case *c);
-/* The machine's analytic Jacobian d(ydot)/dy at (t, y) into jac (n x n, column-major, n =
- * cd_case_n_states; zeroed first). 0, or the callback's non-zero return. */
-int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac);
+/* (The machine's Jacobian, cd_case_jacobian, is public: cutdrive.h.) */
 
 #endif

@@ -320,6 +320,30 @@ CD_API int cd_replicate_columns(const cd_case *c, const char *key, char (*out)[6
  * every figure's statistics as <figure>_<statistic>. */
 CD_API int cd_replicates_write_json(const cd_case *c, const cd_replicate_rule *rule, const cd_replicates *r, FILE *f);
 
+/* ---- For bindings (python/cutdrive) and other programs that do not compile against this
+ * header: what they cannot read from its structs and macros. */
+
+/* The machine's analytic Jacobian d(ydot)/dy at (t, y) into jac (n x n, column-major: jac[i + n j]
+ * = d ydot_i / d y_j, n = cd_case_n_states; zeroed first), the one the solver uses: the head
+ * load's dependence on the heads' angles and the feed is left out (MODELS.md A4), as in every
+ * solver step. 0, or non-zero when the model cannot evaluate it there (-1 also: out of memory). */
+CD_API int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac);
+/* sizeof(cd_summary): a binding allocates a summary of this many bytes for cd_case_run. */
+CD_API size_t cd_summary_size(void);
+/* The summary's figures in their order: CD_SUMMARY_FIGURES', then the machine's own (the keys
+ * of cd_summary_get and of the JSON; solver counters are not figures). */
+CD_API int cd_summary_n_figures(const cd_summary *s);
+/* Figure i (0 <= i < cd_summary_n_figures): its key (borrowed from s or static), its value
+ * into *value (NaN where it does not apply); NULL when i is out of range. */
+CD_API const char *cd_summary_figure(const cd_summary *s, int i, double *value);
+/* The run's check that fired (cd_summary.warning), "" when none. Borrowed from s. */
+CD_API const char *cd_summary_warning(const cd_summary *s);
+/* What the parameter catalogue says of key in section (the unit, a one-line meaning, the
+ * MODELS.md places; a section "PREFIX NAME" matches the catalogue's "PREFIX *"): 0 and the three
+ * static strings (any pointer may be NULL), or -1 when the catalogue has no such key. */
+CD_API int cd_param_describe(const char *section, const char *key, const char **unit, const char **meaning,
+                             const char **models);
+
 #ifdef __cplusplus
 }
 #endif

@@ -299,3 +299,30 @@ int cd_opt_solve(const cd_opt_problem *pb, cd_opt_result *out)
     cd_opt_merge(pb, parts, n, out);
     return 0;
 }
+
+int cd_opt_broken_limits(const cd_opt_problem *p, const double *v, char *act, size_t len)
+{
+    int n = 0;
+    act[0] = '\0';
+    for (int i = 0; i < p->n_con; i++) {
+        size_t l = strlen(act);
+        if (isnan(v[i]) || (p->con[i].upper ? v[i] > p->con[i].limit : v[i] < p->con[i].limit)) {
+            snprintf(act + l, len - l, "%s%s = %.4g %s %g", l ? "; " : "", p->con[i].key, v[i], p->con[i].upper ? ">" : "<",
+                     p->con[i].limit);
+            n++;
+        }
+    }
+    return n;
+}
+
+void cd_opt_row_cell(const cd_opt_problem *p, const cd_opt_result *o, char *buf, size_t len)
+{
+    char act[512] = "";
+    if (o->row == CD_ROW_INFEASIBLE) {
+        cd_opt_broken_limits(p, o->con_value, act, sizeof act);
+        if (!act[0])
+            snprintf(act, sizeof act, "%s", o->message);
+    } else if (o->row != CD_ROW_OK)
+        snprintf(act, sizeof act, "%s", o->message);
+    cd_row_status_cell(o->row, act, buf, len);
+}

@@ -85,6 +85,12 @@ int cd_opt_solve_start(const cd_opt_problem *pb, int start, cd_opt_result *out);
 /* One start from the parameter values x0 (clamped to the bounds). */
 int cd_opt_solve_at(const cd_opt_problem *pb, const double *x0, cd_opt_result *out);
 void cd_opt_merge(const cd_opt_problem *pb, const cd_opt_result *parts, int n, cd_opt_result *out);
+/* The limits that the constraint values v[n_con] break, as "key = value > limit; ..." (empty
+ * when none). Returns the number broken. */
+int cd_opt_broken_limits(const cd_opt_problem *p, const double *v, char *act, size_t len);
+/* The problem's row as a table cell: ok, infeasible with the limits the last point broke,
+ * failed or warning with the reason (a run status that is not ok is never shown as ok). */
+void cd_opt_row_cell(const cd_opt_problem *p, const cd_opt_result *o, char *buf, size_t len);
 /* Evaluates the problem's case at x (unscaled parameter values): the objective and constraint
  * figures, then the report keys, into r. */
 void cd_opt_evaluate(const cd_opt_problem *pb, const double *x, cd_job_result *r);

@@ -277,37 +277,6 @@ static int writable(const char *dir, char *err, size_t errlen)
     return cd_runner_share_int(rc);
 }
 
-/* The problem's row: ok, infeasible with the limits the last point broke, failed or warning with
- * the reason (a run status that is not ok is never shown as ok). */
-/* The limits that the constraint values v[n_con] break, as "key = value > limit; ..." (empty
- * when none). Returns the number broken. */
-static int broken_limits(const cd_opt_problem *p, const double *v, char *act, size_t len)
-{
-    int n = 0;
-    act[0] = '\0';
-    for (int i = 0; i < p->n_con; i++) {
-        size_t l = strlen(act);
-        if (isnan(v[i]) || (p->con[i].upper ? v[i] > p->con[i].limit : v[i] < p->con[i].limit)) {
-            snprintf(act + l, len - l, "%s%s = %.4g %s %g", l ? "; " : "", p->con[i].key, v[i], p->con[i].upper ? ">" : "<",
-                     p->con[i].limit);
-            n++;
-        }
-    }
-    return n;
-}
-
-static void result_cell(const cd_opt_problem *p, const cd_opt_result *o, char *buf, size_t len)
-{
-    char act[512] = "";
-    if (o->row == CD_ROW_INFEASIBLE) {
-        broken_limits(p, o->con_value, act, sizeof act);
-        if (!act[0])
-            snprintf(act, sizeof act, "%s", o->message);
-    } else if (o->row != CD_ROW_OK)
-        snprintf(act, sizeof act, "%s", o->message);
-    cd_row_status_cell(o->row, act, buf, len);
-}
-
 /* A job of the base problem at its parameters' lower bounds: the study's settings, for the
  * checks that add one key more (a rock, the variant's bound) and load the case. */
 static void base_job(const cd_opt_problem *base, cd_job *job)
@@ -562,7 +531,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const l
                 active_list(p, o, lim, sizeof lim);
                 snprintf(act, sizeof act, "ok, active limits: %s", lim);
             } else
-                result_cell(p, o, act, sizeof act);
+                cd_opt_row_cell(p, o, act, sizeof act);
             cd_table_set_number(&t, row, 0, rocks[r]);
             cd_table_set_number(&t, row, 1, o->feasible ? o->x[0] : NAN);
             for (int k = 0; k < 8; k++)
@@ -584,7 +553,7 @@ static int optimise_speed(const cd_study *s, const cd_opt_problem *base, const l
             if (variant && !res[r * stride + 1].feasible) {
                 /* the status is the base problem's: the variant's own verdict goes into the message */
                 char vcell[1024];
-                result_cell(&pb[r * stride + 1], &res[r * stride + 1], vcell, sizeof vcell);
+                cd_opt_row_cell(&pb[r * stride + 1], &res[r * stride + 1], vcell, sizeof vcell);
                 cd_table_set(&t, row, n_cols - 1, "%s%svariant: %s", o->message, o->message[0] ? "; " : "", vcell);
                 snprintf(vnote, sizeof vnote, "%s", vcell);
             } else
@@ -754,7 +723,7 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const li
         {
             char cell[1024], act[512];
             /* a comparison point that ran ok but breaks a limit is infeasible, as an optimum would be */
-            if (cd_job_row_status(&cmp[i]) == CD_ROW_OK && broken_limits(pb, cmp[i].values + 1, act, sizeof act) > 0)
+            if (cd_job_row_status(&cmp[i]) == CD_ROW_OK && cd_opt_broken_limits(pb, cmp[i].values + 1, act, sizeof act) > 0)
                 cd_row_status_cell(CD_ROW_INFEASIBLE, act, cell, sizeof cell);
             else
                 cd_job_status_cell(&cmp[i], cell, sizeof cell);
@@ -776,7 +745,7 @@ static int optimise_single(const cd_study *s, const cd_opt_problem *pb, const li
             cd_table_set_number(&t, row, 2 + pb->n_params + i, o.con_value[i]);
         for (int i = 0; i < pb->n_report; i++)
             cd_table_set_number(&t, row, 2 + pb->n_params + pb->n_con + i, o.feasible ? o.report[i] : NAN);
-        result_cell(pb, &o, cell, sizeof cell);
+        cd_opt_row_cell(pb, &o, cell, sizeof cell);
         cd_table_set(&t, row, cols - 2, "%s", cell);
         cd_table_set(&t, row, cols - 1, "%s, NLopt %s %s, %d evaluations, active limits: %s", o.message[0] ? o.message : "optimum",
                      cd_opt_algorithm_name(pb->algorithm), cd_opt_result_name(o.nlopt_code), o.evals, act);
