@@ -277,7 +277,10 @@ class Case:
             return list(range(len(self.signals)))
         if isinstance(trace, str):
             trace = [trace]
-        return [self.signal_index(name) for name in trace]
+        try:
+            return [self.signal_index(name) for name in trace]
+        except KeyError as e:
+            raise InputError(f"trace: {e.args[0]}", "bad input") from None
 
     def run(self, trace=None, every=1, check=True):
         """Runs the case from rest to its end and returns a Result.
