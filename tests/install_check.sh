@@ -4,7 +4,8 @@
 # pkg-config only, runs it, checks the man page and the bash completion (issue 15), that the
 # installed program writes and runs a new machine (cutdrive init) away from the source tree, and
 # that libcutdrive.so exports exactly the functions that core/cutdrive.h declares (CD_API),
-# nothing internal.
+# nothing internal, libcutdrive_batch.so those of optim/cutdrive_batch.h, and that the installed
+# Python module finds the installed libraries and runs (issue 18).
 # usage: install_check.sh BUILD_DIR   (from the repository root)
 set -euo pipefail
 build=$1
@@ -56,4 +57,31 @@ if [ "$exported" != "$declared" ]; then
   diff <(echo "$declared") <(echo "$exported") || true
   exit 1
 fi
-echo "install check: $(echo "$declared" | wc -l) functions exported, all declared in cutdrive.h; 1 passed, 0 failed"
+# libcutdrive_batch.so likewise against optim/cutdrive_batch.h (it links libcutdrive.so for the core)
+test -f "$prefix/include/cutdrive_batch.h" || { echo "FAILED: cutdrive_batch.h not installed"; exit 1; }
+exported_b=$(nm -D --defined-only "$libdir/libcutdrive_batch.so" | awk '$2 == "T" {print $3}' | sort)
+declared_b=$(grep -o '^CD_API [^(]*(' optim/cutdrive_batch.h | sed 's/($//; s/.*[ *]//' | sort)
+if [ "$exported_b" != "$declared_b" ]; then
+  echo "FAILED: libcutdrive_batch.so exports differ from optim/cutdrive_batch.h's declarations:"
+  diff <(echo "$declared_b") <(echo "$exported_b") || true
+  exit 1
+fi
+# the Python module (issue 18): installed in Debian's layout, it finds the installed libraries by
+# itself (no LD_LIBRARY_PATH), says the program's version and runs the machine init wrote, to the
+# program's figures. (A sanitizer build's library cannot be loaded into an uninstrumented python3.)
+if [ -z "${CUTDRIVE_SANITIZED:-}" ] && [ -x /usr/bin/python3 ]; then
+  pkg=$prefix/lib/python3/dist-packages
+  test -f "$pkg/cutdrive/__init__.py" -a -f "$pkg/cutdrive/_paths.py" ||
+    { echo "FAILED: the Python module is not installed under $pkg/cutdrive"; exit 1; }
+  (cd "$prefix" && ./bin/cutdrive simulate newb/shock.ini --set run.duration_s=2.1 --summary summary.json --quiet)
+  got=$(cd "$prefix" && env -u LD_LIBRARY_PATH -u CUTDRIVE_LIBRARY_DIR PYTHONPATH="$pkg" /usr/bin/python3 -c '
+import json, cutdrive
+r = cutdrive.Case("newb/shock.ini", **{"run.duration_s": 2.1}).run()
+want = json.load(open("summary.json"))
+print(cutdrive.version(), r.status, all(r.summary[k] == want[k] for k in r.summary))') ||
+    { echo "FAILED: the installed Python module does not load or run"; exit 1; }
+  want="$("$prefix/bin/cutdrive" version | awk '{print $2}') ok True"
+  echo "python module: cutdrive.version(), status, summary equal to the program's: $got"
+  [ "$got" = "$want" ] || { echo "FAILED: the installed Python module says '$got', expected '$want'"; exit 1; }
+fi
+echo "install check: $(echo "$declared" | wc -l) functions exported, all declared in cutdrive.h; $(echo "$declared_b" | wc -l) in cutdrive_batch.h; 1 passed, 0 failed"

@@ -46,3 +46,6 @@ if(CUTDRIVE_MPI)
   add_test(NAME mpi_sweep COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi_sweep.sh $<TARGET_FILE:cutdrive>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
+
+# The Python module (python/cutdrive): its unittest suites, against the program
+include(${PROJECT_SOURCE_DIR}/tests/python/python_tests.cmake)
