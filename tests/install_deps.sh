@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages cutdrive needs, only those that are missing.
 set -euo pipefail
-pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin)
+# python3-*: the Python module (python/cutdrive: NumPy; SciPy, matplotlib and pandas for its optional parts and tests)
+pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin
+      python3 python3-numpy python3-scipy python3-matplotlib python3-pandas)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
