@@ -253,6 +253,16 @@ struct cd_optimisation {
     char row[1024];
 };
 
+/* The problem's base case and its fixed overrides as a job. */
+static void problem_job(const cd_optimisation *o, cd_job *job)
+{
+    memset(job, 0, sizeof *job);
+    job->case_path = o->pb.case_path;
+    job->n_overrides = o->pb.n_fixed;
+    for (int k = 0; k < o->pb.n_fixed; k++)
+        memcpy(job->overrides[k], o->pb.fixed[k], sizeof job->overrides[k]);
+}
+
 /* A case of the problem with parameter i at v (the others at their lower bounds): accepted? */
 static int check_bound(const cd_optimisation *o, int i, double v, char *err, size_t errlen)
 {
@@ -260,10 +270,7 @@ static int check_bound(const cd_optimisation *o, int i, double v, char *err, siz
     cd_job job;
     cd_case *c;
     char why[512];
-    memset(&job, 0, sizeof job);
-    job.case_path = pb->case_path;
-    for (int k = 0; k < pb->n_fixed; k++)
-        snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", pb->fixed[k]);
+    problem_job(o, &job);
     for (int k = 0; k <= i; k++)
         snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s=%.17g", pb->params[k].key,
                  k == i ? v : pb->params[k].min);
@@ -280,10 +287,7 @@ static int check_bound(const cd_optimisation *o, int i, double v, char *err, siz
 static cd_case *load_problem_case(const cd_optimisation *o, char *err, size_t errlen)
 {
     cd_job job;
-    memset(&job, 0, sizeof job);
-    job.case_path = o->pb.case_path;
-    for (int k = 0; k < o->pb.n_fixed; k++)
-        snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s", o->pb.fixed[k]);
+    problem_job(o, &job);
     return load_job(&job, err, errlen);
 }
 

@@ -49,23 +49,22 @@ test -f "$completion" || { echo "FAILED: no bash completion installed ($completi
 bash -n "$completion" || { echo "FAILED: $completion is not valid bash"; exit 1; }
 got=$(bash -c 'source "$1"; COMP_WORDS=(cutdrive fit-m); COMP_CWORD=1; _cutdrive; echo "${COMPREPLY[*]}"' _ "$completion")
 [ "$got" = fit-motor ] || { echo "FAILED: the installed completion completes 'fit-m' to '$got'"; exit 1; }
-# exported functions against the header's declarations
-exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
-declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)
-if [ "$exported" != "$declared" ]; then
-  echo "FAILED: libcutdrive.so exports differ from core/cutdrive.h's declarations:"
-  diff <(echo "$declared") <(echo "$exported") || true
-  exit 1
-fi
-# libcutdrive_batch.so likewise against optim/cutdrive_batch.h (it links libcutdrive.so for the core)
+# exported functions against the header's declarations: libcutdrive.so's against core/cutdrive.h,
+# libcutdrive_batch.so's against optim/cutdrive_batch.h (it links libcutdrive.so for the core)
+exports_match() { # LIBRARY HEADER: prints the count; fails with the difference
+  local exported declared
+  exported=$(nm -D --defined-only "$libdir/$1" | awk '$2 == "T" {print $3}' | sort)
+  declared=$(grep -o '^CD_API [^(]*(' "$2" | sed 's/($//; s/.*[ *]//' | sort)
+  if [ "$exported" != "$declared" ]; then
+    echo "FAILED: $1 exports differ from $2's declarations:" >&2
+    diff <(echo "$declared") <(echo "$exported") >&2 || true
+    return 1
+  fi
+  echo "$declared" | wc -l
+}
 test -f "$prefix/include/cutdrive_batch.h" || { echo "FAILED: cutdrive_batch.h not installed"; exit 1; }
-exported_b=$(nm -D --defined-only "$libdir/libcutdrive_batch.so" | awk '$2 == "T" {print $3}' | sort)
-declared_b=$(grep -o '^CD_API [^(]*(' optim/cutdrive_batch.h | sed 's/($//; s/.*[ *]//' | sort)
-if [ "$exported_b" != "$declared_b" ]; then
-  echo "FAILED: libcutdrive_batch.so exports differ from optim/cutdrive_batch.h's declarations:"
-  diff <(echo "$declared_b") <(echo "$exported_b") || true
-  exit 1
-fi
+n_core=$(exports_match libcutdrive.so core/cutdrive.h) || exit 1
+n_batch=$(exports_match libcutdrive_batch.so optim/cutdrive_batch.h) || exit 1
 # the Python module (issue 18): installed in Debian's layout, it finds the installed libraries by
 # itself (no LD_LIBRARY_PATH), says the program's version and runs the machine init wrote, to the
 # program's figures. (A sanitizer build's library cannot be loaded into an uninstrumented python3.)
@@ -84,4 +83,4 @@ print(cutdrive.version(), r.status, all(r.summary[k] == want[k] for k in r.summa
   echo "python module: cutdrive.version(), status, summary equal to the program's: $got"
   [ "$got" = "$want" ] || { echo "FAILED: the installed Python module says '$got', expected '$want'"; exit 1; }
 fi
-echo "install check: $(echo "$declared" | wc -l) functions exported, all declared in cutdrive.h; $(echo "$declared_b" | wc -l) in cutdrive_batch.h; 1 passed, 0 failed"
+echo "install check: $n_core functions exported, all declared in cutdrive.h; $n_batch in cutdrive_batch.h; 1 passed, 0 failed"

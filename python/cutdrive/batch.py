@@ -13,7 +13,7 @@ import numpy as np
 from . import _lib
 from ._lib import batch as lib
 from .case import format_value, override_strings
-from .errors import InputError
+from .errors import InputError, optional
 
 
 class SweepResult:
@@ -53,10 +53,7 @@ class SweepResult:
 
     def to_pandas(self):
         """The table as a pandas DataFrame."""
-        try:
-            import pandas as pd
-        except ImportError as e:
-            raise ImportError("cutdrive: SweepResult.to_pandas needs pandas (Debian: python3-pandas)") from e
+        pd = optional("pandas", "SweepResult.to_pandas", "python3-pandas")
         t = self.table
         return pd.DataFrame({name: t[name] for name in t.dtype.names})
 

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _lib
 from ._lib import core
-from .errors import InputError, SolverError
+from .errors import InputError, SolverError, optional
 
 
 class Quantity(NamedTuple):
@@ -98,10 +98,7 @@ class Result:
 
     def to_pandas(self):
         """The trace as a pandas DataFrame (columns as the trace's fields; units in .attrs)."""
-        try:
-            import pandas as pd
-        except ImportError as e:
-            raise ImportError("cutdrive: Result.to_pandas needs pandas (Debian: python3-pandas)") from e
+        pd = optional("pandas", "Result.to_pandas", "python3-pandas")
         if self.trace is None:
             raise ValueError("this run has no trace: run(trace=[...]) or run(trace=True)")
         df = pd.DataFrame({name: self.trace[name] for name in self.trace.dtype.names})

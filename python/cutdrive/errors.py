@@ -1,4 +1,5 @@
-"""The module's exceptions: the library's cd_status, raised with the library's own message."""
+"""The module's exceptions (the library's cd_status, raised with the library's own message), and the
+ImportError of an optional part (pandas, matplotlib) that is not installed."""
 
 
 class CutdriveError(Exception):
@@ -22,3 +23,13 @@ class SolverError(CutdriveError, RuntimeError):
     def __init__(self, message, status=None, result=None):
         super().__init__(message, status)
         self.result = result
+
+
+def optional(module, what, package):
+    """Imports an optional module (pandas, matplotlib.pyplot), or raises ImportError saying what
+    needs it and which Debian package has it."""
+    import importlib
+    try:
+        return importlib.import_module(module)
+    except ImportError as e:
+        raise ImportError(f"cutdrive: {what} needs {module.split('.')[0]} (Debian: {package})") from e

@@ -1,19 +1,12 @@
 """plot_trace: a run's trace with matplotlib (optional: Debian's python3-matplotlib)."""
-
-
-def _pyplot():
-    try:
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        raise ImportError("cutdrive.plot_trace needs matplotlib (Debian: python3-matplotlib)") from e
-    return plt
+from .errors import optional
 
 
 def plot_trace(result, signals=None, path=None, title=None, figsize=None):
     """Plots signals of result's trace (default: every traced signal) against time, one panel
     per unit (signals of one unit share a panel), and saves the figure to path when given.
     Returns the matplotlib Figure."""
-    plt = _pyplot()
+    plt = optional("matplotlib.pyplot", "plot_trace", "python3-matplotlib")
     trace = result.trace
     if trace is None:
         raise ValueError("this run has no trace: run(trace=[...]) or run(trace=True)")

@@ -103,6 +103,23 @@ class Traces(unittest.TestCase):
         self.assertEqual(list(df.columns), list(r.trace.dtype.names))
         self.assertEqual(df.attrs["units"]["ia"], "A")
 
+    def test_plot_trace(self):
+        try:
+            import matplotlib
+        except ImportError:
+            self.skipTest("matplotlib is not installed")
+        matplotlib.use("Agg")
+        r = cutdrive.Case(A_START, overrides={"run.duration_s": 0.5}).run(trace=["motor_torque", "rotor_speed", "head_speed"])
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "trace.png")
+            fig = cutdrive.plot_trace(r, path=path)
+            self.assertEqual(len(fig.axes), 2)  # N m, and rad/s for both speeds
+            self.assertEqual([a.get_ylabel() for a in fig.axes], ["Nm", "rad_s"])
+            with open(path, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+        with self.assertRaises(KeyError):
+            cutdrive.plot_trace(r, signals=["ia"])
+
     def test_no_trace(self):
         r = cutdrive.Case(A_START, overrides={"run.duration_s": 0.1}).run()
         self.assertIsNone(r.trace)
