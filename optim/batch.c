@@ -271,9 +271,16 @@ static int check_bound(const cd_optimisation *o, int i, double v, char *err, siz
     cd_case *c;
     char why[512];
     problem_job(o, &job);
-    for (int k = 0; k <= i; k++)
-        snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s=%.17g", pb->params[k].key,
-                 k == i ? v : pb->params[k].min);
+    for (int k = 0; k <= i; k++) {
+        /* (add_parameter keeps a key short enough for its value; a cut override would check
+         * another value) */
+        int w = snprintf(job.overrides[job.n_overrides++], sizeof job.overrides[0], "%s=%.17g", pb->params[k].key,
+                         k == i ? v : pb->params[k].min);
+        if (w < 0 || (size_t)w >= sizeof job.overrides[0]) {
+            snprintf(err, errlen, "parameter %.100s: the override does not fit", pb->params[k].key);
+            return -1;
+        }
+    }
     c = load_job(&job, why, sizeof why);
     if (!c) {
         snprintf(err, errlen, "the case refuses %s = %.17g: %s", pb->params[i].key, v, why);
