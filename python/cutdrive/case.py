@@ -5,6 +5,7 @@ import math
 import os
 import tempfile
 import threading
+import warnings
 import weakref
 from typing import NamedTuple, Optional
 
@@ -119,7 +120,8 @@ class Case:
     """A case file with overrides, loaded and built: Case("data/r130/cutting.ini",
     overrides={"inverter.f_ref_Hz": 25}) or Case(path, **{"rock.rc_MPa": 70}).
 
-    A bad file, key or value raises InputError with the library's message. The case owns its
+    A bad file, key or value raises InputError with the library's message; a key given by its
+    former name (renamed for the naming rule) is read, with a FutureWarning. The case owns its
     model; its calls are serialised by a lock of its own, so use one Case per thread to run in
     parallel (the library releases the GIL during runs)."""
 
@@ -146,6 +148,8 @@ class Case:
                              for i in range(core.cd_case_n_signals(handle)))
         self.params = self._resolved_params()
         self.notes = _lib.text(core.cd_case_notes(handle))
+        for line in self.notes.splitlines():  # keys given by their former names: what the program notes on stderr
+            warnings.warn(f"cutdrive: {line}", FutureWarning, stacklevel=2)
         buf = ctypes.create_string_buffer(512)
         core.cd_case_drive_description(handle, buf, len(buf))
         self.drive = _lib.text(buf.value)

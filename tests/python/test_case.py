@@ -162,7 +162,7 @@ class Errors(unittest.TestCase):
 
     def test_unknown_key(self):
         with self.assertRaises(cutdrive.InputError) as e:
-            cutdrive.Case(A_CUT, overrides={"inverter.f_ref": 25, "inverter.f_reff_Hz": 25})
+            cutdrive.Case(A_CUT, overrides={"inverter.f_ref_Hz": 25, "inverter.f_reff_Hz": 25})
         self.assertIn("unknown key 'f_reff_Hz' in section [inverter]", str(e.exception))
         self.assert_program_says([A_CUT, "--set", "inverter.f_reff_Hz=25"], str(e.exception))
 
@@ -183,6 +183,12 @@ class Errors(unittest.TestCase):
         with self.assertRaises(cutdrive.InputError) as e:
             cutdrive.Case("data/r130/no_such_case.ini")
         self.assertIn("no_such_case.ini", str(e.exception))
+
+    def test_former_key_names_are_read_with_a_warning(self):
+        with self.assertWarns(FutureWarning) as w:
+            c = cutdrive.Case(A_START, overrides={"inverter.f_ref": 25})
+        self.assertIn("key 'f_ref' is now 'f_ref_Hz'", str(w.warning))
+        self.assertEqual((c.params["inverter.f_ref_Hz"].value, c.params["inverter.f_ref_Hz"].where), ("25", "--set"))
 
     def test_override_forms_agree(self):
         a = cutdrive.Case(A_START, overrides={"run.duration_s": 0.3, "inverter.f_ref_Hz": 30.0}).run().summary
