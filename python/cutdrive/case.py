@@ -1,4 +1,5 @@
 """A case (a parameter set built into a model) and the result of one run of it."""
+import contextlib
 import csv
 import ctypes
 import math
@@ -296,9 +297,10 @@ class Case:
         cols = self._trace_columns(trace)
         summary = ctypes.create_string_buffer(core.cd_summary_size())
         err = _lib.err_buffer()
-        with tempfile.TemporaryDirectory(prefix="cutdrive-") as tmp:
+        # the trace goes through a file the run writes (cd_run_options), read back once it ends
+        with tempfile.TemporaryDirectory(prefix="cutdrive-") if cols is not None else contextlib.nullcontext() as tmp:
             opt = _lib.RunOptions()
-            path = os.path.join(tmp, "trace.csv")
+            path = os.path.join(tmp, "trace.csv") if tmp else None
             if cols is not None:
                 opt.trace_path = path.encode()
                 opt.trace_columns = ",".join(self.signals[i].name for i in cols).encode() if cols else None
