@@ -26,7 +26,7 @@ struct cd_batch {
     int n, cap;
     cd_job *jobs;
     cd_job_result *results;
-    char (*rows)[1024]; /* the status cells, made once the runs are done */
+    char (*rows)[1024]; /* the runs' status cells, made when they have run */
 };
 
 static char *copy_string(const char *s)
@@ -159,18 +159,21 @@ void cd_batch_destroy(cd_batch *b)
 int cd_batch_add(cd_batch *b, int n, const char *const *overrides, int check, char *err, size_t errlen)
 {
     cd_job job;
-    if (b->n == b->cap) {
+    if (b->n == b->cap) { /* the three arrays grow together; each one kept if a later one cannot */
         int cap = b->cap ? 2 * b->cap : 16;
         cd_job *jobs = realloc(b->jobs, (size_t)cap * sizeof *jobs);
-        cd_job_result *res;
+        cd_job_result *res = NULL;
+        char(*rows)[1024] = NULL;
         if (jobs)
             b->jobs = jobs;
-        res = jobs ? realloc(b->results, (size_t)cap * sizeof *res) : NULL;
-        if (!res) {
+        if (jobs && (res = realloc(b->results, (size_t)cap * sizeof *res)) != NULL)
+            b->results = res;
+        if (res && (rows = realloc(b->rows, (size_t)cap * sizeof *rows)) != NULL)
+            b->rows = rows;
+        if (!rows) {
             snprintf(err, errlen, "out of memory");
             return -1;
         }
-        b->results = res;
         b->cap = cap;
     }
     memset(&job, 0, sizeof job);
@@ -188,8 +191,7 @@ int cd_batch_add(cd_batch *b, int n, const char *const *overrides, int check, ch
     }
     b->jobs[b->n] = job;
     memset(&b->results[b->n], 0, sizeof b->results[b->n]);
-    free(b->rows); /* the cells are made again after the next run */
-    b->rows = NULL;
+    b->rows[b->n][0] = '\0';
     return b->n++;
 }
 
@@ -199,12 +201,9 @@ int cd_batch_run(cd_batch *b, int n_threads)
 {
     int failed = 0;
     cd_run_jobs(b->jobs, b->n, b->key_ptr, b->n_keys, n_threads, b->results, NULL, NULL, 0);
-    free(b->rows);
-    b->rows = calloc((size_t)(b->n > 0 ? b->n : 1), sizeof *b->rows);
     for (int i = 0; i < b->n; i++) {
         failed += b->results[i].status != CD_OK;
-        if (b->rows)
-            cd_job_status_cell(&b->results[i], b->rows[i], sizeof b->rows[i]);
+        cd_job_status_cell(&b->results[i], b->rows[i], sizeof b->rows[i]);
     }
     return failed;
 }
@@ -220,9 +219,7 @@ int cd_batch_status(const cd_batch *b, int i)
 const char *cd_batch_row(const cd_batch *b, int i)
 {
     const cd_job_result *r = result(b, i);
-    if (!r || !r->done)
-        return "not run";
-    return b->rows ? b->rows[i] : "failed: out of memory";
+    return r && r->done ? b->rows[i] : "not run";
 }
 
 const char *cd_batch_message(const cd_batch *b, int i)

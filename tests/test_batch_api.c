@@ -88,6 +88,14 @@ static void batch_errors_and_failures(void)
     TK_CHECK(cd_batch_status(b, 0) == CD_ERR_BUDGET, "budget exceeded");
     TK_CHECK(strncmp(cd_batch_row(b, 0), "failed: budget exceeded, step budget exceeded", 45) == 0, "its row: %s", cd_batch_row(b, 0));
     TK_CHECK(strstr(cd_batch_message(b, 0), "step_budget = 10") != NULL, "its message: %s", cd_batch_message(b, 0));
+    /* a run added after a run: only it runs next, the first keeps its row; past the arrays'
+     * first growth (16 runs) too */
+    for (int i = 1; i <= 16; i++)
+        TK_CHECK(cd_batch_add(b, 1, budget, 0, err, sizeof err) == i, "run %d added: %s", i, err);
+    TK_CHECK(strcmp(cd_batch_row(b, 16), "not run") == 0, "not run yet");
+    TK_CHECK(cd_batch_run(b, 2) == 17, "17 runs over their budget");
+    TK_CHECK(strncmp(cd_batch_row(b, 0), "failed: budget exceeded", 23) == 0 && strcmp(cd_batch_row(b, 0), cd_batch_row(b, 16)) == 0,
+             "the first run's row kept: %s", cd_batch_row(b, 0));
     cd_batch_destroy(b);
 }
 
