@@ -12,7 +12,7 @@ import numpy as np
 
 from . import _lib
 from ._lib import batch as lib
-from .case import format_value, override_strings
+from .case import Case, format_value, override_strings
 from .errors import InputError, optional
 
 
@@ -80,6 +80,14 @@ def _points(parameters, mode):
     raise InputError(f"sweep: mode '{mode}': expected grid or list", "bad input")
 
 
+def _base(case, overrides):
+    """The case file and the fixed overrides: a path and overrides, or a Case (its file and
+    overrides first, then these)."""
+    if isinstance(case, Case):
+        return case.path, list(case.overrides) + override_strings(overrides)
+    return str(case), override_strings(overrides)
+
+
 def _check_threads(threads):
     if not isinstance(threads, int) or threads < 0:
         raise InputError(f"threads = {threads!r}: expected 0 (OpenMP's default) or a number of threads", "bad input")
@@ -88,7 +96,7 @@ def _check_threads(threads):
 def sweep(case, parameters, figures, overrides=None, mode="grid", replicates=0, threads=0):
     """Runs the case at every point of parameters and returns a SweepResult.
 
-    case: the case file; parameters: {"section.key": [values], ...} (grid: every combination,
+    case: the case file (or a Case: its file and overrides); parameters: {"section.key": [values], ...} (grid: every combination,
     the first parameter slowest; mode="list": the i-th values together); figures: the summary
     keys to report; overrides: fixed ones for every case ({"run.duration_s": 3.5}); replicates:
     0 runs each case as its file says, N over N rocks (a figure may then be FIGURE_p95, a plain
@@ -97,9 +105,9 @@ def sweep(case, parameters, figures, overrides=None, mode="grid", replicates=0, 
     _check_threads(threads)
     keys, points = _points(parameters, mode)
     figures = [figures] if isinstance(figures, str) else list(figures)
-    fixed = override_strings(overrides)
+    case, fixed = _base(case, overrides)
     err = _lib.err_buffer()
-    b = lib.cd_batch_create(str(case).encode(), len(fixed), _lib.strings(fixed), len(figures), _lib.strings(figures),
+    b = lib.cd_batch_create(case.encode(), len(fixed), _lib.strings(fixed), len(figures), _lib.strings(figures),
                             replicates, err, len(err))
     if not b:
         raise InputError(f"sweep: {_lib.text(err.value)}", "bad input")
@@ -119,7 +127,7 @@ def sweep(case, parameters, figures, overrides=None, mode="grid", replicates=0, 
     finally:
         lib.cd_batch_destroy(b)
     pts = np.array(points, dtype=np.float64).reshape(len(points), len(keys))
-    return SweepResult(str(case), keys, figures, pts, rows, status, values, wall)
+    return SweepResult(case, keys, figures, pts, rows, status, values, wall)
 
 
 class OptimisationResult:
@@ -160,7 +168,7 @@ def optimise(case, parameters, objective, maximise=False, constraints=(), report
     algorithm: cobyla (the default), neldermead, sbplx or bobyqa; xtol (in the unit box),
     max_evals (per start) and starts as `cutdrive optimise`'s [optimiser] section (1e-3, 40, 3)."""
     _check_threads(threads)
-    fixed = override_strings(overrides)
+    case, fixed = _base(case, overrides)
     cons = _constraints(constraints)
     report = [report] if isinstance(report, str) else list(report)
     err = _lib.err_buffer()
@@ -168,7 +176,7 @@ def optimise(case, parameters, objective, maximise=False, constraints=(), report
     def refuse(what):
         raise InputError(f"optimise: {what}{_lib.text(err.value)}", "bad input")
 
-    o = lib.cd_optimisation_create(str(case).encode(), len(fixed), _lib.strings(fixed), objective.encode(), 1 if maximise else 0,
+    o = lib.cd_optimisation_create(case.encode(), len(fixed), _lib.strings(fixed), objective.encode(), 1 if maximise else 0,
                                    replicates, err, len(err))
     if not o:
         refuse("")
@@ -198,7 +206,7 @@ def optimise(case, parameters, objective, maximise=False, constraints=(), report
             v = lib.cd_optimisation_constraint(o, i, ctypes.byref(active))
             con[key] = (None if not math.isfinite(v) else v, bool(active.value))
         res = OptimisationResult(
-            case_path=str(case), feasible=feasible, row=_lib.text(lib.cd_optimisation_row(o)),
+            case_path=case, feasible=feasible, row=_lib.text(lib.cd_optimisation_row(o)),
             x={k: lib.cd_optimisation_x(o, i) for i, k in enumerate(parameters)} if feasible else None,
             objective_key=objective, objective=_finite(lib.cd_optimisation_objective(o)), constraints=con,
             report={k: _finite(lib.cd_optimisation_report(o, i)) for i, k in enumerate(report)},

@@ -92,6 +92,14 @@ class Sweep(unittest.TestCase):
             self.skipTest("pandas is not installed")
         self.assertEqual(list(got.to_pandas()["rock.rc_MPa"]), [30.0, 60.0])
 
+    def test_a_case_object_as_the_base(self):
+        base = cutdrive.Case(A_CUT, overrides={"inverter.f_ref_Hz": 40})
+        a = cutdrive.sweep(base, {"rock.rc_MPa": [30]}, ["output_m3_h", "mean_head_speed_rad_s"], overrides=A_SHORT)
+        b = cutdrive.sweep(A_CUT, {"rock.rc_MPa": [30]}, ["output_m3_h", "mean_head_speed_rad_s"],
+                           overrides=dict({"inverter.f_ref_Hz": 40}, **A_SHORT))
+        np.testing.assert_array_equal(a.values, b.values)
+        self.assertEqual(a.case_path, A_CUT)
+
     def test_bad_input_is_refused_before_anything_runs(self):
         for params, figures, words in (({"rock.rc_MPa": [20, 1000]}, FIGURES, "case 1 (rock.rc_MPa=1000)"),
                                        ({"rock.rc_MPa": [20]}, ["output_m3"], "'output_m3' is not a summary figure"),
