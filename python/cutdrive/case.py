@@ -100,9 +100,9 @@ class Result:
 
     def to_pandas(self):
         """The trace as a pandas DataFrame (columns as the trace's fields; units in .attrs)."""
-        pd = optional("pandas", "Result.to_pandas", "python3-pandas")
         if self.trace is None:
             raise ValueError("this run has no trace: run(trace=[...]) or run(trace=True)")
+        pd = optional("pandas", "Result.to_pandas", "python3-pandas")
         df = pd.DataFrame({name: self.trace[name] for name in self.trace.dtype.names})
         df.attrs["units"] = dict(self.units)
         return df
