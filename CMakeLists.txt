@@ -82,7 +82,8 @@ target_link_libraries(cutdrive_optim PUBLIC cutdrive_core NLopt::nlopt OpenMP::O
 # ---- libcutdrive_batch: many runs at once for programs that drive studies (the Python module):
 # the case runner and the design optimiser behind optim/cutdrive_batch.h. It links libcutdrive.so
 # for the core (the runner uses only the public API) and exports only what its header declares.
-add_library(cutdrive_batch SHARED ${PROJECT_SOURCE_DIR}/optim/batch.c ${PROJECT_SOURCE_DIR}/optim/runner.c
+add_library(cutdrive_batch SHARED ${PROJECT_SOURCE_DIR}/optim/batch.c ${PROJECT_SOURCE_DIR}/optim/optimisation.c
+  ${PROJECT_SOURCE_DIR}/optim/batch_jobs.c ${PROJECT_SOURCE_DIR}/optim/runner.c
   ${PROJECT_SOURCE_DIR}/optim/replicate_runner.c ${PROJECT_SOURCE_DIR}/optim/design_opt.c)
 set_target_properties(cutdrive_batch PROPERTIES C_VISIBILITY_PRESET hidden INSTALL_RPATH "$ORIGIN")
 target_include_directories(cutdrive_batch PRIVATE ${PROJECT_SOURCE_DIR}/optim ${PROJECT_SOURCE_DIR}/core)
