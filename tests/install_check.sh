@@ -4,7 +4,8 @@
 # pkg-config only, runs it, checks the man page and the bash completion (issue 15), that the
 # installed program writes and runs a new machine (cutdrive init) away from the source tree, and
 # that libcutdrive.so exports exactly the functions that core/cutdrive.h declares (CD_API),
-# nothing internal.
+# nothing internal, libcutdrive_batch.so those of optim/cutdrive_batch.h, and that the installed
+# Python module finds the installed libraries and runs (issue 18).
 # usage: install_check.sh BUILD_DIR   (from the repository root)
 set -euo pipefail
 build=$1
@@ -48,12 +49,38 @@ test -f "$completion" || { echo "FAILED: no bash completion installed ($completi
 bash -n "$completion" || { echo "FAILED: $completion is not valid bash"; exit 1; }
 got=$(bash -c 'source "$1"; COMP_WORDS=(cutdrive fit-m); COMP_CWORD=1; _cutdrive; echo "${COMPREPLY[*]}"' _ "$completion")
 [ "$got" = fit-motor ] || { echo "FAILED: the installed completion completes 'fit-m' to '$got'"; exit 1; }
-# exported functions against the header's declarations
-exported=$(nm -D --defined-only "$libdir/libcutdrive.so" | awk '$2 == "T" {print $3}' | sort)
-declared=$(grep -o '^CD_API [^(]*(' core/cutdrive.h | sed 's/($//; s/.*[ *]//' | sort)
-if [ "$exported" != "$declared" ]; then
-  echo "FAILED: libcutdrive.so exports differ from core/cutdrive.h's declarations:"
-  diff <(echo "$declared") <(echo "$exported") || true
-  exit 1
+# exported functions against the header's declarations: libcutdrive.so's against core/cutdrive.h,
+# libcutdrive_batch.so's against optim/cutdrive_batch.h (it links libcutdrive.so for the core)
+exports_match() { # LIBRARY HEADER: prints the count; fails with the difference
+  local exported declared
+  exported=$(nm -D --defined-only "$libdir/$1" | awk '$2 == "T" {print $3}' | sort)
+  declared=$(grep -o '^CD_API [^(]*(' "$2" | sed 's/($//; s/.*[ *]//' | sort)
+  if [ "$exported" != "$declared" ]; then
+    echo "FAILED: $1 exports differ from $2's declarations:" >&2
+    diff <(echo "$declared") <(echo "$exported") >&2 || true
+    return 1
+  fi
+  echo "$declared" | wc -l
+}
+test -f "$prefix/include/cutdrive_batch.h" || { echo "FAILED: cutdrive_batch.h not installed"; exit 1; }
+n_core=$(exports_match libcutdrive.so core/cutdrive.h) || exit 1
+n_batch=$(exports_match libcutdrive_batch.so optim/cutdrive_batch.h) || exit 1
+# the Python module (issue 18): installed in Debian's layout, it finds the installed libraries by
+# itself (no LD_LIBRARY_PATH), says the program's version and runs the machine init wrote, to the
+# program's figures. (A sanitizer build's library cannot be loaded into an uninstrumented python3.)
+if [ -z "${CUTDRIVE_SANITIZED:-}" ] && [ -x /usr/bin/python3 ]; then
+  pkg=$prefix/lib/python3/dist-packages
+  test -f "$pkg/cutdrive/__init__.py" -a -f "$pkg/cutdrive/_paths.py" ||
+    { echo "FAILED: the Python module is not installed under $pkg/cutdrive"; exit 1; }
+  (cd "$prefix" && ./bin/cutdrive simulate newb/shock.ini --set run.duration_s=2.1 --summary summary.json --quiet)
+  got=$(cd "$prefix" && env -u LD_LIBRARY_PATH -u CUTDRIVE_LIBRARY_DIR PYTHONPATH="$pkg" /usr/bin/python3 -c '
+import json, cutdrive
+r = cutdrive.Case("newb/shock.ini", **{"run.duration_s": 2.1}).run()
+want = json.load(open("summary.json"))
+print(cutdrive.version(), r.status, all(r.summary[k] == want[k] for k in r.summary))') ||
+    { echo "FAILED: the installed Python module does not load or run"; exit 1; }
+  want="$("$prefix/bin/cutdrive" version | awk '{print $2}') ok True"
+  echo "python module: cutdrive.version(), status, summary equal to the program's: $got"
+  [ "$got" = "$want" ] || { echo "FAILED: the installed Python module says '$got', expected '$want'"; exit 1; }
 fi
-echo "install check: $(echo "$declared" | wc -l) functions exported, all declared in cutdrive.h; 1 passed, 0 failed"
+echo "install check: $n_core functions exported, all declared in cutdrive.h; $n_batch in cutdrive_batch.h; 1 passed, 0 failed"
