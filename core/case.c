@@ -26,6 +26,37 @@
 #define CUTDRIVE_VERSION "unknown"
 #endif
 
+/* The run's output grid. A run that ends on equal work ends between two grid times: on a root
+ * (revolutions) or at the time its volume is cut, with one more sample there. */
+typedef struct run_plan {
+    double t_cut, t_end;
+    long n_samples;
+    int final_sample; /* 1: one more sample at t_end, after the grid's last */
+    int on_root;      /* 1: the run ends where the heads have turned end.revolutions */
+} run_plan;
+
+
+/* A run under way: what cd_case_run keeps between its output samples, kept in the case so that
+ * the run can also be advanced piece by piece (cd_case_begin, cd_case_advance, cd_case_finish:
+ * the stepping API of cutdrive.h, which cd_case_run is made of). */
+typedef struct run_state {
+    int begun;           /* cd_case_begin ran and cd_case_finish has not */
+    run_plan pl;
+    cd_ode ode;
+    cd_solver *s;
+    cd_trace *tr;
+    double wall_t0, window_from, t_now, t_sample; /* t_sample: the latest output sample's time */
+    double energy[16];
+    long k;              /* the next output sample */
+    int ended, ended_on_root;
+    cd_status status;    /* CD_OK while the run may go on */
+    char err[512];       /* why it stopped, when it failed */
+    /* the signals over the output samples of the latest cd_case_advance (n_signals + 1: the
+     * RMS current last) */
+    double *step_sum, *step_min, *step_max;
+    long step_n;
+} run_state;
+
 struct cd_case {
     cd_params *params;
     cd_machine machine;
@@ -40,7 +71,11 @@ struct cd_case {
     double *signal_mean; /* per-signal means of the last run */
     double *y, *sig;     /* run workspaces: state and signals */
     cd_metrics metrics;
+    run_state run;       /* the run under way (cd_case_begin .. cd_case_finish) */
+    double *input_start; /* each co-simulation input's value as the case gives it */
 };
+
+static void run_release(cd_case *c, const char *failure, char *err, size_t errlen);
 
 const char *cd_version(void) { return CUTDRIVE_VERSION; }
 
@@ -62,6 +97,14 @@ void cd_case_destroy(cd_case *c)
 {
     if (!c)
         return;
+    if (c->run.begun) {
+        char ignored[64];
+        run_release(c, "abandoned: the case was destroyed before its run ended", ignored, sizeof ignored);
+    }
+    free(c->run.step_sum);
+    free(c->run.step_min);
+    free(c->run.step_max);
+    free(c->input_start);
     cd_machine_free(&c->machine);
     cd_params_destroy(c->params);
     cd_metrics_free(&c->metrics);
@@ -232,11 +275,21 @@ cd_case *cd_case_load(const char *path, int n_overrides, const char *const *over
     c->signal_mean = calloc((size_t)c->machine.n_signals, sizeof(double));
     c->y = malloc((size_t)c->machine.n_states * sizeof(double));
     c->sig = malloc((size_t)c->machine.n_signals * sizeof(double));
-    if (!c->atol || !c->signal_mean || !c->y || !c->sig) {
+    {
+        size_t n_step = (size_t)c->machine.n_signals + 1; /* + the RMS current */
+        c->run.step_sum = malloc(n_step * sizeof(double));
+        c->run.step_min = malloc(n_step * sizeof(double));
+        c->run.step_max = malloc(n_step * sizeof(double));
+        c->input_start = malloc(((size_t)cd_machine_n_inputs(&c->machine) + 1) * sizeof(double));
+    }
+    if (!c->atol || !c->signal_mean || !c->y || !c->sig || !c->run.step_sum || !c->run.step_min || !c->run.step_max ||
+        !c->input_start) {
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
     cd_machine_initial_state(&c->machine, c->y); /* cd_case_state before any run */
+    for (int i = 0; i < cd_machine_n_inputs(&c->machine); i++)
+        c->input_start[i] = cd_machine_get_input(&c->machine, i);
     if (cd_machine_atol(&c->machine, c->params, c->atol, err, errlen) != 0)
         goto fail;
     if (cd_replicate_rule_read(c->params, &c->rule, err, errlen) != 0 || check_rule(c, err, errlen) != 0)
@@ -400,15 +453,6 @@ void cd_case_drive_description(const cd_case *c, char *buf, size_t buflen)
 
 static double now_s(void) { return cd_wall_clock_s(); }
 
-/* The run's output grid. A run that ends on equal work ends between two grid times: on a root
- * (revolutions) or at the time its volume is cut, with one more sample there. */
-typedef struct run_plan {
-    double t_cut, t_end;
-    long n_samples;
-    int final_sample; /* 1: one more sample at t_end, after the grid's last */
-    int on_root;      /* 1: the run ends where the heads have turned end.revolutions */
-} run_plan;
-
 static run_plan plan_run(const cd_case *c)
 {
     run_plan pl;
@@ -527,97 +571,195 @@ static void fill_solver_stats(const cd_solver *s, cd_summary *out)
     out->solver_wall_s = st.wall_s;
 }
 
-cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen)
-{
-    cd_machine *m = &c->machine;
-    static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
-    run_plan pl = plan_run(c);
-    cd_ode ode = {m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m, m->quad_jumps,
-                  pl.on_root ? revolutions_root : NULL, c};
-    cd_solver *s = NULL;
-    cd_trace *tr = NULL;
-    double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[16] = {0};
-    cd_status status = CD_OK;
-    long k;
-    int ended_on_root = 0;
+/* ---- the run, in pieces: cd_case_run and the stepping API are the same code ---- */
 
+#define RUN_NOT_BEGUN "no run under way (cd_case_begin starts one)"
+
+/* Drops what a run holds (its solver, its trace: closed with `failure` as its last comment). */
+static void run_release(cd_case *c, const char *failure, char *err, size_t errlen)
+{
+    run_state *r = &c->run;
+    int rc = 0;
+    if (r->tr)
+        rc = cd_trace_close(r->tr, failure, err, errlen);
+    r->tr = NULL;
+    cd_solver_destroy(r->s);
+    r->s = NULL;
+    r->begun = 0;
+    if (rc != 0 && r->status == CD_OK)
+        r->status = CD_ERR_IO;
+}
+
+/* The machine's inputs back at the case's values: every run starts from the case as loaded. */
+static void restore_inputs(cd_case *c)
+{
+    for (int i = 0; i < cd_machine_n_inputs(&c->machine); i++)
+        if (cd_machine_get_input(&c->machine, i) != c->input_start[i])
+            cd_machine_set_input(&c->machine, i, c->input_start[i], 0.0);
+}
+
+cd_status cd_case_begin(cd_case *c, const cd_run_options *opt, char *err, size_t errlen)
+{
+    static const cd_run_options no_options = {NULL, NULL, 1, NULL, 0};
+    cd_machine *m = &c->machine;
+    run_state *r = &c->run;
+    double w_set;
+    char ignored[64];
+    if (r->begun) /* a run left unfinished: dropped */
+        run_release(c, "abandoned: another run of the case began", ignored, sizeof ignored);
     if (!opt)
         opt = &no_options;
-    memset(out, 0, sizeof *out);
     if (errlen)
         err[0] = '\0';
-    window_from = metrics_start(c);
+    r->begun = 1;
+    r->wall_t0 = now_s();
+    r->pl = plan_run(c);
+    r->ode = (cd_ode){m->n_states, cd_machine_rhs, cd_machine_jac, m->n_quad, cd_machine_quad, m, m->quad_jumps,
+                      r->pl.on_root ? revolutions_root : NULL, c};
+    r->t_now = r->t_sample = 0.0;
+    memset(r->energy, 0, sizeof r->energy);
+    r->k = 0;
+    r->ended = r->ended_on_root = 0;
+    r->status = CD_OK;
+    r->err[0] = '\0';
+    r->step_n = 0;
+    r->window_from = metrics_start(c);
     w_set = m->w_startup * (1.0 - c->startup_tol);
     cd_metrics_free(&c->metrics);
-    if (cd_metrics_init(&c->metrics, &m->map, m->n_signals, m->n_quad, c->sample_dt, window_from, pl.t_cut, w_set,
+    if (cd_metrics_init(&c->metrics, &m->map, m->n_signals, m->n_quad, c->sample_dt, r->window_from, r->pl.t_cut, w_set,
                         m->f_min_Hz, opt->probes, opt->n_probes) != 0) {
-        snprintf(err, errlen, "out of memory");
-        status = CD_ERR_MEMORY;
-        goto done;
+        snprintf(r->err, sizeof r->err, "out of memory");
+        r->status = CD_ERR_MEMORY;
+    } else if (opt->trace_path && !(r->tr = cd_trace_open(opt->trace_path, opt->trace_columns, opt->trace_every,
+                                                          m->n_signals, m->signal_name, m->signal_unit, r->err,
+                                                          sizeof r->err))) {
+        r->status = CD_ERR_IO;
+    } else {
+        cd_machine_initial_state(m, c->y);
+        cd_machine_begin_run(m, c->y);
+        restore_inputs(c);
+        if (!(r->s = cd_solver_create(&r->ode, &c->solver, c->atol, 0.0, c->y, r->err, sizeof r->err)))
+            r->status = CD_ERR_SOLVER;
     }
-    if (opt->trace_path) {
-        tr = cd_trace_open(opt->trace_path, opt->trace_columns, opt->trace_every, m->n_signals,
-                           m->signal_name, m->signal_unit, err, errlen);
-        if (!tr) {
-            status = CD_ERR_IO;
-            goto done;
+    if (r->status != CD_OK)
+        snprintf(err, errlen, "%s", r->err);
+    return r->status;
+}
+
+/* Output sample k at t (the grid's, or the run's end between two grid times when last: it then
+ * stands for its share of a grid interval): the metrics, the trace, the trip check. */
+static void record_sample(cd_case *c, long k, double t, int last)
+{
+    cd_machine *m = &c->machine;
+    run_state *r = &c->run;
+    double w = last ? (t - (double)(k - 1) * c->sample_dt) / c->sample_dt : 1.0;
+    cd_machine_signals(m, t, c->y, c->sig);
+    cd_solver_get_quad(r->s, r->energy);
+    cd_metrics_add_part(&c->metrics, t, w, c->sig, r->energy);
+    for (int i = 0; i <= m->n_signals; i++) {
+        double v = i < m->n_signals ? c->sig[i] : c->metrics.rms_last;
+        r->step_sum[i] = r->step_n ? r->step_sum[i] + v : v;
+        r->step_min[i] = r->step_n && r->step_min[i] <= v ? r->step_min[i] : v;
+        r->step_max[i] = r->step_n && r->step_max[i] >= v ? r->step_max[i] : v;
+    }
+    r->step_n++;
+    r->k = k + 1;
+    if (r->tr && cd_trace_write(r->tr, t, c->sig, r->err, sizeof r->err) != 0) {
+        r->status = CD_ERR_IO;
+        return;
+    }
+    r->t_sample = t;
+    if (cd_machine_check_trip(m, t, c->sig, r->err, sizeof r->err)) {
+        r->status = CD_ERR_TRIPPED; /* the sample at the trip is the trace's last */
+        return;
+    }
+    if (last)
+        r->ended = 1;
+}
+
+/* The run's end on its grid's last sample: a revolutions run that gets there has not turned
+ * its revolutions. */
+static void end_on_grid(cd_case *c)
+{
+    run_state *r = &c->run;
+    r->ended = 1;
+    if (r->pl.on_root && !r->ended_on_root) {
+        snprintf(r->err, sizeof r->err, "the heads turned %.6g of [cutting] revolutions = %g by [run] max_duration_s = %g s",
+                 cd_machine_heads_turned(&c->machine, c->y) / CD_TWO_PI, c->end.revolutions, r->pl.t_end);
+        r->status = CD_ERR_BUDGET;
+    }
+}
+
+/* Integrates to t (an output time, or a communication point between two) and, when the run's
+ * revolutions end on the way, takes its last sample there. */
+static void integrate_to(cd_case *c, double t)
+{
+    run_state *r = &c->run;
+    int rc;
+    if (r->k > 0 && (rc = advance_to(c, r->s, &r->pl, &r->t_now, t, c->y, r->err, sizeof r->err)) != 0) {
+        if (rc < 0)
+            r->status = strstr(r->err, "budget") ? CD_ERR_BUDGET : CD_ERR_SOLVER;
+        else {
+            r->ended_on_root = 1; /* the heads have turned the run's revolutions */
+            record_sample(c, r->k, r->t_now, 1);
         }
     }
-    cd_machine_initial_state(m, y);
-    cd_machine_begin_run(m, y);
-    s = cd_solver_create(&ode, &c->solver, c->atol, 0.0, y, err, errlen);
-    if (!s) {
-        status = CD_ERR_SOLVER;
-        goto done;
+}
+
+cd_status cd_case_advance(cd_case *c, double t_target, char *err, size_t errlen)
+{
+    run_state *r = &c->run;
+    if (errlen)
+        err[0] = '\0';
+    if (!r->begun) {
+        snprintf(err, errlen, RUN_NOT_BEGUN);
+        return CD_ERR_INPUT;
     }
-    for (k = 0;; k++) {
-        double t = (double)k * c->sample_dt, w = 1.0; /* w: the share of a grid interval the sample stands for */
-        int rc = 0, last = 0;
-        if (k >= pl.n_samples) {
-            if (!pl.final_sample)
+    r->step_n = 0;
+    if (isnan(t_target)) {
+        snprintf(err, errlen, "cannot advance the run to t = NaN");
+        return CD_ERR_INPUT;
+    }
+    while (r->status == CD_OK && !r->ended) {
+        long k = r->k;
+        double t = (double)k * c->sample_dt;
+        if (k >= r->pl.n_samples) {
+            if (!r->pl.final_sample) {
+                end_on_grid(c);
                 break;
-            t = pl.t_end, last = 1; /* the volume is cut between two grid times */
+            }
+            t = r->pl.t_end; /* the volume is cut between two grid times */
         }
-        if (k == 0 && pl.t_cut <= 0.0)
-            limit_step_for_cutting(c, s, t, y);
-        if (k > 0 && (rc = advance_to(c, s, &pl, &t_now, t, y, err, errlen)) < 0) {
-            status = strstr(err, "budget") ? CD_ERR_BUDGET : CD_ERR_SOLVER;
+        if (t > t_target + SNAP_S)
             break;
-        }
-        if (rc == 1)
-            t = t_now, last = ended_on_root = 1; /* the heads have turned the run's revolutions */
-        if (last)
-            w = (t - (double)(k - 1) * c->sample_dt) / c->sample_dt;
-        cd_machine_signals(m, t, y, sig);
-        cd_solver_get_quad(s, energy);
-        cd_metrics_add_part(&c->metrics, t, w, sig, energy);
-        if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
-            status = CD_ERR_IO;
-            break;
-        }
-        out->t_end_s = t;
-        if (cd_machine_check_trip(m, t, sig, err, errlen)) {
-            status = CD_ERR_TRIPPED; /* the sample at the trip is the trace's last */
-            break;
-        }
-        if (last)
-            break;
+        if (k == 0 && r->pl.t_cut <= 0.0)
+            limit_step_for_cutting(c, r->s, t, c->y);
+        integrate_to(c, t);
+        if (r->status == CD_OK && !r->ended)
+            record_sample(c, k, t, k >= r->pl.n_samples);
     }
-    if (status == CD_OK && pl.on_root && !ended_on_root) {
-        snprintf(err, errlen, "the heads turned %.6g of [cutting] revolutions = %g by [run] max_duration_s = %g s",
-                 cd_machine_heads_turned(m, y) / CD_TWO_PI, c->end.revolutions, pl.t_end);
-        status = CD_ERR_BUDGET;
-    }
-    fill_solver_stats(s, out);
-done:
+    /* a communication point between two output samples: the state there, no sample */
+    if (r->status == CD_OK && !r->ended && t_target > r->t_now + SNAP_S)
+        integrate_to(c, fmin(t_target, r->pl.t_end));
+    if (r->status != CD_OK)
+        snprintf(err, errlen, "%s", r->err);
+    return r->status;
+}
+
+/* The summary's figures from the metrics so far (cd_case_run's, at the end). */
+static void fill_figures(cd_case *c, cd_summary *out)
+{
+    cd_machine *m = &c->machine;
+    run_state *r = &c->run;
+    out->t_end_s = r->t_sample;
     if (c->metrics.sum) {
         cd_metrics_finish(&c->metrics, out);
         for (int i = 0; i < m->n_signals; i++)
             c->signal_mean[i] = c->metrics.n_window ? c->metrics.sum[i] / c->metrics.w_window : NAN;
         out->signal_mean = c->signal_mean;
         cd_machine_finish_summary(m, &c->metrics, out);
-        cd_run_end_figures(&c->end, m, y, out);
-        if (pl.t_cut < pl.t_end && m->cut_rate_m3_s > 0.0) {
+        cd_run_end_figures(&c->end, m, c->y, out);
+        if (r->pl.t_cut < r->pl.t_end && m->cut_rate_m3_s > 0.0) {
             double rate = m->cut_rate_m3_s;
             out->specific_energy_kWh_m3 = out->mean_electrical_power_W / rate / 3.6e6;
             out->output_m3_h = rate * 3600.0;
@@ -626,22 +768,171 @@ done:
             out->output_m3_h = NAN;
         }
     }
-    out->metrics_from_s = window_from;
-    if (tr) {
-        char close_err[256] = "";
-        if (cd_trace_close(tr, status == CD_OK ? NULL : err, close_err, sizeof close_err) != 0 && status == CD_OK) {
-            snprintf(err, errlen, "%s", close_err);
-            status = CD_ERR_IO;
-        }
+    out->metrics_from_s = r->window_from;
+}
+
+void cd_case_summary_so_far(cd_case *c, cd_summary *out)
+{
+    memset(out, 0, sizeof *out);
+    if (!c->run.begun) {
+        out->status = CD_ERR_INPUT;
+        snprintf(out->message, sizeof out->message, RUN_NOT_BEGUN);
+        return;
     }
-    cd_solver_destroy(s);
-    if (status == CD_OK) {
-        check_energy_balance(c, out);
-        check_stall(c, &pl, out);
-    }
-    out->wall_s = now_s() - t0;
-    out->status = status;
-    if (status != CD_OK)
+    if (c->run.s)
+        fill_solver_stats(c->run.s, out);
+    fill_figures(c, out);
+    out->status = c->run.status;
+    out->wall_s = now_s() - c->run.wall_t0;
+}
+
+cd_status cd_case_finish(cd_case *c, cd_summary *out, char *err, size_t errlen)
+{
+    run_state *r = &c->run;
+    char close_err[256] = "";
+    memset(out, 0, sizeof *out);
+    if (errlen)
+        err[0] = '\0';
+    if (!r->begun) {
+        snprintf(err, errlen, RUN_NOT_BEGUN);
+        out->status = CD_ERR_INPUT;
         snprintf(out->message, sizeof out->message, "%s", err);
-    return status;
+        return CD_ERR_INPUT;
+    }
+    if (r->s)
+        fill_solver_stats(r->s, out);
+    fill_figures(c, out);
+    {
+        cd_status before = r->status;
+        /* a trace of a run stopped early says so (a co-simulation that ends before the case) */
+        run_release(c, before != CD_OK ? r->err : r->ended ? NULL : "stopped before the run's end", close_err,
+                    sizeof close_err);
+        if (before == CD_OK && r->status != CD_OK)
+            snprintf(r->err, sizeof r->err, "%s", close_err);
+    }
+    if (r->status == CD_OK) {
+        check_energy_balance(c, out);
+        check_stall(c, &r->pl, out);
+    }
+    out->wall_s = now_s() - r->wall_t0;
+    out->status = r->status;
+    if (r->status != CD_OK) {
+        snprintf(out->message, sizeof out->message, "%s", r->err);
+        snprintf(err, errlen, "%s", r->err);
+    }
+    return r->status;
+}
+
+cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen)
+{
+    if (cd_case_begin(c, opt, err, errlen) == CD_OK)
+        cd_case_advance(c, INFINITY, err, errlen);
+    return cd_case_finish(c, out, err, errlen);
+}
+
+double cd_case_time(const cd_case *c) { return c->run.t_now; }
+double cd_case_end_time(const cd_case *c) { return c->duration_s; }
+int cd_case_ended(const cd_case *c) { return c->run.ended || c->run.status != CD_OK; }
+
+void cd_case_current_signals(cd_case *c, double *sig)
+{
+    cd_machine_signals(&c->machine, c->run.t_now, c->y, sig);
+}
+
+double cd_case_rms_current(const cd_case *c) { return c->run.k > 0 ? c->metrics.rms_last : NAN; }
+
+long cd_case_step_statistics(const cd_case *c, double *mean, double *min, double *max)
+{
+    const run_state *r = &c->run;
+    for (int i = 0; r->step_n > 0 && i <= c->machine.n_signals; i++) {
+        mean[i] = r->step_sum[i] / (double)r->step_n;
+        min[i] = r->step_min[i];
+        max[i] = r->step_max[i];
+    }
+    return r->step_n;
+}
+
+/* ---- co-simulation inputs ---- */
+
+int cd_case_n_inputs(const cd_case *c) { return cd_machine_n_inputs(&c->machine); }
+
+const char *cd_case_input_name(const cd_case *c, int i)
+{
+    const cd_input_def *d = cd_machine_input(&c->machine, i);
+    return d ? d->name : NULL;
+}
+
+const char *cd_case_input_unit(const cd_case *c, int i)
+{
+    const cd_input_def *d = cd_machine_input(&c->machine, i);
+    return d ? d->unit : NULL;
+}
+
+const char *cd_case_input_description(const cd_case *c, int i)
+{
+    const cd_input_def *d = cd_machine_input(&c->machine, i);
+    return d ? d->description : NULL;
+}
+
+int cd_case_input_range(const cd_case *c, int i, double *min, double *max)
+{
+    const cd_input_def *d = cd_machine_input(&c->machine, i);
+    if (!d)
+        return -1;
+    *min = d->min;
+    *max = d->max;
+    return 0;
+}
+
+int cd_case_find_input(const cd_case *c, const char *name)
+{
+    for (int i = 0; name && i < cd_case_n_inputs(c); i++)
+        if (strcmp(cd_case_input_name(c, i), name) == 0)
+            return i;
+    return -1;
+}
+
+double cd_case_input_value(const cd_case *c, int i)
+{
+    return cd_machine_input(&c->machine, i) ? cd_machine_get_input(&c->machine, i) : NAN;
+}
+
+double cd_case_input_start(const cd_case *c, int i)
+{
+    return cd_machine_input(&c->machine, i) ? c->input_start[i] : NAN;
+}
+
+cd_status cd_case_set_input(cd_case *c, int i, double value, char *err, size_t errlen)
+{
+    run_state *r = &c->run;
+    const cd_input_def *d = cd_machine_input(&c->machine, i);
+    int flags;
+    if (errlen)
+        err[0] = '\0';
+    if (!d) {
+        snprintf(err, errlen, "no input %d: the case has %d", i, cd_case_n_inputs(c));
+        return CD_ERR_INPUT;
+    }
+    if (!(value >= d->min && value <= d->max)) {
+        snprintf(err, errlen, "input %s = %g %s is outside its range %g .. %g", d->name, value, d->unit, d->min, d->max);
+        return CD_ERR_INPUT;
+    }
+    if (!r->begun) {
+        snprintf(err, errlen, "input %s is set during a run (after cd_case_begin; before it, its parameter is the "
+                 "case's)", d->name);
+        return CD_ERR_INPUT;
+    }
+    if (value == cd_machine_get_input(&c->machine, i))
+        return CD_OK; /* unchanged: nothing jumps, the integrator goes on */
+    if (r->status != CD_OK) {
+        snprintf(err, errlen, "the run has failed: %s", r->err);
+        return r->status;
+    }
+    flags = cd_machine_set_input(&c->machine, i, value, r->t_now);
+    if (r->s && (flags & CD_EVENT_RESTART) && cd_solver_reinit(r->s, r->t_now, c->y, r->err, sizeof r->err) != 0) {
+        r->status = CD_ERR_SOLVER;
+        snprintf(err, errlen, "%s", r->err);
+        return r->status;
+    }
+    return CD_OK;
 }

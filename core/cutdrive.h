@@ -180,6 +180,56 @@ typedef struct cd_summary {
  * up to it. */
 CD_API cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen);
 
+/* ---- Stepping: one run advanced piece by piece (co-simulation: the FMU of `cutdrive export-fmu`) ----
+ *
+ * cd_case_run is cd_case_begin, cd_case_advance to the end and cd_case_finish: a run advanced in
+ * pieces takes the same output samples, metrics and trace as one run whole, and where no input
+ * changes it integrates exactly as cd_case_run does (a communication point between two output
+ * samples is a time the state is read at, not a stop of the integrator). One run per case at a
+ * time; cd_case_begin drops a run left unfinished. */
+CD_API cd_status cd_case_begin(cd_case *c, const cd_run_options *opt, char *err, size_t errlen);
+/* Advances the run to t (or to its end when that comes first; INFINITY: to the end), taking
+ * every output sample up to t and handling every event on the way (ramp ends, the start of
+ * cutting, load jumps, switching edges). CD_OK, or the status of the failure that ended the run
+ * (a trip, the solver, a budget), its reason in err. */
+CD_API cd_status cd_case_advance(cd_case *c, double t, char *err, size_t errlen);
+CD_API double cd_case_time(const cd_case *c);     /* s, where the run has got to */
+CD_API double cd_case_end_time(const cd_case *c); /* s, the planned end ([run] duration_s, or the cap) */
+/* 1 when the run is over: it reached its end or failed. */
+CD_API int cd_case_ended(const cd_case *c);
+/* The signals at the run's current time into sig (cd_case_n_signals entries). */
+CD_API void cd_case_current_signals(cd_case *c, double *sig);
+/* The RMS phase current over the electrical period ending at the latest output sample, A (the
+ * summary's RMS current; NaN before the first sample, or for a machine without phase currents). */
+CD_API double cd_case_rms_current(const cd_case *c);
+/* Over the output samples the latest cd_case_advance took: each signal's mean, min and max
+ * (cd_case_n_signals + 1 entries each: the RMS current last). Their count (0: none, the arrays
+ * untouched). */
+CD_API long cd_case_step_statistics(const cd_case *c, double *mean, double *min, double *max);
+/* The summary of the run so far (its figures over the samples taken; the energies at the
+ * latest sample), without ending it. */
+CD_API void cd_case_summary_so_far(cd_case *c, cd_summary *out);
+/* Ends the run and gives its summary, as cd_case_run does (its checks included, when it reached its
+ * end). The trace of a run stopped before its end says so in its last line. */
+CD_API cd_status cd_case_finish(cd_case *c, cd_summary *out, char *err, size_t errlen);
+
+/* Inputs a co-simulation may set during a run (after cd_case_begin): machine A the set frequency
+ * inverter.f_ref_Hz, machine B the HM's command `displacement control.torque_threshold`; both a
+ * torque added on the heads, head.torque_Nm, and with a pick load the rock strength rock.rc_MPa
+ * and the slewing speed cutting.slew_speed_m_s. An input named by a parameter's --set key starts
+ * at that parameter's value (every run starts there: cd_case_begin restores it); a new value holds
+ * until the next, the integrator restarting where it jumps. Strings borrowed from the case. */
+CD_API int cd_case_n_inputs(const cd_case *c);
+CD_API const char *cd_case_input_name(const cd_case *c, int i);
+CD_API const char *cd_case_input_unit(const cd_case *c, int i);
+CD_API const char *cd_case_input_description(const cd_case *c, int i);
+CD_API int cd_case_input_range(const cd_case *c, int i, double *min, double *max); /* 0, -1 no such input */
+CD_API int cd_case_find_input(const cd_case *c, const char *name);                 /* -1: none */
+CD_API double cd_case_input_value(const cd_case *c, int i); /* its value now */
+CD_API double cd_case_input_start(const cd_case *c, int i); /* the case's */
+/* CD_OK, or CD_ERR_INPUT naming the input and its range (a value outside it, no run under way). */
+CD_API cd_status cd_case_set_input(cd_case *c, int i, double value, char *err, size_t errlen);
+
 /* Writes the summary as one JSON object (keys as the struct fields, plus the solver settings
  * and per-signal statistics). */
 CD_API int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f);

@@ -353,6 +353,29 @@ static void picks_add_torques(const void *data, double t, int n_heads, const cd_
     *engaged += n;
 }
 
+/* The rock and the boom's slewing, as a coupled model of the whole roadheader sets them: the
+ * bounds are the case's plausibility bounds (case.c). */
+static const cd_input_def picks_inputs[] = {
+    {"rock.rc_MPa", "MPa", "mean compressive strength of the rock being cut", 0.5, 400.0},
+    {"cutting.slew_speed_m_s", "m/s", "slewing speed of the boom (the feed of the picks)", 0.0, 1.0},
+};
+
+static double picks_get_input(const void *data, int i)
+{
+    const cd_cutting_load *cl = data;
+    return i == 0 ? cl->rc_MPa : cl->slew_speed_m_s;
+}
+
+static void picks_set_input(void *data, int i, double value)
+{
+    cd_cutting_load *cl = data;
+    if (i == 0) {
+        cl->rc_MPa = value;
+        cl->contact_strength_MPa = cl->contact_strength_per_rc * value; /* as cd_cutting_load_load derives it */
+    } else
+        cl->slew_speed_m_s = value;
+}
+
 const cd_head_load_kind cd_head_load_picks = {
     .name = "picks",
     .description = "pick-by-pick load",
@@ -362,4 +385,8 @@ const cd_head_load_kind cd_head_load_picks = {
     .add_torques = picks_add_torques,
     .prescribed = NULL, /* the pick forces follow the motion: nothing is prescribed */
     .jump_times = NULL, /* and nothing jumps */
+    .n_inputs = 2,
+    .inputs = picks_inputs,
+    .get_input = picks_get_input,
+    .set_input = picks_set_input,
 };

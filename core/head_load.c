@@ -179,6 +179,8 @@ void cd_head_load_torques(const cd_head_load *hl, double t, cd_head_motion *hm, 
         torque[h] = 0.0;
     for (int i = 0; i < hl->n_terms; i++)
         hl->kind[i]->add_torques(hl->data[i], t, hl->n_heads, hm, torque, &n_engaged);
+    for (int h = 0; hl->coupled_torque_Nm != 0.0 && h < hl->n_heads; h++)
+        torque[h] += hl->coupled_torque_Nm / hl->n_heads;
     if (engaged)
         *engaged = n_engaged;
 }
@@ -265,4 +267,57 @@ void cd_head_load_describe(const cd_head_load *hl, char *buf, size_t buflen)
         int w = snprintf(buf + used, buflen - used, "%s%s", i ? " + " : "", hl->kind[i]->description);
         used += w > 0 ? (size_t)w : 0;
     }
+}
+
+static const cd_input_def coupled_torque = {
+    "head.torque_Nm", "Nm", "torque a coupled model adds on the heads (total, opposing rotation, shared equally)",
+    -1e7, 1e7};
+
+/* Input i of the load as (term, index in the term); term -1 is the coupled torque. */
+static int locate_input(const cd_head_load *hl, int i, int *term)
+{
+    *term = -1;
+    if (i == 0)
+        return 0;
+    i--;
+    for (int k = 0; k < hl->n_terms; k++) {
+        if (i < hl->kind[k]->n_inputs) {
+            *term = k;
+            return i;
+        }
+        i -= hl->kind[k]->n_inputs;
+    }
+    return -1;
+}
+
+int cd_head_load_n_inputs(const cd_head_load *hl)
+{
+    int n = 1;
+    for (int k = 0; k < hl->n_terms; k++)
+        n += hl->kind[k]->n_inputs;
+    return n;
+}
+
+const cd_input_def *cd_head_load_input(const cd_head_load *hl, int i)
+{
+    int term, j = i >= 0 ? locate_input(hl, i, &term) : -1;
+    return j < 0 ? NULL : term < 0 ? &coupled_torque : &hl->kind[term]->inputs[j];
+}
+
+double cd_head_load_get_input(const cd_head_load *hl, int i)
+{
+    int term, j = locate_input(hl, i, &term);
+    return j < 0 ? NAN : term < 0 ? hl->coupled_torque_Nm : hl->kind[term]->get_input(hl->data[term], j);
+}
+
+int cd_head_load_set_input(cd_head_load *hl, int i, double value)
+{
+    int term, j = locate_input(hl, i, &term);
+    if (j < 0)
+        return 0;
+    if (term < 0)
+        hl->coupled_torque_Nm = value;
+    else
+        hl->kind[term]->set_input(hl->data[term], j, value);
+    return CD_EVENT_RESTART;
 }

@@ -25,6 +25,7 @@
 
 #include <stddef.h>
 
+#include "coupling_input.h"
 #include "params.h"
 
 #define CD_MAX_HEADS 4
@@ -72,6 +73,12 @@ typedef struct cd_head_load_kind {
     double (*prescribed)(const void *data, double t);
     /* the times at which its torque jumps, up to max of them; the count (NULL: it never jumps) */
     int (*jump_times)(const void *data, double *times, int max);
+    /* the quantities of the term a co-simulation may set during a run (coupling_input.h):
+     * n_inputs of them (0: none), read and set by index (set: a value inside the input's range) */
+    int n_inputs;
+    const cd_input_def *inputs;
+    double (*get_input)(const void *data, int i);
+    void (*set_input)(void *data, int i, double value);
 } cd_head_load_kind;
 
 typedef struct cd_head_load {
@@ -86,6 +93,10 @@ typedef struct cd_head_load {
     double cut_start_s, cut_rate_m3_s, min_ramp_rad;
     double rock_seed;                            /* NaN: no term scatters the rock */
     int pick_passes[CD_MAX_HEADS];               /* the terms' pick_passes, summed per head */
+    /* a torque a co-simulation adds (input head.torque_Nm): the total over the heads, N m
+     * opposing rotation, shared equally; 0 unless set. No stall fade: a coupled model that
+     * loads the head owns its own stall behaviour. */
+    double coupled_torque_Nm;
     /* run state (cd_head_load_begin_run) */
     int cutting;
     double theta_cut[CD_MAX_HEADS];
@@ -115,6 +126,13 @@ double cd_head_load_next_event(const cd_head_load *hl, double t);
 /* At t: CD_EVENT_RESTART when the load jumps, CD_EVENT_CUT_STARTED (and the cut recorded at
  * head angles theta) when cutting starts. */
 int cd_head_load_event(cd_head_load *hl, double t, const double *theta);
+
+/* The load's co-simulation inputs: head.torque_Nm (coupled_torque_Nm), then each term's. */
+int cd_head_load_n_inputs(const cd_head_load *hl);
+const cd_input_def *cd_head_load_input(const cd_head_load *hl, int i); /* NULL out of range */
+double cd_head_load_get_input(const cd_head_load *hl, int i);
+/* Sets input i (its range checked by the caller): CD_EVENT_RESTART, the load jumps. */
+int cd_head_load_set_input(cd_head_load *hl, int i, double value);
 
 /* "pick-by-pick load", "prescribed load profile", or the terms joined by " + ". */
 void cd_head_load_describe(const cd_head_load *hl, char *buf, size_t buflen);

@@ -93,6 +93,9 @@ int cd_inverter_load(cd_inverter *inv, cd_params *p, double motor_u_rated, doubl
     if (inv->f_start > inv->f_ref)
         inv->f_start = inv->f_ref;
     inv->t_ramp_end = (inv->f_ref - inv->f_start) / inv->ramp_rate;
+    inv->t_ramp_start = 0.0;
+    inv->ramp_sign = 1.0;
+    inv->f_ref_case = inv->f_ref;
     return 0;
 }
 
@@ -100,7 +103,18 @@ double cd_inverter_ramp_frequency(const cd_inverter *inv, double t)
 {
     if (t >= inv->t_ramp_end)
         return inv->f_ref;
-    return inv->f_start + inv->ramp_rate * (t > 0.0 ? t : 0.0);
+    /* with a run's own ramp (start 0, rising) this is f_start + ramp_rate t to the bit */
+    return inv->f_start + inv->ramp_sign * inv->ramp_rate * (t > inv->t_ramp_start ? t - inv->t_ramp_start : 0.0);
+}
+
+void cd_inverter_retarget(cd_inverter *inv, double t, double f_ref)
+{
+    double f_now = cd_inverter_ramp_frequency(inv, t);
+    inv->f_start = f_now;
+    inv->t_ramp_start = t;
+    inv->ramp_sign = f_ref >= f_now ? 1.0 : -1.0;
+    inv->f_ref = f_ref;
+    inv->t_ramp_end = t + fabs(f_ref - f_now) / inv->ramp_rate;
 }
 
 double cd_inverter_voltage(const cd_inverter *inv, double f_hz)

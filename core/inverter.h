@@ -33,6 +33,10 @@ typedef struct cd_inverter {
     double f_pwm;      /* Hz, carrier (modulation) frequency */
     double min_pulse;  /* s, shortest pulse the modulator emits */
     double t_ramp_end; /* s, derived */
+    /* the ramp under way: from f_start at t_ramp_start, rising (+1) or falling (-1); a run
+     * starts at 0 rising; a new reference set during a run (cd_inverter_retarget) starts another */
+    double t_ramp_start, ramp_sign;
+    double f_ref_case; /* Hz, the case's f_ref: the speed loop's set speed is for it */
 } cd_inverter;
 
 /* Reads [inverter]; u_rated and f_rated default to the motor rating passed in. */
@@ -40,6 +44,9 @@ int cd_inverter_load(cd_inverter *inv, cd_params *p, double motor_u_rated, doubl
                      char *err, size_t errlen);
 const char *cd_inverter_mode_name(cd_inverter_mode m);
 double cd_inverter_ramp_frequency(const cd_inverter *inv, double t); /* Hz, the U/f ramp */
+/* A new set frequency f_ref at time t (a co-simulation's input): the ramp runs from where it is
+ * at t to f_ref at ramp_rate_Hz_s, up or down. */
+void cd_inverter_retarget(cd_inverter *inv, double t, double f_ref);
 double cd_inverter_voltage(const cd_inverter *inv, double f_hz);     /* V, phase peak */
 
 #endif

@@ -81,6 +81,13 @@ void cd_machine_start_cutting(cd_machine *m, const double *y) { m->ops->start_cu
 double cd_machine_heads_turned(const cd_machine *m, const double *y) { return m->ops->heads_turned(m->impl, y); }
 void cd_machine_describe(const cd_machine *m, char *buf, size_t buflen) { m->ops->describe(m->impl, buf, buflen); }
 int cd_machine_has_extra_key(const cd_machine *m, const char *key) { return m->ops->has_extra_key(m->impl, key); }
+int cd_machine_n_inputs(const cd_machine *m) { return m->ops->n_inputs ? m->ops->n_inputs(m->impl) : 0; }
+const cd_input_def *cd_machine_input(const cd_machine *m, int i)
+{
+    return i >= 0 && i < cd_machine_n_inputs(m) ? m->ops->input(m->impl, i) : NULL;
+}
+double cd_machine_get_input(const cd_machine *m, int i) { return m->ops->get_input(m->impl, i); }
+int cd_machine_set_input(cd_machine *m, int i, double value, double t) { return m->ops->set_input(m->impl, i, value, t); }
 
 void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s)
 {

@@ -10,6 +10,7 @@
 
 #include <stddef.h>
 
+#include "coupling_input.h"
 #include "cutdrive.h"
 #include "event.h"
 #include "head_load.h"
@@ -56,6 +57,13 @@ typedef struct cd_machine_ops {
     int (*has_extra_key)(const void *impl, const char *key);
     /* the summary's energy fields and the machine's own figures (cd_summary_add_extra) */
     void (*finish_summary)(const void *impl, const struct cd_metrics *mt, cd_summary *s);
+    /* the inputs a co-simulation may set during a run (coupling_input.h): their count, each
+     * one's definition and value, and set (a value inside the definition's range, at run time
+     * t): CD_EVENT_RESTART when the right-hand side jumps or kinks there */
+    int (*n_inputs)(const void *impl);
+    const cd_input_def *(*input)(const void *impl, int i);
+    double (*get_input)(const void *impl, int i);
+    int (*set_input)(void *impl, int i, double value, double t);
 } cd_machine_ops;
 
 extern const cd_machine_ops cd_machine_a_ops, cd_machine_b_ops;
@@ -112,6 +120,13 @@ int cd_machine_has_extra_key(const cd_machine *m, const char *key);
 /* The summary's energy fields from the exact integrals and the grid integrals of the metrics,
  * and the machine's own figures into s->extra. */
 void cd_machine_finish_summary(const cd_machine *m, const struct cd_metrics *mt, cd_summary *s);
+
+/* The machine's co-simulation inputs (cd_machine_ops.n_inputs ...): 0 when it has none. */
+int cd_machine_n_inputs(const cd_machine *m);
+const cd_input_def *cd_machine_input(const cd_machine *m, int i); /* NULL out of range */
+double cd_machine_get_input(const cd_machine *m, int i);
+/* Sets input i at run time t (the value inside its range): CD_EVENT_* flags. */
+int cd_machine_set_input(cd_machine *m, int i, double value, double t);
 
 /* For the machines' finish_summary: appends a machine figure to s->extra. 0, or -1 when the
  * summary already holds CD_SUMMARY_MAX_EXTRA of them (the caller's machine lists too many).

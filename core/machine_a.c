@@ -152,6 +152,10 @@ int cd_machine_a_build(cd_machine_a *m, cd_params *p, char *err, size_t errlen)
     memset(m, 0, sizeof *m);
     if (build_parts(m, p, err, errlen) != 0)
         goto fail;
+    m->inv_case = m->inv;
+    m->f_ref_input = (cd_input_def){"inverter.f_ref_Hz", "Hz",
+                                    "set output frequency of the inverter (the ramp runs to it; the set head speed follows)",
+                                    m->inv.f_min, m->inv.f_max};
     m->switching = m->inv.mode == CD_INVERTER_SVPWM;
     m->analytic_filter = m->switching && m->filter.kind == CD_FILTER_FIRST_ORDER;
     /* with no filter the flux derivatives jump at an edge, with an LC filter the inductor
@@ -267,7 +271,7 @@ static void drive_frequency(const cd_machine_a *m, double t, const double *y, ma
     }
     pt->w_head = w;
     pt->f_ramp = cd_inverter_ramp_frequency(&m->inv, t);
-    pt->w_set = m->control.head_speed_set * pt->f_ramp / m->inv.f_ref;
+    pt->w_set = m->control.head_speed_set * pt->f_ramp / m->inv.f_ref_case;
     /* the loop sees the head speed, or the motor's speed scaled by the gear ratio (what a
      * drive's encoder measures: collocated with the torque it sets) */
     pt->e = pt->w_set - (m->control.motor_feedback ? m->head_per_rotor * y[m->dt.n_dof + m->dt.input_dof] : w);
@@ -542,6 +546,7 @@ void cd_machine_a_begin_run(cd_machine_a *m, const double *y0)
 {
     double theta[CD_MAX_HEADS];
     m->slow_since = m->fmin_since = NAN;
+    m->inv = m->inv_case;
     memset(&m->pwm, 0, sizeof m->pwm);
     if (m->switching)
         pwm_plan_period(m, 0, y0);
@@ -619,6 +624,28 @@ void cd_machine_a_start_cutting(cd_machine_a *m, const double *y)
     double theta[CD_MAX_HEADS];
     head_angles(m, y, theta);
     cd_head_load_start_cutting(&m->load, theta);
+}
+
+/* ---- co-simulation inputs ---- */
+
+int cd_machine_a_n_inputs(const cd_machine_a *m) { return 1 + cd_head_load_n_inputs(&m->load); }
+
+const cd_input_def *cd_machine_a_input(const cd_machine_a *m, int i)
+{
+    return i == 0 ? &m->f_ref_input : cd_head_load_input(&m->load, i - 1);
+}
+
+double cd_machine_a_get_input(const cd_machine_a *m, int i)
+{
+    return i == 0 ? m->inv.f_ref : cd_head_load_get_input(&m->load, i - 1);
+}
+
+int cd_machine_a_set_input(cd_machine_a *m, int i, double value, double t)
+{
+    if (i != 0)
+        return cd_head_load_set_input(&m->load, i - 1, value);
+    cd_inverter_retarget(&m->inv, t, value);
+    return CD_EVENT_RESTART; /* the ramp's slope changes at t */
 }
 
 /* ---- signals ---- */

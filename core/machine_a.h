@@ -97,6 +97,9 @@ typedef struct cd_machine_a {
     cd_drivetrain dt;
     cd_motor_params motor;
     cd_inverter inv;
+    cd_inverter inv_case;         /* the inverter as the case gives it: each run starts from it
+                                     (a co-simulation's new reference retargets inv's ramp) */
+    cd_input_def f_ref_input;     /* the set frequency as an input, within [f_min, f_max] */
     cd_output_filter filter;
     cd_drive_control control;
     cd_head_load load;            /* the loads on the heads: picks, steps, profiles */
@@ -144,6 +147,11 @@ int cd_machine_a_check_trip(cd_machine_a *m, double t, const double *sig, char *
 void cd_machine_a_start_cutting(cd_machine_a *m, const double *y);
 /* The heads' mean angle turned since cutting started, rad (0 before the cut). */
 double cd_machine_a_heads_turned(const cd_machine_a *m, const double *y);
+/* The co-simulation inputs: inverter.f_ref_Hz, then the head load's (head_load.h). */
+int cd_machine_a_n_inputs(const cd_machine_a *m);
+const cd_input_def *cd_machine_a_input(const cd_machine_a *m, int i);
+double cd_machine_a_get_input(const cd_machine_a *m, int i);
+int cd_machine_a_set_input(cd_machine_a *m, int i, double value, double t);
 /* All signals at (t, y) into sig[n_signals]. */
 void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *sig);
 

@@ -28,6 +28,11 @@ static int check_trip(void *impl, double t, const double *sig, char *why, size_t
 static void start_cutting(void *impl, const double *y) { cd_machine_a_start_cutting(impl, y); }
 static double heads_turned(const void *impl, const double *y) { return cd_machine_a_heads_turned(impl, y); }
 
+static int n_inputs(const void *impl) { return cd_machine_a_n_inputs(impl); }
+static const cd_input_def *input(const void *impl, int i) { return cd_machine_a_input(impl, i); }
+static double get_input(const void *impl, int i) { return cd_machine_a_get_input(impl, i); }
+static int set_input(void *impl, int i, double value, double t) { return cd_machine_a_set_input(impl, i, value, t); }
+
 static void publish(void *impl, cd_machine *m)
 {
     cd_machine_a *a = impl;
@@ -129,4 +134,8 @@ const cd_machine_ops cd_machine_a_ops = {
     .describe = describe,
     .has_extra_key = has_extra_key,
     .finish_summary = finish_summary,
+    .n_inputs = n_inputs,
+    .input = input,
+    .get_input = get_input,
+    .set_input = set_input,
 };

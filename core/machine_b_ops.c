@@ -77,6 +77,40 @@ static void signals(void *impl, double t, const double *y, double *sig) { cd_mac
 static void start_cutting(void *impl, const double *y) { cd_machine_b_start_cutting(impl, y); }
 static double heads_turned(const void *impl, const double *y) { return cd_machine_b_heads_turned(impl, y); }
 
+/* The co-simulation inputs: the HM's command (its displacement control's EM torque threshold)
+ * on the hybrid drive, then the head load's (head_load.h). */
+static const cd_input_def hm_command = {
+    "displacement control.torque_threshold", "1",
+    "EM torque, as a fraction of its rating, that the HM's displacement control holds (the EM/HM split)", 0.3, 2.0};
+
+static int n_inputs(const void *impl)
+{
+    const cd_machine_b *b = impl;
+    return b->hybrid + cd_head_load_n_inputs(&b->load);
+}
+
+static const cd_input_def *input(const void *impl, int i)
+{
+    const cd_machine_b *b = impl;
+    return i < b->hybrid ? &hm_command : cd_head_load_input(&b->load, i - b->hybrid);
+}
+
+static double get_input(const void *impl, int i)
+{
+    const cd_machine_b *b = impl;
+    return i < b->hybrid ? b->hyd.threshold : cd_head_load_get_input(&b->load, i - b->hybrid);
+}
+
+static int set_input(void *impl, int i, double value, double t)
+{
+    cd_machine_b *b = impl;
+    (void)t;
+    if (i >= b->hybrid)
+        return cd_head_load_set_input(&b->load, i - b->hybrid, value);
+    b->hyd.threshold = value; /* the control law reads it at every evaluation */
+    return CD_EVENT_RESTART;
+}
+
 static void publish(void *impl, cd_machine *m)
 {
     cd_machine_b *b = impl;
@@ -203,4 +237,8 @@ const cd_machine_ops cd_machine_b_ops = {
     .describe = describe,
     .has_extra_key = has_extra_key,
     .finish_summary = finish_summary,
+    .n_inputs = n_inputs,
+    .input = input,
+    .get_input = get_input,
+    .set_input = set_input,
 };

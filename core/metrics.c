@@ -130,7 +130,7 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
 {
     const cd_metric_map *mp = &m->map;
     const int energy_signal[4] = {mp->kinetic, mp->spring, mp->magnetic, mp->filter_energy};
-    double rms = rms_current(m, sig);
+    double rms = m->rms_last = rms_current(m, sig);
     double phase = mp->ia >= 0 ? fmax(fabs(sig[mp->ia]), fmax(fabs(sig[mp->ib]), fabs(sig[mp->ic]))) : NAN;
     memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
     for (int e = 0; e < 2; e++) { /* smooth flows: trapezoidal on the output grid */

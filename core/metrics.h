@@ -19,6 +19,7 @@ typedef struct cd_metrics {
     long ring_len, k;
     double cum;
     double rms_sum, rms_max, rms_weight;
+    double rms_last; /* the RMS current at the latest sample (NaN: none), what a co-simulation reads */
     long rms_count;
     double peak_phase, startup_peak_torque, startup_peak_phase;
     double startup_speed, startup_time;
