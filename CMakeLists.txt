@@ -22,6 +22,10 @@ find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS C)
 # LAPACK (Debian's liblapack-dev): the drivetrain's modal analysis, dsygv and dgeev (core/modes.c)
 find_package(LAPACK REQUIRED)
+# libzip (Debian's libzip-dev): cutdrive export-fmu packs the FMU's archive (studies/cmd_export_fmu.c)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+find_package(Threads REQUIRED)
 
 # Debian's SUNDIALS config exports *_shared targets; give them the plain names.
 foreach(comp cvodes nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
@@ -95,13 +99,25 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/generated/cutdrive_data.c
   DEPENDS ${CUTDRIVE_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/studies/tools/embed_data.cmake ${PROJECT_SOURCE_DIR}/CMakeLists.txt
   COMMENT "embedded data files")
 
+# ---- fmu: the FMI 2.0 co-simulation slave (fmu/fmu_slave.c) that `cutdrive export-fmu` packs
+# into an FMU as binaries/linux64/NAME.so: the core linked in, only the fmi2* functions exported
+add_library(cutdrive_fmu SHARED ${PROJECT_SOURCE_DIR}/fmu/fmu_slave.c ${PROJECT_SOURCE_DIR}/fmu/fmu_variables.c)
+set_target_properties(cutdrive_fmu PROPERTIES PREFIX "" OUTPUT_NAME cutdrive_fmu C_VISIBILITY_PRESET hidden
+  LINK_DEPENDS ${PROJECT_SOURCE_DIR}/fmu/fmi2_exports.map)
+target_include_directories(cutdrive_fmu PRIVATE ${PROJECT_SOURCE_DIR}/fmu)
+target_compile_options(cutdrive_fmu PRIVATE ${CUTDRIVE_WARNINGS})
+target_link_options(cutdrive_fmu PRIVATE -Wl,--version-script=${PROJECT_SOURCE_DIR}/fmu/fmi2_exports.map -Wl,--no-undefined)
+target_link_libraries(cutdrive_fmu PRIVATE cutdrive_core)
+
 # ---- studies: the command-line program
 file(GLOB STUDY_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/studies/*.c)
-add_executable(cutdrive ${STUDY_SOURCES} ${PROJECT_BINARY_DIR}/generated/cutdrive_data.c)
-target_include_directories(cutdrive PRIVATE ${PROJECT_SOURCE_DIR}/studies)
+add_executable(cutdrive ${STUDY_SOURCES} ${PROJECT_SOURCE_DIR}/fmu/fmu_variables.c
+  ${PROJECT_BINARY_DIR}/generated/cutdrive_data.c)
+target_include_directories(cutdrive PRIVATE ${PROJECT_SOURCE_DIR}/studies ${PROJECT_SOURCE_DIR}/fmu)
 target_compile_options(cutdrive PRIVATE ${CUTDRIVE_WARNINGS})
 target_compile_definitions(cutdrive PRIVATE CUTDRIVE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cutdrive PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C)
+target_link_libraries(cutdrive PRIVATE cutdrive_optim cutdrive_core OpenMP::OpenMP_C PkgConfig::LIBZIP)
+add_dependencies(cutdrive cutdrive_fmu) # export-fmu packs the slave built beside the program
 
 # ---- the man page and the bash completion, written by the program from its command table
 # (studies/cli_commands.c), so that they say what --help says
@@ -131,6 +147,7 @@ set_target_properties(cutdrive_shared PROPERTIES VERSION ${PROJECT_VERSION} SOVE
 install(TARGETS cutdrive_shared LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/core/cutdrive.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS cutdrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS cutdrive_fmu LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/cutdrive)
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_BINARY_DIR}/cutdrive.bash-completion DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME cutdrive)

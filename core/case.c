@@ -320,6 +320,7 @@ void cd_case_start_cutting(cd_case *c, const double *y) { cd_machine_start_cutti
 
 const cd_drivetrain *cd_case_drivetrain(const cd_case *c) { return c->machine.drivetrain; }
 const double *cd_case_state(const cd_case *c) { return c->y; }
+const cd_params *cd_case_params(const cd_case *c) { return c->params; }
 
 int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes)
 {

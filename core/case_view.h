@@ -6,6 +6,7 @@
 
 #include "cutdrive.h"
 #include "drivetrain.h"
+#include "params.h"
 
 /* The case's drivetrain (borrowed, valid while the case lives); its block is states 0 ..
  * 2 n_dof - 1 (drivetrain.h). */
@@ -16,6 +17,8 @@ int cd_case_heads(const cd_case *c, int *head_dof, int *pick_passes);
 /* The state the last cd_case_run ended in (the initial state before any run); borrowed,
  * cd_case_n_states entries. */
 const double *cd_case_state(const cd_case *c);
+/* The case's parameter set (borrowed). */
+const cd_params *cd_case_params(const cd_case *c);
 /* The machine's analytic Jacobian d(ydot)/dy at (t, y) into jac (n x n, column-major, n =
  * cd_case_n_states; zeroed first). 0, or the callback's non-zero return. */
 int cd_case_jacobian(cd_case *c, double t, const double *y, double *jac);

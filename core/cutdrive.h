@@ -230,6 +230,13 @@ CD_API double cd_case_input_start(const cd_case *c, int i); /* the case's */
 /* CD_OK, or CD_ERR_INPUT naming the input and its range (a value outside it, no run under way). */
 CD_API cd_status cd_case_set_input(cd_case *c, int i, double value, char *err, size_t errlen);
 
+/* Writes the case into the folder dir (which must exist) so that it loads there on its own as
+ * the same case: dir/case.ini (CD_BUNDLE_CASE) holds its resolved parameter set, every entry
+ * with where it came from (the --set overrides included), and the files its models read (a
+ * lacing, a load table) are copied beside it. 0, or -1 with the reason in err. */
+#define CD_BUNDLE_CASE "case.ini"
+CD_API int cd_case_write_bundle(const cd_case *c, const char *dir, char *err, size_t errlen);
+
 /* Writes the summary as one JSON object (keys as the struct fields, plus the solver settings
  * and per-signal statistics). */
 CD_API int cd_summary_write_json(const cd_case *c, const cd_summary *s, FILE *f);

@@ -43,6 +43,7 @@ typedef struct {
     int line;        /* its line (0 for --set) */
     int is_override; /* value comes from --set (later file loads do not replace it) */
     int used;
+    int is_path;     /* a model read it as a file name (cd_params_get_path) */
     /* last definition from a file, for duplicate detection within one file */
     unsigned load_id;
     size_t def_file;
@@ -1376,6 +1377,7 @@ int cd_params_get_path(cd_params *p, const char *section, const char *key, char 
     if (!e)
         return 1;
     e->used = 1;
+    e->is_path = 1;
     dir = (e->is_override || e->file == NO_INDEX || e->value[0] == '/') ? "" : p->files[e->file].dir;
     w = snprintf(out, outlen, "%s%s", dir, e->value);
     if (w < 0 || (size_t)w >= outlen) {
@@ -1493,7 +1495,15 @@ static void dump_put(char *buf, size_t buflen, size_t *total, const char *fmt, .
         *total += (size_t)w;
 }
 
-size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen)
+/* flat: a file name a model read written as its base name (cd_params_dump_flat) */
+static size_t dump_set(const cd_params *p, char *buf, size_t buflen, int flat);
+
+size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen) { return dump_set(p, buf, buflen, 0); }
+size_t cd_params_dump_flat(const cd_params *p, char *buf, size_t buflen) { return dump_set(p, buf, buflen, 1); }
+size_t cd_params_n_tables(const cd_params *p) { return p->n_tables; }
+const char *cd_params_table(const cd_params *p, size_t i) { return i < p->n_tables ? p->tables[i] : NULL; }
+
+static size_t dump_set(const cd_params *p, char *buf, size_t buflen, int flat)
 {
     size_t total = 0, s, i, *first, *order;
     if (buf && buflen)
@@ -1523,7 +1533,8 @@ size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen)
         dump_put(buf, buflen, &total, "%s[%s]\n", s ? "\n" : "", p->sections[s].name);
         for (i = first[s]; i < first[s + 1]; i++) {
             const pentry *e = &p->entries[order[i]];
-            dump_put(buf, buflen, &total, "%s = %s ; from %s\n", e->key, e->value, e->where);
+            const char *base = flat && e->is_path && strrchr(e->value, '/') ? strrchr(e->value, '/') + 1 : e->value;
+            dump_put(buf, buflen, &total, "%s = %s ; from %s\n", e->key, base, e->where);
         }
     }
     free(first);

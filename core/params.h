@@ -138,6 +138,14 @@ int cd_params_peek_double(cd_params *p, const char *section, const char *key, un
 /* Writes every entry as resolved INI ("[section]\nkey = value ; from FILE:LINE"), for provenance
  * blocks in reports. Returns bytes that would be written (snprintf semantics). */
 size_t cd_params_dump(const cd_params *p, char *buf, size_t buflen);
+/* The same with every file name a model read (cd_params_get_path: a lacing, a load table)
+ * written as its base name: the set as one file, which loads as the same case with those files
+ * (cd_params_table) beside it. */
+size_t cd_params_dump_flat(const cd_params *p, char *buf, size_t buflen);
+/* The files models read through keys, resolved paths (borrowed): their count, and file i (NULL
+ * out of range). */
+size_t cd_params_n_tables(const cd_params *p);
+const char *cd_params_table(const cd_params *p, size_t i);
 /* FNV-1a over the resolved parameter set and the bytes of every file it was read from (the
  * parameter files and includes) or names for a model (tables read through cd_params_get_path,
  * so far): two sets with the same hash ran on the same inputs. Reads the files again. */

@@ -23,6 +23,7 @@ static const cd_cli_option help_options[] = {CD_CLI_HELP_OPTIONS(CD_CLI_ROW) CD_
 static const cd_cli_option init_options[] = {CD_CLI_INIT_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option params_options[] = {CD_CLI_PARAMS_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option modes_options[] = {CD_CLI_MODES_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
+static const cd_cli_option export_fmu_options[] = {CD_CLI_EXPORT_FMU_OPTIONS(CD_CLI_ROW) CD_CLI_LAST_ROW};
 static const cd_cli_option no_options[] = {CD_CLI_LAST_ROW};
 
 const char cd_cli_program_summary[] = "batch simulation of roadheader cutting-head drives";
@@ -218,6 +219,28 @@ static const cd_cli_command commands[] = {
         {"modes data/r130/cutting.ini --out modes",
          "modes data/r130/cutting.ini --out modes_lin --at-time 3",
          "modes data/r130/cutting.ini --out campbell --campbell 10,60,51"},
+    },
+    {
+        "export-fmu", {NULL, NULL}, cd_cmd_export_fmu,
+        "packs a case as an FMI 2.0 co-simulation FMU (Simulink, OpenModelica)",
+        {"export-fmu CASE.ini --out NAME.fmu [--set SECTION.KEY=VALUE]... [--inputs NAME,...] "
+         "[--outputs NAME,...]"},
+        "Loads the case as simulate does and writes NAME.fmu, an FMI 2.0 co-simulation FMU: modelDescription.xml "
+        "(every resolved parameter, fixed until initialization ends; the inputs; the outputs with their units), "
+        "the slave library as binaries/linux64/NAME.so, and the case's resolved parameter set with the files its "
+        "models read under resources/. The slave integrates with the case's own solver settings and output grid, "
+        "handles the case's events inside each communication step and holds the inputs over it; its steps may "
+        "vary. Each output signal also comes as its mean, min and max over the case's output samples of the last "
+        "step, so a caller's step does not decide the peaks it sees. The libraries it links (SUNDIALS, LAPACK) are "
+        "the system's: the FMU runs where cutdrive runs.",
+        {{CD_CLI_FILE, "*.ini"}},
+        export_fmu_options,
+        {{0, "the FMU is written"},
+         {1, "the FMU or its parts cannot be written, or the slave library is not found beside the program"},
+         {2, "bad input or usage: the case refused, no --out, an unknown input or output name"},
+         {-1, NULL}},
+        {"export-fmu data/r130/cutting.ini --out r130_cutting.fmu",
+         "export-fmu data/hybrid/shock.ini --out b.fmu --inputs head.torque_Nm"},
     },
     {
         "init", {NULL, NULL}, cd_cmd_init,

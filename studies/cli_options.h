@@ -126,6 +126,18 @@
       "Also the Campbell diagram over N reference frequencies F0..F1 Hz ([inverter] f_ref_Hz): every crossing of " \
       "a drivetrain mode with an excitation order (supply, motor and head rotation, pick passing, gear meshes).")
 
+#define CD_CLI_EXPORT_FMU_OPTIONS(X) \
+    X(FMU_OUT, "--out", "NAME.fmu", NULL, CD_CLI_FILE, "*.fmu", \
+      "The FMU to write (a zip archive; NAME, made a C identifier, is its modelIdentifier).") \
+    X(FMU_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
+      "Overrides one parameter, as simulate does, before the case is packed; repeat it for more.") \
+    X(FMU_INPUTS, "--inputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
+      "The inputs the FMU exposes (default: all the case has: inverter.f_ref_Hz or the HM's command, " \
+      "head.torque_Nm, rock.rc_MPa, cutting.slew_speed_m_s); an input left out stays a parameter.") \
+    X(FMU_OUTPUTS, "--outputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
+      "The outputs it exposes (default: all): signal names (each with its .step_mean, .step_min and .step_max), " \
+      "rms_current, and the energies (energy_electrical_J ...).")
+
 #define CD_CLI_ENUM(id, name, arg, needs, complete, words, help) CD_OPT_##id,
 
 typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simulate_option;
@@ -139,5 +151,6 @@ typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
 typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
 typedef enum cd_modes_option { CD_CLI_MODES_OPTIONS(CD_CLI_ENUM) } cd_modes_option;
 typedef enum cd_params_option { CD_CLI_PARAMS_OPTIONS(CD_CLI_ENUM) } cd_params_option;
+typedef enum cd_export_fmu_option { CD_CLI_EXPORT_FMU_OPTIONS(CD_CLI_ENUM) } cd_export_fmu_option;
 
 #endif

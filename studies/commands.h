@@ -13,6 +13,7 @@ int cd_cmd_optimise(int argc, char **argv);
 int cd_cmd_uncertainty(int argc, char **argv);
 int cd_cmd_params(int argc, char **argv);
 int cd_cmd_modes(int argc, char **argv);
+int cd_cmd_export_fmu(int argc, char **argv);
 int cd_cmd_init(int argc, char **argv);
 int cd_cmd_version(int argc, char **argv);
 int cd_cmd_help(int argc, char **argv); /* cli_help.c */

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages cutdrive needs, only those that are missing.
 set -euo pipefail
-pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin)
+pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev libzip-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -19,6 +19,12 @@ foreach(src ${CUTDRIVE_TEST_SOURCES})
     ENVIRONMENT "CUTDRIVE_BIN=$<TARGET_FILE:cutdrive>;CUTDRIVE_SHARED=${PROJECT_SOURCE_DIR}/../shared;${CUTDRIVE_SANITIZER_ENV}")
 endforeach()
 
+# The FMU importer (tests/test_fmu.c): it unpacks the FMU with libzip and dlopens its slave.
+target_sources(test_fmu PRIVATE ${PROJECT_SOURCE_DIR}/tests/fmu_importer.c)
+target_include_directories(test_fmu PRIVATE ${PROJECT_SOURCE_DIR}/fmu)
+target_link_libraries(test_fmu PRIVATE PkgConfig::LIBZIP Threads::Threads ${CMAKE_DL_LIBS})
+add_dependencies(test_fmu cutdrive cutdrive_fmu)
+
 # The library example of docs/: built against the shared library and the public header only.
 add_executable(library_example ${PROJECT_SOURCE_DIR}/docs/library_example.c)
 target_include_directories(library_example PRIVATE ${PROJECT_SOURCE_DIR}/core)
