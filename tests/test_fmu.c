@@ -132,6 +132,7 @@ static void check_description(const fmu_model *m, int n_signals)
 
 typedef struct fmu_run {
     double h;                 /* communication step, s */
+    double h_alt;             /* > 0: the steps alternate between h and h_alt (variable steps) */
     const char *set_name;     /* a variable set before initialization ends (NULL: none) */
     double set_value;
     const char *input_name;   /* an input stepped during the run (NULL: none) */
@@ -157,7 +158,7 @@ static void drive(const fmu_under_test *f, fmu_run *r)
     fmi2ValueReference vr[N_OUT];
     double out[N_OUT], t_cut = atof(fmu_model_find(m, "cutting.start_s")->start), stop = m->stop_time;
     double w = 0.0, e_cut = NAN, before_w = 0.0, after_w = 0.0;
-    long n_steps = lround(stop / r->h);
+    double t = 0.0;
     memset(&r->log, 0, sizeof r->log);
     c = api->instantiate("cutdrive", fmi2CoSimulation, m->guid, f->uri, &cb, fmi2False, fmi2False);
     r->ok = 0;
@@ -176,34 +177,35 @@ static void drive(const fmu_under_test *f, fmu_run *r)
         TK_CHECK(api->set_real(c, &v, 1, &r->set_value) == fmi2OK, "set %s before the run (%s)", r->set_name, r->log.last);
     }
     TK_CHECK(api->exit_init(c) == fmi2OK, "fmi2ExitInitializationMode (%s)", r->log.last);
-    for (long k = 0; k < n_steps; k++) {
-        double t = (double)k * r->h;
-        if (r->input_name && fabs(t - r->input_at) < 0.5 * r->h) {
+    for (long k = 0; t < stop - 1e-12; k++) {
+        double h = fmin(r->h_alt > 0.0 && k % 2 ? r->h_alt : r->h, stop - t);
+        if (r->input_name && fabs(t - r->input_at) < 0.5 * h) {
             fmi2ValueReference v = vr_of(m, r->input_name);
             TK_CHECK(api->set_real(c, &v, 1, &r->input_value) == fmi2OK, "set input %s (%s)", r->input_name, r->log.last);
         }
-        if (api->do_step(c, t, r->h, fmi2True) != fmi2OK) {
+        if (api->do_step(c, t, h, fmi2True) != fmi2OK) {
             TK_CHECK(0, "fmi2DoStep at t = %g s (%s)", t, r->log.last);
             api->free_instance(c);
             return;
         }
         api->get_real(c, vr, N_OUT, out);
-        if (isnan(e_cut) && t + r->h >= t_cut - 1e-9)
+        if (isnan(e_cut) && t + h >= t_cut - 1e-9)
             e_cut = out[ENERGY]; /* the energy at the start of the metrics window */
         if (t >= t_cut - 1e-9) { /* the steps of the metrics window: weighted by their length */
-            w += r->h;
-            r->mean_torque += out[TORQUE_MEAN] * r->h;
-            r->mean_rms += out[RMS_MEAN] * r->h;
-            r->mean_p_mech += out[PMECH_MEAN] * r->h;
-            r->mean_head_speed += out[HEAD_MEAN] * r->h;
+            w += h;
+            r->mean_torque += out[TORQUE_MEAN] * h;
+            r->mean_rms += out[RMS_MEAN] * h;
+            r->mean_p_mech += out[PMECH_MEAN] * h;
+            r->mean_head_speed += out[HEAD_MEAN] * h;
             r->peak_torque = fmax(r->peak_torque, out[TORQUE_MAX]);
             r->min_torque = fmin(r->min_torque, out[TORQUE_MIN]);
             r->peak_rms = fmax(r->peak_rms, out[RMS_MAX]);
         }
-        if (r->input_name && t + r->h > r->input_at - 1.0 && t + r->h <= r->input_at)
-            r->head_load_before += out[LOAD_MEAN] * r->h, before_w += r->h;
+        if (r->input_name && t + h > r->input_at - 1.0 && t + h <= r->input_at)
+            r->head_load_before += out[LOAD_MEAN] * h, before_w += h;
         if (r->input_name && t >= r->input_at + 0.5 && t < r->input_at + 1.5)
-            r->head_load_after += out[LOAD_MEAN] * r->h, after_w += r->h;
+            r->head_load_after += out[LOAD_MEAN] * h, after_w += h;
+        t += h; /* as the slave adds it: its time and ours stay equal */
     }
     r->mean_torque /= w, r->mean_rms /= w, r->mean_p_mech /= w, r->mean_head_speed /= w;
     r->head_load_before /= before_w > 0 ? before_w : 1, r->head_load_after /= after_w > 0 ? after_w : 1;
@@ -343,6 +345,112 @@ static void check_threads(const fmu_under_test *f)
              jobs[1].run.mean_torque);
 }
 
+/* Machine B's FMU: the HM's command among the inputs, the mesh forces among the outputs, and a
+ * load step inside a 10-ms communication step (at 2.005 s) taken where it happens: the FMU's
+ * figures are the library's run of the same case. */
+static void check_hybrid(const char *bin, const char *dir)
+{
+    static const char *const set[] = {"load profile.at_s=2.005", "run.duration_s=3"};
+    char cmd[1600], out[4096], err[1024], unpacked[700], path[1400], *xml;
+    fmu_under_test f;
+    fmu_log log = {{0}, 0, 0};
+    fmi2CallbackFunctions cb = {logger, calloc, free, NULL, &log};
+    cd_summary ref;
+    cd_case *c = tk_load_case("data/hybrid/shock.ini", 2, set);
+    double peak_em = -INFINITY, head = 0.0, w = 0.0, t = 0.0, h = 1e-2, v[4], hm_ref = NAN;
+    fmi2ValueReference vr[4];
+    fmi2Component s;
+    if (!c || !tk_run_case(c, NULL, &ref))
+        return;
+    cd_case_destroy(c);
+    snprintf(cmd, sizeof cmd, "%s export-fmu data/hybrid/shock.ini --set '%s' --set %s --out %s/hybrid_shock.fmu", bin,
+             set[0], set[1], dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "export-fmu of machine B: %s", out);
+    snprintf(unpacked, sizeof unpacked, "%s/hybrid", dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p %s", unpacked);
+    tk_run(cmd, out, sizeof out);
+    snprintf(path, sizeof path, "%s/hybrid_shock.fmu", dir);
+    memset(&f, 0, sizeof f);
+    if (fmu_unpack(path, unpacked, err, sizeof err) != 0) {
+        TK_CHECK(0, "unpack: %s", err);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/modelDescription.xml", unpacked);
+    if (!(xml = tk_read_file(path)) || fmu_model_read(xml, &f.model, err, sizeof err) != 0) {
+        TK_CHECK(0, "machine B's model description: %s", err);
+        free(xml);
+        return;
+    }
+    free(xml);
+    TK_CHECK(fmu_model_find(&f.model, "displacement control.torque_threshold") != NULL, "machine B's HM command is an input");
+    TK_CHECK(fmu_model_find(&f.model, "force_stage2_sp1.step_max") != NULL, "machine B's mesh forces are outputs");
+    snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", unpacked, f.model.model_id);
+    snprintf(f.uri, sizeof f.uri, "file://%s/resources", unpacked);
+    if (fmu_api_load(path, &f.api, err, sizeof err) != 0) {
+        TK_CHECK(0, "machine B's slave: %s", err);
+        fmu_model_free(&f.model);
+        return;
+    }
+    vr[0] = vr_of(&f.model, "em_torque.step_max");
+    vr[1] = vr_of(&f.model, "head_speed.step_mean");
+    vr[2] = vr_of(&f.model, "energy_hm_J");
+    vr[3] = vr_of(&f.model, "head_load_torque");
+    s = f.api.instantiate("b", fmi2CoSimulation, f.model.guid, f.uri, &cb, fmi2False, fmi2False);
+    TK_CHECK(s && f.api.setup_experiment(s, fmi2False, 0, 0, fmi2True, 3.0) == fmi2OK && f.api.enter_init(s) == fmi2OK &&
+                 f.api.exit_init(s) == fmi2OK, "machine B's slave initialised (%s)", log.last);
+    while (s && t < 3.0 - 1e-12) {
+        if (f.api.do_step(s, t, h, fmi2True) != fmi2OK) {
+            TK_CHECK(0, "machine B: fmi2DoStep at %g s (%s)", t, log.last);
+            break;
+        }
+        f.api.get_real(s, vr, 4, v);
+        if (t >= ref.metrics_from_s - 1e-9) {
+            peak_em = fmax(peak_em, v[0]);
+            head += v[1] * h, w += h;
+        }
+        if (fabs(t + h - 2.0) < 1e-9)
+            TK_CHECK(fabs(v[3] - 60000.0) < 3000.0, "before the step the head carries 60 kN m (%g)", v[3]);
+        if (fabs(t + h - 2.01) < 1e-9)
+            TK_CHECK(fabs(v[3] - 80000.0) < 3000.0, "the step at 2.005 s is taken inside the step (%g)", v[3]);
+        t += h;
+    }
+    cd_summary_get(&ref, "peak_em_torque_Nm", &hm_ref);
+    TK_CLOSE(peak_em, hm_ref, 0.005, 0.0, "machine B: peak_em_torque_Nm");
+    TK_CLOSE(head / w, ref.mean_head_speed_rad_s, 0.005, 0.0, "machine B: mean_head_speed_rad_s");
+    cd_summary_get(&ref, "energy_hm_J", &hm_ref);
+    TK_CLOSE(v[2], hm_ref, 0.005, 0.0, "machine B: energy_hm_J");
+    if (s) {
+        f.api.terminate(s);
+        f.api.free_instance(s);
+    }
+    fmu_api_close(&f.api);
+    fmu_model_free(&f.model);
+}
+
+/* The library's run, the reference here, is what `cutdrive simulate` reports. */
+static void check_simulate_agrees(const char *bin, const char *dir, const cd_summary *ref)
+{
+    static const char *const keys[] = {"mean_motor_torque_Nm", "peak_motor_torque_Nm", "mean_rms_current_A",
+                                       "energy_electrical_J", NULL};
+    char cmd[1200], out[4096], path[600], *json;
+    snprintf(path, sizeof path, "%s/simulate.json", dir);
+    snprintf(cmd, sizeof cmd, "%s simulate %s --summary %s --quiet", bin, CASE, path);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "cutdrive simulate: %s", out);
+    if (!(json = tk_read_file(path)))
+        return;
+    for (int i = 0; keys[i]; i++) {
+        char pattern[96];
+        const char *at;
+        double v, expected;
+        snprintf(pattern, sizeof pattern, "\"%s\": ", keys[i]);
+        at = strstr(json, pattern);
+        cd_summary_get(ref, keys[i], &expected);
+        TK_CHECK(at && (v = strtod(at + strlen(pattern), NULL), v == expected), "cutdrive simulate's %s is the "
+                 "reference's", keys[i]);
+    }
+    free(json);
+}
+
 int main(void)
 {
     const char *bin;
@@ -374,13 +482,14 @@ int main(void)
     c = tk_load_case(CASE, 0, NULL);
     if (!c || !tk_run_case(c, NULL, &ref))
         return tk_program_end(dir);
+    check_simulate_agrees(bin, dir, &ref);
     check_description(&f.model, cd_case_n_signals(c));
     cd_case_destroy(c);
     snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", cmd, f.model.model_id);
     TK_CHECK(fmu_api_load(path, &f.api, err, sizeof err) == 0, "the slave library: %s", err);
     snprintf(f.uri, sizeof f.uri, "file://%s%s/resources", dir[0] == '/' ? "" : "/", cmd);
     if (f.api.dl) {
-        fmu_run r1 = {.h = 1e-3}, r10 = {.h = 1e-2};
+        fmu_run r1 = {.h = 1e-3}, r10 = {.h = 1e-2}, rvar = {.h = 7e-4, .h_alt = 1.3e-3};
         fmu_run rc70 = {.h = 1e-2, .set_name = "rock.rc_MPa", .set_value = 70.0};
         fmu_run shock = {.h = 1e-2, .input_name = "head.torque_Nm", .input_at = 4.0, .input_value = 2000.0};
         fmu_run calm = {.h = 1e-2, .input_name = "head.torque_Nm", .input_at = 4.0, .input_value = 0.0};
@@ -393,6 +502,10 @@ int main(void)
             check_against(&r1, &ref, 0.005, "1-ms steps");
         if (r10.ok)
             check_against(&r10, &ref, 0.005, "10-ms steps");
+        /* steps of 0.7 and 1.3 ms: communication points between the case's output samples */
+        drive(&f, &rvar);
+        if (rvar.ok)
+            check_against(&rvar, &ref, 0.005, "variable steps");
         /* an input that is a parameter's key, set before the run: the case as --set makes it */
         c = tk_load_case(CASE, 1, over70);
         if (c && tk_run_case(c, NULL, &ref70)) {
@@ -415,6 +528,7 @@ int main(void)
         if (slower.ok)
             TK_CLOSE(slower.frequency_end, 40.0, 0.01, 0.0, "the inverter ramps to the new set frequency");
         check_threads(&f);
+        check_hybrid(bin, dir);
         fmu_api_close(&f.api);
     }
     fmu_model_free(&f.model);
