@@ -133,7 +133,7 @@
       "Overrides one parameter, as simulate does, before the case is packed; repeat it for more.") \
     X(FMU_INPUTS, "--inputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
       "The inputs the FMU exposes (default: all the case has: inverter.f_ref_Hz or the HM's command, " \
-      "head.torque_Nm, rock.rc_MPa, cutting.slew_speed_m_s); an input left out stays a parameter.") \
+      "head.torque_Nm, rock.rc_MPa, cutting.slew_speed_m_s; \"\" for none); an input left out stays a parameter.") \
     X(FMU_OUTPUTS, "--outputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
       "The outputs it exposes (default: all): signal names (each with its .step_mean, .step_min and .step_max), " \
       "rms_current, and the energies (energy_electrical_J ...).")

@@ -114,8 +114,8 @@ static int find_slave_library(char *path, size_t pathlen)
     return -1;
 }
 
-/* Marks in listed the variables the selection names (list: "a,b"; NULL: all of kinds) and
- * refuses a name that is none of them. */
+/* Marks in listed the variables the selection names (list: "a,b"; NULL: all of kinds; "":
+ * none) and refuses a name that is none of them. */
 static int select_names(const fmu_vars *vs, const char *list, int inputs, unsigned char *listed)
 {
     char item[160];
@@ -123,7 +123,7 @@ static int select_names(const fmu_vars *vs, const char *list, int inputs, unsign
     for (int i = 0; !list && i < vs->n; i++)
         if ((vs->v[i].kind == FMU_INPUT) == inputs && vs->v[i].kind != FMU_PARAMETER)
             listed[i] = 1;
-    while (list && cd_text_list_next(&s, ",", item, sizeof item) == 1) {
+    while (list && list[0] && cd_text_list_next(&s, ",", item, sizeof item) == 1) {
         int found = 0;
         for (int i = 0; i < vs->n; i++) {
             const fmu_var *v = &vs->v[i];

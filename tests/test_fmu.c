@@ -427,6 +427,49 @@ static void check_hybrid(const char *bin, const char *dir)
     fmu_model_free(&f.model);
 }
 
+/* export-fmu's usage: what it refuses, and a selection of inputs and outputs. */
+static void check_usage(const char *bin, const char *dir)
+{
+    char cmd[1400], out[4096], path[800], unpacked[700], err[512], *xml;
+    fmu_model m;
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s 2>&1", bin, CASE);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 2 && strstr(out, "--out"), "no --out: exit 2 (%s)", out);
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s --out %s/a.zip 2>&1", bin, CASE, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 2 && strstr(out, ".fmu"), "an --out not NAME.fmu: exit 2 (%s)", out);
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s --out %s/a.fmu --inputs rock.rc_MPa,boom.angle_deg 2>&1", bin, CASE, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 2 && strstr(out, "boom.angle_deg") && strstr(out, "head.torque_Nm"),
+             "an unknown input: exit 2, naming it and the case's inputs (%s)", out);
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s --out %s/a.fmu --outputs motor_torque,no_such_signal 2>&1", bin, CASE, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 2 && strstr(out, "no_such_signal"), "an unknown output: exit 2 (%s)", out);
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s --out %s/a.fmu --set rock.rc_MPa=1e9 2>&1", bin, CASE, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 2 && strstr(out, "rc_MPa"), "an implausible case: exit 2 (%s)", out);
+    snprintf(cmd, sizeof cmd, "%s export-fmu %s --out %s/sel.fmu --inputs '' --outputs motor_torque,energy_electrical_J",
+             bin, CASE, dir);
+    TK_CHECK(tk_run(cmd, out, sizeof out) == 0, "a selection: %s", out);
+    snprintf(unpacked, sizeof unpacked, "%s/sel", dir);
+    snprintf(cmd, sizeof cmd, "mkdir -p %s", unpacked);
+    tk_run(cmd, out, sizeof out);
+    snprintf(path, sizeof path, "%s/sel.fmu", dir);
+    if (fmu_unpack(path, unpacked, err, sizeof err) != 0) {
+        TK_CHECK(0, "unpack: %s", err);
+        return;
+    }
+    snprintf(path, sizeof path, "%s/modelDescription.xml", unpacked);
+    if (!(xml = tk_read_file(path)) || fmu_model_read(xml, &m, err, sizeof err) != 0) {
+        free(xml);
+        TK_CHECK(0, "the selection's model description: %s", err);
+        return;
+    }
+    free(xml);
+    TK_CHECK(fmu_model_find(&m, "motor_torque.step_max") && fmu_model_find(&m, "energy_electrical_J") &&
+                 !fmu_model_find(&m, "rotor_speed") && !fmu_model_find(&m, "head.torque_Nm"),
+             "only the outputs selected, no inputs");
+    TK_CHECK(fmu_model_find(&m, "rock.rc_MPa") && strcmp(fmu_model_find(&m, "rock.rc_MPa")->causality, "parameter") == 0,
+             "an input left out stays a parameter");
+    TK_CHECK(m.n_outputs == 5, "5 outputs: motor_torque with its statistics, the energy (%d)", m.n_outputs);
+    fmu_model_free(&m);
+}
+
 /* The library's run, the reference here, is what `cutdrive simulate` reports. */
 static void check_simulate_agrees(const char *bin, const char *dir, const cd_summary *ref)
 {
@@ -483,6 +526,7 @@ int main(void)
     if (!c || !tk_run_case(c, NULL, &ref))
         return tk_program_end(dir);
     check_simulate_agrees(bin, dir, &ref);
+    check_usage(bin, dir);
     check_description(&f.model, cd_case_n_signals(c));
     cd_case_destroy(c);
     snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", cmd, f.model.model_id);
