@@ -716,48 +716,52 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 /* ---- status ---- */
 
+/* A status query through function, which answers the kind `answers` only ("" when it answers
+ * none: steps are synchronous, so no step is ever pending). 0 when it may answer. */
+static int status_asked(slave *s, fmi2StatusKind kind, int answers, const char *function, const char *what)
+{
+    if (!s || !allowed(s, STEPPING | IN(ST_TERMINATED), function))
+        return -1;
+    if ((int)kind != answers) {
+        fail(s, "%s: %s", function, what);
+        return -1;
+    }
+    return 0;
+}
+
+#define NOT_PENDING "no step is ever pending: steps are synchronous (canRunAsynchronuously = false)"
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Status *value)
 {
-    slave *s = c;
     (void)value;
-    if (!s || !allowed(s, STEPPING | IN(ST_TERMINATED), "fmi2GetStatus"))
-        return fmi2Error;
-    (void)kind;
-    return fail(s, "fmi2GetStatus: no step is ever pending (steps are synchronous)");
+    return status_asked(c, kind, -1, "fmi2GetStatus", NOT_PENDING), fmi2Error;
 }
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Real *value)
 {
     slave *s = c;
-    if (!s || !allowed(s, STEPPING | IN(ST_TERMINATED), "fmi2GetRealStatus"))
+    if (status_asked(s, kind, fmi2LastSuccessfulTime, "fmi2GetRealStatus", "its one kind is fmi2LastSuccessfulTime") != 0)
         return fmi2Error;
-    if (kind != fmi2LastSuccessfulTime)
-        return fail(s, "fmi2GetRealStatus: only fmi2LastSuccessfulTime is a Real status");
     *value = s->t;
     return fmi2OK;
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Integer *value)
 {
-    slave *s = c;
-    (void)kind, (void)value;
-    return s ? fail(s, "fmi2GetIntegerStatus: there is no Integer status") : fmi2Error;
+    (void)value;
+    return status_asked(c, kind, -1, "fmi2GetIntegerStatus", "there is no Integer status"), fmi2Error;
 }
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Boolean *value)
 {
     slave *s = c;
-    if (!s || !allowed(s, STEPPING | IN(ST_TERMINATED), "fmi2GetBooleanStatus"))
+    if (status_asked(s, kind, fmi2Terminated, "fmi2GetBooleanStatus", "its one kind is fmi2Terminated") != 0)
         return fmi2Error;
-    if (kind != fmi2Terminated)
-        return fail(s, "fmi2GetBooleanStatus: only fmi2Terminated is a Boolean status");
     *value = s->terminated ? fmi2True : fmi2False;
     return fmi2OK;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind kind, fmi2String *value)
 {
-    slave *s = c;
-    (void)kind, (void)value;
-    return s ? fail(s, "fmi2GetStringStatus: no step is ever pending") : fmi2Error;
+    (void)value;
+    return status_asked(c, kind, -1, "fmi2GetStringStatus", NOT_PENDING), fmi2Error;
 }
