@@ -91,12 +91,15 @@ static int model_identifier(const char *out, char *id, size_t idlen)
     return 0;
 }
 
-/* The slave library built with this program: beside it (the build tree), or in an install's
- * lib/cutdrive/. */
+#ifndef CUTDRIVE_FMU_FROM_BIN
+#define CUTDRIVE_FMU_FROM_BIN "../lib/cutdrive"
+#endif
+
+/* The slave library built with this program: beside it (the build tree), or where the install
+ * put it (LIBDIR/cutdrive, relative to BINDIR). */
 static int find_slave_library(char *path, size_t pathlen)
 {
-    static const char *const where[] = {"%s/cutdrive_fmu.so", "%s/../lib/cutdrive/cutdrive_fmu.so",
-                                        "%s/../lib64/cutdrive/cutdrive_fmu.so", NULL};
+    static const char *const where[] = {"%s/cutdrive_fmu.so", "%s/" CUTDRIVE_FMU_FROM_BIN "/cutdrive_fmu.so", NULL};
     char exe[PATH_MAX - 64]; /* room for the names appended to it */
     ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     if (n <= 0)

@@ -31,6 +31,14 @@ listed=$(cd "$prefix" && ./bin/cutdrive init machine-b newb >/dev/null &&
   { echo "FAILED: the installed cutdrive init did not write a machine that runs"; exit 1; }
 grep -q '^drive,hm,on,word,on,newb/machine.ini:' <<< "$listed" ||
   { echo "FAILED: cutdrive params does not list the written machine's keys"; exit 1; }
+# the installed program packs the slave installed with it (LIBDIR/cutdrive/cutdrive_fmu.so) into an
+# FMU, and the slave exports the FMI functions only
+(cd "$prefix" && ./bin/cutdrive export-fmu newb/shock.ini --out newb/b.fmu >/dev/null) ||
+  { echo "FAILED: the installed cutdrive export-fmu did not write an FMU"; exit 1; }
+slave=$(find "$prefix" -name cutdrive_fmu.so | head -1)
+test -n "$slave" || { echo "FAILED: no FMU slave library installed"; exit 1; }
+others=$(nm -D --defined-only "$slave" | awk '$2 == "T" {print $3}' | grep -v '^fmi2' || true)
+[ -z "$others" ] || { echo "FAILED: the FMU slave exports more than fmi2*: $others"; exit 1; }
 # the man page and the bash completion, generated from the program's command table
 man=$(find "$prefix" -path '*/man1/cutdrive.1' | head -1)
 test -n "$man" || { echo "FAILED: no man page installed (man1/cutdrive.1)"; exit 1; }
