@@ -811,7 +811,7 @@ cd_status cd_case_finish(cd_case *c, cd_summary *out, char *err, size_t errlen)
         if (before == CD_OK && r->status != CD_OK)
             snprintf(r->err, sizeof r->err, "%s", close_err);
     }
-    if (r->status == CD_OK) {
+    if (r->status == CD_OK && r->ended) { /* a run stopped early is no whole run to check */
         check_energy_balance(c, out);
         check_stall(c, &r->pl, out);
     }

@@ -307,7 +307,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                               const fmi2CallbackFunctions *functions, fmi2Boolean visible, fmi2Boolean loggingOn)
 {
     slave *s;
-    char folder[4096], err[1024], guid[64];
+    char folder[4096 - 16], err[1024], guid[64]; /* room for /case.ini in case_path */
     (void)visible;
     if (!functions)
         return NULL; /* the standard requires them: without a logger nothing can be said */
