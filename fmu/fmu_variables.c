@@ -14,7 +14,13 @@ static const struct { const char *key, *label; } figures[] = {CD_SUMMARY_FIGURES
 
 static int is_energy_key(const char *key) { return strncmp(key, "energy_", 7) == 0 || strncmp(key, "delta_", 6) == 0; }
 
-const char *fmu_unit_name(const char *unit) { return strcmp(unit, "rad_s") == 0 ? "rad/s" : unit; }
+void fmu_unit_name(const char *unit, char *out, size_t outlen)
+{
+    size_t k = 0;
+    for (; unit[k] && k + 1 < outlen; k++) /* the trace writes "/" as "_" in its column names */
+        out[k] = unit[k] == '_' ? '/' : unit[k];
+    out[k] = '\0';
+}
 
 static fmu_var *add(fmu_vars *vs, int cap, fmu_var_kind kind, int index, const char *name, const char *unit,
                     const char *description)
@@ -29,7 +35,7 @@ static fmu_var *add(fmu_vars *vs, int cap, fmu_var_kind kind, int index, const c
     v->index = index;
     v->replaces = -1;
     snprintf(v->name, sizeof v->name, "%s", name);
-    snprintf(v->unit, sizeof v->unit, "%s", unit ? fmu_unit_name(unit) : "");
+    fmu_unit_name(unit ? unit : "", v->unit, sizeof v->unit);
     snprintf(v->description, sizeof v->description, "%s", description ? description : "");
     vs->n++;
     return v;

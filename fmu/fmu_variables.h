@@ -62,8 +62,8 @@ void fmu_vars_free(fmu_vars *vs);
 const fmu_var *fmu_vars_at(const fmu_vars *vs, unsigned vr);
 /* The variable of that kind and name (NULL: none). */
 const fmu_var *fmu_vars_find(const fmu_vars *vs, fmu_var_kind kind, const char *name);
-/* A unit of the list as the model description names it ("rad/s" for the trace's "rad_s"). */
-const char *fmu_unit_name(const char *unit);
+/* A signal's unit as the model description names it ("rad/s" for the trace's "rad_s", "m3/s"). */
+void fmu_unit_name(const char *unit, char *out, size_t outlen);
 
 /* The FMU's GUID for case c loaded from case_path (the packed case.ini): a hash of the build
  * (cd_build_id), of every parameter the case resolved and of the bytes of case_path, so that a

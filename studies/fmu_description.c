@@ -28,6 +28,12 @@ static const struct {
     {"Wb", 1, 2, -2, -1, 0, 1}, {"kg m^2", 1, 2, 0, 0, 0, 1}, {"N m/rad", 1, 2, -2, 0, -1, 1},
     {"N m s/rad", 1, 2, -1, 0, -1, 1}, {"Ohm", 1, 2, -3, -2, 0, 1}, {"H", 1, 2, -2, -2, 0, 1},
     {"F", -1, -2, 4, 2, 0, 1}, {"kg", 1, 0, 0, 0, 0, 1}, {"m^3/rad", 0, 3, 0, 0, -1, 1}, {"m^3", 0, 3, 0, 0, 0, 1},
+    {"ohm", 1, 2, -3, -2, 0, 1}, {"S", -1, -2, 3, 2, 0, 1}, {"Hz/s", 0, 0, -2, 0, 0, 1}, {"mm^2", 0, 2, 0, 0, 0, 1e-6},
+    {"deg", 0, 0, 0, 0, 1, 0.017453292519943295}, {"Hz/rad", 0, 0, -1, 0, -1, 1}, {"Hz/(rad/s)", 0, 0, 0, 0, -1, 1},
+    {"rad/s^2", 0, 0, -2, 0, 1, 1}, {"kW", 1, 2, -3, 0, 0, 1e3}, {"kg/m^3", 1, -3, 0, 0, 0, 1},
+    {"N s/m", 1, 0, -1, 0, 0, 1}, {"N/m", 1, 0, -2, 0, 0, 1}, {"cm^3", 0, 3, 0, 0, 0, 1e-6},
+    {"rpm", 0, 0, -1, 0, 1, 0.10471975511965977}, {"m3/s", 0, 3, -1, 0, 0, 1}, {"m^3/s", 0, 3, -1, 0, 0, 1},
+    {"bar", 1, -1, -2, 0, 0, 1e5}, {"m3", 0, 3, 0, 0, 0, 1},
 };
 
 static void xml_text(FILE *f, const char *s)
@@ -43,6 +49,18 @@ static void xml_text(FILE *f, const char *s)
             if ((unsigned char)*s >= 0x20 || *s == '\t')
                 fputc(*s, f);
         }
+}
+
+/* The shortest decimal that reads back as v (0.05, not 0.050000000000000003). */
+static void write_number(FILE *f, double v)
+{
+    char buf[40];
+    for (int digits = 15; digits <= 17; digits++) {
+        snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    fputs(buf, f);
 }
 
 static int is_output(const fmu_var *v) { return v->kind != FMU_PARAMETER && v->kind != FMU_INPUT; }
@@ -73,7 +91,11 @@ static void write_units(FILE *f, const fmu_vars *vs, const unsigned char *listed
             if (base_units[k].s) fprintf(f, " s=\"%d\"", base_units[k].s);
             if (base_units[k].A) fprintf(f, " A=\"%d\"", base_units[k].A);
             if (base_units[k].rad) fprintf(f, " rad=\"%d\"", base_units[k].rad);
-            if (base_units[k].factor != 1.0) fprintf(f, " factor=\"%.17g\"", base_units[k].factor);
+            if (base_units[k].factor != 1.0) {
+                fputs(" factor=\"", f);
+                write_number(f, base_units[k].factor);
+                fputc('"', f);
+            }
             fputs("/>", f);
         }
         fputs("</Unit>\n", f);
@@ -112,8 +134,11 @@ static void write_variable(FILE *f, const fmu_var *v)
             xml_text(f, v->unit);
             fputc('"', f);
         }
-        if (!is_output(v))
-            fprintf(f, " start=\"%.17g\"", v->start);
+        if (!is_output(v)) {
+            fputs(" start=\"", f);
+            write_number(f, v->start);
+            fputc('"', f);
+        }
         fputs("/>", f);
     }
     fputs("\n    </ScalarVariable>\n", f);
@@ -150,8 +175,11 @@ int fmu_write_description(FILE *f, cd_case *c, const fmu_vars *vs, const unsigne
           "    <Category name=\"logAll\" description=\"what the slave does (with logging on)\"/>\n"
           "  </LogCategories>\n", f);
     /* a communication step of two output samples: the step statistics then hold whole samples */
-    fprintf(f, "  <DefaultExperiment startTime=\"0\" stopTime=\"%.17g\" stepSize=\"%.17g\"/>\n", cd_case_end_time(c),
-            dt ? 2.0 * dt->start : 1e-3);
+    fputs("  <DefaultExperiment startTime=\"0\" stopTime=\"", f);
+    write_number(f, cd_case_end_time(c));
+    fputs("\" stepSize=\"", f);
+    write_number(f, dt ? 2.0 * dt->start : 1e-3);
+    fputs("\"/>\n", f);
     fputs("  <ModelVariables>\n", f);
     for (int i = 0; i < vs->n; i++)
         if (listed[i]) {

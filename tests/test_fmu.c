@@ -522,6 +522,11 @@ int main(void)
         return tk_program_end(dir);
     }
     free(xml);
+    {   /* well-formed XML, where xmllint is (libxml2-utils): the rules themselves are checked below */
+        char lint[2400];
+        snprintf(lint, sizeof lint, "command -v xmllint >/dev/null || exit 0; xmllint --noout %s 2>&1", path);
+        TK_CHECK(tk_run(lint, out, sizeof out) == 0, "modelDescription.xml is well-formed: %s", out);
+    }
     c = tk_load_case(CASE, 0, NULL);
     if (!c || !tk_run_case(c, NULL, &ref))
         return tk_program_end(dir);
