@@ -569,6 +569,15 @@ static int settable(slave *s, const fmu_var *v, const char *function)
     return 1;
 }
 
+#define SETTABLE_STATES (IN(ST_INSTANTIATED) | IN(ST_INIT) | IN(ST_STEP_COMPLETE))
+
+/* The variable of vr when function may set it now, else NULL with a message. */
+static const fmu_var *to_set(slave *s, fmi2ValueReference vr, int is_string, const char *function)
+{
+    const fmu_var *v = variable(s, vr, is_string, function);
+    return v && settable(s, v, function) ? v : NULL;
+}
+
 static void set_parameter(slave *s, const fmu_var *p, double value)
 {
     s->value[p->vr] = value;
@@ -579,12 +588,12 @@ static void set_parameter(slave *s, const fmu_var *p, double value)
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[])
 {
     slave *s = c;
-    if (!s || !allowed(s, IN(ST_INSTANTIATED) | IN(ST_INIT) | IN(ST_STEP_COMPLETE), "fmi2SetReal"))
+    if (!s || !allowed(s, SETTABLE_STATES, "fmi2SetReal"))
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++) {
-        const fmu_var *v = variable(s, vr[i], 0, "fmi2SetReal");
+        const fmu_var *v = to_set(s, vr[i], 0, "fmi2SetReal");
         double lo, hi;
-        if (!v || !settable(s, v, "fmi2SetReal"))
+        if (!v)
             return fmi2Error;
         if (!isfinite(value[i]))
             return fail(s, "fmi2SetReal: %s = %g is not a finite number", v->name, value[i]);
@@ -607,11 +616,11 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[])
 {
     slave *s = c;
-    if (!s || !allowed(s, IN(ST_INSTANTIATED) | IN(ST_INIT) | IN(ST_STEP_COMPLETE), "fmi2SetString"))
+    if (!s || !allowed(s, SETTABLE_STATES, "fmi2SetString"))
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++) {
-        const fmu_var *v = variable(s, vr[i], 1, "fmi2SetString");
-        if (!v || !settable(s, v, "fmi2SetString"))
+        const fmu_var *v = to_set(s, vr[i], 1, "fmi2SetString");
+        if (!v)
             return fmi2Error;
         if (!value[i] || strlen(value[i]) >= sizeof s->text[0])
             return fail(s, "fmi2SetString: %s: no value, or one longer than %zu characters", v->name, sizeof s->text[0] - 1);
@@ -716,17 +725,18 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReferenc
 
 /* ---- status ---- */
 
-/* A status query through function, which answers the kind `answers` only ("" when it answers
- * none: steps are synchronous, so no step is ever pending). 0 when it may answer. */
-static int status_asked(slave *s, fmi2StatusKind kind, int answers, const char *function, const char *what)
+/* A status query through function, which answers the kind `answers` only (-1: none, since steps
+ * are synchronous and no step is ever pending): the slave when it may answer, else NULL. */
+static slave *status_asked(fmi2Component c, fmi2StatusKind kind, int answers, const char *function, const char *what)
 {
+    slave *s = c;
     if (!s || !allowed(s, STEPPING | IN(ST_TERMINATED), function))
-        return -1;
+        return NULL;
     if ((int)kind != answers) {
         fail(s, "%s: %s", function, what);
-        return -1;
+        return NULL;
     }
-    return 0;
+    return s;
 }
 
 #define NOT_PENDING "no step is ever pending: steps are synchronous (canRunAsynchronuously = false)"
@@ -738,11 +748,8 @@ fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Status 
 
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Real *value)
 {
-    slave *s = c;
-    if (status_asked(s, kind, fmi2LastSuccessfulTime, "fmi2GetRealStatus", "its one kind is fmi2LastSuccessfulTime") != 0)
-        return fmi2Error;
-    *value = s->t;
-    return fmi2OK;
+    slave *s = status_asked(c, kind, fmi2LastSuccessfulTime, "fmi2GetRealStatus", "its kind is fmi2LastSuccessfulTime");
+    return s ? (*value = s->t, fmi2OK) : fmi2Error;
 }
 
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Integer *value)
@@ -753,11 +760,8 @@ fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind kind, fmi2
 
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind kind, fmi2Boolean *value)
 {
-    slave *s = c;
-    if (status_asked(s, kind, fmi2Terminated, "fmi2GetBooleanStatus", "its one kind is fmi2Terminated") != 0)
-        return fmi2Error;
-    *value = s->terminated ? fmi2True : fmi2False;
-    return fmi2OK;
+    slave *s = status_asked(c, kind, fmi2Terminated, "fmi2GetBooleanStatus", "its kind is fmi2Terminated");
+    return s ? (*value = s->terminated ? fmi2True : fmi2False, fmi2OK) : fmi2Error;
 }
 
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind kind, fmi2String *value)

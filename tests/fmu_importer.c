@@ -248,6 +248,7 @@ int fmu_api_load(const char *path, fmu_api *api, char *err, size_t errlen)
     FIND(get_real, "fmi2GetReal");
     FIND(set_real, "fmi2SetReal");
     FIND(get_string, "fmi2GetString");
+    FIND(set_string, "fmi2SetString");
     FIND(do_step, "fmi2DoStep");
     FIND(get_fmu_state, "fmi2GetFMUstate");
     FIND(get_boolean_status, "fmi2GetBooleanStatus");

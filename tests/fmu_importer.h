@@ -49,6 +49,7 @@ typedef struct fmu_api {
     fmi2Status (*get_real)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
     fmi2Status (*set_real)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Real *);
     fmi2Status (*get_string)(fmi2Component, const fmi2ValueReference *, size_t, fmi2String *);
+    fmi2Status (*set_string)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2String *);
     fmi2Status (*do_step)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
     fmi2Status (*get_fmu_state)(fmi2Component, fmi2FMUstate *);
     fmi2Status (*get_boolean_status)(fmi2Component, const fmi2StatusKind, fmi2Boolean *);

@@ -307,8 +307,17 @@ static void check_state_machine(const fmu_under_test *f)
     TK_CHECK(api->terminate(c) == fmi2OK, "fmi2Terminate");
     TK_CHECK(api->terminate(c) == fmi2Error, "terminating twice is refused");
     TK_CHECK(api->get_real(c, &out, 1, &v) == fmi2OK && isfinite(v), "outputs after termination");
-    TK_CHECK(api->reset(c) == fmi2OK && api->enter_init(c) == fmi2OK && api->exit_init(c) == fmi2OK,
-             "fmi2Reset, then a new run");
+    TK_CHECK(api->reset(c) == fmi2OK && api->enter_init(c) == fmi2OK, "fmi2Reset, then a new initialization");
+    {   /* a word parameter: a String, read and set as one */
+        fmi2ValueReference mode = vr_of(m, "inverter.mode");
+        fmi2String word = NULL, bad = "pulse", good = "averaged";
+        TK_CHECK(api->get_string(c, &mode, 1, &word) == fmi2OK && word && strcmp(word, "averaged") == 0,
+                 "fmi2GetString inverter.mode (%s)", word ? word : "(null)");
+        TK_CHECK(api->get_real(c, &mode, 1, &v) == fmi2Error && strstr(log.last, "String"), "a String is not read as a Real");
+        TK_CHECK(api->set_string(c, &mode, 1, &bad) == fmi2OK && api->exit_init(c) == fmi2Error && strstr(log.last, "mode"),
+                 "a word the case does not know: the library's message (%s)", log.last);
+        TK_CHECK(api->set_string(c, &mode, 1, &good) == fmi2OK && api->exit_init(c) == fmi2OK, "set right, the run begins");
+    }
     api->free_instance(c);
 }
 
