@@ -276,6 +276,12 @@ static void check_state_machine(const fmu_under_test *f)
     TK_CHECK(api->get_real(c, &out, 1, &v) == fmi2Error, "fmi2GetReal while instantiated is refused");
     TK_CHECK(log.errors == errors + 4 && strstr(log.last, "not allowed in state"), "each refusal is logged (%s)", log.last);
     TK_CHECK(api->set_real(c, &out, 1, &v) == fmi2Error && strstr(log.last, "output"), "an output cannot be set");
+    {
+        fmi2ValueReference none = 999999;
+        TK_CHECK(api->set_real(c, &none, 1, &v) == fmi2Error && strstr(log.last, "999999"), "an unknown value reference");
+        TK_CHECK(api->do_step(NULL, 0.0, 1e-3, fmi2True) == fmi2Error && api->get_real(NULL, &out, 1, &v) == fmi2Error,
+                 "no instance: refused, no crash");
+    }
     TK_CHECK(api->set_real(c, &in, 1, &big) == fmi2Error && strstr(log.last, "range"), "an input outside its range (%s)",
              log.last);
     TK_CHECK(api->setup_experiment(c, fmi2False, 0.0, 1.0, fmi2False, 0.0) == fmi2Error, "a start time other than 0");

@@ -159,6 +159,45 @@ static void test_inputs(void)
     cd_case_destroy(c);
 }
 
+/* The run of path with input `name` set to value at t_at (value NaN: never), into *s. */
+static void run_with_input(const char *path, int n_over, const char *const *over, const char *name, double t_at,
+                           double value, cd_summary *s)
+{
+    char err[512];
+    cd_case *c = tk_load_case(path, n_over, over);
+    memset(s, 0, sizeof *s);
+    if (!c)
+        return;
+    cd_case_begin(c, NULL, err, sizeof err);
+    cd_case_advance(c, t_at, err, sizeof err);
+    if (!isnan(value))
+        TK_CHECK(cd_case_set_input(c, cd_case_find_input(c, name), value, err, sizeof err) == CD_OK, "%s = %g (%s)", name,
+                 value, err);
+    TK_CHECK(cd_case_advance(c, INFINITY, err, sizeof err) == CD_OK, "the run with %s goes on (%s)", name, err);
+    cd_case_finish(c, s, err, sizeof err);
+    cd_case_destroy(c);
+}
+
+/* The other inputs act as their models say: a faster slew cuts thicker chips; machine B's HM
+ * command moves the EM/HM split. */
+static void test_input_effects(void)
+{
+    static const char *const b[] = {"run.duration_s=3.5", "run.metrics_from_s=2.6"};
+    cd_summary base, faster, hm_base, hm_more;
+    double em_base = NAN, em_more = NAN;
+    run_with_input("data/r130/cutting.ini", 0, NULL, "cutting.slew_speed_m_s", 2.5, NAN, &base);
+    run_with_input("data/r130/cutting.ini", 0, NULL, "cutting.slew_speed_m_s", 2.5, 0.1, &faster);
+    TK_CHECK(faster.mean_head_load_torque_Nm > 1.5 * base.mean_head_load_torque_Nm,
+             "twice the slewing speed: a heavier cut (%g, %g N m)", base.mean_head_load_torque_Nm,
+             faster.mean_head_load_torque_Nm);
+    run_with_input("data/hybrid/shock.ini", 2, b, "displacement control.torque_threshold", 2.5, NAN, &hm_base);
+    run_with_input("data/hybrid/shock.ini", 2, b, "displacement control.torque_threshold", 2.5, 1.3, &hm_more);
+    cd_summary_get(&hm_base, "mean_em_torque_Nm", &em_base);
+    cd_summary_get(&hm_more, "mean_em_torque_Nm", &em_more);
+    TK_CHECK(em_more > 1.05 * em_base, "the HM's command holds the EM at 1.3 of its rating: more EM torque (%g, %g N m)",
+             em_base, em_more);
+}
+
 /* The case as one folder (the FMU's resources): the same run. */
 static void test_bundle(void)
 {
@@ -202,6 +241,7 @@ int main(void)
     test_pieces();
     test_between_samples();
     test_inputs();
+    test_input_effects();
     test_bundle();
     {
         char cmd[600], out[64];
