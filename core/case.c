@@ -1,5 +1,7 @@
 /* case: the public API of cutdrive.h — a parameter set built into a machine, its run loop
- * (breakpoints, output grid, metrics, trace, the run's end) and the summary. */
+ * (breakpoints, output grid, metrics, trace, the run's end) and the summary. The loop runs in
+ * pieces (cd_case_begin, cd_case_advance, cd_case_finish; cd_case_run is the three), between
+ * which a co-simulation reads the signals and sets the machine's inputs (cd_case_set_input). */
 #include "wall_clock.h"
 #include "cutdrive.h"
 
