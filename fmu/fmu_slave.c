@@ -39,7 +39,6 @@ static const char *const state_names[] = {"instantiated", "initialization mode",
 typedef struct slave {
     char name[128];
     fmi2CallbackLogger logger;
-    fmi2CallbackFreeMemory free_memory;
     fmi2ComponentEnvironment env;
     int logging;
     slave_state state;
@@ -290,14 +289,10 @@ static int allocate_arrays(slave *s)
 
 static void destroy(slave *s)
 {
-    fmi2CallbackFreeMemory free_memory = s->free_memory;
     cd_case_destroy(s->c);
     fmu_vars_free(&s->vars);
     release_arrays(s);
-    if (free_memory)
-        free_memory(s);
-    else
-        free(s);
+    free(s);
 }
 
 const char *fmi2GetTypesPlatform(void) { return fmi2TypesPlatform; }
@@ -311,13 +306,11 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     (void)visible;
     if (!functions)
         return NULL; /* the standard requires them: without a logger nothing can be said */
-    s = functions->allocateMemory ? functions->allocateMemory(1, sizeof *s) : calloc(1, sizeof *s);
-    if (!s)
+    /* the core allocates with malloc, so the slave does too: canNotUseMemoryManagementFunctions */
+    if (!(s = calloc(1, sizeof *s)))
         return NULL;
-    memset(s, 0, sizeof *s);
     snprintf(s->name, sizeof s->name, "%s", instanceName ? instanceName : "cutdrive");
     s->logger = functions->logger;
-    s->free_memory = functions->allocateMemory ? functions->freeMemory : NULL;
     s->env = functions->componentEnvironment;
     s->logging = loggingOn;
     s->state = ST_INSTANTIATED;
