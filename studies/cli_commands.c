@@ -236,7 +236,8 @@ static const cd_cli_command commands[] = {
         {{CD_CLI_FILE, "*.ini"}},
         export_fmu_options,
         {{0, "the FMU is written"},
-         {1, "the FMU or its parts cannot be written, or the slave library is not found beside the program"},
+         {1, "the FMU or its parts cannot be written, or the slave library is not where the build or the install "
+             "put it"},
          {2, "bad input or usage: the case refused, no --out, an unknown input or output name"},
          {-1, NULL}},
         {"export-fmu data/r130/cutting.ini --out r130_cutting.fmu",
