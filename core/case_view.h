@@ -6,6 +6,7 @@
 
 #include "cutdrive.h"
 #include "drivetrain.h"
+#include "params.h"
 
 /* The case's drivetrain (borrowed, valid while the case lives); its block is states 0 ..
  * 2 n_dof - 1 (drivetrain.h). */
@@ -19,6 +20,8 @@ int cd_case_has_section(const cd_case *c, const char *section);
  * cd_case_n_states entries. */
 const double *cd_case_state(const cd_case *c);
 /* (The machine's Jacobian, cd_case_jacobian, is public: cutdrive.h.) */
+/* The case's parameter set (borrowed). */
+const cd_params *cd_case_params(const cd_case *c);
 
 /* The machine's true linearisation d(ydot)/dy at (t, y) into jac (as cd_case_jacobian) by
  * central differences of its right-hand side (numdiff.h): with what the analytic Jacobian leaves

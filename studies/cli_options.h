@@ -137,6 +137,18 @@
       "The Campbell diagram over N head speeds W0..W1 rad/s instead: for any machine, machine B's too (the supply " \
       "line then reads the motor's synchronous frequency at that speed, as an inverter would set it).")
 
+#define CD_CLI_EXPORT_FMU_OPTIONS(X) \
+    X(FMU_OUT, "--out", "NAME.fmu", NULL, CD_CLI_FILE, "*.fmu", \
+      "The FMU to write (a zip archive; NAME, made a C identifier, is its modelIdentifier).") \
+    X(FMU_SET, "--set", "SECTION.KEY=VALUE", NULL, CD_CLI_NOTHING, NULL, \
+      "Overrides one parameter, as simulate does, before the case is packed; repeat it for more.") \
+    X(FMU_INPUTS, "--inputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
+      "The inputs the FMU exposes (default: all the case has: inverter.f_ref_Hz or the HM's command, " \
+      "head.torque_Nm, rock.rc_MPa, cutting.slew_speed_m_s; \"\" for none); an input left out stays a parameter.") \
+    X(FMU_OUTPUTS, "--outputs", "NAME,...", NULL, CD_CLI_NOTHING, NULL, \
+      "The outputs it exposes (default: all): signal names (each with its .step_mean, .step_min and .step_max), " \
+      "rms_current, and the energies (energy_electrical_J ...).")
+
 #define CD_CLI_ENUM(id, name, arg, needs, complete, words, help) CD_OPT_##id,
 
 typedef enum cd_simulate_option { CD_CLI_SIMULATE_OPTIONS(CD_CLI_ENUM) } cd_simulate_option;
@@ -150,5 +162,6 @@ typedef enum cd_help_option { CD_CLI_HELP_OPTIONS(CD_CLI_ENUM) } cd_help_option;
 typedef enum cd_init_option { CD_CLI_INIT_OPTIONS(CD_CLI_ENUM) } cd_init_option;
 typedef enum cd_modes_option { CD_CLI_MODES_OPTIONS(CD_CLI_ENUM) } cd_modes_option;
 typedef enum cd_params_option { CD_CLI_PARAMS_OPTIONS(CD_CLI_ENUM) } cd_params_option;
+typedef enum cd_export_fmu_option { CD_CLI_EXPORT_FMU_OPTIONS(CD_CLI_ENUM) } cd_export_fmu_option;
 
 #endif

@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages cutdrive needs, only those that are missing.
 set -euo pipefail
 # python3-*: the Python module (python/cutdrive: NumPy; SciPy, matplotlib and pandas for its optional parts and tests)
-pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin
+# libzip-dev: the FMU's archive (cutdrive export-fmu, the test importer)
+pkgs=(build-essential cmake libsundials-dev libnlopt-dev liblapack-dev libzip-dev gnuplot-nox clang libclang-rt-dev libomp-dev libopenmpi-dev openmpi-bin
       python3 python3-numpy python3-scipy python3-matplotlib python3-pandas)
 missing=()
 for p in "${pkgs[@]}"; do
