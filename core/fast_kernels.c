@@ -760,7 +760,7 @@ typedef struct {
 /* LU factorisation with partial pivoting (rows), in place, right-looking and column-oriented:
  * SUNDlsMat_denseGETRF's algorithm and operation order. Returns 0, or k+1 when the pivot of
  * elimination step k is zero. */
-static sunindextype lu_factor(real **a, sunindextype m, sunindextype n, sunindextype *p)
+sunindextype cd_fast_dense_getrf(real **a, sunindextype m, sunindextype n, sunindextype *p)
 {
     for (sunindextype k = 0; k < n; k++) {
         real *col_k = a[k], amax, mult;
@@ -796,8 +796,8 @@ static sunindextype lu_factor(real **a, sunindextype m, sunindextype n, sunindex
     return 0;
 }
 
-/* Solves with the factors from lu_factor, in place in b (SUNDlsMat_denseGETRS's order) */
-static void lu_solve(real **a, sunindextype n, const sunindextype *p, real *b)
+/* Solves with the factors from cd_fast_dense_getrf, in place in b (SUNDlsMat_denseGETRS's order) */
+void cd_fast_dense_getrs(real **a, sunindextype n, const sunindextype *p, real *b)
 {
     for (sunindextype k = 0; k < n; k++) {
         sunindextype pk = p[k];
@@ -849,7 +849,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
         lu->last_flag = SUNLS_ILL_INPUT;
         return SUNLS_ILL_INPUT;
     }
-    lu->last_flag = lu_factor(SM_COLS_D(A), lu->n, lu->n, lu->pivots);
+    lu->last_flag = cd_fast_dense_getrf(SM_COLS_D(A), lu->n, lu->n, lu->pivots);
     return lu->last_flag > 0 ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
 }
 
@@ -871,7 +871,7 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, real
     }
     if (xd != bd)
         memcpy(xd, bd, (size_t)lu->n * sizeof(real));
-    lu_solve(SM_COLS_D(A), lu->n, lu->pivots, xd);
+    cd_fast_dense_getrs(SM_COLS_D(A), lu->n, lu->pivots, xd);
     lu->last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;
 }

@@ -26,4 +26,10 @@ SUNMatrix cd_fast_dense_matrix(sunindextype n, SUNContext ctx);
  * singular matrix. */
 SUNLinearSolver cd_fast_dense_lu(N_Vector y, SUNMatrix A, SUNContext ctx);
 
+/* The LU kernels themselves, on column pointers a[j] of an m x n column-major matrix: the
+ * factorisation with partial pivoting in place (0, or k+1 when step k's pivot is zero) and the
+ * solve in place in b (n x n). SUNDlsMat_denseGETRF/GETRS's algorithm and operation order. */
+sunindextype cd_fast_dense_getrf(sunrealtype **a, sunindextype m, sunindextype n, sunindextype *p);
+void cd_fast_dense_getrs(sunrealtype **a, sunindextype n, const sunindextype *p, sunrealtype *b);
+
 #endif

@@ -189,7 +189,7 @@ static const cd_param_doc catalogue[] = {
     {"solver", "max_order", "-", "highest order of the method", ""},
     {"solver", "rtol", "-", "relative tolerance", ""},
     {"solver", "atol_energy_J", "J", "absolute tolerance of the energy integrals where they are pulse trains", ""},
-    {"solver", "linear_solver", "word", "dense (the project's LU) | sundials_dense | band", ""},
+    {"solver", "linear_solver", "word", "sparse (LU on the Newton matrix's pattern, default) | dense (the project's dense LU) | sundials_dense | band", ""},
     {"solver", "jacobian", "word", "analytic | difference (difference quotients)", ""},
     {"solver", "max_steps", "-", "most solver steps between two output samples", ""},
     {"solver", "step_budget", "-", "most solver steps in the run, 0: none (default: 2e6 per simulated second, at least 2e6)", ""},

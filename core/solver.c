@@ -16,6 +16,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "fast_kernels.h"
+#include "sparse_lu.h"
 
 struct cd_solver {
     cd_ode ode;
@@ -42,7 +43,7 @@ void cd_solver_defaults(cd_solver_settings *s)
     s->max_order = 3; /* measured on machine A: see data/r130/machine.ini */
     s->rtol = 1e-5;
     s->atol_energy = 1e-3; /* measured: no-filter PWM start-up balance 2e-4 (1e-2 J: 9e-3) */
-    s->linear_solver = CD_LINSOL_FAST_DENSE;
+    s->linear_solver = CD_LINSOL_SPARSE; /* issue 20: a fifth of dense LU's instructions */
     s->analytic_jacobian = 1;
     s->max_steps = 20000;
     s->band_width = 0;
@@ -56,6 +57,7 @@ const char *cd_linsol_name(cd_linsol l)
     case CD_LINSOL_FAST_DENSE: return "dense";
     case CD_LINSOL_SUNDIALS_DENSE: return "sundials_dense";
     case CD_LINSOL_SUNDIALS_BAND: return "band";
+    case CD_LINSOL_SPARSE: return "sparse";
     }
     return "?";
 }
@@ -73,7 +75,7 @@ static int check_count(cd_params *p, const char *key, double v, double lo, char 
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen)
 {
     static const char *const methods[] = {"bdf", "adams", NULL};
-    static const char *const linsols[] = {"dense", "sundials_dense", "band", NULL};
+    static const char *const linsols[] = {"dense", "sundials_dense", "band", "sparse", NULL}; /* cd_linsol's order */
     static const char *const jacs[] = {"difference", "analytic", NULL};
     int idx = s->method == CD_METHOD_ADAMS, rc; /* each choice's default is the setting in force */
     double v;
@@ -201,6 +203,10 @@ static int setup_linear_solver(cd_solver *s, char *err, size_t errlen)
         s->A = cd_fast_dense_matrix(n, s->ctx);
         s->LS = s->A ? cd_fast_dense_lu(s->y, s->A, s->ctx) : NULL;
         break;
+    case CD_LINSOL_SPARSE:
+        s->A = cd_fast_dense_matrix(n, s->ctx);
+        s->LS = s->A ? cd_sparse_lu(s->y, s->A, s->ctx) : NULL;
+        break;
     case CD_LINSOL_SUNDIALS_DENSE:
         s->A = SUNDenseMatrix(n, n, s->ctx);
         s->LS = s->A ? SUNLinSol_Dense(s->y, s->A, s->ctx) : NULL;
@@ -232,6 +238,13 @@ static int setup_linear_solver(cd_solver *s, char *err, size_t errlen)
     return 0;
 }
 
+/* The project-compiled vector kernels go with the project's linear solvers; SUNDIALS' own
+ * solvers run on SUNDIALS' own kernels (the bench's comparison). */
+static int fast_kernels(const cd_solver_settings *set)
+{
+    return set->linear_solver == CD_LINSOL_FAST_DENSE || set->linear_solver == CD_LINSOL_SPARSE;
+}
+
 cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, const double *atol,
                             double t0, const double *y0, char *err, size_t errlen)
 {
@@ -253,7 +266,7 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
         snprintf(err, errlen, "out of memory");
         goto fail;
     }
-    if (set->linear_solver == CD_LINSOL_FAST_DENSE) {
+    if (fast_kernels(set)) {
         cd_fast_nvector_install(s->y);
         cd_fast_nvector_install(s->atol);
     }
@@ -291,6 +304,8 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
             snprintf(err, errlen, "out of memory");
             goto fail;
         }
+        if (fast_kernels(set)) /* CVODES clones its quadrature vectors from q: their ops too */
+            cd_fast_nvector_install(s->q);
         N_VConst(0.0, s->q);
         s->q_fresh = 1;
         if (CVodeQuadInit(s->cvode, quad_adapter, s->q) != CV_SUCCESS ||

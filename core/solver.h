@@ -40,7 +40,9 @@ typedef struct cd_ode {
 } cd_ode;
 
 typedef enum { CD_METHOD_BDF, CD_METHOD_ADAMS } cd_method;
-typedef enum { CD_LINSOL_FAST_DENSE, CD_LINSOL_SUNDIALS_DENSE, CD_LINSOL_SUNDIALS_BAND } cd_linsol;
+/* sparse: LU on the Newton matrix's pattern (sparse_lu.h); dense: the project's dense LU
+ * (fast_kernels.h); sundials_dense, band: SUNDIALS' own (Debian's library: -O0). */
+typedef enum { CD_LINSOL_FAST_DENSE, CD_LINSOL_SUNDIALS_DENSE, CD_LINSOL_SUNDIALS_BAND, CD_LINSOL_SPARSE } cd_linsol;
 
 typedef struct cd_solver_settings {
     cd_method method;
@@ -66,7 +68,7 @@ typedef struct cd_solver_stats {
 typedef struct cd_solver cd_solver;
 
 /* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, atol_energy_J, linear_solver =
- * dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
+ * sparse|dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
  * wall_budget_s, hmax_s, hmin_s, band_width. */
 void cd_solver_defaults(cd_solver_settings *s);
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen);
