@@ -539,7 +539,7 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
     double *y = c->y, *sig = c->sig, t0 = now_s(), window_from, w_set, t_now = 0.0, energy[16] = {0};
     cd_status status = CD_OK;
     long k;
-    int ended_on_root = 0;
+    int ended_on_root = 0, need_energy;
 
     if (!opt)
         opt = &no_options;
@@ -589,8 +589,11 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
         if (last)
             w = (t - (double)(k - 1) * c->sample_dt) / c->sample_dt;
         cd_machine_signals(m, t, y, sig);
-        cd_solver_get_quad(s, energy);
-        cd_metrics_add_part(&c->metrics, t, w, sig, energy);
+        /* the integrals where the metrics use them: the window's start and the run's end */
+        need_energy = cd_metrics_window_starts(&c->metrics, t);
+        if (need_energy)
+            cd_solver_get_quad(s, energy);
+        cd_metrics_add_part(&c->metrics, t, w, sig, need_energy ? energy : NULL);
         if (tr && cd_trace_write(tr, t, sig, err, errlen) != 0) {
             status = CD_ERR_IO;
             break;
@@ -603,6 +606,8 @@ cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, ch
         if (last)
             break;
     }
+    cd_solver_get_quad(s, energy); /* where the run stopped: its last sample, a trip or a failure */
+    cd_metrics_set_energy(&c->metrics, cd_solver_time(s), energy);
     if (status == CD_OK && pl.on_root && !ended_on_root) {
         snprintf(err, errlen, "the heads turned %.6g of [cutting] revolutions = %g by [run] max_duration_s = %g s",
                  cd_machine_heads_turned(m, y) / CD_TWO_PI, c->end.revolutions, pl.t_end);

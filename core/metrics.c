@@ -13,7 +13,18 @@ double cd_metrics_window_mean(const cd_metrics *m, int quad)
 {
     if (m->n_window < 2 || quad < 0 || quad >= m->n_quad)
         return NAN;
-    return (m->quad[quad] - m->window_quad[quad]) / (m->t_window_last - m->t_window_first);
+    return (m->quad[quad] - m->window_quad[quad]) / (m->t_quad - m->t_window_first);
+}
+
+int cd_metrics_window_starts(const cd_metrics *m, double t)
+{
+    return m->n_window == 0 && !(t < m->window_from - 1e-12);
+}
+
+void cd_metrics_set_energy(cd_metrics *m, double t, const double *energy)
+{
+    memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
+    m->t_quad = t;
 }
 
 int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
@@ -132,7 +143,8 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
     const int energy_signal[4] = {mp->kinetic, mp->spring, mp->magnetic, mp->filter_energy};
     double rms = rms_current(m, sig);
     double phase = mp->ia >= 0 ? fmax(fabs(sig[mp->ia]), fmax(fabs(sig[mp->ib]), fabs(sig[mp->ic]))) : NAN;
-    memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
+    if (energy)
+        cd_metrics_set_energy(m, t, energy);
     for (int e = 0; e < 2; e++) { /* smooth flows: trapezoidal on the output grid */
         double p = mp->smooth_power[e] >= 0 ? sig[mp->smooth_power[e]] : 0.0;
         if (m->n_samples > 0)
@@ -157,7 +169,8 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
         return;
     if (m->n_window == 0) {
         m->t_window_first = t;
-        memcpy(m->window_quad, energy, (size_t)m->n_quad * sizeof(double));
+        if (energy) /* the caller's duty (cd_metrics_window_starts); zeros keep a slip visible, not undefined */
+            memcpy(m->window_quad, energy, (size_t)m->n_quad * sizeof(double));
     }
     m->t_window_last = t;
     m->n_window++;
