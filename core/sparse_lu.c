@@ -232,7 +232,7 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
 static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
     SparseLU *lu;
-    double *xd, *bd, *v;
+    double *xd, *bd;
     int n;
     (void)tol;
     if (!S || !A || !x || !b)
@@ -252,23 +252,31 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunr
         lu->last_flag = SUNLS_SUCCESS;
         return SUNLS_SUCCESS;
     }
-    v = lu->x;
-    for (int k = 0; k < n; k++)
-        v[k] = bd[lu->perm[k]];
-    for (int k = 0; k < n; k++) {
-        double c = v[k];
-        if (c != 0.0)
-            for (int p = lu->l_start[k]; p < lu->l_start[k + 1]; p++)
-                v[lu->l_idx[p]] -= lu->l_val[p] * c;
+    {
+        /* locals: the stores into v cannot then make the compiler reload the factors' arrays */
+        double *restrict v = lu->x;
+        const double *restrict l_val = lu->l_val, *restrict u_val = lu->u_val, *restrict diag = lu->diag;
+        const int *restrict l_idx = lu->l_idx, *restrict u_idx = lu->u_idx, *restrict perm = lu->perm;
+        const int *restrict l_start = lu->l_start, *restrict u_start = lu->u_start;
+        for (int k = 0; k < n; k++)
+            v[k] = bd[perm[k]];
+        for (int k = 0; k < n; k++) {
+            double c = v[k];
+            int p1 = l_start[k + 1];
+            if (c != 0.0)
+                for (int p = l_start[k]; p < p1; p++)
+                    v[l_idx[p]] -= l_val[p] * c;
+        }
+        for (int k = n - 1; k >= 0; k--) {
+            double sum = v[k];
+            int p1 = u_start[k + 1];
+            for (int p = u_start[k]; p < p1; p++)
+                sum -= u_val[p] * v[u_idx[p]];
+            v[k] = sum / diag[k];
+        }
+        for (int k = 0; k < n; k++)
+            xd[perm[k]] = v[k];
     }
-    for (int k = n - 1; k >= 0; k--) {
-        double s = v[k];
-        for (int p = lu->u_start[k]; p < lu->u_start[k + 1]; p++)
-            s -= lu->u_val[p] * v[lu->u_idx[p]];
-        v[k] = s / lu->diag[k];
-    }
-    for (int k = 0; k < n; k++)
-        xd[lu->perm[k]] = v[k];
     lu->last_flag = SUNLS_SUCCESS;
     return SUNLS_SUCCESS;
 }
