@@ -73,18 +73,20 @@ static const cd_cli_command commands[] = {
     {
         "bench", {NULL, NULL}, cd_cmd_bench,
         "times a case with its solver settings and their alternatives",
-        {"bench CASE.ini [--repeat N]"},
+        {"bench CASE.ini [--repeat N] [--baseline BIN [--baseline-dir DIR] [--out DIR/NAME]]"},
         "Times the case on one thread with its own settings and with alternatives (the linear solver, the "
         "Jacobian, the BDF order, the tolerances; machine A also the switching inverter with each output filter, "
         "machine B the mean mesh stiffness and the drive without its hydraulic motor), each with its worst error "
-        "in the A5 figures against a reference run at tight tolerance. It prints figures only: it never fails on "
-        "a slow machine.",
+        "in the A5 figures against a reference run at tight tolerance, and its cost per simulated second and per "
+        "step. With --baseline it times another build on the same case in the same run and prints the ratios. "
+        "It prints figures only: it never fails on a slow machine.",
         {{CD_CLI_FILE, "*.ini"}},
         bench_options,
         {{0, "the figures are printed (a variant that fails is a line saying so)"},
          {2, "bad input or usage, or the case's own run or its reference run failed"},
          {-1, NULL}},
-        {"bench data/r130/cutting.ini --repeat 3"},
+        {"bench data/r130/cutting.ini --repeat 3",
+         "bench data/r130/cutting.ini --baseline old/cutdrive"},
     },
     {
         "fit-motor", {NULL, NULL}, cd_cmd_fit_motor,

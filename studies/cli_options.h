@@ -42,7 +42,14 @@
 
 #define CD_CLI_BENCH_OPTIONS(X) \
     X(BENCH_REPEAT, "--repeat", "N", NULL, CD_CLI_NOTHING, NULL, \
-      "Takes the best of N runs of each variant (1..1000, default 5; the switching inverter's at most 3).")
+      "Takes the best of N runs of each variant (1..1000, default 5; the switching inverter's at most 3).") \
+    X(BENCH_BASELINE, "--baseline", "BIN", NULL, CD_CLI_FILE, NULL, \
+      "Also times the case with another cutdrive program (an older build) in the same run, and prints its " \
+      "cost per run, per simulated second and per step and its figures beside this build's, with their ratios.") \
+    X(BENCH_BASELINE_DIR, "--baseline-dir", "DIR", NULL, CD_CLI_DIR, NULL, \
+      "Runs the baseline in DIR, its own checkout, so that it reads its own data files (default: here).") \
+    X(BENCH_OUT, "--out", "DIR/NAME", NULL, CD_CLI_FILE, NULL, \
+      "With --baseline: writes that comparison as DIR/NAME.csv and .md (the report links them).")
 
 #define CD_CLI_FIT_MOTOR_OPTIONS(X) \
     X(FIT_MOTOR_CSV, "--csv", "TABLE.csv", NULL, CD_CLI_FILE, "*.csv", \

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "text.h"
+#include "bench_compare.h"
 #include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
@@ -64,8 +65,9 @@ static void report(const char *label, const cd_summary *s, const cd_summary *ref
 {
     const char *key;
     double e = worst_error(s, ref, &key);
-    printf("  %-34s %8.1f ms %6.2fx %7ld %7ld %6ld   %.3f %% (%s)\n", label, 1e3 * s->wall_s,
-           s->wall_s / base_wall, s->steps, s->rhs_evals, s->lin_setups, 100.0 * e, key);
+    printf("  %-34s %8.1f ms %6.2fx %9.2f %6.2f %7ld %7ld %6ld   %.3f %% (%s)\n", label, 1e3 * s->wall_s,
+           s->wall_s / base_wall, 1e3 * s->wall_s / s->t_end_s, 1e6 * s->wall_s / (double)s->steps, s->steps,
+           s->rhs_evals, s->lin_setups, 100.0 * e, key);
 }
 
 /* The switching inverter: its cost per simulated second and its ratio to the averaged model
@@ -108,7 +110,7 @@ static void bench_switching(const char *path, int repeat, const cd_summary *aver
 
 int cd_cmd_bench(int argc, char **argv)
 {
-    const char *path = NULL, *word;
+    const char *path = NULL, *word, *baseline = NULL, *baseline_dir = NULL, *out = NULL;
     int repeat = 5, o;
     cd_cli_parser p;
     char err[1024];
@@ -148,7 +150,20 @@ int cd_cmd_bench(int argc, char **argv)
                 return 2;
             }
             break;
+        case CD_OPT_BENCH_BASELINE:
+            baseline = word;
+            break;
+        case CD_OPT_BENCH_BASELINE_DIR:
+            baseline_dir = word;
+            break;
+        case CD_OPT_BENCH_OUT:
+            out = word;
+            break;
         }
+    }
+    if ((out || baseline_dir) && !baseline) {
+        fprintf(stderr, "cutdrive bench: --out and --baseline-dir need --baseline\n");
+        return 2;
     }
     if (!path) {
         fprintf(stderr, "cutdrive bench: no case file given\n");
@@ -175,9 +190,19 @@ int cd_cmd_bench(int argc, char **argv)
     }
     printf("bench %s (best of %d runs, one thread; reference: rtol 1e-8, 1e-4 s grid, %.0f ms, %ld steps)\n", path, repeat,
            1e3 * ref.wall_s, ref.steps);
-    printf("  %-34s %11s %7s %7s %7s %6s   %s\n", "variant", "wall", "ratio", "steps", "RHS", "LS-set",
-           "worst A5 metric error vs reference");
+    printf("  %-34s %11s %7s %9s %6s %7s %7s %6s   %s\n", "variant", "wall", "ratio", "ms/sim-s", "us/stp", "steps",
+           "RHS", "LS-set", "worst A5 metric error vs reference");
     report("default settings", &base, &ref, base.wall_s);
+    if (baseline) {
+        cd_bench_run now, old;
+        cd_bench_from_summary(&base, metric_keys, N_METRICS, &now);
+        if (cd_bench_baseline(baseline, baseline_dir, path, repeat, metric_keys, N_METRICS, &old, err, sizeof err) != 0)
+            printf("  %s\n", err); /* figures only: a baseline that does not run is a line saying so */
+        else if (cd_bench_compare_report(path, baseline, &now, &old, metric_keys, N_METRICS, repeat, out, err, sizeof err) != 0) {
+            fprintf(stderr, "cutdrive bench: %s\n", err);
+            return 2;
+        }
+    }
     for (size_t v = 0; v < sizeof variants / sizeof variants[0]; v++) {
         if (time_case(path, variants[v].n, variants[v].over, repeat, &alt, err, sizeof err) != 0) {
             printf("  %-34s failed: %s\n", variants[v].label, err);
