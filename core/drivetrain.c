@@ -206,8 +206,10 @@ void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const 
     const double *w = y + dt->n_dof;
     double e = 0.0, pw = 0.0;
     for (int i = 0; i < dt->n_elements; i++) {
-        e += 0.5 * cd_drivetrain_element_stiffness(dt, y, i) * delta[i] * delta[i];
-        pw += dt->elements[i].c * rate[i] * rate[i];
+        const cd_element *el = &dt->elements[i];
+        double k = el->tvms.on ? cd_drivetrain_element_stiffness(dt, y, i) : el->k;
+        e += 0.5 * k * delta[i] * delta[i];
+        pw += el->c * rate[i] * rate[i];
     }
     for (int k = 0; k < dt->n_dof; k++)
         pw += dt->ground_damping[k] * w[k] * w[k];

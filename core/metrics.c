@@ -175,12 +175,17 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
     m->t_window_last = t;
     m->n_window++;
     m->w_window += w;
-    for (int i = 0; i < m->n_sig; i++) {
-        m->sum[i] += w * sig[i];
-        if (sig[i] < m->min[i])
-            m->min[i] = sig[i];
-        if (sig[i] > m->max[i])
-            m->max[i] = sig[i];
+    {
+        /* every signal's statistics at every sample: local restrict pointers, so that the
+         * stores do not make the compiler reload the arrays (a third of this function's cost) */
+        double *restrict sum = m->sum, *restrict mn = m->min, *restrict mx = m->max;
+        const double *restrict v = sig;
+        for (int i = 0, n = m->n_sig; i < n; i++) {
+            double x = v[i];
+            sum[i] += w * x;
+            mn[i] = x < mn[i] ? x : mn[i];
+            mx[i] = x > mx[i] ? x : mx[i];
+        }
     }
     if (!isnan(rms)) {
         m->rms_sum += w * rms;

@@ -157,8 +157,10 @@ static int factor(SparseLU *lu, const double *m)
     for (int k = 0; k < n; k++) {
         double piv = W(k, k), col_max = fabs(piv), inv;
         int l0 = lu->l_start[k], l1 = lu->l_start[k + 1];
-        for (int p = l0; p < l1; p++)
-            col_max = fmax(col_max, fabs(W(lu->l_idx[p], k)));
+        for (int p = l0; p < l1; p++) {
+            double a = fabs(W(lu->l_idx[p], k));
+            col_max = a > col_max ? a : col_max; /* (a NaN entry shows in the pivot test below or in the solve) */
+        }
         if (!(fabs(piv) > PIVOT_SHARE * col_max) || !isfinite(piv))
             return -1;
         inv = 1.0 / piv;
