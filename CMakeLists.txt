@@ -145,7 +145,8 @@ if(CUTDRIVE_FUZZ)
   include(${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz.cmake)
 endif()
 
-# ---- benchmarks: `cmake --build build --target bench`
+# ---- benchmarks: `cmake --build build --target bench` (with CUTDRIVE_BASELINE=OTHER/cutdrive and
+# CUTDRIVE_BASELINE_DIR=ITS_CHECKOUT in the environment: beside that build, into reports/bench)
 add_custom_target(bench
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/bench.sh $<TARGET_FILE:cutdrive>
   DEPENDS cutdrive

@@ -1,14 +1,62 @@
 #!/usr/bin/env bash
 # Benchmarks: each prints its own figures. Timings are only comparable within one run.
-# Usage: tests/bench.sh PATH/TO/cutdrive   (run from the repository root)
+# Usage: tests/bench.sh PATH/TO/cutdrive [BASELINE/cutdrive BASELINE_CHECKOUT]  (from the repository root)
+# With a baseline (another build, e.g. main's, and the checkout whose data it reads; or
+# CUTDRIVE_BASELINE and CUTDRIVE_BASELINE_DIR) the headline cases and the 32-case sweep are also
+# timed with it in the same run, and the comparison goes to $BENCH_OUT (reports/bench) as
+# CSV and Markdown, which the report's index links.
 set -euo pipefail
 bin=${1:-build/cutdrive}
-"$bin" bench data/r130/cutting.ini
+base=${2:-${CUTDRIVE_BASELINE:-}}
+base_dir=${3:-${CUTDRIVE_BASELINE_DIR:-.}}
+out=${BENCH_OUT:-reports/bench}
+headline() { # CASE NAME: the bench of one headline case, beside the baseline when there is one
+  if [ -n "$base" ]; then
+    "$bin" bench "$1" --baseline "$base" --baseline-dir "$base_dir" --out "$out/$2"
+  else
+    "$bin" bench "$1"
+  fi
+}
+headline data/r130/cutting.ini cutting
 # machine B: the shock case with the time-varying mesh stiffness (issue 6)
-"$bin" bench data/hybrid/shock.ini
+headline data/hybrid/shock.ini shock
 # O1 (issue 7): the head-speed schedule for six rock strengths, on 1 and 2 threads
 out=${TMPDIR:-/tmp}/cutdrive_bench_speed
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'; }
+# the 32-case sweep (studies/bench_sweep.ini) on 1 and 2 threads (issue 20 item 5: speed-up >= 1.9)
+sweep_walls() { # BIN CASE: "1-thread 2-thread" seconds, the best of 3 each
+  local b=$1 c=$2 n w best1=1e9 best2=1e9
+  for n in 1 2 3; do
+    w=$(wall "$b" sweep studies/bench_sweep.ini --case "$c" --out "$out_tmp/sweep1" --threads 1 --fresh)
+    best1=$(awk -v a="$best1" -v b="$w" 'BEGIN { print (b < a ? b : a) }')
+    w=$(wall "$b" sweep studies/bench_sweep.ini --case "$c" --out "$out_tmp/sweep2" --threads 2 --fresh)
+    best2=$(awk -v a="$best2" -v b="$w" 'BEGIN { print (b < a ? b : a) }')
+  done
+  echo "$best1 $best2"
+}
+out_tmp=$(mktemp -d)
+trap 'rm -rf "$out_tmp"' EXIT
+read -r s1 s2 < <(sweep_walls "$bin" data/r130/cutting.ini)
+printf 'sweep of 32 cases (studies/bench_sweep.ini, best of 3): 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f (aim: >= 1.9)\n' \
+  "$s1" "$s2" "$(awk -v a="$s1" -v b="$s2" 'BEGIN { print a / b }')"
+if [ -n "$base" ]; then
+  read -r b1 b2 < <(sweep_walls "$base" "$base_dir/data/r130/cutting.ini")
+  printf 'the same with the baseline %s: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f\n' "$base" "$b1" "$b2" \
+    "$(awk -v a="$b1" -v b="$b2" 'BEGIN { print a / b }')"
+  mkdir -p "$out"
+  {
+    echo "# cutdrive $("$bin" version | cut -d' ' -f2) bench: the 32-case sweep (studies/bench_sweep.ini, 1 s of cutting each) beside the baseline $base, measured in the same run"
+    echo "# wall times of the whole command, the best of 3 runs each; ratio = this build / baseline"
+    echo "quantity,unit,this_build,baseline,ratio"
+    awk -v a="$s1" -v b="$b1" 'BEGIN { printf "sweep on 1 thread,s,%.4g,%.4g,%.4g\n", a, b, a / b }'
+    awk -v a="$s2" -v b="$b2" 'BEGIN { printf "sweep on 2 threads,s,%.4g,%.4g,%.4g\n", a, b, a / b }'
+    awk -v a="$s1" -v b="$s2" -v c="$b1" -v d="$b2" 'BEGIN { printf "2-thread speed-up,,%.4g,%.4g,%.4g\n", a / b, c / d, (a / b) / (c / d) }'
+  } > "$out/sweep.csv"
+  awk -F, 'BEGIN { print "## bench: the 32-case sweep beside the baseline"; print "" }
+    /^# / { print "- " substr($0, 3); next }
+    !h { print ""; print "| " $1 " | " $2 " | " $3 " | " $4 " | " $5 " |"; print "|---|---|---|---|---|"; h = 1; next }
+    { print "| " $1 " | " $2 " | " $3 " | " $4 " | " $5 " |" }' "$out/sweep.csv" > "$out/sweep.md"
+fi
 w1=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$out" --threads 1)
 w2=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$out" --threads 2)
 printf 'optimise speed (O1, 6 rock strengths, studies/bench_speed.ini): 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f (targets: <= 15 s on 2 cores, speed-up >= 1.8)\n' "$w1" "$w2" "$(awk -v a="$w1" -v b="$w2" 'BEGIN { print a / b }')"

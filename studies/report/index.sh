@@ -34,5 +34,23 @@ shift
       echo '```'
     done
   done
+  # tests/bench.sh with a baseline build: the headline cases' cost and figures beside it
+  if [ -d "$reports/bench" ]; then
+    echo
+    echo "## bench"
+    echo
+    echo "The headline cases' cost (per run, per simulated second, per step) and figures beside the baseline"
+    echo "build, both measured in one run of \`tests/bench.sh BIN BASELINE_BIN BASELINE_CHECKOUT\` (wall times: ratios"
+    echo "only mean something within one run). Tables as CSV:"
+    for csv in $(cd "$reports/bench" && find . -name '*.csv' | sort); do
+      echo "- [bench/${csv#./}](bench/${csv#./})"
+    done
+    for md in $(cd "$reports/bench" && find . -name '*.md' | sort); do
+      echo
+      echo "### bench/${md#./}"
+      echo
+      sed '1{/^## /d}' "$reports/bench/$md"
+    done
+  fi
 } > "$reports/README.md"
 echo "report index: $reports/README.md" >&2
