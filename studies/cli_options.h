@@ -48,6 +48,9 @@
       "cost per run, per simulated second and per step and its figures beside this build's, with their ratios.") \
     X(BENCH_BASELINE_DIR, "--baseline-dir", "DIR", NULL, CD_CLI_DIR, NULL, \
       "Runs the baseline in DIR, its own checkout, so that it reads its own data files (default: here).") \
+    X(BENCH_BASELINE_ONLY, "--baseline-only", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "Times only the case's own settings beside the baseline: no reference run, no alternatives (for cases whose " \
+      "reference would take long, such as the switching inverter's).") \
     X(BENCH_OUT, "--out", "DIR/NAME", NULL, CD_CLI_FILE, NULL, \
       "With --baseline: writes that comparison as DIR/NAME.csv and .md (the report links them).")
 

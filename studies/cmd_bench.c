@@ -111,6 +111,7 @@ static void bench_switching(const char *path, int repeat, const cd_summary *aver
 int cd_cmd_bench(int argc, char **argv)
 {
     const char *path = NULL, *word, *baseline = NULL, *baseline_dir = NULL, *out = NULL;
+    int baseline_only = 0;
     int repeat = 5, o;
     cd_cli_parser p;
     char err[1024];
@@ -156,13 +157,16 @@ int cd_cmd_bench(int argc, char **argv)
         case CD_OPT_BENCH_BASELINE_DIR:
             baseline_dir = word;
             break;
+        case CD_OPT_BENCH_BASELINE_ONLY:
+            baseline_only = 1;
+            break;
         case CD_OPT_BENCH_OUT:
             out = word;
             break;
         }
     }
-    if ((out || baseline_dir) && !baseline) {
-        fprintf(stderr, "cutdrive bench: --out and --baseline-dir need --baseline\n");
+    if ((out || baseline_dir || baseline_only) && !baseline) {
+        fprintf(stderr, "cutdrive bench: --out, --baseline-dir and --baseline-only need --baseline\n");
         return 2;
     }
     if (!path) {
@@ -184,12 +188,16 @@ int cd_cmd_bench(int argc, char **argv)
     reference = hybrid ? reference_b : reference_a;
     n_reference = hybrid ? (int)(sizeof reference_b / sizeof reference_b[0]) : (int)(sizeof reference_a / sizeof reference_a[0]);
     if (time_case(path, 0, NULL, repeat, &base, err, sizeof err) != 0 ||
-        time_case(path, n_reference, reference, 1, &ref, err, sizeof err) != 0) {
+        (!baseline_only && time_case(path, n_reference, reference, 1, &ref, err, sizeof err) != 0)) {
         fprintf(stderr, "cutdrive bench: %s\n", err);
         return 2;
     }
-    printf("bench %s (best of %d runs, one thread; reference: rtol 1e-8, 1e-4 s grid, %.0f ms, %ld steps)\n", path, repeat,
-           1e3 * ref.wall_s, ref.steps);
+    if (baseline_only) {
+        ref = base; /* no reference run: the error column says 0 */
+        printf("bench %s (best of %d runs, one thread; the case's own settings beside the baseline only)\n", path, repeat);
+    } else
+        printf("bench %s (best of %d runs, one thread; reference: rtol 1e-8, 1e-4 s grid, %.0f ms, %ld steps)\n", path,
+               repeat, 1e3 * ref.wall_s, ref.steps);
     printf("  %-34s %11s %7s %9s %6s %7s %7s %6s   %s\n", "variant", "wall", "ratio", "ms/sim-s", "us/stp", "steps",
            "RHS", "LS-set", "worst A5 metric error vs reference");
     report("default settings", &base, &ref, base.wall_s);
@@ -202,6 +210,8 @@ int cd_cmd_bench(int argc, char **argv)
             fprintf(stderr, "cutdrive bench: %s\n", err);
             return 2;
         }
+        if (baseline_only)
+            return 0;
     }
     for (size_t v = 0; v < sizeof variants / sizeof variants[0]; v++) {
         if (time_case(path, variants[v].n, variants[v].over, repeat, &alt, err, sizeof err) != 0) {

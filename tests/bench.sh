@@ -10,16 +10,18 @@ bin=${1:-build/cutdrive}
 base=${2:-${CUTDRIVE_BASELINE:-}}
 base_dir=${3:-${CUTDRIVE_BASELINE_DIR:-.}}
 out=${BENCH_OUT:-reports/bench}
-headline() { # CASE NAME: the bench of one headline case, beside the baseline when there is one
+headline() { # CASE NAME [OPTION]: the bench of one headline case, beside the baseline when there is one
   if [ -n "$base" ]; then
-    "$bin" bench "$1" --baseline "$base" --baseline-dir "$base_dir" --out "$out/$2"
-  else
+    "$bin" bench "$1" --baseline "$base" --baseline-dir "$base_dir" --out "$out/$2" ${3:-}
+  elif [ -z "${3:-}" ]; then
     "$bin" bench "$1"
   fi
 }
 headline data/r130/cutting.ini cutting
 # machine B: the shock case with the time-varying mesh stiffness (issue 6)
 headline data/hybrid/shock.ini shock
+# the switching inverter's cut beside the baseline (issue 20 item 4; its own figures are in the first bench)
+headline data/r130/cutting_svpwm.ini cutting_svpwm "--baseline-only --repeat 2"
 # O1 (issue 7): the head-speed schedule for six rock strengths, on 1 and 2 threads
 out=${TMPDIR:-/tmp}/cutdrive_bench_speed
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'; }

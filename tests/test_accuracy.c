@@ -1,0 +1,76 @@
+/* test_accuracy: the summary figures of machine A's cut at the shipped solver settings against a
+ * tight-tolerance reference (rtol 1e-8, atols 1e-3 of the shipped ones, the same output grid), on
+ * a shortened case (1 s of cutting after the 2.5 s start-up). Issue 20 item 2.
+ *
+ * What the shipped settings meet (measured, December 2026): the means, the energies and the
+ * efficiency within 0.1 %, the peaks and amplitudes within 0.2 %. What they do not: the figures
+ * of the heads' spring energy and the drivetrain's damping. Their error is the numerical one of
+ * BDF order 3 on the 30-35 Hz head-against-head mode (damping ratio 0.002; the difference of the
+ * two runs' head-shaft torques is 68 % at 35 Hz, 23 % at 30 Hz): a mode that hardly decays keeps
+ * the integrator's amplitude and phase error of every step, and the quadratic figures (spring
+ * energy, damping power) add it up instead of averaging it out. It shrinks with the step
+ * (hmax 5e-4 s: 1.6 % on the full cut; 1e-4 s: 0.15 %, ten times the steps), not with the output
+ * grid or with how the figure is computed. Those figures are held to the bounds they meet, so
+ * that a change that makes them worse fails here. */
+#include "testkit.h"
+#include "cutdrive.h"
+
+#include <math.h>
+#include <string.h>
+
+static const char *const shortened = "run.duration_s=3.5";
+static const char *const reference[] = {"run.duration_s=3.5", "solver.rtol=1e-8", "solver.atol_twist_rad=1e-11",
+                                        "solver.atol_speed_rad_s=1e-8", "solver.atol_flux_Wb=1e-8"};
+
+/* the figure's relative error, or -1 where the reference has none */
+static double rel_error(const cd_summary *s, const cd_summary *ref, const char *key)
+{
+    double a, b;
+    if (cd_summary_get(s, key, &a) != 0 || cd_summary_get(ref, key, &b) != 0 || !isfinite(b) || b == 0.0)
+        return -1.0;
+    return fabs(a - b) / fabs(b);
+}
+
+int main(void)
+{
+    static const char *const means[] = {"mean_motor_torque_Nm", "mean_rotor_speed_rad_s", "mean_head_speed_rad_s",
+                                        "mean_rms_current_A", "mean_electrical_power_W", "mean_mechanical_power_W",
+                                        "mean_head_load_torque_Nm", "efficiency", "specific_energy_kWh_m3",
+                                        "mean_copper_losses_W", "mean_core_losses_W", "mean_friction_losses_W",
+                                        "energy_electrical_J", "energy_copper_J", "energy_airgap_J", "energy_heads_J",
+                                        "energy_core_J", "energy_friction_J", "startup_time_s"};
+    static const char *const peaks[] = {"peak_motor_torque_Nm", "min_motor_torque_Nm", "amplitude_motor_torque_Nm",
+                                        "amplitude_rotor_speed_rad_s", "peak_rms_current_A", "peak_phase_current_A",
+                                        "peak_electrical_power_W", "peak_mechanical_power_W",
+                                        "startup_peak_motor_torque_Nm", "startup_peak_phase_current_A"};
+    cd_case *c = tk_load_case("data/r130/cutting.ini", 1, &shortened);
+    cd_case *r = tk_load_case("data/r130/cutting.ini", 5, reference);
+    cd_summary s, ref;
+    if (!c || !r || !tk_run_case(c, NULL, &s) || !tk_run_case(r, NULL, &ref)) {
+        cd_case_destroy(c), cd_case_destroy(r);
+        return tk_finish();
+    }
+    for (size_t i = 0; i < sizeof means / sizeof means[0]; i++) {
+        double e = rel_error(&s, &ref, means[i]);
+        TK_CHECK(e >= 0.0 && e <= 1e-3, "%s within 0.1 %% of the rtol-1e-8 reference: %.3g %%", means[i], 100.0 * e);
+    }
+    for (size_t i = 0; i < sizeof peaks / sizeof peaks[0]; i++) {
+        double e = rel_error(&s, &ref, peaks[i]);
+        TK_CHECK(e >= 0.0 && e <= 2e-3, "%s within 0.2 %% of the reference: %.3g %%", peaks[i], 100.0 * e);
+    }
+    {
+        /* the head-against-head mode's figures (see the header): measured 0.28 % and 5.4 % */
+        int spring = cd_case_find_signal(c, "spring_energy");
+        double e = rel_error(&s, &ref, "energy_damping_J"), es;
+        TK_CHECK(e >= 0.0 && e <= 5e-3, "energy_damping_J within 0.5 %% of the reference: %.3g %%", 100.0 * e);
+        TK_CHECK(spring >= 0, "machine A has a spring_energy signal");
+        if (spring >= 0) {
+            es = fabs(s.signal_mean[spring] / ref.signal_mean[spring] - 1.0);
+            TK_CHECK(es <= 0.08, "mean spring energy within 8 %% of the reference: %.3g %% (%g J against %g J)", 100.0 * es,
+                     s.signal_mean[spring], ref.signal_mean[spring]);
+        }
+    }
+    cd_case_destroy(c);
+    cd_case_destroy(r);
+    return tk_finish();
+}
