@@ -145,9 +145,9 @@ int cd_bench_compare_report(const char *case_path, const char *baseline_bin, con
     cd_table_head(&t, 4, "ratio");
     cd_table_note(&t, "cutdrive %s bench %s beside the baseline build %s, measured in the same run", cd_version(),
                   case_path, baseline_bin);
-    cd_table_note(&t, "wall times: the best of %d runs of each build, the run only (loading excluded), one thread", repeat);
+    cd_table_note(&t, "wall times: the best of %d runs of each build, taken in turns, the run only (loading excluded), one thread", repeat);
     cd_table_note(&t, "ratio = this build / baseline: below 1 is faster for costs; figures should be 1 to 0.1 %%");
-    printf("beside the baseline %s (same run; best of %d runs each)\n", baseline_bin, repeat);
+    printf("beside the baseline %s (same run; best of %d runs each, taken in turns)\n", baseline_bin, repeat);
     printf("  %-36s %-7s %14s %14s %9s\n", "quantity", "unit", "this build", "baseline", "ratio");
     add_row(&t, "wall per run", "ms", 1e3 * now->wall_s, 1e3 * base->wall_s);
     add_row(&t, "cost per simulated second", "ms/s", 1e3 * now->wall_s / now->t_end_s, 1e3 * base->wall_s / base->t_end_s);

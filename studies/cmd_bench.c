@@ -202,9 +202,23 @@ int cd_cmd_bench(int argc, char **argv)
            "RHS", "LS-set", "worst A5 metric error vs reference");
     report("default settings", &base, &ref, base.wall_s);
     if (baseline) {
-        cd_bench_run now, old;
-        cd_bench_from_summary(&base, metric_keys, N_METRICS, &now);
-        if (cd_bench_baseline(baseline, baseline_dir, path, repeat, metric_keys, N_METRICS, &old, err, sizeof err) != 0)
+        /* the two builds' runs alternate, so that a load that drifts on a shared machine meets both alike */
+        cd_bench_run now, old, one;
+        int failed = 0;
+        for (int r = 0; r < repeat && !failed; r++) {
+            cd_summary s1;
+            if (time_case(path, 0, NULL, 1, &s1, err, sizeof err) != 0) {
+                fprintf(stderr, "cutdrive bench: %s\n", err);
+                return 2;
+            }
+            cd_bench_from_summary(&s1, metric_keys, N_METRICS, &one);
+            if (r == 0 || one.wall_s < now.wall_s)
+                now = one;
+            failed = cd_bench_baseline(baseline, baseline_dir, path, 1, metric_keys, N_METRICS, &one, err, sizeof err) != 0;
+            if (!failed && (r == 0 || one.wall_s < old.wall_s))
+                old = one;
+        }
+        if (failed)
             printf("  %s\n", err); /* figures only: a baseline that does not run is a line saying so */
         else if (cd_bench_compare_report(path, baseline, &now, &old, metric_keys, N_METRICS, repeat, out, err, sizeof err) != 0) {
             fprintf(stderr, "cutdrive bench: %s\n", err);
