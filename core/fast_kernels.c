@@ -821,13 +821,13 @@ void cd_fast_dense_getrs(real **a, sunindextype n, const sunindextype *p, real *
     b[0] /= a[0][0];
 }
 
-static SUNLinearSolver_Type ls_gettype(SUNLinearSolver S)
+SUNLinearSolver_Type cd_fast_direct_type(SUNLinearSolver S)
 {
     (void)S;
     return SUNLINEARSOLVER_DIRECT;
 }
 
-static SUNLinearSolver_ID ls_getid(SUNLinearSolver S)
+SUNLinearSolver_ID cd_fast_custom_id(SUNLinearSolver S)
 {
     (void)S;
     return SUNLINEARSOLVER_CUSTOM;
@@ -918,8 +918,8 @@ SUNLinearSolver cd_fast_dense_lu(N_Vector y, SUNMatrix A, SUNContext ctx)
     for (sunindextype i = 0; i < n; i++)
         lu->pivots[i] = i;
     S->content = lu;
-    S->ops->gettype = ls_gettype;
-    S->ops->getid = ls_getid;
+    S->ops->gettype = cd_fast_direct_type;
+    S->ops->getid = cd_fast_custom_id;
     S->ops->initialize = ls_initialize;
     S->ops->setup = ls_setup;
     S->ops->solve = ls_solve;

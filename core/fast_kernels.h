@@ -26,6 +26,10 @@ SUNMatrix cd_fast_dense_matrix(sunindextype n, SUNContext ctx);
  * singular matrix. */
 SUNLinearSolver cd_fast_dense_lu(N_Vector y, SUNMatrix A, SUNContext ctx);
 
+/* The type and id ops of the project's direct solvers (this one and sparse_lu.h's). */
+SUNLinearSolver_Type cd_fast_direct_type(SUNLinearSolver S);
+SUNLinearSolver_ID cd_fast_custom_id(SUNLinearSolver S);
+
 /* The LU kernels themselves, on column pointers a[j] of an m x n column-major matrix: the
  * factorisation with partial pivoting in place (0, or k+1 when step k's pivot is zero) and the
  * solve in place in b (n x n). SUNDlsMat_denseGETRF/GETRS's algorithm and operation order. */

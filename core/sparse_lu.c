@@ -186,17 +186,6 @@ static int factor(SparseLU *lu, const double *m)
     return 0;
 }
 
-static SUNLinearSolver_Type ls_gettype(SUNLinearSolver S)
-{
-    (void)S;
-    return SUNLINEARSOLVER_DIRECT;
-}
-
-static SUNLinearSolver_ID ls_getid(SUNLinearSolver S)
-{
-    (void)S;
-    return SUNLINEARSOLVER_CUSTOM;
-}
 
 static int ls_initialize(SUNLinearSolver S)
 {
@@ -378,8 +367,8 @@ SUNLinearSolver cd_sparse_lu(N_Vector y, SUNMatrix A, SUNContext ctx)
         lu->dense_cols[j] = lu->dense + j * n;
     lu->last_flag = SUNLS_SUCCESS;
     S->content = lu;
-    S->ops->gettype = ls_gettype;
-    S->ops->getid = ls_getid;
+    S->ops->gettype = cd_fast_direct_type;
+    S->ops->getid = cd_fast_custom_id;
     S->ops->initialize = ls_initialize;
     S->ops->setup = ls_setup;
     S->ops->solve = ls_solve;
