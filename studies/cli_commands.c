@@ -73,7 +73,8 @@ static const cd_cli_command commands[] = {
     {
         "bench", {NULL, NULL}, cd_cmd_bench,
         "times a case with its solver settings and their alternatives",
-        {"bench CASE.ini [--repeat N] [--baseline BIN [--baseline-dir DIR] [--baseline-only] [--out DIR/NAME]]"},
+        {"bench CASE.ini [--repeat N]",
+         "bench CASE.ini --baseline BIN [--baseline-dir DIR] [--baseline-only] [--out DIR/NAME] [--repeat N]"},
         "Times the case on one thread with its own settings and with alternatives (the linear solver, the "
         "Jacobian, the BDF order, the tolerances; machine A also the switching inverter with each output filter, "
         "machine B the mean mesh stiffness and the drive without its hydraulic motor), each with its worst error "
