@@ -23,7 +23,7 @@ headline data/hybrid/shock.ini shock
 # the switching inverter's cut beside the baseline (issue 20 item 4; its own figures are in the first bench)
 headline data/r130/cutting_svpwm.ini cutting_svpwm "--baseline-only --repeat 2"
 # O1 (issue 7): the head-speed schedule for six rock strengths, on 1 and 2 threads
-out=${TMPDIR:-/tmp}/cutdrive_bench_speed
+o1_out=${TMPDIR:-/tmp}/cutdrive_bench_speed
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null; t1=$(date +%s.%N); awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }'; }
 # the 32-case sweep (studies/bench_sweep.ini) on 1 and 2 threads (issue 20 item 5: speed-up >= 1.9)
 sweep_walls() { # BIN CASE: "1-thread 2-thread" seconds, the best of 3 each
@@ -59,8 +59,8 @@ if [ -n "$base" ]; then
     !h { print ""; print "| " $1 " | " $2 " | " $3 " | " $4 " | " $5 " |"; print "|---|---|---|---|---|"; h = 1; next }
     { print "| " $1 " | " $2 " | " $3 " | " $4 " | " $5 " |" }' "$out/sweep.csv" > "$out/sweep.md"
 fi
-w1=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$out" --threads 1)
-w2=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$out" --threads 2)
+w1=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$o1_out" --threads 1)
+w2=$(wall "$bin" optimise speed studies/bench_speed.ini --out "$o1_out" --threads 2)
 printf 'optimise speed (O1, 6 rock strengths, studies/bench_speed.ini): 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f (targets: <= 15 s on 2 cores, speed-up >= 1.8)\n' "$w1" "$w2" "$(awk -v a="$w1" -v b="$w2" 'BEGIN { print a / b }')"
 # replicates (issue 16 item 9): 200 seeds of the 50 Hz cut, on 1 and 2 threads
 r1=$(wall "$bin" simulate data/r130/cutting.ini --replicates 200 --threads 1 --quiet --summary /dev/null)
