@@ -62,10 +62,22 @@ static double pair_stiffness(const cd_tvms *tv, double x)
  * each a smooth function that extends a little past its range for the blends. */
 static double two_pairs(const cd_tvms *tv, double x) { return tv->kv * (pair_stiffness(tv, x) + pair_stiffness(tv, x + 1.0)); }
 
+/* floor(x) without libm's call (the mesh phase is taken at every mesh of every right-hand side:
+ * issue 20 measured the time-varying stiffness at 12 % of machine B's shock); exact, as floor,
+ * for the phases a run reaches, floor itself beyond them */
+static double phase_floor(double x)
+{
+    double f;
+    if (!(fabs(x) < 4e15))
+        return floor(x);
+    f = (double)(long long)x; /* truncates towards zero */
+    return f > x ? f - 1.0 : f;
+}
+
 double cd_tvms_stiffness(const cd_tvms *tv, double x)
 {
     double w = tv->smoothing, x1 = tv->eps - 1.0;
-    x -= floor(x);
+    x -= phase_floor(x);
     if (fabs(x - x1) < 0.5 * w) { /* a pair leaves: two -> one */
         double s = cd_smoothstep((x - x1) / w + 0.5);
         return (1.0 - s) * two_pairs(tv, x) + s * pair_stiffness(tv, x);
@@ -93,13 +105,21 @@ double cd_tvms_kv_for_mean(const cd_tvms *tv, double k_mean)
     return kv > 0.0 ? kv : 0.0;
 }
 
-double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e)
+/* the element's stiffness: inlined into this file's loops (a call per element and evaluation
+ * cost as much as the mean-stiffness element's whole load) */
+static inline double stiffness(const cd_drivetrain *dt, const double *y, const cd_element *el)
 {
-    const cd_element *el = &dt->elements[e];
+    int k = el->tvms.phase_dof;
+    double angle;
     if (!el->tvms.on)
         return el->k;
-    return cd_tvms_stiffness(&el->tvms, el->tvms.teeth * cd_drivetrain_angle(dt, y, el->tvms.phase_dof) / CD_TWO_PI +
-                                            el->tvms.offset);
+    angle = k == dt->input_dof ? y[k] : y[k] + y[dt->input_dof] / dt->ratio[k]; /* cd_drivetrain_angle */
+    return cd_tvms_stiffness(&el->tvms, el->tvms.teeth * angle / CD_TWO_PI + el->tvms.offset);
+}
+
+double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e)
+{
+    return stiffness(dt, y, &dt->elements[e]);
 }
 
 void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e, double *delta,
@@ -117,7 +137,7 @@ void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e,
     }
     if (delta)
         *delta = d;
-    *load = cd_drivetrain_element_stiffness(dt, y, e) * d + el->c * dd;
+    *load = stiffness(dt, y, el) * d + el->c * dd;
 }
 
 void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q_ext, double *ydot)
@@ -151,7 +171,7 @@ void cd_drivetrain_jacobian(const cd_drivetrain *dt, const double *y, double *ja
         double dk;
         if (!el->tvms.on)
             continue;
-        dk = cd_drivetrain_element_stiffness(dt, y, e) - el->k;
+        dk = stiffness(dt, y, el) - el->k;
         for (int a = 0; a < el->n_terms; a++)
             for (int b = 0; b < el->n_terms; b++)
                 if (el->dof[b] != dt->input_dof)
@@ -207,13 +227,14 @@ void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const 
     double e = 0.0, pw = 0.0;
     for (int i = 0; i < dt->n_elements; i++) {
         const cd_element *el = &dt->elements[i];
-        double k = el->tvms.on ? cd_drivetrain_element_stiffness(dt, y, i) : el->k;
-        e += 0.5 * k * delta[i] * delta[i];
+        if (spring_energy)
+            e += 0.5 * stiffness(dt, y, el) * delta[i] * delta[i];
         pw += el->c * rate[i] * rate[i];
     }
     for (int k = 0; k < dt->n_dof; k++)
         pw += dt->ground_damping[k] * w[k] * w[k];
-    *spring_energy = e;
+    if (spring_energy)
+        *spring_energy = e;
     *damping_power = pw;
 }
 

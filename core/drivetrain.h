@@ -121,8 +121,9 @@ void cd_drivetrain_rest_state(const cd_drivetrain *dt, double *y);
 double cd_drivetrain_kinetic_energy(const cd_drivetrain *dt, const double *y);
 /* Deflection and deflection rate of every element at state y (arrays of n_elements). */
 void cd_drivetrain_element_state(const cd_drivetrain *dt, const double *y, double *delta, double *rate);
-/* From those: spring energy (J) and the power dissipated in element dampers and ground
- * damping (W). */
+/* From those: spring energy (J; not computed when spring_energy is NULL: under time-varying
+ * mesh stiffness it costs a stiffness evaluation per mesh) and the power dissipated in element
+ * dampers and ground damping (W). */
 void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const double *delta,
                                 const double *rate, double *spring_energy, double *damping_power);
 

@@ -325,7 +325,7 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
 #undef JAC
 
 /* The power flows at an evaluated point; the element states (m->delta, m->rate) and the spring
- * energy come with them. */
+ * energy (when spring is not NULL) come with them. */
 static void point_powers(cd_machine_b *m, const double *y, const point_b *pt, double *p, double *spring)
 {
     p[CD_B_Q_EM_INPUT] = cd_em_static_input_power(&m->em, pt->w_em);
@@ -340,9 +340,8 @@ int cd_machine_b_exact_powers(double t, const double *y, double *p, void *self)
 {
     cd_machine_b *m = self;
     point_b pt;
-    double spring;
     evaluate(m, t, y, NULL, &pt, 1);
-    point_powers(m, y, &pt, p, &spring);
+    point_powers(m, y, &pt, p, NULL); /* the integrals need no spring energy */
     return 0;
 }
 
