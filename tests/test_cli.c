@@ -327,6 +327,15 @@ static void test_help(void)
         TK_CHECK(rc == 2 && !strstr(out, "did you mean") && strstr(out, "cutdrive simulate --help"), "--xyz: no guess, the help named: %s", out);
         expect_error("frobnicate", "unknown command 'frobnicate' (the commands: cutdrive help)", NULL, "an unknown command, nothing near");
     }
+    /* bench beside a baseline (issue 20): its options need --baseline; a baseline that does not
+     * run is a line of the figures, not a failure of the bench */
+    expect_error("bench x.ini --out o/cmp", "--out, --baseline-dir and --baseline-only need --baseline", NULL, "bench --out alone");
+    expect_error("bench x.ini --baseline-only", "need --baseline", NULL, "bench --baseline-only alone");
+    snprintf(cmd, sizeof cmd, "%s bench data/r130/startup.ini --baseline /nonexistent/cutdrive --baseline-only --repeat 1 2>&1", bin);
+    rc = tk_run(cmd, out, sizeof out);
+    TK_CHECK(rc == 0 && strstr(out, "baseline /nonexistent/cutdrive: its run of data/r130/startup.ini in . failed") &&
+                 strstr(out, "default settings"),
+             "bench with a baseline that does not run: exit 0 and the reason: %s", out);
 
     /* the man page: generated at build time, the same as the program writes, well-formed troff */
     {
