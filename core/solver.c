@@ -146,6 +146,8 @@ static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
 {
     cd_solver *s = user;
     int n = s->ode.n, rc;
+    if (s->set.linear_solver == CD_LINSOL_SPARSE)
+        cd_sparse_lu_jacobian_changed(s->LS);
     if (s->set.linear_solver != CD_LINSOL_SUNDIALS_BAND) {
         double *a = SUNDenseMatrix_Data(J);
         memset(a, 0, (size_t)n * (size_t)n * sizeof(double));
@@ -235,6 +237,8 @@ static int setup_linear_solver(cd_solver *s, char *err, size_t errlen)
         snprintf(err, errlen, "CVodeSetJacFn failed: %s", s->msg);
         return -1;
     }
+    if (s->set.linear_solver == CD_LINSOL_SPARSE) /* jac_adapter sees every evaluation; CVODE's quotients are not seen */
+        cd_sparse_lu_track_jacobian(s->LS, s->set.analytic_jacobian && s->ode.jac);
     return 0;
 }
 

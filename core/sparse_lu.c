@@ -23,6 +23,7 @@ typedef struct {
     int n;
     sunindextype last_flag;
     int dense_mode;          /* the last set-up fell back to dense LU */
+    int tracking, jac_changed; /* cd_sparse_lu_track_jacobian: check the pattern only after a new J */
     unsigned char *pattern;  /* n*n, column-major in M's indices: entries the analysis covers */
     unsigned char *fill;     /* n*n work: the symbolic factors in elimination order */
     unsigned char *graph;    /* n*n work: the symmetric pattern the ordering eliminates */
@@ -206,8 +207,9 @@ static int ls_setup(SUNLinearSolver S, SUNMatrix A)
     }
     m = SM_DATA_D(A);
     lu->stats.setups++;
-    if (pattern_grew(lu, m) || lu->n_entries < 0)
+    if ((!lu->tracking || lu->jac_changed || lu->n_entries < 0) && (pattern_grew(lu, m) || lu->n_entries < 0))
         analyse(lu);
+    lu->jac_changed = 0;
     lu->dense_mode = factor(lu, m) != 0;
     if (lu->dense_mode) {
         lu->stats.dense_fallbacks++;
@@ -319,6 +321,14 @@ static int ls_free(SUNLinearSolver S)
 }
 
 void cd_sparse_lu_get_stats(SUNLinearSolver S, cd_sparse_lu_stats *st) { *st = SLU(S)->stats; }
+
+void cd_sparse_lu_track_jacobian(SUNLinearSolver S, int on)
+{
+    SLU(S)->tracking = on;
+    SLU(S)->jac_changed = 1;
+}
+
+void cd_sparse_lu_jacobian_changed(SUNLinearSolver S) { SLU(S)->jac_changed = 1; }
 
 SUNLinearSolver cd_sparse_lu(N_Vector y, SUNMatrix A, SUNContext ctx)
 {

@@ -32,6 +32,14 @@
  * matrix. NULL when out of memory or A is not a square dense matrix. */
 SUNLinearSolver cd_sparse_lu(N_Vector y, SUNMatrix A, SUNContext ctx);
 
+/* With tracking on, the set-ups check M's pattern only after cd_sparse_lu_jacobian_changed:
+ * between two Jacobian evaluations M = I - gamma J has the same pattern whatever gamma, and the
+ * check reads all n * n entries (a third of a set-up; the switching inverter sets up at nearly
+ * every step). For a caller that sees every evaluation (the analytic Jacobian's callback);
+ * without tracking (CVODE's difference quotients) every set-up checks. */
+void cd_sparse_lu_track_jacobian(SUNLinearSolver S, int on);
+void cd_sparse_lu_jacobian_changed(SUNLinearSolver S);
+
 /* Counters of the solver's life (for tests and the bench): analyses of the pattern, set-ups
  * that fell back to dense LU, and the non-zeros of the current factors (L's and U's off the
  * diagonal, plus n). */
