@@ -1,10 +1,11 @@
 /* sparse_lu: LU on the Newton matrix's pattern (see sparse_lu.h).
  *
- * Storage: the working matrix W is n x n, column-major, in elimination order
- * (W(i, j) = M(perm[i], perm[j])); only the pattern's entries are ever read or written, and the
- * factors are gathered into compressed lists after each factorisation, which is what the solves
- * (one per Newton iteration, many per set-up) walk. Everything is allocated when the solver is
- * created (sizes bounded by n * n), so no set-up inside CVODE allocates.
+ * Storage: the factors' entries only (L's by column, U's by row, the diagonal) in one array that
+ * the analysis lays out; the analysis also compiles the elimination into a list of target
+ * entries, so that a set-up (every few steps; nearly every step of the switching inverter) runs
+ * a flat loop of multiply-subtracts and the solves (one per Newton iteration) walk the factors
+ * as they are stored. Everything but the update program (allocated at an analysis, which is
+ * rare) is allocated when the solver is created, so no ordinary set-up allocates.
  */
 #include "sparse_lu.h"
 
@@ -30,10 +31,16 @@ typedef struct {
     int *perm, *iperm;       /* perm[k]: M's index eliminated k-th; iperm its inverse */
     /* per step k: L's rows below k (l_idx[l_start[k] .. l_start[k+1]-1]), U's columns right of k */
     int *l_start, *l_idx, *u_start, *u_idx;
-    int n_entries;           /* the pattern's entries: M's data index -> W's data index */
-    int *src, *dst;
-    double *w;               /* n*n working matrix (elimination order) */
-    double *l_val, *u_val, *diag; /* the factors, as the solves read them */
+    int n_entries;           /* the pattern's entries: M's data index -> their factor entry */
+    int *src, *dst, *pos;    /* dst: as an n*n index in elimination order; pos: that index -> val */
+    /* the factors' values, L's (column by column, as l_idx), U's (row by row, as u_idx), then
+     * the diagonal: l_val, u_val and diag point into val */
+    double *val, *l_val, *u_val, *diag;
+    /* the elimination compiled by the analysis: for step k, U's entry q and L's entry p, the
+     * factor entry that L(p) * U(q) is subtracted from, in the order the steps run */
+    int *upd;
+    size_t upd_cap;
+    int no_program;          /* the program could not be allocated: every set-up is dense */
     double *x;               /* n: the permuted right-hand side */
     double *dense;           /* n*n fallback copy of M, with column pointers and pivots */
     double **dense_cols;
@@ -73,6 +80,40 @@ static void minimum_degree(SparseLU *lu, unsigned char *g)
                     g[(size_t)a * (size_t)n + (size_t)b] = 1;
         }
     }
+}
+
+/* Where each factor entry lives in val, the scatter list into it, and the elimination's
+ * update program (its size is the sum over the steps of |L_k| |U_k|: allocated here, at an
+ * analysis, never in an ordinary set-up). */
+static void compile_elimination(SparseLU *lu)
+{
+    int n = lu->n, nl = lu->l_start[n], nu = lu->u_start[n];
+    size_t n_upd = 0, t = 0;
+    lu->l_val = lu->val;
+    lu->u_val = lu->val + nl;
+    lu->diag = lu->val + nl + nu;
+    for (int k = 0; k < n; k++) { /* (i, j) of the elimination order -> j * n + i -> val */
+        for (int p = lu->l_start[k]; p < lu->l_start[k + 1]; p++)
+            lu->pos[k * n + lu->l_idx[p]] = p;
+        for (int q = lu->u_start[k]; q < lu->u_start[k + 1]; q++)
+            lu->pos[lu->u_idx[q] * n + k] = nl + q;
+        lu->pos[k * n + k] = nl + nu + k;
+        n_upd += (size_t)(lu->l_start[k + 1] - lu->l_start[k]) * (size_t)(lu->u_start[k + 1] - lu->u_start[k]);
+    }
+    for (int e = 0; e < lu->n_entries; e++)
+        lu->dst[e] = lu->pos[lu->dst[e]];
+    if (n_upd > lu->upd_cap) {
+        int *grown = realloc(lu->upd, (n_upd ? n_upd : 1) * sizeof(int));
+        lu->no_program = !grown;
+        if (!grown)
+            return;
+        lu->upd = grown, lu->upd_cap = n_upd;
+    }
+    lu->no_program = 0;
+    for (int k = 0; k < n; k++)
+        for (int q = lu->u_start[k]; q < lu->u_start[k + 1]; q++)
+            for (int p = lu->l_start[k]; p < lu->l_start[k + 1]; p++)
+                lu->upd[t++] = lu->pos[lu->u_idx[q] * n + lu->l_idx[p]];
 }
 
 /* The pattern's elimination order, its factors' fill-in and the scatter lists. */
@@ -125,6 +166,7 @@ static void analyse(SparseLU *lu)
     lu->u_start[n] = nu;
     lu->stats.analyses++;
     lu->stats.factor_nonzeros = nl + nu + n;
+    compile_elimination(lu);
 }
 
 /* 1 when M has a non-zero entry outside the analysed pattern (which is then widened to hold it) */
@@ -140,53 +182,47 @@ static int pattern_grew(SparseLU *lu, const double *m)
     return grew;
 }
 
-/* Diagonal-pivot elimination on the pattern; 0, or -1 when a pivot is refused. */
+/* Diagonal-pivot elimination on the pattern, by the compiled program; 0, or -1 when a pivot is
+ * refused (or there is no program). The same operations in the same order as the elimination on
+ * a dense array restricted to the pattern, so the factors are those of that elimination. */
 static int factor(SparseLU *lu, const double *m)
 {
     int n = lu->n;
-    double *w = lu->w;
-#define W(i, j) w[(size_t)(j) * (size_t)n + (size_t)(i)]
-    for (int k = 0; k < n; k++) { /* clear the factors' pattern (fill-in included), then scatter M */
-        W(k, k) = 0.0;
-        for (int p = lu->l_start[k]; p < lu->l_start[k + 1]; p++)
-            W(lu->l_idx[p], k) = 0.0;
-        for (int p = lu->u_start[k]; p < lu->u_start[k + 1]; p++)
-            W(k, lu->u_idx[p]) = 0.0;
-    }
+    double *restrict val = lu->val;
+    const double *restrict mm = m;
+    const int *restrict upd = lu->upd, *restrict src = lu->src, *restrict dst = lu->dst;
+    const int *l_start = lu->l_start, *u_start = lu->u_start;
+    double *l_val = lu->l_val, *u_val = lu->u_val, *diag = lu->diag;
+    size_t t = 0;
+    if (lu->no_program)
+        return -1;
+    memset(val, 0, (size_t)(l_start[n] + u_start[n] + n) * sizeof(double));
     for (int e = 0; e < lu->n_entries; e++)
-        w[lu->dst[e]] = m[lu->src[e]];
+        val[dst[e]] = mm[src[e]];
     for (int k = 0; k < n; k++) {
-        double piv = W(k, k), col_max = fabs(piv), inv;
-        int l0 = lu->l_start[k], l1 = lu->l_start[k + 1];
+        double piv = diag[k], col_max = fabs(piv), inv;
+        int l0 = l_start[k], l1 = l_start[k + 1];
         for (int p = l0; p < l1; p++) {
-            double a = fabs(W(lu->l_idx[p], k));
+            double a = fabs(l_val[p]);
             col_max = a > col_max ? a : col_max; /* (a NaN entry shows in the pivot test below or in the solve) */
         }
         if (!(fabs(piv) > PIVOT_SHARE * col_max) || !isfinite(piv))
             return -1;
         inv = 1.0 / piv;
         for (int p = l0; p < l1; p++)
-            W(lu->l_idx[p], k) *= inv;
-        for (int q = lu->u_start[k]; q < lu->u_start[k + 1]; q++) {
-            int j = lu->u_idx[q];
-            double c = W(k, j);
-            if (c == 0.0)
+            l_val[p] *= inv;
+        for (int q = u_start[k]; q < u_start[k + 1]; q++) {
+            double c = u_val[q];
+            if (c == 0.0) {
+                t += (size_t)(l1 - l0);
                 continue;
+            }
             for (int p = l0; p < l1; p++)
-                W(lu->l_idx[p], j) -= W(lu->l_idx[p], k) * c;
+                val[upd[t++]] -= l_val[p] * c;
         }
     }
-    for (int k = 0; k < n; k++) { /* gather the factors in the order the solves walk them */
-        lu->diag[k] = W(k, k);
-        for (int p = lu->l_start[k]; p < lu->l_start[k + 1]; p++)
-            lu->l_val[p] = W(lu->l_idx[p], k);
-        for (int p = lu->u_start[k]; p < lu->u_start[k + 1]; p++)
-            lu->u_val[p] = W(k, lu->u_idx[p]);
-    }
-#undef W
     return 0;
 }
-
 
 static int ls_initialize(SUNLinearSolver S)
 {
@@ -299,10 +335,9 @@ static void slu_free(SparseLU *lu)
     free(lu->u_idx);
     free(lu->src);
     free(lu->dst);
-    free(lu->w);
-    free(lu->l_val);
-    free(lu->u_val);
-    free(lu->diag);
+    free(lu->pos);
+    free(lu->val);
+    free(lu->upd);
     free(lu->x);
     free(lu->dense);
     free(lu->dense_cols);
@@ -356,17 +391,15 @@ SUNLinearSolver cd_sparse_lu(N_Vector y, SUNMatrix A, SUNContext ctx)
     lu->u_idx = malloc(nn * sizeof(int));
     lu->src = malloc(nn * sizeof(int));
     lu->dst = malloc(nn * sizeof(int));
-    lu->w = calloc(nn, sizeof(double));
-    lu->l_val = malloc(nn * sizeof(double));
-    lu->u_val = malloc(nn * sizeof(double));
-    lu->diag = malloc(n * sizeof(double));
+    lu->pos = malloc(nn * sizeof(int));
+    lu->val = malloc((nn + n) * sizeof(double));
     lu->x = malloc(n * sizeof(double));
     lu->dense = malloc(nn * sizeof(double));
     lu->dense_cols = malloc(n * sizeof(double *));
     lu->pivots = malloc(n * sizeof(sunindextype));
     S = SUNLinSolNewEmpty(ctx);
     if (!S || !lu->pattern || !lu->fill || !lu->graph || !lu->perm || !lu->iperm || !lu->l_start || !lu->u_start || !lu->l_idx || !lu->u_idx ||
-        !lu->src || !lu->dst || !lu->w || !lu->l_val || !lu->u_val || !lu->diag || !lu->x || !lu->dense ||
+        !lu->src || !lu->dst || !lu->pos || !lu->val || !lu->x || !lu->dense ||
         !lu->dense_cols || !lu->pivots) {
         if (S)
             SUNLinSolFreeEmpty(S);
