@@ -10,9 +10,10 @@
  * The solver takes the dense SUNMatrix of cd_fast_dense_matrix (so the Jacobian callbacks,
  * CVODE's saved Jacobian and M = I - gamma J stay dense and simple) and:
  *  - analyses the pattern of M once: a minimum-degree elimination order on the symmetric
- *    pattern and the factors' fill-in; it analyses again, on the union, when an entry outside
- *    the pattern turns non-zero (a load whose derivative appears: pattern checked at each
- *    set-up);
+ *    pattern, the factors' fill-in and the elimination as a list of target entries; it analyses
+ *    again, on the union, when an entry outside the pattern turns non-zero (a load whose
+ *    derivative appears: the pattern is checked at each set-up, or only after a new Jacobian
+ *    with cd_sparse_lu_track_jacobian);
  *  - factorises on the pattern's entries with diagonal pivots in that order (M = I - gamma J is
  *    close to the identity for the steps BDF takes, and the drivetrain's blocks stay positive
  *    definite under elimination), and falls back to dense LU with partial pivoting for a set-up
