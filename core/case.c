@@ -705,9 +705,14 @@ static void record_sample(cd_case *c, long k, double t, int last)
     cd_machine *m = &c->machine;
     run_state *r = &c->run;
     double w = last ? (t - (double)(k - 1) * c->sample_dt) / c->sample_dt : 1.0;
+    int need_energy;
     cd_machine_signals(m, t, c->y, c->sig);
-    cd_solver_get_quad(r->s, r->energy);
-    cd_metrics_add_part(&c->metrics, t, w, c->sig, r->energy);
+    /* the integrals where the metrics use them: the window's start (and the run's end,
+     * fill_figures) */
+    need_energy = cd_metrics_window_starts(&c->metrics, t);
+    if (need_energy)
+        cd_solver_get_quad(r->s, r->energy);
+    cd_metrics_add_part(&c->metrics, t, w, c->sig, need_energy ? r->energy : NULL);
     for (int i = 0; i <= m->n_signals; i++) {
         double v = i < m->n_signals ? c->sig[i] : c->metrics.rms_last;
         r->step_sum[i] = r->step_n ? r->step_sum[i] + v : v;
@@ -804,6 +809,10 @@ static void fill_figures(cd_case *c, cd_summary *out)
     cd_machine *m = &c->machine;
     run_state *r = &c->run;
     out->t_end_s = r->t_sample;
+    if (r->s) { /* the integrals where the run stands: its last sample, a trip or a failure */
+        cd_solver_get_quad(r->s, r->energy);
+        cd_metrics_set_energy(&c->metrics, cd_solver_time(r->s), r->energy);
+    }
     if (c->metrics.sum) {
         cd_metrics_finish(&c->metrics, out);
         for (int i = 0; i < m->n_signals; i++)

@@ -13,7 +13,18 @@ double cd_metrics_window_mean(const cd_metrics *m, int quad)
 {
     if (m->n_window < 2 || quad < 0 || quad >= m->n_quad)
         return NAN;
-    return (m->quad[quad] - m->window_quad[quad]) / (m->t_window_last - m->t_window_first);
+    return (m->quad[quad] - m->window_quad[quad]) / (m->t_quad - m->t_window_first);
+}
+
+int cd_metrics_window_starts(const cd_metrics *m, double t)
+{
+    return m->n_window == 0 && !(t < m->window_from - 1e-12);
+}
+
+void cd_metrics_set_energy(cd_metrics *m, double t, const double *energy)
+{
+    memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
+    m->t_quad = t;
 }
 
 int cd_metrics_init(cd_metrics *m, const cd_metric_map *map, int n_sig, int n_quad, double dt, double window_from,
@@ -132,7 +143,8 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
     const int energy_signal[4] = {mp->kinetic, mp->spring, mp->magnetic, mp->filter_energy};
     double rms = m->rms_last = rms_current(m, sig);
     double phase = mp->ia >= 0 ? fmax(fabs(sig[mp->ia]), fmax(fabs(sig[mp->ib]), fabs(sig[mp->ic]))) : NAN;
-    memcpy(m->quad, energy, (size_t)m->n_quad * sizeof(double));
+    if (energy)
+        cd_metrics_set_energy(m, t, energy);
     for (int e = 0; e < 2; e++) { /* smooth flows: trapezoidal on the output grid */
         double p = mp->smooth_power[e] >= 0 ? sig[mp->smooth_power[e]] : 0.0;
         if (m->n_samples > 0)
@@ -157,17 +169,23 @@ void cd_metrics_add_part(cd_metrics *m, double t, double w, const double *sig, c
         return;
     if (m->n_window == 0) {
         m->t_window_first = t;
-        memcpy(m->window_quad, energy, (size_t)m->n_quad * sizeof(double));
+        if (energy) /* the caller's duty (cd_metrics_window_starts); zeros keep a slip visible, not undefined */
+            memcpy(m->window_quad, energy, (size_t)m->n_quad * sizeof(double));
     }
     m->t_window_last = t;
     m->n_window++;
     m->w_window += w;
-    for (int i = 0; i < m->n_sig; i++) {
-        m->sum[i] += w * sig[i];
-        if (sig[i] < m->min[i])
-            m->min[i] = sig[i];
-        if (sig[i] > m->max[i])
-            m->max[i] = sig[i];
+    {
+        /* every signal's statistics at every sample: local restrict pointers, so that the
+         * stores do not make the compiler reload the arrays (a third of this function's cost) */
+        double *restrict sum = m->sum, *restrict mn = m->min, *restrict mx = m->max;
+        const double *restrict v = sig;
+        for (int i = 0, n = m->n_sig; i < n; i++) {
+            double x = v[i];
+            sum[i] += w * x;
+            mn[i] = x < mn[i] ? x : mn[i];
+            mx[i] = x > mx[i] ? x : mx[i];
+        }
     }
     if (!isnan(rms)) {
         m->rms_sum += w * rms;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "text.h"
+#include "bench_compare.h"
 #include "cli.h"
 #include "commands.h"
 #include "cutdrive.h"
@@ -64,8 +65,9 @@ static void report(const char *label, const cd_summary *s, const cd_summary *ref
 {
     const char *key;
     double e = worst_error(s, ref, &key);
-    printf("  %-34s %8.1f ms %6.2fx %7ld %7ld %6ld   %.3f %% (%s)\n", label, 1e3 * s->wall_s,
-           s->wall_s / base_wall, s->steps, s->rhs_evals, s->lin_setups, 100.0 * e, key);
+    printf("  %-34s %8.1f ms %6.2fx %9.2f %6.2f %7ld %7ld %6ld   %.3f %% (%s)\n", label, 1e3 * s->wall_s,
+           s->wall_s / base_wall, 1e3 * s->wall_s / s->t_end_s, 1e6 * s->wall_s / (double)s->steps, s->steps,
+           s->rhs_evals, s->lin_setups, 100.0 * e, key);
 }
 
 /* The switching inverter: its cost per simulated second and its ratio to the averaged model
@@ -108,7 +110,8 @@ static void bench_switching(const char *path, int repeat, const cd_summary *aver
 
 int cd_cmd_bench(int argc, char **argv)
 {
-    const char *path = NULL, *word;
+    const char *path = NULL, *word, *baseline = NULL, *baseline_dir = NULL, *out = NULL;
+    int baseline_only = 0;
     int repeat = 5, o;
     cd_cli_parser p;
     char err[1024];
@@ -148,7 +151,23 @@ int cd_cmd_bench(int argc, char **argv)
                 return 2;
             }
             break;
+        case CD_OPT_BENCH_BASELINE:
+            baseline = word;
+            break;
+        case CD_OPT_BENCH_BASELINE_DIR:
+            baseline_dir = word;
+            break;
+        case CD_OPT_BENCH_BASELINE_ONLY:
+            baseline_only = 1;
+            break;
+        case CD_OPT_BENCH_OUT:
+            out = word;
+            break;
         }
+    }
+    if ((out || baseline_dir || baseline_only) && !baseline) {
+        fprintf(stderr, "cutdrive bench: --out, --baseline-dir and --baseline-only need --baseline\n");
+        return 2;
     }
     if (!path) {
         fprintf(stderr, "cutdrive bench: no case file given\n");
@@ -169,15 +188,45 @@ int cd_cmd_bench(int argc, char **argv)
     reference = hybrid ? reference_b : reference_a;
     n_reference = hybrid ? (int)(sizeof reference_b / sizeof reference_b[0]) : (int)(sizeof reference_a / sizeof reference_a[0]);
     if (time_case(path, 0, NULL, repeat, &base, err, sizeof err) != 0 ||
-        time_case(path, n_reference, reference, 1, &ref, err, sizeof err) != 0) {
+        (!baseline_only && time_case(path, n_reference, reference, 1, &ref, err, sizeof err) != 0)) {
         fprintf(stderr, "cutdrive bench: %s\n", err);
         return 2;
     }
-    printf("bench %s (best of %d runs, one thread; reference: rtol 1e-8, 1e-4 s grid, %.0f ms, %ld steps)\n", path, repeat,
-           1e3 * ref.wall_s, ref.steps);
-    printf("  %-34s %11s %7s %7s %7s %6s   %s\n", "variant", "wall", "ratio", "steps", "RHS", "LS-set",
-           "worst A5 metric error vs reference");
+    if (baseline_only) {
+        ref = base; /* no reference run: the error column says 0 */
+        printf("bench %s (best of %d runs, one thread; the case's own settings beside the baseline only)\n", path, repeat);
+    } else
+        printf("bench %s (best of %d runs, one thread; reference: rtol 1e-8, 1e-4 s grid, %.0f ms, %ld steps)\n", path,
+               repeat, 1e3 * ref.wall_s, ref.steps);
+    printf("  %-34s %11s %7s %9s %6s %7s %7s %6s   %s\n", "variant", "wall", "ratio", "ms/sim-s", "us/stp", "steps",
+           "RHS", "LS-set", "worst A5 metric error vs reference");
     report("default settings", &base, &ref, base.wall_s);
+    if (baseline) {
+        /* the two builds' runs alternate, so that a load that drifts on a shared machine meets both alike */
+        cd_bench_run now, old, one;
+        int failed = 0;
+        for (int r = 0; r < repeat && !failed; r++) {
+            cd_summary s1;
+            if (time_case(path, 0, NULL, 1, &s1, err, sizeof err) != 0) {
+                fprintf(stderr, "cutdrive bench: %s\n", err);
+                return 2;
+            }
+            cd_bench_from_summary(&s1, metric_keys, N_METRICS, &one);
+            if (r == 0 || one.wall_s < now.wall_s)
+                now = one;
+            failed = cd_bench_baseline(baseline, baseline_dir, path, 1, metric_keys, N_METRICS, &one, err, sizeof err) != 0;
+            if (!failed && (r == 0 || one.wall_s < old.wall_s))
+                old = one;
+        }
+        if (failed)
+            printf("  %s\n", err); /* figures only: a baseline that does not run is a line saying so */
+        else if (cd_bench_compare_report(path, baseline, &now, &old, metric_keys, N_METRICS, repeat, out, err, sizeof err) != 0) {
+            fprintf(stderr, "cutdrive bench: %s\n", err);
+            return 2;
+        }
+        if (baseline_only)
+            return 0;
+    }
     for (size_t v = 0; v < sizeof variants / sizeof variants[0]; v++) {
         if (time_case(path, variants[v].n, variants[v].over, repeat, &alt, err, sizeof err) != 0) {
             printf("  %-34s failed: %s\n", variants[v].label, err);
