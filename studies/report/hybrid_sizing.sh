@@ -9,14 +9,15 @@ cat > "$OUT/o3_rows.md" <<'MD'
 ## O3: the rows of hybrid.md, and the old optimum
 
 - compare 1-3: [B]'s 80 cm^3/rev, half and one and a half of it, with the shipped PI control
-  (integral time 0.025 s, threshold 1, proportional gain 1).
+  (integral time 0.025 s, threshold 1, proportional gain 0.375).
 - compare 4: the old optimum (111.334 cm^3, 0.0209871 s, threshold 0.8, integral law) in today's
   model (PI structure with k_p = 0, leakage, the data's oil volumes): the HM already carries
   20 % of the EM's rating before the shock, which B4's light mode and [B]'s f = 7 cut exclude.
 - compare 5: the same with the threshold at the rated load, where B4 puts it.
 - optimum: today's O3, the threshold bounded to 1 .. 1.2 (the HM joins at the rated load or
-  later) and the proportional gain free in 0 .. 1 (the loop's damping with Table 4's undamped
-  coupler bounds it).
+  later) and the proportional gain free in 0 .. 1 (stable with the shipped coupler 1; with
+  Table 4's undamped coupler the head's coupler mode grows above 0.72, so an optimum above that
+  needs a damped coupler).
 
 The old optimum as the report of commit 70a8e27 gave it (integral law, threshold free in
 0.8 .. 1.2, no leakage, V_m 1 L, beta 1.4 GPa): 111.334 cm^3, 0.0209871 s, threshold 0.8 at its
