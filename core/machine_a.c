@@ -356,19 +356,20 @@ int cd_machine_a_rhs(double t, const double *y, double *ydot, void *self)
 
 /* d i_t[axis] / d psi_j (j over the six fluxes) for the terminal current of motor_dq.h:
  * i_t = (1 + g Rs) i_s(psi) + g w J psi_s, J psi = (-psi_q, psi_d). */
-static void terminal_current_gradient(const cd_machine_a *m, const machine_point *pt, int axis, double *grad)
+static void terminal_current_gradient(const cd_machine_a *m, const double *psi, const machine_point *pt, int axis,
+                                      double *grad)
 {
     const cd_motor_params *mp = &m->motor;
     double g = mp->circuit.gc > 0.0 ? cd_motor_core_conductance(&mp->circuit, pt->w_frame / CD_TWO_PI) : 0.0;
+    double di[2][6];
+    cd_motor_stator_current_gradient(mp, psi, di); /* L^-1's first row, or the saturated one */
     for (int j = 0; j < 6; j++)
-        grad[j] = 0.0;
-    for (int b = 0; b < 3; b++)
-        grad[2 * b + axis] = (1.0 + g * mp->circuit.rs) * mp->l_inv[0][b];
+        grad[j] = (1.0 + g * mp->circuit.rs) * di[axis][j];
     grad[1 - axis] += axis == 0 ? -g * pt->w_frame : g * pt->w_frame;
 }
 
 /* Output filter and frame-angle terms, and the motor's dependence on the filter. */
-static void filter_jacobian(const cd_machine_a *m, const machine_point *pt, double *jac, int ld)
+static void filter_jacobian(const cd_machine_a *m, const double *y, const machine_point *pt, double *jac, int ld)
 {
     int om = m->off_motor, of = m->off_filter, th = m->off_angle;
     double w = pt->w_frame;
@@ -404,7 +405,7 @@ static void filter_jacobian(const cd_machine_a *m, const machine_point *pt, doub
             double di[6];
             JAC(om + a, iL) += f->r_c;
             JAC(om + a, uC) += 1.0;
-            terminal_current_gradient(m, pt, a, di); /* the motor draws i_t from the capacitor */
+            terminal_current_gradient(m, y + m->off_motor, pt, a, di); /* the motor draws i_t from the capacitor */
             for (int j = 0; j < 6; j++) {
                 JAC(iL, om + j) += f->r_c / f->l_H * di[j];
                 JAC(uC, om + j) -= di[j] / f->c_F;
@@ -479,13 +480,13 @@ int cd_machine_a_jac(double t, const double *y, const double *ydot, double *jac,
         JAC(f, n + k) += m->dt.to_physical[k] / m->load.feed_filter_s;
         JAC(f, f) -= 1.0 / m->load.feed_filter_s;
     }
-    filter_jacobian(m, &pt, jac, ld);
+    filter_jacobian(m, y, &pt, jac, ld);
     if (m->control.off_limit >= 0) {
         /* the limit's current filter: d|i_t| / d psi = (i_t / |i_t|) d i_t / d psi */
         int r = m->off_control + m->control.off_limit;
         double amp = hypot(pt.i_t[0], pt.i_t[1]), di[6];
         for (int a = 0; amp > 0.0 && a < 2; a++) {
-            terminal_current_gradient(m, &pt, a, di);
+            terminal_current_gradient(m, y + om, &pt, a, di);
             for (int j = 0; j < 6; j++)
                 JAC(r, om + j) += pt.i_t[a] / amp * di[j] / (sqrt(2.0) * m->control.t_filter);
         }

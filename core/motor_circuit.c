@@ -5,6 +5,7 @@
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define TWO_PI 6.283185307179586476925286766559
 
@@ -39,6 +40,23 @@ int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen)
         snprintf(err, errlen, "motor circuit: core_ref_Hz = %g, core_hysteresis_share = %g: must be "
                  ">= 0 and in [0, 1]", c->core_ref_Hz, c->core_hysteresis_share);
         return -1;
+    }
+    {
+        const cd_motor_saturation *t = &c->sat;
+        const char *nm[3] = {"ls", "lw1", "lw2"};
+        const double share[3] = {t->ls_share, t->lw1_share, t->lw2_share};
+        const double knee[3] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A};
+        for (k = 0; k < 3; k++)
+            if (!(share[k] >= 0.0 && share[k] < 1.0) || (share[k] > 0.0 && !(knee[k] > 0.0 && isfinite(knee[k])))) {
+                snprintf(err, errlen, "motor circuit: %s saturation share %g, knee %g A: the share must be in [0, 1) "
+                         "and, when > 0, the knee finite and > 0", nm[k], share[k], knee[k]);
+                return -1;
+            }
+        if (!(t->m_coeff >= 0.0 && isfinite(t->m_coeff)) || (t->m_coeff > 0.0 && !(t->m_knee_Wb > 0.0 && isfinite(t->m_knee_Wb)))) {
+            snprintf(err, errlen, "motor circuit: main-flux saturation coefficient %g, knee %g Wb: the coefficient must "
+                     "be finite and >= 0 and, when > 0, the knee finite and > 0", t->m_coeff, t->m_knee_Wb);
+            return -1;
+        }
     }
     if (!(c->friction_torque_Nm >= 0.0 && isfinite(c->friction_torque_Nm)) ||
         !(c->windage_share >= 0.0 && c->windage_share <= 1.0) ||
@@ -86,8 +104,158 @@ static double complex rotor_admittance(const cd_motor_circuit *c, double w, doub
     return 1.0 / (I * (w * c->m)) + *y1 + *y2;
 }
 
+/* ---- saturation: the chord-inductance fixed point ------------------------------------------ */
+
+/* The saturated circuit at air-gap voltage e (real, V RMS): magnetising and cage currents from
+ * e, stator current their sum; returns |U| = |E + (Rs + j w Ls(|Is|)) Is| and the chord values
+ * into lin. Each cage's current magnitude a solves s e = a |Rw + j s w Lw(a)|, rising in a. */
+typedef struct sat_point {
+    double complex is, u;
+} sat_point;
+
+static double cage_current(double rw, double lw, double share, double knee, double w, double s,
+                           double e)
+{
+    double lo, hi, a, x_u = fabs(s) * w * lw;
+    int it;
+    if (s == 0.0 || e == 0.0)
+        return 0.0;
+    lo = fabs(s) * e / hypot(rw, x_u); /* the unsaturated leakage: the least current */
+    if (!(share > 0.0) || lo <= knee)
+        return lo;
+    hi = fabs(s) * e / hypot(rw, (1.0 - share) * x_u); /* the fully saturated leakage: the most */
+    a = lo;
+    for (it = 0; it < 100; it++) {
+        double x = a / knee, xl = x_u * cd_sat_leak_ratio(share, x), h = hypot(rw, xl);
+        double g = a * h - fabs(s) * e;
+        /* d(a h)/da = (rw^2 + xl d(a xl)/da) / h, d(a xl)/da = x_u slope */
+        double dg = (rw * rw + xl * x_u * cd_sat_leak_slope(share, x)) / h, next;
+        if (g > 0.0)
+            hi = a;
+        else
+            lo = a;
+        next = a - g / dg;
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        if (fabs(next - a) <= 1e-15 * a || hi - lo <= 1e-15 * hi) {
+            a = next;
+            break;
+        }
+        a = next;
+    }
+    return a;
+}
+
+static double sat_voltage(const cd_motor_circuit *c, double w, double s, double e, cd_motor_circuit *lin,
+                          sat_point *sp)
+{
+    const cd_motor_saturation *t = &c->sat;
+    double complex im, i1, i2, is;
+    double a1, a2, m = c->m, ls = c->ls;
+    if (t->m_coeff > 0.0)
+        m *= cd_sat_main_ratio(t->m_coeff, e / w / t->m_knee_Wb);
+    im = e / (I * (w * m));
+    a1 = cage_current(c->rw1, c->lw1, t->lw1_share, t->lw1_knee_A, w, s, e);
+    a2 = cage_current(c->rw2, c->lw2, t->lw2_share, t->lw2_knee_A, w, s, e);
+    lin->m = m;
+    lin->lw1 = t->lw1_share > 0.0 ? c->lw1 * cd_sat_leak_ratio(t->lw1_share, a1 / t->lw1_knee_A) : c->lw1;
+    lin->lw2 = t->lw2_share > 0.0 ? c->lw2 * cd_sat_leak_ratio(t->lw2_share, a2 / t->lw2_knee_A) : c->lw2;
+    i1 = e * s / (c->rw1 + I * (s * w * lin->lw1));
+    i2 = e * s / (c->rw2 + I * (s * w * lin->lw2));
+    is = im + i1 + i2;
+    if (t->ls_share > 0.0)
+        ls *= cd_sat_leak_ratio(t->ls_share, cabs(is) / t->ls_knee_A);
+    lin->ls = ls;
+    sp->is = is;
+    sp->u = e + (c->rs + I * (w * ls)) * is;
+    return cabs(sp->u);
+}
+
+/* 1 when the solution of the unsaturated circuit at u_rms lies below every knee. */
+static int below_knees(const cd_motor_circuit *c, double u_rms, double w, double s, double *e_lin)
+{
+    const cd_motor_saturation *t = &c->sat;
+    double complex y1 = s / (c->rw1 + I * (s * w * c->lw1)), y2 = s / (c->rw2 + I * (s * w * c->lw2));
+    double complex yr = 1.0 / (I * (w * c->m)) + y1 + y2;
+    double complex e = u_rms / (1.0 + (c->rs + I * (w * c->ls)) * yr), is = e * yr;
+    *e_lin = cabs(e);
+    if (t->m_coeff > 0.0 && *e_lin / w > t->m_knee_Wb)
+        return 0;
+    if (t->ls_share > 0.0 && cabs(is) > t->ls_knee_A)
+        return 0;
+    if (t->lw1_share > 0.0 && cabs(e * y1) > t->lw1_knee_A)
+        return 0;
+    if (t->lw2_share > 0.0 && cabs(e * y2) > t->lw2_knee_A)
+        return 0;
+    return 1;
+}
+
+int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                               cd_motor_circuit *lin)
+{
+    const double w = TWO_PI * f_hz;
+    double e_lin, lo = 0.0, hi, f_lo = -u_rms, f_hi, e;
+    sat_point sp;
+    int it, side = 0;
+    *lin = *c;
+    memset(&lin->sat, 0, sizeof lin->sat);
+    if (!cd_motor_saturation_on(&c->sat) || below_knees(c, u_rms, w, slip, &e_lin) || !(u_rms > 0.0))
+        return 0;
+    /* |U| rises with |E|: bracket the root above the unsaturated solution's |E|, then Illinois
+     * regula falsi (as cd_motor_circuit_slip_at_torque) */
+    hi = e_lin;
+    f_hi = sat_voltage(c, w, slip, hi, lin, &sp) - u_rms;
+    for (it = 0; f_hi < 0.0 && it < 60; it++) {
+        lo = hi;
+        f_lo = f_hi;
+        hi *= 2.0;
+        f_hi = sat_voltage(c, w, slip, hi, lin, &sp) - u_rms;
+    }
+    if (f_hi < 0.0)
+        return -1;
+    e = hi;
+    for (it = 0; it < 200; it++) {
+        double fe;
+        e = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        if (!(e > lo && e < hi))
+            e = 0.5 * (lo + hi);
+        fe = sat_voltage(c, w, slip, e, lin, &sp) - u_rms;
+        if (fabs(fe) <= 1e-14 * u_rms || hi - lo <= 1e-15 * hi)
+            return 0;
+        if (fe < 0.0) {
+            lo = e;
+            f_lo = fe;
+            if (side == -1)
+                f_hi *= 0.5;
+            side = -1;
+        } else {
+            hi = e;
+            f_hi = fe;
+            if (side == 1)
+                f_lo *= 0.5;
+            side = 1;
+        }
+    }
+    return fabs(sat_voltage(c, w, slip, e, lin, &sp) - u_rms) <= 1e-12 * u_rms ? 0 : -1;
+}
+
+static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                        cd_motor_point *out);
+
 void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                            cd_motor_point *out)
+{
+    cd_motor_circuit lin;
+    if (!cd_motor_saturation_on(&c->sat)) {
+        eval_linear(c, u_rms, f_hz, slip, out);
+        return;
+    }
+    cd_motor_circuit_saturated(c, u_rms, f_hz, slip, &lin);
+    eval_linear(&lin, u_rms, f_hz, slip, out);
+}
+
+static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                        cd_motor_point *out)
 {
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, z, is, e, iw1, iw2, it;
@@ -132,13 +300,23 @@ void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz,
     s_abs = 3.0 * u_rms * out->i_terminal;
     out->power_factor = s_abs > 0.0 ? out->p_in / s_abs : 0.0;
     out->efficiency = (out->p_in > 0.0 && out->p_mech > 0.0) ? out->p_mech / out->p_in : 0.0;
+    out->ls = c->ls;
+    out->lw1 = c->lw1;
+    out->lw2 = c->lw2;
+    out->m = c->m;
 }
 
-double cd_motor_circuit_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip)
+double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, double f_hz, double slip)
 {
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, e;
     double e2, x1, x2, t1, t2;
+    cd_motor_circuit lin;
+    const cd_motor_circuit *c = c_in;
+    if (cd_motor_saturation_on(&c_in->sat)) {
+        cd_motor_circuit_saturated(c_in, u_rms, f_hz, slip, &lin);
+        c = &lin;
+    }
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);

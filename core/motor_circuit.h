@@ -23,6 +23,14 @@
  *   - stray-load loss: a current-squared loss, left in Rs (said in each motor's data file).
  * With gc = 0 and friction_torque_Nm = 0 the circuit is exactly A2's seven-parameter one.
  *
+ * Saturation (optional, off by default; the laws in motor_saturation.h): Ls, Lw1, Lw2 fall with
+ * their own RMS currents and M with the RMS magnetising flux |E| / w. In sinusoidal steady state
+ * every current and flux of the dq model has a constant magnitude, so the dq model's steady
+ * state is this circuit with each inductance at its chord value for those magnitudes: the
+ * circuit solves that fixed point (cd_motor_circuit_saturated) and evaluates the linear circuit
+ * of the chord values. Where every magnitude of the unsaturated solution is below its knee, that
+ * solution is the saturated one, exactly (the laws are linear there).
+ *
  * Slip may be 0 (no cage current) or negative (generating); s = 1 is locked rotor. Written
  * with Yw = s / (Rw + j s w Lw) so that no 1/s appears. SI units throughout. No allocation,
  * no global state: every function is safe to call from many threads.
@@ -31,6 +39,8 @@
 #define CUTDRIVE_MOTOR_CIRCUIT_H
 
 #include <stddef.h>
+
+#include "motor_saturation.h"
 
 /* The seven parameters of A2 plus pole pairs and the optional core-loss conductance. */
 typedef struct cd_motor_circuit {
@@ -48,6 +58,9 @@ typedef struct cd_motor_circuit {
     double friction_torque_Nm;    /* T_fw,n: friction and windage torque at w_n, N m; 0 = none */
     double friction_ref_speed_rad_s; /* w_n of the friction law, rad/s (> 0 when T_fw,n > 0) */
     double windage_share;         /* b: part of T_fw,n growing with speed squared, [0, 1] */
+    /* saturation (motor_saturation.h): ls, lw1, lw2 and m above are the unsaturated values;
+     * all zero (the default) = the linear circuit, evaluated exactly as without this member */
+    cd_motor_saturation sat;
 } cd_motor_circuit;
 
 /* The loss laws shared by the circuit and the dq model (see above). g(f) in S per phase for
@@ -81,12 +94,21 @@ typedef struct cd_motor_point {
     double shaft_torque;      /* torque - T_fw, N m */
     double power_factor;      /* p_in / |S|; 0 when no current */
     double efficiency;        /* p_mech / p_in when both are positive (motoring), else 0 */
+    double ls, lw1, lw2, m;   /* the inductances at this point, H (chord values; = the circuit's
+                                 own when it does not saturate) */
 } cd_motor_point;
 
 /* 0 when every parameter is finite, rs..lw2 > 0, gc >= 0, the loss laws' shares in [0, 1] and
  * their references >= 0 (> 0 where used), pole_pairs >= 1; otherwise -1 with a message naming
  * the first bad parameter. c borrowed. */
 int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen);
+
+/* The linear circuit with the chord inductances of the saturated one at (u_rms, f_hz, slip)
+ * (see above): *lin = *c with ls, lw1, lw2, m replaced and no saturation. A circuit without
+ * saturation is copied as it is. Returns 0, or -1 when the fixed point was not found to
+ * 1e-12 (lin then holds the last iterate). c and lin borrowed; lin may not alias c. */
+int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                               cd_motor_circuit *lin);
 
 /* Full operating point at phase voltage u_rms (V RMS), supply frequency f_hz (> 0) and slip.
  * c and out borrowed; out fully written. */

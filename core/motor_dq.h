@@ -15,6 +15,15 @@
  *   - friction and windage: a torque on the rotor (cd_motor_friction_torque), applied by the
  *     machine that owns the rotor's motion.
  *   - stray-load loss: in Rs, said in the motor's data file.
+ *
+ * Saturation (optional; motor_saturation.h, keys in cd_motor_load): the leakage fluxes
+ * psi_k - psi_m = L_k(|i_k|) i_k and the magnetising current i_m = psi_m / M(|psi_m|) with chord
+ * inductances along the vectors, so that in steady state (constant magnitudes) the model is the
+ * circuit's chord-value fixed point (motor_circuit.h). The fluxes stay the states; the currents
+ * come from a 2-D Newton iteration on psi_m (motor_dq.c). The torque keeps its form,
+ * 3/2 p psi_s x i_s (the leakage flux is parallel to its current), the Jacobian uses the
+ * incremental inductances, the magnetic energy the laws' co-energies. Off, every function is
+ * the linear model's, operation for operation.
  */
 #ifndef CUTDRIVE_MOTOR_DQ_H
 #define CUTDRIVE_MOTOR_DQ_H
@@ -32,6 +41,7 @@ typedef struct cd_motor_params {
      * core_hysteresis_share, friction_torque_Nm, windage_share) */
     cd_motor_circuit circuit;
     double l_inv[3][3];                   /* inverse flux-linkage matrix, 1/H (from the circuit) */
+    int saturates;                        /* circuit.sat has a law on (cd_motor_saturation_on) */
     /* rating (for limits and reports) */
     double rated_power_W, rated_torque_Nm, rated_speed_rad_s, rated_current_A;
     double rated_phase_voltage_peak_V, rated_frequency_Hz, breakdown_torque_Nm;
@@ -48,7 +58,9 @@ typedef struct cd_motor_out {
 
 /* Reads sections [motor] and [motor rating]: the seven circuit parameters, and optionally the
  * losses (gc S per phase, core_hysteresis_share, friction_torque_Nm at the rated speed,
- * windage_share; none by default). 0 or -1 with a message naming file and line. */
+ * windage_share; none by default) and the saturation (ls_sat_share with ls_sat_knee_A, likewise
+ * lw1_, lw2_; m_sat_coeff with m_sat_knee_Wb; none by default). 0 or -1 with a message naming
+ * file and line. */
 int cd_motor_load(cd_motor_params *mp, cd_params *p, char *err, size_t errlen);
 
 /* Flux derivatives for stator voltage (u_d, u_q) in the frame rotating at w_frame (electrical
@@ -61,6 +73,8 @@ void cd_motor_jacobian(const cd_motor_params *mp, const double *psi, double w_fr
                        double w_rotor, double *jpsi, int ld, double *dw, double *dtorque);
 /* Stator winding current (i_sd, i_sq), A, at state psi: the first row of L^-1 per axis. */
 void cd_motor_stator_current(const cd_motor_params *mp, const double *psi, double *i_s);
+/* d i_s / d psi: di[axis][j] for the six fluxes j (the incremental inverse inductances). */
+void cd_motor_stator_current_gradient(const cd_motor_params *mp, const double *psi, double di[2][6]);
 /* Terminal current (winding + core-loss shunt), A, at state psi in the frame at w_frame
  * (electrical rad/s); i_s is the winding current at psi. */
 void cd_motor_terminal_current(const cd_motor_params *mp, const double *psi, const double *i_s,
