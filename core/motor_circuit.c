@@ -104,139 +104,249 @@ static double complex rotor_admittance(const cd_motor_circuit *c, double w, doub
     return 1.0 / (I * (w * c->m)) + *y1 + *y2;
 }
 
-/* ---- saturation: the chord-inductance fixed point ------------------------------------------ */
+/* ---- saturation: the chord-inductance fixed point ------------------------------------------
+ * Unknowns z: the magnitudes that the active laws depend on (|Is|, |Iw1|, |Iw2| RMS, |E| / w).
+ * Given z, the chord values make the circuit linear; its solution gives the magnitudes m(z), and
+ * the saturated point is z = m(z). Newton on g(z) = m(z) - z with a difference Jacobian, from
+ * the unsaturated solution, steps halved while |g| does not fall. */
 
-/* The saturated circuit at air-gap voltage e (real, V RMS): magnetising and cage currents from
- * e, stator current their sum; returns |U| = |E + (Rs + j w Ls(|Is|)) Is| and the chord values
- * into lin. Each cage's current magnitude a solves s e = a |Rw + j s w Lw(a)|, rising in a. */
-typedef struct sat_point {
-    double complex is, u;
-} sat_point;
+#define SAT_MAX_LAWS 4
 
-static double cage_current(double rw, double lw, double share, double knee, double w, double s,
-                           double e)
+typedef struct sat_laws {
+    int n;                   /* active laws */
+    int which[SAT_MAX_LAWS]; /* 0 ls, 1 lw1, 2 lw2, 3 m */
+} sat_laws;
+
+static void active_laws(const cd_motor_saturation *t, sat_laws *l)
 {
-    double lo, hi, a, x_u = fabs(s) * w * lw;
-    int it;
-    if (s == 0.0 || e == 0.0)
-        return 0.0;
-    lo = fabs(s) * e / hypot(rw, x_u); /* the unsaturated leakage: the least current */
-    if (!(share > 0.0) || lo <= knee)
-        return lo;
-    hi = fabs(s) * e / hypot(rw, (1.0 - share) * x_u); /* the fully saturated leakage: the most */
-    a = lo;
-    for (it = 0; it < 100; it++) {
-        double x = a / knee, xl = x_u * cd_sat_leak_ratio(share, x), h = hypot(rw, xl);
-        double g = a * h - fabs(s) * e;
-        /* d(a h)/da = (rw^2 + xl d(a xl)/da) / h, d(a xl)/da = x_u slope */
-        double dg = (rw * rw + xl * x_u * cd_sat_leak_slope(share, x)) / h, next;
-        if (g > 0.0)
-            hi = a;
-        else
-            lo = a;
-        next = a - g / dg;
-        if (!(next > lo && next < hi))
-            next = 0.5 * (lo + hi);
-        if (fabs(next - a) <= 1e-15 * a || hi - lo <= 1e-15 * hi) {
-            a = next;
+    l->n = 0;
+    if (t->ls_share > 0.0)
+        l->which[l->n++] = 0;
+    if (t->lw1_share > 0.0)
+        l->which[l->n++] = 1;
+    if (t->lw2_share > 0.0)
+        l->which[l->n++] = 2;
+    if (t->m_coeff > 0.0)
+        l->which[l->n++] = 3;
+}
+
+/* The linear circuit c at (u_rms, w, s): magnitudes |Is|, |Iw1|, |Iw2|, |E| / w into mag[4].
+ * Real arithmetic only (the inner loop of every saturated point): with Yk = s / (Rk + j s w Lk),
+ * Yr = 1 / (j w M) + Y1 + Y2 and D = 1 + (Rs + j w Ls) Yr, |E| = U / |D|, |Is| = |E| |Yr|,
+ * |Iwk| = |E| |Yk|. */
+static void linear_magnitudes(const cd_motor_circuit *c, double u_rms, double w, double s, double mag[4])
+{
+    double x1 = s * w * c->lw1, x2 = s * w * c->lw2, d1 = c->rw1 * c->rw1 + x1 * x1, d2 = c->rw2 * c->rw2 + x2 * x2;
+    double yr_re = s * c->rw1 / d1 + s * c->rw2 / d2;
+    double yr_im = -1.0 / (w * c->m) - s * x1 / d1 - s * x2 / d2;
+    double xs = w * c->ls, den_re = 1.0 + c->rs * yr_re - xs * yr_im, den_im = c->rs * yr_im + xs * yr_re;
+    double e = u_rms / sqrt(den_re * den_re + den_im * den_im);
+    mag[0] = e * sqrt(yr_re * yr_re + yr_im * yr_im);
+    mag[1] = e * fabs(s) / sqrt(d1);
+    mag[2] = e * fabs(s) / sqrt(d2);
+    mag[3] = e / w;
+}
+
+/* Chord values of the unsaturated circuit c at magnitudes z (of the active laws) into lin. */
+static void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, const double *z, cd_motor_circuit *lin)
+{
+    const cd_motor_saturation *t = &c->sat;
+    for (int k = 0; k < l->n; k++) {
+        double x = fmax(z[k], 0.0);
+        switch (l->which[k]) {
+        case 0:
+            lin->ls = c->ls * cd_sat_leak_ratio(t->ls_share, x / t->ls_knee_A);
+            break;
+        case 1:
+            lin->lw1 = c->lw1 * cd_sat_leak_ratio(t->lw1_share, x / t->lw1_knee_A);
+            break;
+        case 2:
+            lin->lw2 = c->lw2 * cd_sat_leak_ratio(t->lw2_share, x / t->lw2_knee_A);
+            break;
+        default:
+            lin->m = c->m * cd_sat_main_ratio(t->m_coeff, x / t->m_knee_Wb);
             break;
         }
-        a = next;
     }
-    return a;
 }
 
-static double sat_voltage(const cd_motor_circuit *c, double w, double s, double e, cd_motor_circuit *lin,
-                          sat_point *sp)
+/* g(z) = m(z) - z, scaled by the knees; returns |g|. */
+static double sat_residual(const cd_motor_circuit *c, const sat_laws *l, double u_rms, double w, double s,
+                           const double *z, const double *knee, cd_motor_circuit *lin, double *g, double *mag)
 {
-    const cd_motor_saturation *t = &c->sat;
-    double complex im, i1, i2, is;
-    double a1, a2, m = c->m, ls = c->ls;
-    if (t->m_coeff > 0.0)
-        m *= cd_sat_main_ratio(t->m_coeff, e / w / t->m_knee_Wb);
-    im = e / (I * (w * m));
-    a1 = cage_current(c->rw1, c->lw1, t->lw1_share, t->lw1_knee_A, w, s, e);
-    a2 = cage_current(c->rw2, c->lw2, t->lw2_share, t->lw2_knee_A, w, s, e);
-    lin->m = m;
-    lin->lw1 = t->lw1_share > 0.0 ? c->lw1 * cd_sat_leak_ratio(t->lw1_share, a1 / t->lw1_knee_A) : c->lw1;
-    lin->lw2 = t->lw2_share > 0.0 ? c->lw2 * cd_sat_leak_ratio(t->lw2_share, a2 / t->lw2_knee_A) : c->lw2;
-    i1 = e * s / (c->rw1 + I * (s * w * lin->lw1));
-    i2 = e * s / (c->rw2 + I * (s * w * lin->lw2));
-    is = im + i1 + i2;
-    if (t->ls_share > 0.0)
-        ls *= cd_sat_leak_ratio(t->ls_share, cabs(is) / t->ls_knee_A);
-    lin->ls = ls;
-    sp->is = is;
-    sp->u = e + (c->rs + I * (w * ls)) * is;
-    return cabs(sp->u);
+    double n = 0.0;
+    chord_circuit(c, l, z, lin);
+    linear_magnitudes(lin, u_rms, w, s, mag);
+    for (int k = 0; k < l->n; k++) {
+        g[k] = (mag[l->which[k]] - z[k]) / knee[k];
+        n += g[k] * g[k];
+    }
+    return sqrt(n);
 }
 
-/* 1 when the solution of the unsaturated circuit at u_rms lies below every knee. */
-static int below_knees(const cd_motor_circuit *c, double u_rms, double w, double s, double *e_lin)
+/* Solves the n x n system a x = b (n <= 4, row-major a) by elimination with partial pivoting;
+ * -1 when singular. */
+static int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r][c]) > fabs(a[p][c]))
+                p = r;
+        if (!(fabs(a[p][c]) > 1e-300))
+            return -1;
+        for (int k = 0; k < n; k++) {
+            double t = a[c][k];
+            a[c][k] = a[p][k];
+            a[p][k] = t;
+        }
+        {
+            double t = b[c];
+            b[c] = b[p];
+            b[p] = t;
+        }
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r][c] / a[c][c];
+            for (int k = c; k < n; k++)
+                a[r][k] -= f * a[c][k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = n - 1; r >= 0; r--) {
+        for (int k = r + 1; k < n; k++)
+            b[r] -= a[r][k] * b[k];
+        b[r] /= a[r][r];
+    }
+    return 0;
+}
+
+/* The warm start of a sequence of nearby points (a slip scan): the last solution and its
+ * Jacobian. valid = 0: start from the unsaturated solution. */
+typedef struct sat_hint {
+    int valid;
+    double z[SAT_MAX_LAWS], jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
+} sat_hint;
+
+/* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
+ * linear_magnitudes into mag_out. */
+static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint)
 {
     const cd_motor_saturation *t = &c->sat;
-    double complex y1 = s / (c->rw1 + I * (s * w * c->lw1)), y2 = s / (c->rw2 + I * (s * w * c->lw2));
-    double complex yr = 1.0 / (I * (w * c->m)) + y1 + y2;
-    double complex e = u_rms / (1.0 + (c->rs + I * (w * c->ls)) * yr), is = e * yr;
-    *e_lin = cabs(e);
-    if (t->m_coeff > 0.0 && *e_lin / w > t->m_knee_Wb)
+    const double w = TWO_PI * f_hz;
+    double mag[4], mag_t[4], z[SAT_MAX_LAWS], knee[SAT_MAX_LAWS], g[SAT_MAX_LAWS], norm;
+    double jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
+    sat_laws l;
+    int above = 0, fresh = 0, rc;
+    *lin = *c;
+    memset(&lin->sat, 0, sizeof lin->sat);
+    if (!cd_motor_saturation_on(t)) {
+        linear_magnitudes(c, u_rms, w, slip, mag_out);
         return 0;
-    if (t->ls_share > 0.0 && cabs(is) > t->ls_knee_A)
-        return 0;
-    if (t->lw1_share > 0.0 && cabs(e * y1) > t->lw1_knee_A)
-        return 0;
-    if (t->lw2_share > 0.0 && cabs(e * y2) > t->lw2_knee_A)
-        return 0;
-    return 1;
+    }
+    active_laws(t, &l);
+    linear_magnitudes(c, u_rms, w, slip, mag);
+    for (int k = 0; k < l.n; k++) {
+        const double kn[4] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A, t->m_knee_Wb};
+        z[k] = mag[l.which[k]];
+        knee[k] = kn[l.which[k]];
+        above |= z[k] > knee[k];
+    }
+    if (!above) {
+        memcpy(mag_out, mag, sizeof mag);
+        return 0; /* every law linear at the unsaturated solution: it is the saturated one */
+    }
+    if (hint && hint->valid) {
+        memcpy(z, hint->z, sizeof z);
+        memcpy(jac, hint->jac, sizeof jac);
+        fresh = 1;
+    }
+    norm = sat_residual(c, &l, u_rms, w, slip, z, knee, lin, g, mag);
+    {
+        /* Newton with a difference Jacobian (in knee units) at the start, then Broyden's update
+         * of it ("good" Broyden: one residual per iteration); a step that does not lower |g| is
+         * halved, and the Jacobian recomputed when halving was needed. */
+        cd_motor_circuit tmp = *lin; /* every value the active laws do not touch */
+        for (int it = 0; it < 60 && norm > 1e-14; it++) {
+            double a[SAT_MAX_LAWS][SAT_MAX_LAWS], step[SAT_MAX_LAWS], lam = 1.0, zt[SAT_MAX_LAWS], gt[SAT_MAX_LAWS], nt = norm;
+            int h;
+            if (!fresh) {
+                for (int j = 0; j < l.n; j++) {
+                    double zp[SAT_MAX_LAWS], gp[SAT_MAX_LAWS], hh = 1e-7 * fmax(z[j], knee[j]);
+                    memcpy(zp, z, sizeof zp);
+                    zp[j] += hh;
+                    sat_residual(c, &l, u_rms, w, slip, zp, knee, &tmp, gp, mag_t);
+                    for (int i = 0; i < l.n; i++)
+                        jac[i][j] = (gp[i] - g[i]) * knee[j] / hh;
+                }
+                fresh = 1;
+            }
+            memcpy(a, jac, sizeof a);
+            for (int i = 0; i < l.n; i++)
+                step[i] = -g[i];
+            if (solve_small(a, step, l.n) != 0)
+                return -1;
+            for (h = 0; h < 40; h++, lam *= 0.5) {
+                for (int k = 0; k < l.n; k++)
+                    zt[k] = fmax(z[k] + lam * step[k] * knee[k], 0.0);
+                nt = sat_residual(c, &l, u_rms, w, slip, zt, knee, &tmp, gt, mag_t);
+                if (nt < norm)
+                    break;
+            }
+            if (h == 40)
+                break;
+            if (h > 0) {
+                fresh = 0; /* the model was poor: a new difference Jacobian */
+            } else {
+                /* Broyden: J += (dg - J dz) dz' / dz'dz, dz in knee units */
+                double dz[SAT_MAX_LAWS], dd = 0.0;
+                for (int k = 0; k < l.n; k++) {
+                    dz[k] = (zt[k] - z[k]) / knee[k];
+                    dd += dz[k] * dz[k];
+                }
+                for (int i = 0; dd > 0.0 && i < l.n; i++) {
+                    double r = gt[i] - g[i];
+                    for (int k = 0; k < l.n; k++)
+                        r -= jac[i][k] * dz[k];
+                    for (int k = 0; k < l.n; k++)
+                        jac[i][k] += r * dz[k] / dd;
+                }
+            }
+            memcpy(z, zt, sizeof z);
+            memcpy(g, gt, sizeof g);
+            memcpy(mag, mag_t, sizeof mag);
+            *lin = tmp;
+            norm = nt;
+        }
+    }
+    lin->sat = (cd_motor_saturation){0};
+    rc = norm <= 1e-12 ? 0 : -1;
+    if (hint) {
+        hint->valid = rc == 0 && fresh;
+        memcpy(hint->z, z, sizeof z);
+        memcpy(hint->jac, jac, sizeof jac);
+    }
+    memcpy(mag_out, mag, sizeof mag);
+    return rc;
 }
 
 int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                                cd_motor_circuit *lin)
 {
-    const double w = TWO_PI * f_hz;
-    double e_lin, lo = 0.0, hi, f_lo = -u_rms, f_hi, e;
-    sat_point sp;
-    int it, side = 0;
-    *lin = *c;
-    memset(&lin->sat, 0, sizeof lin->sat);
-    if (!cd_motor_saturation_on(&c->sat) || below_knees(c, u_rms, w, slip, &e_lin) || !(u_rms > 0.0))
-        return 0;
-    /* |U| rises with |E|: bracket the root above the unsaturated solution's |E|, then Illinois
-     * regula falsi (as cd_motor_circuit_slip_at_torque) */
-    hi = e_lin;
-    f_hi = sat_voltage(c, w, slip, hi, lin, &sp) - u_rms;
-    for (it = 0; f_hi < 0.0 && it < 60; it++) {
-        lo = hi;
-        f_lo = f_hi;
-        hi *= 2.0;
-        f_hi = sat_voltage(c, w, slip, hi, lin, &sp) - u_rms;
-    }
-    if (f_hi < 0.0)
-        return -1;
-    e = hi;
-    for (it = 0; it < 200; it++) {
-        double fe;
-        e = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-        if (!(e > lo && e < hi))
-            e = 0.5 * (lo + hi);
-        fe = sat_voltage(c, w, slip, e, lin, &sp) - u_rms;
-        if (fabs(fe) <= 1e-14 * u_rms || hi - lo <= 1e-15 * hi)
-            return 0;
-        if (fe < 0.0) {
-            lo = e;
-            f_lo = fe;
-            if (side == -1)
-                f_hi *= 0.5;
-            side = -1;
-        } else {
-            hi = e;
-            f_hi = fe;
-            if (side == 1)
-                f_lo *= 0.5;
-            side = 1;
-        }
-    }
-    return fabs(sat_voltage(c, w, slip, e, lin, &sp) - u_rms) <= 1e-12 * u_rms ? 0 : -1;
+    double mag[4];
+    return saturated_solve(c, u_rms, f_hz, slip, lin, mag, NULL);
+}
+
+/* Torque of a saturated circuit, 3 p / w sum |Iwk|^2 Rwk / s, from the fixed point's magnitudes
+ * (the chord circuit's own torque to rounding). */
+static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip, sat_hint *hint)
+{
+    cd_motor_circuit lin;
+    double mag[4], w = TWO_PI * f_hz;
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    if (slip == 0.0)
+        return 0.0;
+    return 3.0 * c->pole_pairs / w * (mag[1] * mag[1] * c->rw1 + mag[2] * mag[2] * c->rw2) / slip;
 }
 
 static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
@@ -311,12 +421,9 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, e;
     double e2, x1, x2, t1, t2;
-    cd_motor_circuit lin;
     const cd_motor_circuit *c = c_in;
-    if (cd_motor_saturation_on(&c_in->sat)) {
-        cd_motor_circuit_saturated(c_in, u_rms, f_hz, slip, &lin);
-        c = &lin;
-    }
+    if (cd_motor_saturation_on(&c_in->sat))
+        return saturated_torque(c_in, u_rms, f_hz, slip, NULL);
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
@@ -330,16 +437,24 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
     return 3.0 * c->pole_pairs / w * e2 * (t1 + t2);
 }
 
+/* Torque in a search: the saturated points start from the previous one's solution. */
+static double torque_h(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double slip)
+{
+    if (cd_motor_saturation_on(&c->sat))
+        return saturated_torque(c, u_rms, f_hz, slip, h);
+    return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
+}
+
 /* Brent's minimisation of -torque(exp(u)) on [a, b]: parabolic steps with golden-section
  * fall-back (Brent 1973, "Algorithms for minimization without derivatives", ch. 5). */
-static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, double a, double b,
+static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double a, double b,
                         double *t_best)
 {
     const double cgold = 0.3819660112501051;
     double x, w, v, fx, fw, fv, d = 0.0, e = 0.0;
     int it;
     x = w = v = a + cgold * (b - a);
-    fx = fw = fv = -cd_motor_circuit_torque(c, u_rms, f_hz, exp(x));
+    fx = fw = fv = -torque_h(c, u_rms, f_hz, h, exp(x));
     for (it = 0; it < BRENT_MAX_IT; it++) {
         double xm = 0.5 * (a + b);
         double tol1 = BRENT_TOL * 0.5, tol2 = 2.0 * tol1;
@@ -370,7 +485,7 @@ static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, do
             d = cgold * e;
         }
         u = (fabs(d) >= tol1) ? x + d : x + ((d >= 0.0) ? tol1 : -tol1);
-        fu = -cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        fu = -torque_h(c, u_rms, f_hz, h, exp(u));
         if (fu <= fx) {
             if (u >= x)
                 a = x;
@@ -404,12 +519,12 @@ static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, do
 
 /* Maximum in [lo, hi] (ln-slip bounds), also comparing the end points: Brent converges to an
  * interior point and a maximum sitting on a bound (s = 1) must not be missed. */
-static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz, double lo,
+static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double lo,
                            double hi, double *s_b, double *t_b)
 {
-    double t_in, x = brent_max(c, u_rms, f_hz, lo, hi, &t_in);
-    double t_hi = cd_motor_circuit_torque(c, u_rms, f_hz, exp(hi));
-    double t_lo = cd_motor_circuit_torque(c, u_rms, f_hz, exp(lo));
+    double t_in, x = brent_max(c, u_rms, f_hz, h, lo, hi, &t_in);
+    double t_hi = torque_h(c, u_rms, f_hz, h, exp(hi));
+    double t_lo = torque_h(c, u_rms, f_hz, h, exp(lo));
     *s_b = exp(x);
     *t_b = t_in;
     if (t_hi > *t_b) {
@@ -425,20 +540,21 @@ static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz,
 int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f_hz,
                                double slip_from, double *slip_b, double *torque_b)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double u0, du, t_prev, t_cur, sb, tb;
     int k;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
     u0 = log(slip_from);
     du = -u0 / (SCAN_POINTS - 1);
-    t_prev = cd_motor_circuit_torque(c, u_rms, f_hz, slip_from);
+    t_prev = torque_h(c, u_rms, f_hz, h, slip_from);
     for (k = 1; k < SCAN_POINTS; k++) {
         double u = (k == SCAN_POINTS - 1) ? 0.0 : u0 + k * du;
-        t_cur = cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        t_cur = torque_h(c, u_rms, f_hz, h, exp(u));
         if (t_cur < t_prev) {
             /* first descent: the maximum lies between grid points k-2 and k */
             double lo = (k >= 2) ? u0 + (k - 2) * du : u0;
-            max_in_bracket(c, u_rms, f_hz, lo, u, &sb, &tb);
+            max_in_bracket(c, u_rms, f_hz, h, lo, u, &sb, &tb);
             if (slip_b)
                 *slip_b = sb;
             if (torque_b)
@@ -458,23 +574,24 @@ int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f
 int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                 double slip_from, double *slip_max, double *torque_max)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double u0, du, t_best, sb, tb;
     int k, k_best = 0;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
     u0 = log(slip_from);
     du = -u0 / (SCAN_POINTS - 1);
-    t_best = cd_motor_circuit_torque(c, u_rms, f_hz, slip_from);
+    t_best = torque_h(c, u_rms, f_hz, h, slip_from);
     for (k = 1; k < SCAN_POINTS; k++) {
         double u = (k == SCAN_POINTS - 1) ? 0.0 : u0 + k * du;
-        double t = cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        double t = torque_h(c, u_rms, f_hz, h, exp(u));
         if (t > t_best) {
             t_best = t;
             k_best = k;
         }
     }
     /* the largest grid torque lies within one grid step of the maximum */
-    max_in_bracket(c, u_rms, f_hz, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
+    max_in_bracket(c, u_rms, f_hz, h, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
                    k_best + 1 >= SCAN_POINTS - 1 ? 0.0 : u0 + (k_best + 1) * du, &sb, &tb);
     if (slip_max)
         *slip_max = sb;
@@ -487,10 +604,11 @@ int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, doub
                                    double slip_lo, double slip_hi, double *slip_b,
                                    double *torque_b)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double sb, tb;
     if (!(slip_lo > 0.0 && slip_lo < slip_hi && slip_hi <= 1.0))
         return -1;
-    max_in_bracket(c, u_rms, f_hz, log(slip_lo), log(slip_hi), &sb, &tb);
+    max_in_bracket(c, u_rms, f_hz, h, log(slip_lo), log(slip_hi), &sb, &tb);
     if (slip_b)
         *slip_b = sb;
     if (torque_b)
@@ -501,11 +619,12 @@ int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, doub
 int cd_motor_circuit_slip_at_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                     double torque_nm, double slip_max, double *slip)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double lo = 0.0, hi = slip_max, f_lo = -torque_nm, f_hi;
     int it, side = 0;
     if (!(slip_max > 0.0))
         return -1;
-    f_hi = cd_motor_circuit_torque(c, u_rms, f_hz, hi) - torque_nm;
+    f_hi = torque_h(c, u_rms, f_hz, h, hi) - torque_nm;
     if (f_hi < 0.0 || torque_nm < 0.0)
         return -1;
     /* Illinois variant of regula falsi: keeps the bracket, and halving the function value of
@@ -515,7 +634,7 @@ int cd_motor_circuit_slip_at_torque(const cd_motor_circuit *c, double u_rms, dou
         double fs;
         if (!(s > lo && s < hi))
             s = 0.5 * (lo + hi);
-        fs = cd_motor_circuit_torque(c, u_rms, f_hz, s) - torque_nm;
+        fs = torque_h(c, u_rms, f_hz, h, s) - torque_nm;
         if (fs == 0.0) {
             lo = hi = s;
             break;

@@ -16,8 +16,12 @@
 #include <string.h>
 
 #define PU_F (1.0 / 6.283185307179586476925286766559) /* f giving w = 1 */
-#define MAXP 8                     /* unknowns: 7 circuit parameters + gc */
-#define MAXM (CD_MOTOR_FIT_N_TARGETS + MAXP)
+#define NLIN 8                     /* linear unknowns: 7 circuit parameters + gc */
+#define NSAT 4                     /* saturation unknowns: share and knee of Ls and of Lw2 */
+#define MAXP (NLIN + NSAT)
+#define MAXM (CD_MOTOR_FIT_N_TARGETS + 2 + MAXP)
+#define W_DISTINCT 1.0             /* saturable fit: weight of the distinct-cages rows */
+#define DISTINCT_THETA -2.302585092994046 /* ln(0.1): a ratio of 1.1 */
 #define THETA_MIN -30.0            /* log bounds keep every trial circuit finite */
 #define THETA_MAX 12.0
 #define FD_STEP 1e-6               /* forward-difference step in log parameters */
@@ -25,6 +29,9 @@
 #define W_PRIOR_FINE 1e-6          /* phase 2: the same pull, almost switched off */
 #define GN_ITER 12                 /* minimum-norm Gauss-Newton polish steps */
 #define MINIMAX_EVALS 150          /* SLSQP iterations of the minimax refinement */
+#define MINIMAX_EVALS_SAT 600      /* the same for the saturable circuit (four more unknowns) */
+#define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
+#define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
 
 /* Typical-circuit knobs of one starting point. */
 typedef struct start_knobs {
@@ -60,7 +67,9 @@ typedef struct problem {
     double slip;
     double target[CD_MOTOR_FIT_N_TARGETS];
     unsigned mask;          /* targets in the residual vector */
-    int np;                 /* 8 with gc fitted, 7 with gc fixed */
+    int np;                 /* unknowns: n_lin, + 2 when sat */
+    int n_lin;              /* 8 with gc fitted, 7 with gc fixed */
+    int sat;                /* 1: the leakages saturate (theta[n_lin], theta[n_lin + 1]) */
     double gc_fixed;        /* pu, when np == 7 */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
@@ -100,6 +109,11 @@ const char *cd_motor_fit_status_str(int status)
     }
 }
 
+const char *cd_motor_fit_model_str(int model)
+{
+    return model == CD_MOTOR_FIT_SATURABLE ? "saturable" : "linear";
+}
+
 void cd_motor_fit_options_default(cd_motor_fit_options *opt)
 {
     opt->core_loss_share = -1.0;
@@ -107,6 +121,7 @@ void cd_motor_fit_options_default(cd_motor_fit_options *opt)
     opt->tolerance = 0.01;
     opt->max_iterations = 200;
     opt->diagnose = 1;
+    opt->saturation = 1;
 }
 
 cd_motor_fit_ws *cd_motor_fit_ws_create(void)
@@ -141,7 +156,15 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     c->rw2 = c->rw1 * (1.0 + exp(t[4]));
     c->lw2 = exp(t[5]);
     c->lw1 = c->lw2 * (1.0 + exp(t[6]));
-    c->gc = pb->np == MAXP ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    c->gc = pb->n_lin == NLIN ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    if (pb->sat) {
+        /* one law for the stator and the outer cage (motor_fit.h, "Saturation") */
+        const double *q = t + pb->n_lin;
+        c->sat.ls_share = SAT_SHARE_MAX / (1.0 + exp(-q[0]));
+        c->sat.ls_knee_A = 1.0 + exp(q[1]);
+        c->sat.lw2_share = SAT_SHARE_MAX / (1.0 + exp(-q[2]));
+        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + exp(q[3]);
+    }
 }
 
 static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, double *th)
@@ -153,8 +176,15 @@ static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, doubl
     th[4] = log(c->rw2 / c->rw1 - 1.0);
     th[5] = log(c->lw2);
     th[6] = log(c->lw1 / c->lw2 - 1.0);
-    if (pb->np == MAXP)
+    if (pb->n_lin == NLIN)
         th[7] = log(c->gc / pb->gc_ref);
+    if (pb->sat) {
+        double s1 = c->sat.ls_share / SAT_SHARE_MAX, s2 = c->sat.lw2_share / SAT_SHARE_MAX;
+        th[pb->n_lin] = log(s1 / (1.0 - s1));
+        th[pb->n_lin + 1] = log(c->sat.ls_knee_A - 1.0);
+        th[pb->n_lin + 2] = log(s2 / (1.0 - s2));
+        th[pb->n_lin + 3] = log(c->sat.lw2_knee_A - ROTOR_KNEE_MIN);
+    }
 }
 
 /* ---- the circuit's catalogue quantities -------------------------------------------------- */
@@ -171,7 +201,13 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
     val[CD_MOTOR_FIT_EFF] = pt.efficiency;
     val[CD_MOTOR_FIT_PF] = pt.power_factor;
     val[CD_MOTOR_FIT_IN] = pt.i_terminal;
-    if (sb_hint > 0.0) {
+    if (sb_hint > 0.0 && pb->sat) {
+        /* Jacobian columns of the saturable fit: d T_max / d theta = d T(s_b) / d theta at the
+         * maximum's own slip (envelope theorem, dT/ds = 0 there or s_b = 1 on the bound), one
+         * saturated point instead of a search */
+        sb = sb_hint;
+        tb = cd_motor_circuit_torque(c, 1.0, PU_F, sb);
+    } else if (sb_hint > 0.0) {
         double lo = fmax(pb->slip, sb_hint * 0.78), hi = fmin(1.0, sb_hint * 1.28);
         if (lo >= hi)
             lo = hi * 0.78;
@@ -204,6 +240,12 @@ static int residuals(problem *pb, const double *th, double sb_hint, double *r, d
         if (!isfinite(r[m]))
             r[m] = 1e6;
         m++;
+    }
+    if (pb->sat) {
+        /* keep the cages apart (Rw2/Rw1, Xw1/Xw2 >= 1.1): saturation can otherwise meet the
+         * catalogue with two equal cages, which identify nothing */
+        r[m++] = W_DISTINCT * fmax(0.0, DISTINCT_THETA - th[4]);
+        r[m++] = W_DISTINCT * fmax(0.0, DISTINCT_THETA - th[6]);
     }
     for (k = 0; k < pb->np; k++)
         r[m++] = pb->w_prior * (th[k] - pb->prior[k]);
@@ -537,7 +579,7 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
 }
 
 /* Refines th in place when the minimax optimum beats it; returns the evaluations used. */
-static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst)
+static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst, int max_evals)
 {
     const int np = pb->np;
     minimax_data d;
@@ -572,7 +614,7 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
     nlopt_set_min_objective(opt, minimax_objective, NULL);
     nlopt_add_inequality_mconstraint(opt, (unsigned)(2 * m), minimax_constraints, &d, tol_c);
     nlopt_set_xtol_rel(opt, 1e-9);
-    nlopt_set_maxeval(opt, MINIMAX_EVALS);
+    nlopt_set_maxeval(opt, max_evals);
     nlopt_optimize(opt, x, &f); /* any outcome: x is judged below like every other candidate */
     nlopt_destroy(opt);
     pb->w_prior = w_keep;
@@ -634,7 +676,84 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
     fit_all_starts(pb, ws, core_share, tol_exact, tol_accept, max_it, best, iterations, starts);
     if (best->found && best->worst > tol_exact) {
         double val[CD_MOTOR_FIT_N_TARGETS], sb;
-        *iterations += minimax_refine(pb, ws, best->th, best->worst);
+        *iterations += minimax_refine(pb, ws, best->th, best->worst, pb->sat ? MINIMAX_EVALS_SAT : MINIMAX_EVALS);
+        best->worst = worst_of(pb, best->th, val, &sb);
+        best->distinct = cages_distinct(pb, best->th);
+    }
+}
+
+/* ---- the saturable circuit ---------------------------------------------------------------- */
+
+/* Starting saturation of the leakages: share, knee (pu of the rated current). The knee between
+ * the breakdown current (~2-4 pu) and the locked-rotor current (5-8 pu) lets the rated point and
+ * the breakdown torque keep the unsaturated leakage while the locked rotor draws more current. */
+static const double SAT_START[][2] = {{0.85, 1.3}, {0.5, 3.0}, {0.3, 2.0}, {0.7, 1.8}};
+#define N_SAT_START ((int)(sizeof SAT_START / sizeof SAT_START[0]))
+#ifndef SAT_LM_DIV
+#define SAT_LM_DIV 4 /* the saturable fit's LM iterations: a quarter of the linear fit's */
+#endif
+
+/* The fit with saturable leakages (pb->sat = 1): from the linear fit's best circuit and from the
+ * typical circuits, each with every starting saturation in turn, until one fits; then the
+ * minimax refinement of the best when it is not exact. */
+static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, double tol_accept, int max_it,
+                          const double *th_lin, best_fit *best, int *iterations, int *starts)
+{
+    const double tol_exact = 1e-3 * tol_accept;
+    double prev_w = -1.0;
+    int b, k, prev_distinct = -1, done = 0;
+    best->found = 0;
+    best->worst = INFINITY;
+    best->distinct = 0;
+    for (b = 0; b < 3 && !done; b++) {
+        double base[MAXP];
+        if (b == 0) {
+            memcpy(base, th_lin, sizeof(double) * (size_t)pb->n_lin);
+        } else {
+            cd_motor_circuit c;
+            problem lin = *pb;
+            lin.sat = 0;
+            lin.np = lin.n_lin;
+            typical_circuit(pb, &START[b - 1], core_share, &c);
+            circuit_to_theta(&lin, &c, base);
+        }
+        for (k = 0; k < N_SAT_START; k++) {
+            double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb, w, share = SAT_START[k][0] / SAT_SHARE_MAX;
+            int distinct;
+            memcpy(th, base, sizeof(double) * (size_t)pb->n_lin);
+            th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
+            th[pb->n_lin + 1] = log(SAT_START[k][1] - 1.0);
+            th[pb->n_lin + 3] = log(SAT_START[k][1] - ROTOR_KNEE_MIN);
+            memcpy(pb->prior, th, sizeof th);
+            pb->w_prior = W_PRIOR;
+            *iterations += levmar(pb, ws, th, max_it / SAT_LM_DIV);
+            pb->w_prior = W_PRIOR_FINE;
+            *iterations += levmar(pb, ws, th, max_it / (4 * SAT_LM_DIV));
+            *iterations += gauss_newton_polish(pb, ws, th);
+            (*starts)++;
+            w = worst_of(pb, th, val, &sb);
+            distinct = cages_distinct(pb, th);
+            if (!best->found || (distinct && !best->distinct) || (distinct == best->distinct && w < best->worst)) {
+                memcpy(best->th, th, sizeof th);
+                best->worst = w;
+                best->distinct = distinct;
+                best->found = 1;
+            }
+            if (best->distinct && best->worst <= tol_exact) {
+                done = 1;
+                break;
+            }
+            if (prev_w >= 0.0 && w > 2.0 * tol_accept && distinct == prev_distinct && fabs(w - prev_w) <= 1e-2 * w) {
+                done = 1;
+                break;
+            }
+            prev_w = w;
+            prev_distinct = distinct;
+        }
+    }
+    if (best->found && best->worst > tol_exact) {
+        double val[CD_MOTOR_FIT_N_TARGETS], sb;
+        *iterations += minimax_refine(pb, ws, best->th, best->worst, MINIMAX_EVALS_SAT);
         best->worst = worst_of(pb, best->th, val, &sb);
         best->distinct = cages_distinct(pb, best->th);
     }
@@ -683,6 +802,11 @@ static void fill_result(const problem *pb, const double *th, cd_motor_fit_result
     res->rw2 = c.rw2;
     res->xw2 = c.lw2;
     res->gc = c.gc;
+    res->model = pb->sat ? CD_MOTOR_FIT_SATURABLE : CD_MOTOR_FIT_LINEAR;
+    res->ls_sat_share = c.sat.ls_share;
+    res->ls_sat_knee = c.sat.ls_knee_A;
+    res->lw2_sat_share = c.sat.lw2_share;
+    res->lw2_sat_knee = c.sat.lw2_knee_A;
     sb = circuit_values(pb, &c, 0.0, val);
     res->breakdown_slip = sb;
     res->worst = 0.0;
@@ -1041,11 +1165,11 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     pb.gc_ref = rem;
     res->friction_torque = fw_ratio * shaft_cat->eff * shaft_cat->pf / (1.0 - shaft_cat->slip); /* x T_n, pu */
     if (opt.core_loss_share < 0.0) {
-        pb.np = MAXP;
+        pb.np = pb.n_lin = NLIN;
         core_share = CD_MOTOR_FIT_CORE_PRIOR;
     } else {
         /* the share is of the total rated losses, pf (1 - eff) at the shaft */
-        pb.np = MAXP - 1;
+        pb.np = pb.n_lin = NLIN - 1;
         pb.gc_fixed = opt.core_loss_share * shaft_cat->pf * (1.0 - shaft_cat->eff);
         core_share = pb.gc_fixed / rem; /* of the stator copper + core losses: the starts' split */
         if (core_share >= 1.0) {
@@ -1062,6 +1186,22 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     fit_best(&pb, ws, core_share, opt.tolerance, opt.max_iterations, &best, &res->iterations,
              &res->starts);
     fill_result(&pb, best.th, res);
+    if (!(res->worst <= opt.tolerance && best.distinct) && opt.saturation) {
+        /* the linear circuit cannot meet the catalogue: saturable leakages (motor_fit.h) */
+        problem ps = pb;
+        best_fit bs;
+        ps.sat = 1;
+        ps.np = pb.n_lin + NSAT;
+        fit_saturable(&ps, ws, core_share, opt.tolerance, opt.max_iterations, best.th, &bs, &res->iterations,
+                      &res->starts);
+        res->sat_worst = bs.found ? bs.worst : INFINITY;
+        /* the saturable circuit when it fits, or when it misses by less (then reported as the
+         * best fit, with the failure) */
+        if (bs.found && (bs.distinct || !best.distinct) && bs.worst < res->worst) {
+            fill_result(&ps, bs.th, res);
+            best = bs;
+        }
+    }
     if (res->worst <= opt.tolerance && best.distinct) {
         res->status = CD_MOTOR_FIT_OK;
     } else if (res->worst <= opt.tolerance) {
@@ -1201,4 +1341,10 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
     c->friction_torque_Nm = res->friction_torque * 3.0 * u_rms * i_base * pole_pairs /
                             (6.283185307179586476925286766559 * f_hz);
     c->core_ref_Hz = f_hz;
+    if (res->model == CD_MOTOR_FIT_SATURABLE) {
+        c->sat.ls_share = res->ls_sat_share;
+        c->sat.ls_knee_A = res->ls_sat_knee * i_base;
+        c->sat.lw2_share = res->lw2_sat_share;
+        c->sat.lw2_knee_A = res->lw2_sat_knee * i_base;
+    }
 }

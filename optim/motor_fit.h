@@ -154,7 +154,16 @@ typedef struct cd_motor_fit_options {
     double tolerance;       /* acceptance on every |residual|, relative (default 0.01) */
     int max_iterations;     /* Levenberg-Marquardt iterations per start (default 200) */
     int diagnose;           /* on failure, refit leaving each target out (default 1) */
+    int saturation;         /* 1 (default): where the linear circuit fails, fit saturable
+                               leakages (see "Saturation"); 0: the linear circuit only */
 } cd_motor_fit_options;
+
+/* Which circuit a fit needed. */
+typedef enum cd_motor_fit_model {
+    CD_MOTOR_FIT_LINEAR = 0,   /* A2's linear double cage */
+    CD_MOTOR_FIT_SATURABLE = 1 /* with the stator and outer-cage leakages saturating */
+} cd_motor_fit_model;
+const char *cd_motor_fit_model_str(int model); /* "linear", "saturable"; static strings */
 
 /* Fills the defaults. */
 void cd_motor_fit_options_default(cd_motor_fit_options *opt);
@@ -163,6 +172,12 @@ typedef struct cd_motor_fit_result {
     int status;                          /* cd_motor_fit_status */
     double rs, xs, xm, rw1, xw1, rw2, xw2; /* the seven parameters, pu (reactances at f_n) */
     double gc;                           /* core-loss conductance, pu (0 when share = 0) */
+    int model;                           /* cd_motor_fit_model of the circuit reported */
+    double ls_sat_share, ls_sat_knee;    /* saturable share of Xs (0: linear) and its knee,
+                                            RMS stator current in pu of the rated current (> 1) */
+    double lw2_sat_share, lw2_sat_knee;  /* the same for the outer cage's Xw2 (its current) */
+    double sat_worst;                    /* the saturable fit's worst residual where it was tried
+                                            and failed (INFINITY: no circuit); else 0 */
     double friction_torque;              /* friction and windage torque at the rated speed, pu of
                                             the torque base (0 when friction_share = 0) */
     double target[CD_MOTOR_FIT_N_TARGETS]; /* catalogue values, pu (0 = inactive) */

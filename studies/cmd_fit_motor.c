@@ -598,7 +598,7 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     fprintf(f, "motor,rs_pu,ls_pu,m_pu,rw1_pu,lw1_pu,rw2_pu,lw2_pu,gc_pu");
     for (t = 0; t < CD_MOTOR_FIT_IN; t++)
         fprintf(f, ",resid_%s_pct", cd_motor_fit_target_name(t));
-    fprintf(f, ",worst_pct,iterations,status,time_s\n");
+    fprintf(f, ",worst_pct,iterations,status,model,ls_sat_share,ls_sat_knee_pu,lw2_sat_share,lw2_sat_knee_pu,starts,time_s\n");
     for (i = 0; i < n; i++) {
         const cd_motor_fit_result *r = &res[i];
         /* a motor refused as bad input has no circuit and no residuals: blank cells, never the
@@ -611,7 +611,13 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
         for (t = 0; t < CD_MOTOR_FIT_IN; t++)
             csv_number(f, "%.6e", 100.0 * r->resid[t], fitted);
         csv_number(f, "%.6e", 100.0 * r->worst, fitted);
-        fprintf(f, ",%d,%d,", r->iterations, r->status);
+        fprintf(f, ",%d,%d,%s", r->iterations, r->status, cd_motor_fit_model_str(r->model));
+        {
+            const double sat[4] = {r->ls_sat_share, r->ls_sat_knee, r->lw2_sat_share, r->lw2_sat_knee};
+            for (t = 0; t < 4; t++)
+                csv_number(f, "%.9g", sat[t], fitted && r->model == CD_MOTOR_FIT_SATURABLE);
+        }
+        fprintf(f, ",%d,", r->starts);
         if (report_timings)
             fprintf(f, "%.6f", r->seconds);
         fputc('\n', f);
