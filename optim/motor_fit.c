@@ -29,6 +29,7 @@
 #define W_PRIOR_FINE 1e-6          /* phase 2: the same pull, almost switched off */
 #define GN_ITER 12                 /* minimum-norm Gauss-Newton polish steps */
 #define MINIMAX_EVALS 150          /* SLSQP iterations of the minimax refinement */
+#define SAT_MINIMAX_RESTARTS 4     /* minimax restarts while the worst residual falls */
 #define MINIMAX_EVALS_SAT 600      /* the same for the saturable circuit (four more unknowns) */
 #define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
 #define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
@@ -604,6 +605,12 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
         lb[k] = THETA_MIN;
         ub[k] = THETA_MAX;
     }
+    if (pb->sat) {
+        /* the cages stay distinct as bounds, not as the least-squares rows they are elsewhere */
+        lb[4] = lb[6] = DISTINCT_THETA;
+        x[4] = fmax(x[4], lb[4]);
+        x[6] = fmax(x[6], lb[6]);
+    }
     x[np] = worst;
     lb[np] = 0.0;
     ub[np] = HUGE_VAL;
@@ -753,9 +760,16 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
     }
     if (best->found && best->worst > tol_exact) {
         double val[CD_MOTOR_FIT_N_TARGETS], sb;
-        *iterations += minimax_refine(pb, ws, best->th, best->worst, MINIMAX_EVALS_SAT);
-        best->worst = worst_of(pb, best->th, val, &sb);
-        best->distinct = cages_distinct(pb, best->th);
+        /* SLSQP stalls where the largest residual changes hands (the breakdown torque moving
+         * between the hump and standstill): restarted from its own end point while that gains */
+        for (int r = 0; r < SAT_MINIMAX_RESTARTS && best->worst > tol_accept; r++) {
+            double before = best->worst;
+            *iterations += minimax_refine(pb, ws, best->th, best->worst, MINIMAX_EVALS_SAT);
+            best->worst = worst_of(pb, best->th, val, &sb);
+            best->distinct = cages_distinct(pb, best->th);
+            if (!(best->worst < 0.98 * before))
+                break;
+        }
     }
 }
 

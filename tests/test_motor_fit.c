@@ -24,11 +24,12 @@
 #define TWO_PI 6.283185307179586476925286766559
 
 /* Measured on tests/data/iec_subset.csv with the breakdown torque read as the largest torque
- * (asm_toolkit's calc_pqt.m, see motor_fit.h): 39.6 % within 1 %, 31.8 % within 0.1 %. The
- * rest have no circuit (the certificate of motor_fit.h, checked below). The floor leaves room for
- * last-bit differences between compilers, not for a worse method. */
-#define SUBSET_SHARE_1PCT_MIN 0.385
-#define SUBSET_SHARE_01PCT_MIN 0.305
+ * (asm_toolkit's calc_pqt.m, see motor_fit.h): the linear circuit alone 39.6 % within 1 %,
+ * 31.8 % within 0.1 % (the rest have no linear circuit: the certificate of motor_fit.h, checked
+ * below); with the saturable leakages where the linear circuit fails, 96.1 % and 86.7 %. The
+ * floors leave room for last-bit differences between compilers, not for a worse method. */
+#define SUBSET_SHARE_1PCT_MIN 0.95
+#define SUBSET_SHARE_01PCT_MIN 0.85
 
 static const cd_motor_circuit EXAMPLE = {.pole_pairs = 2, .rs = 0.036, .ls = 55e-6, .m = 11.4e-3, .rw1 = 0.0217,
                                          .lw1 = 674e-6, .rw2 = 0.63, .lw2 = 117e-6};
@@ -121,7 +122,7 @@ static void test_subset(void)
     cd_motor_fit_result *r1, *r2, *r3;
     cd_motor_fit_quality q;
     cd_motor_fit_options opt;
-    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0;
+    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0, n_sat = 0;
     int col[6], k;
     const char *names[6] = {"FL_Slip", "FL_Eff", "FL_PF", "T_b / T_n", "T_LR / T_n", "I_LR / I_n"};
 
@@ -161,8 +162,10 @@ static void test_subset(void)
         const cd_motor_fit_result *others[2] = {&r2[i], &r3[i]};
         for (k = 0; k < 2; k++) {
             const cd_motor_fit_result *b = others[k];
-            same = same && a->status == b->status && a->iterations == b->iterations &&
+            same = same && a->status == b->status && a->iterations == b->iterations && a->model == b->model &&
                    memcmp(&a->rs, &b->rs, 8 * sizeof(double)) == 0 &&
+                   a->ls_sat_share == b->ls_sat_share && a->ls_sat_knee == b->ls_sat_knee &&
+                   a->lw2_sat_share == b->lw2_sat_share && a->lw2_sat_knee == b->lw2_sat_knee &&
                    memcmp(a->resid, b->resid, sizeof a->resid) == 0;
         }
         n_same += (size_t)same;
@@ -171,7 +174,12 @@ static void test_subset(void)
             n_phys += a->rs > 0 && a->xs > 0 && a->xm > 0 && a->rw1 > 0 && a->xw1 > 0 &&
                       a->rw2 > 0 && a->xw2 > 0 && a->gc >= 0 &&
                       a->rw2 / a->rw1 >= CD_MOTOR_FIT_MIN_CAGE_RATIO &&
-                      a->xw1 / a->xw2 >= CD_MOTOR_FIT_MIN_CAGE_RATIO && a->worst <= 0.01;
+                      a->xw1 / a->xw2 >= CD_MOTOR_FIT_MIN_CAGE_RATIO && a->worst <= 0.01 &&
+                      /* saturable: shares in [0, 1), the stator's knee above the rated current */
+                      (a->model == CD_MOTOR_FIT_LINEAR ||
+                       (a->ls_sat_share >= 0 && a->ls_sat_share < 1 && a->lw2_sat_share >= 0 && a->lw2_sat_share < 1 &&
+                        a->ls_sat_knee > 1.0 && a->lw2_sat_knee > 0.0));
+            n_sat += a->model == CD_MOTOR_FIT_SATURABLE;
         }
     }
     /* The certificate agrees with the fit: a motor fitted within 0.1 % has a family member whose
@@ -180,11 +188,14 @@ static void test_subset(void)
      * the floor by about five times as much); none fitted has an empty family. And the failures
      * are explained: nearly every motor not fitted has a certificate. */
     {
-        size_t n_exact = 0, n_bad = 0, n_empty = 0, n_above = 0, n_unexplained = 0;
+        size_t n_exact = 0, n_bad = 0, n_empty = 0, n_above = 0, n_unexplained = 0, n_sat_cert = 0;
         for (i = 0; i < n; i++) {
             double ratio;
             int fam = cd_motor_fit_tb_floor(&cat[i], &ratio);
-            int ok = r1[i].status == CD_MOTOR_FIT_OK;
+            /* the certificate is the linear circuit's: it judges the linear fits */
+            int ok = r1[i].status == CD_MOTOR_FIT_OK && r1[i].model == CD_MOTOR_FIT_LINEAR;
+            n_sat_cert += r1[i].status == CD_MOTOR_FIT_OK && r1[i].model == CD_MOTOR_FIT_SATURABLE &&
+                          fam == 1 && ratio <= 1.0 + opt.tolerance;
             n_empty += fam == 0;
             n_above += fam == 1 && ratio > 1.0 + opt.tolerance;
             if (ok && r1[i].worst <= 1e-3) {
@@ -192,8 +203,12 @@ static void test_subset(void)
                 n_bad += !(fam == 1 && ratio <= 1.0 + opt.tolerance);
             }
             n_bad += ok && !(fam == 1 && ratio <= 1.0 + 6.0 * opt.tolerance);
-            n_unexplained += !ok && fam == 1 && ratio <= 1.0 + opt.tolerance;
+            n_unexplained += r1[i].status != CD_MOTOR_FIT_OK && fam == 1 && ratio <= 1.0 + opt.tolerance;
         }
+        /* the saturable fits are the motors the linear circuit cannot meet: nearly all of them
+         * carry the linear certificate (a few sit within the scan's error of the floor) */
+        TK_CHECK(n_sat_cert <= n_sat / 20 + 1, "saturable fits of motors without a linear certificate: %zu of %zu",
+                 n_sat_cert, n_sat);
         printf("  subset certificate: %zu with no circuit for the five other targets, %zu with a tb "
                "floor above 1 + tol, %zu failures unexplained; %zu exact fits checked\n",
                n_empty, n_above, n_unexplained, n_exact);
@@ -204,6 +219,7 @@ static void test_subset(void)
     TK_CHECK(n_same == n, "results independent of the thread count: %zu of %zu identical", n_same, n);
     TK_CHECK(n_phys == n_ok, "every accepted circuit positive, distinct and within 1 %%: %zu of %zu",
              n_phys, n_ok);
+    printf("  subset: %zu of %zu fits needed the saturable leakages\n", n_sat, n_ok);
     TK_CHECK(cd_motor_fit_quality_of(r1, n, &q) == 0, "quality figures");
     printf("  subset: %.1f %% within 1 %%, %.1f %% within 0.1 %%, median worst %.3g %%, p95 %.3g %%\n",
            100 * q.share_within_1pct, 100 * q.share_within_01pct, 100 * q.median_worst,
@@ -305,6 +321,7 @@ static void test_certificate(void)
     double ratio;
     cd_motor_fit_options_default(&opt);
     opt.diagnose = 0;
+    opt.saturation = 0; /* the linear circuit's certificate */
     TK_CHECK(cd_motor_fit_tb_floor(&empty, &ratio) == 0 && isinf(ratio), "0.4 kW motor: no family");
     cd_motor_fit(&empty, &opt, ws, &r);
     TK_CHECK(r.status == CD_MOTOR_FIT_INCONSISTENT && (r.conflict & (1u << CD_MOTOR_FIT_ILR)) &&
@@ -322,6 +339,17 @@ static void test_certificate(void)
     cd_motor_fit(&fits, &opt, ws, &r);
     TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.worst < 1e-3 && r.tb_floor == 0.0,
              "30 kW motor fits: worst %.3g %%", 100 * r.worst);
+    /* with the saturable leakages the two motors the linear circuit cannot meet fit, and the one
+     * that fits linearly stays linear */
+    opt.saturation = 1;
+    cd_motor_fit(&empty, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 0.01,
+             "0.4 kW motor, saturable: %s, worst %.3g %% (%s)", cd_motor_fit_status_str(r.status), 100 * r.worst, r.message);
+    cd_motor_fit(&above, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 0.01,
+             "11 kW motor, saturable: %s, worst %.3g %% (%s)", cd_motor_fit_status_str(r.status), 100 * r.worst, r.message);
+    cd_motor_fit(&fits, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_LINEAR, "30 kW motor stays linear");
     cd_motor_fit_ws_destroy(ws);
 }
 
