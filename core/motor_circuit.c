@@ -220,12 +220,7 @@ static int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
     return 0;
 }
 
-/* The warm start of a sequence of nearby points (a slip scan): the last solution and its
- * Jacobian. valid = 0: start from the unsaturated solution. */
-typedef struct sat_hint {
-    int valid;
-    double z[SAT_MAX_LAWS], jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
-} sat_hint;
+typedef cd_motor_sat_hint sat_hint;
 
 /* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
  * linear_magnitudes into mag_out. */
@@ -337,6 +332,22 @@ int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f
     return saturated_solve(c, u_rms, f_hz, slip, lin, mag, NULL);
 }
 
+static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                        cd_motor_point *out);
+
+void cd_motor_circuit_eval_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                cd_motor_sat_hint *hint, cd_motor_point *out)
+{
+    cd_motor_circuit lin;
+    double mag[4];
+    if (!cd_motor_saturation_on(&c->sat)) {
+        eval_linear(c, u_rms, f_hz, slip, out);
+        return;
+    }
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    eval_linear(&lin, u_rms, f_hz, slip, out);
+}
+
 /* Torque of a saturated circuit, 3 p / w sum |Iwk|^2 Rwk / s, from the fixed point's magnitudes
  * (the chord circuit's own torque to rounding). */
 static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip, sat_hint *hint)
@@ -348,9 +359,6 @@ static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f
         return 0.0;
     return 3.0 * c->pole_pairs / w * (mag[1] * mag[1] * c->rw1 + mag[2] * mag[2] * c->rw2) / slip;
 }
-
-static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
-                        cd_motor_point *out);
 
 void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                            cd_motor_point *out)
@@ -435,6 +443,14 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
     t1 = slip * c->rw1 / (c->rw1 * c->rw1 + x1 * x1);
     t2 = slip * c->rw2 / (c->rw2 * c->rw2 + x2 * x2);
     return 3.0 * c->pole_pairs / w * e2 * (t1 + t2);
+}
+
+double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                    cd_motor_sat_hint *hint)
+{
+    if (cd_motor_saturation_on(&c->sat))
+        return saturated_torque(c, u_rms, f_hz, slip, hint);
+    return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
 }
 
 /* Torque in a search: the saturated points start from the previous one's solution. */

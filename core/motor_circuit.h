@@ -110,6 +110,20 @@ int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen);
 int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                                cd_motor_circuit *lin);
 
+/* Warm starts for a saturated circuit evaluated at many nearby points (a slip search, the
+ * columns of a difference Jacobian): the last fixed point and its Jacobian. Zero it before the
+ * first use (valid = 0: start from the unsaturated solution); one hint per sequence. */
+typedef struct cd_motor_sat_hint {
+    int valid;
+    double z[4], jac[4][4];
+} cd_motor_sat_hint;
+/* cd_motor_circuit_eval and cd_motor_circuit_torque started from *hint (updated): the same
+ * point to the fixed point's tolerance (1e-14 of the knees). hint borrowed. */
+void cd_motor_circuit_eval_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                cd_motor_sat_hint *hint, cd_motor_point *out);
+double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                    cd_motor_sat_hint *hint);
+
 /* Full operating point at phase voltage u_rms (V RMS), supply frequency f_hz (> 0) and slip.
  * c and out borrowed; out fully written. */
 void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,

@@ -70,7 +70,10 @@ typedef struct problem {
     unsigned mask;          /* targets in the residual vector */
     int np;                 /* unknowns: n_lin, + 2 when sat */
     int n_lin;              /* 8 with gc fitted, 7 with gc fixed */
-    int sat;                /* 1: the leakages saturate (theta[n_lin], theta[n_lin + 1]) */
+    int sat;                /* 1: the leakages saturate (theta[n_lin .. n_lin + 3]) */
+    /* saturable fit, Jacobian columns: the base point's fixed points at the breakdown slip and
+     * at standstill, from which every column's perturbed circuit starts (cd_motor_sat_hint) */
+    cd_motor_sat_hint hint_tb, hint_lr;
     double gc_fixed;        /* pu, when np == 7 */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
@@ -205,9 +208,15 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
     if (sb_hint > 0.0 && pb->sat) {
         /* Jacobian columns of the saturable fit: d T_max / d theta = d T(s_b) / d theta at the
          * maximum's own slip (envelope theorem, dT/ds = 0 there or s_b = 1 on the bound), one
-         * saturated point instead of a search */
+         * saturated point instead of a search, started from the base point's */
+        cd_motor_sat_hint h_tb = pb->hint_tb, h_lr = pb->hint_lr;
         sb = sb_hint;
-        tb = cd_motor_circuit_torque(c, 1.0, PU_F, sb);
+        tb = cd_motor_circuit_torque_warm(c, 1.0, PU_F, sb, &h_tb);
+        val[CD_MOTOR_FIT_TB] = tb / 3.0;
+        cd_motor_circuit_eval_warm(c, 1.0, PU_F, 1.0, &h_lr, &pt);
+        val[CD_MOTOR_FIT_TLR] = pt.torque / 3.0;
+        val[CD_MOTOR_FIT_ILR] = pt.i_terminal;
+        return sb;
     } else if (sb_hint > 0.0) {
         double lo = fmax(pb->slip, sb_hint * 0.78), hi = fmin(1.0, sb_hint * 1.28);
         if (lo >= hi)
@@ -270,6 +279,15 @@ static void jacobian(problem *pb, const double *th, const double *r0, int m, dou
 {
     double tp[MAXP], rp[MAXM];
     int k, i;
+    if (pb->sat) {
+        cd_motor_circuit c;
+        cd_motor_point pt;
+        theta_to_circuit(pb, th, &c);
+        memset(&pb->hint_tb, 0, sizeof pb->hint_tb);
+        memset(&pb->hint_lr, 0, sizeof pb->hint_lr);
+        cd_motor_circuit_torque_warm(&c, 1.0, PU_F, sb, &pb->hint_tb);
+        cd_motor_circuit_eval_warm(&c, 1.0, PU_F, 1.0, &pb->hint_lr, &pt);
+    }
     memcpy(tp, th, sizeof(double) * (size_t)pb->np);
     for (k = 0; k < pb->np; k++) {
         double h = FD_STEP;
