@@ -732,14 +732,14 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
     best->distinct = 0;
     for (b = 0; b < 3 && !done; b++) {
         double base[MAXP];
-        if (b == 0) {
+        if (b == 1) {
             memcpy(base, th_lin, sizeof(double) * (size_t)pb->n_lin);
         } else {
             cd_motor_circuit c;
             problem lin = *pb;
             lin.sat = 0;
             lin.np = lin.n_lin;
-            typical_circuit(pb, &START[b - 1], core_share, &c);
+            typical_circuit(pb, &START[b / 2], core_share, &c);
             circuit_to_theta(&lin, &c, base);
         }
         for (k = 0; k < N_SAT_START; k++) {

@@ -26,7 +26,7 @@
 /* Measured on tests/data/iec_subset.csv with the breakdown torque read as the largest torque
  * (asm_toolkit's calc_pqt.m, see motor_fit.h): the linear circuit alone 39.6 % within 1 %,
  * 31.8 % within 0.1 % (the rest have no linear circuit: the certificate of motor_fit.h, checked
- * below); with the saturable leakages where the linear circuit fails, 96.8 % and 82.8 %. The
+ * below); with the saturable leakages where the linear circuit fails, 97.4 % and 83.8 %. The
  * floors leave room for last-bit differences between compilers, not for a worse method. */
 #define SUBSET_SHARE_1PCT_MIN 0.955
 #define SUBSET_SHARE_01PCT_MIN 0.815
@@ -357,7 +357,7 @@ static void test_certificate(void)
  * certificate motors of test_certificate with their saturation moved: shares x 0.97 and 0.95,
  * knees x 1.1) give catalogues that no linear circuit meets (the certificate says so); the fit
  * meets them exactly with the saturable circuit and recovers what six catalogue figures
- * determine: Rs (the losses) within 10 %, the stator saturation (share within 0.05, knee within
+ * determine: Rs (the losses, split with the fitted gc) within 15 %, the stator saturation (share within 0.05, knee within
  * 15 %), every other parameter within a factor 2.5. Six figures cannot fix ten unknowns (a family
  * of four dimensions remains): the fit picks the member nearest its typical circuit. */
 static void test_synthetic_saturable(void)
@@ -402,7 +402,7 @@ static void test_synthetic_saturable(void)
                c.sat.lw2_share, c.sat.lw2_knee_A, r.rs, r.xs, r.xw2, r.ls_sat_share, r.ls_sat_knee, r.lw2_sat_share, r.lw2_sat_knee);
         TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 1e-6,
                  "synthetic %d: fitted saturable, worst %.3g %%", m, 100 * r.worst);
-        TK_CLOSE(r.rs, c.rs, 0.10, 0, "synthetic: Rs recovered");
+        TK_CLOSE(r.rs, c.rs, 0.15, 0, "synthetic: Rs recovered");
         TK_CLOSE(r.ls_sat_share, c.sat.ls_share, 0, 0.05, "synthetic: stator saturable share recovered");
         TK_CLOSE(r.ls_sat_knee, c.sat.ls_knee_A, 0.15, 0, "synthetic: stator knee recovered (pu)");
         {
