@@ -74,6 +74,9 @@ typedef struct problem {
     /* saturable fit, Jacobian columns: the base point's fixed points at the breakdown slip and
      * at standstill, from which every column's perturbed circuit starts (cd_motor_sat_hint) */
     cd_motor_sat_hint hint_tb, hint_lr;
+    double minimax_skip_above; /* > 0: fit_best skips the minimax for a worse worst residual */
+    int sat_fixed;             /* 1: the saturation fixed_sat is given (opt.fixed_*), not fitted */
+    cd_motor_saturation fixed_sat;
     double gc_fixed;        /* pu, when np == 7 */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
@@ -126,6 +129,7 @@ void cd_motor_fit_options_default(cd_motor_fit_options *opt)
     opt->max_iterations = 200;
     opt->diagnose = 1;
     opt->saturation = 1;
+    opt->fixed_ls_share = opt->fixed_ls_knee = opt->fixed_lw2_share = opt->fixed_lw2_knee = 0.0;
 }
 
 cd_motor_fit_ws *cd_motor_fit_ws_create(void)
@@ -161,8 +165,10 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     c->lw2 = exp(t[5]);
     c->lw1 = c->lw2 * (1.0 + exp(t[6]));
     c->gc = pb->n_lin == NLIN ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
-    if (pb->sat) {
-        /* one law for the stator and the outer cage (motor_fit.h, "Saturation") */
+    if (pb->sat_fixed) {
+        c->sat = pb->fixed_sat;
+    } else if (pb->sat) {
+        /* a law for the stator and one for the outer cage (motor_fit.h, "Saturation") */
         const double *q = t + pb->n_lin;
         c->sat.ls_share = SAT_SHARE_MAX / (1.0 + exp(-q[0]));
         c->sat.ls_knee_A = 1.0 + exp(q[1]);
@@ -699,7 +705,8 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
 {
     const double tol_exact = 1e-3 * tol_accept;
     fit_all_starts(pb, ws, core_share, tol_exact, tol_accept, max_it, best, iterations, starts);
-    if (best->found && best->worst > tol_exact) {
+    /* far misses skip the minimax when the saturable fit follows (it gains some 30 %, never 4x) */
+    if (best->found && best->worst > tol_exact && !(pb->minimax_skip_above > 0.0 && best->worst > pb->minimax_skip_above)) {
         double val[CD_MOTOR_FIT_N_TARGETS], sb;
         *iterations += minimax_refine(pb, ws, best->th, best->worst, pb->sat ? MINIMAX_EVALS_SAT : MINIMAX_EVALS);
         best->worst = worst_of(pb, best->th, val, &sb);
@@ -834,7 +841,8 @@ static void fill_result(const problem *pb, const double *th, cd_motor_fit_result
     res->rw2 = c.rw2;
     res->xw2 = c.lw2;
     res->gc = c.gc;
-    res->model = pb->sat ? CD_MOTOR_FIT_SATURABLE : CD_MOTOR_FIT_LINEAR;
+    res->model = (pb->sat || pb->sat_fixed) ? CD_MOTOR_FIT_SATURABLE : CD_MOTOR_FIT_LINEAR;
+    res->sat_given = pb->sat_fixed;
     res->ls_sat_share = c.sat.ls_share;
     res->ls_sat_knee = c.sat.ls_knee_A;
     res->lw2_sat_share = c.sat.lw2_share;
@@ -1168,6 +1176,16 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
+    if (!(opt.fixed_ls_share >= 0.0 && opt.fixed_ls_share < 1.0 && opt.fixed_lw2_share >= 0.0 && opt.fixed_lw2_share < 1.0) ||
+        (opt.fixed_ls_share > 0.0 && !(opt.fixed_ls_knee > 1.0)) || (opt.fixed_lw2_share > 0.0 && !(opt.fixed_lw2_knee > 0.0))) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message,
+                 "given saturation: shares %g, %g must be in [0, 1), the stator knee above the rated current (%g pu) "
+                 "and the cage knee positive (%g pu)", opt.fixed_ls_share, opt.fixed_lw2_share, opt.fixed_ls_knee,
+                 opt.fixed_lw2_knee);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
@@ -1215,8 +1233,19 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
 
     /* aim at 1e-3 of the tolerance: a start that only meets the tolerance does not stop the
      * search, but is accepted below when no start does better */
+    if (opt.fixed_ls_share > 0.0 || opt.fixed_lw2_share > 0.0) {
+        /* the saturation is given: every circuit tried carries it */
+        pb.sat_fixed = 1;
+        pb.fixed_sat.ls_share = opt.fixed_ls_share;
+        pb.fixed_sat.ls_knee_A = opt.fixed_ls_knee;
+        pb.fixed_sat.lw2_share = opt.fixed_lw2_share;
+        pb.fixed_sat.lw2_knee_A = opt.fixed_lw2_knee;
+        opt.saturation = 0;
+    }
+    pb.minimax_skip_above = opt.saturation ? 4.0 * opt.tolerance : 0.0;
     fit_best(&pb, ws, core_share, opt.tolerance, opt.max_iterations, &best, &res->iterations,
              &res->starts);
+    pb.minimax_skip_above = 0.0;
     fill_result(&pb, best.th, res);
     if (!(res->worst <= opt.tolerance && best.distinct) && opt.saturation) {
         /* the linear circuit cannot meet the catalogue: saturable leakages (motor_fit.h) */

@@ -156,6 +156,10 @@ typedef struct cd_motor_fit_options {
     int diagnose;           /* on failure, refit leaving each target out (default 1) */
     int saturation;         /* 1 (default): where the linear circuit fails, fit saturable
                                leakages (see "Saturation"); 0: the linear circuit only */
+    /* a saturation given, not fitted: ls_share > 0 or lw2_share > 0 makes the fit meet the
+       catalogue with these laws (knees in pu of the rated current, > 1) and the seven
+       parameters; all zero (default): none */
+    double fixed_ls_share, fixed_ls_knee, fixed_lw2_share, fixed_lw2_knee;
 } cd_motor_fit_options;
 
 /* Which circuit a fit needed. */
@@ -173,6 +177,7 @@ typedef struct cd_motor_fit_result {
     double rs, xs, xm, rw1, xw1, rw2, xw2; /* the seven parameters, pu (reactances at f_n) */
     double gc;                           /* core-loss conductance, pu (0 when share = 0) */
     int model;                           /* cd_motor_fit_model of the circuit reported */
+    int sat_given;                       /* 1: the saturation was given (options), not fitted */
     double ls_sat_share, ls_sat_knee;    /* saturable share of Xs (0: linear) and its knee,
                                             RMS stator current in pu of the rated current (> 1) */
     double lw2_sat_share, lw2_sat_knee;  /* the same for the outer cage's Xw2 (its current) */

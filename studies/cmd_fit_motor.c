@@ -180,6 +180,21 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
                             c->core_share + c->friction_share + c->stray_share);
             goto done;
         }
+        /* a saturation given, the seven parameters fitted around it (motor_fit.h) */
+        if (cd_params_get_double(p, "fit", "ls_sat_share", CD_PARAM_UNIT_INTERVAL, &opt->fixed_ls_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "ls_sat_knee_ratio", CD_PARAM_POSITIVE, &opt->fixed_ls_knee, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "lw2_sat_share", CD_PARAM_UNIT_INTERVAL, &opt->fixed_lw2_share, err, errlen) < 0 ||
+            cd_params_get_double(p, "fit", "lw2_sat_knee_ratio", CD_PARAM_POSITIVE, &opt->fixed_lw2_knee, err, errlen) < 0)
+            goto done;
+        if ((opt->fixed_ls_share > 0.0 && !(opt->fixed_ls_knee > 1.0)) || opt->fixed_ls_share >= 1.0) {
+            cd_params_error(p, "fit", "ls_sat_knee_ratio", err, errlen, "with ls_sat_share in (0, 1) the knee must be "
+                            "given and above the rated current (ratio > 1)");
+            goto done;
+        }
+        if ((opt->fixed_lw2_share > 0.0 && !(opt->fixed_lw2_knee > 0.0)) || opt->fixed_lw2_share >= 1.0) {
+            cd_params_error(p, "fit", "lw2_sat_knee_ratio", err, errlen, "with lw2_sat_share in (0, 1) the knee must be given");
+            goto done;
+        }
         rc = cd_params_get_double(p, "fit", "tolerance_pct", CD_PARAM_POSITIVE, &tol_pct, err, errlen);
         if (rc < 0)
             goto done;
@@ -285,6 +300,14 @@ static void print_report(FILE *f, const char *path, const si_catalogue *c,
     fprintf(f, "%-6s %14.6g %14.6g %s\n", "lw2", r->xw2, mc->lw2, "H");
     fprintf(f, "%-6s %14.6g %14.6g %s  (core-loss conductance at the terminals, iron)\n", "gc", r->gc,
             mc->gc, "S");
+    fprintf(f, "model: %s", cd_motor_fit_model_str(r->model));
+    if (r->model == CD_MOTOR_FIT_SATURABLE)
+        fprintf(f, " (%s): Ls share %.4g above %.4g pu = %.5g A, Lw2 share "
+                   "%.4g above %.4g pu = %.5g A (motor_saturation.h)",
+                r->sat_given ? "the saturation given in [fit]" : "the linear circuit cannot meet the catalogue",
+                r->ls_sat_share, r->ls_sat_knee, mc->sat.ls_knee_A,
+                r->lw2_sat_share, r->lw2_sat_knee, mc->sat.lw2_knee_A);
+    fprintf(f, "\n");
 }
 
 /* Where the fitted motor's rated losses sit (MODELS.md A2), as comment lines. */
@@ -334,6 +357,17 @@ static void write_ini(FILE *f, const char *path, const si_catalogue *c,
     fprintf(f, "friction_torque_Nm = %.9g    ; N m, friction and windage at the rated speed\n",
             mc->friction_torque_Nm);
     fprintf(f, "windage_share = %.6g    ; part of it growing with speed squared (windage)\n", mc->windage_share);
+    if (r->model == CD_MOTOR_FIT_SATURABLE) {
+        fprintf(f, "; saturable leakages (motor_saturation.h): %s\n",
+                r->sat_given ? "given in [fit], the seven parameters fitted around them"
+                             : "the linear double cage cannot meet this catalogue");
+        fprintf(f, "ls_sat_share = %.9g    ; saturable share of the stator leakage\n", mc->sat.ls_share);
+        fprintf(f, "ls_sat_knee_A = %.9g    ; A RMS, stator current where it starts (%.4g x rated)\n", mc->sat.ls_knee_A,
+                r->ls_sat_knee);
+        fprintf(f, "lw2_sat_share = %.9g    ; saturable share of the outer cage's leakage\n", mc->sat.lw2_share);
+        fprintf(f, "lw2_sat_knee_A = %.9g    ; A RMS, outer-cage current where it starts (%.4g x rated)\n",
+                mc->sat.lw2_knee_A, r->lw2_sat_knee);
+    }
     fprintf(f, "\n[motor rating]\n");
     fprintf(f, "rated_power_W = %.9g\n", c->power_W);
     fprintf(f, "rated_torque_Nm = %.9g    ; N m\n", c->torque_Nm);
@@ -378,6 +412,17 @@ static void write_json(FILE *f, const char *path, const si_catalogue *c,
     json_number(f, report_timings ? r->seconds : NAN);
     fprintf(f, ",\n  \"message\": ");
     cd_json_write_string(f, r->message);
+    fprintf(f, ",\n  \"model\": ");
+    cd_json_write_string(f, cd_motor_fit_model_str(r->model));
+    fprintf(f, ",\n  \"saturation\": {\"ls_sat_share\": ");
+    json_number(f, mc->sat.ls_share);
+    fprintf(f, ", \"ls_sat_knee_A\": ");
+    json_number(f, mc->sat.ls_knee_A);
+    fprintf(f, ", \"lw2_sat_share\": ");
+    json_number(f, mc->sat.lw2_share);
+    fprintf(f, ", \"lw2_sat_knee_A\": ");
+    json_number(f, mc->sat.lw2_knee_A);
+    fprintf(f, "}");
     fprintf(f, ",\n  \"pole_pairs\": %d,\n  \"parameters\": {", mc->pole_pairs);
     for (k = 0; k < 8; k++) {
         fputs(k ? ", " : "", f);
