@@ -87,6 +87,24 @@
  * leave-one-out refits. The certificate is a scan (5 x 20 x 20 family members), so near the
  * floor it is good to a fraction of a percent, not to the last digit.
  *
+ * Saturation (issue 21). Where the linear circuit cannot meet the catalogue (the certificate
+ * above), the fit tries the circuit with saturable leakages (core/motor_saturation.h): the
+ * stator leakage Xs with its share and knee, the outer cage's Xw2 likewise (four more unknowns,
+ * log/logistic so that every circuit tried is physical: shares in (0, SAT_SHARE_MAX), the
+ * stator knee above the rated current, so the rated point stays linear, the cage knee above
+ * 0.2 pu, where closed rotor slots' bridges saturate). Starts: the typical circuits and the
+ * linear best fit, each with four starting saturations; Levenberg-Marquardt with rows that keep
+ * the cages distinct, the breakdown torque's Jacobian by the envelope theorem (at the maximum's
+ * slip), the minimax refinement with the distinct cages as bounds, restarted while it gains.
+ * The result says which model a motor needed (cd_motor_fit_result.model). The main flux stays
+ * linear: the catalogue has no point above the rated flux to fit a knee to. On the IEC set:
+ * 95.4 % within 1 % (42.2 % linear, 53.2 % saturable), residual median 1.3e-7 %, 95th
+ * percentile 0.95 %; for the rest the linear certificate above still holds (their best fit,
+ * linear or saturable, and its residuals are reported). The shares the data ask for are large:
+ * median 0.86 of the stator leakage, 90th percentile 0.96, knees near 1.2-1.9 x the rated
+ * current: the catalogues of small motors need much more leakage saturation than the tooth
+ * tips alone plausibly give.
+ *
  * Threads: everything here is re-entrant; a workspace belongs to one thread at a time.
  */
 #ifndef CUTDRIVE_MOTOR_FIT_H
