@@ -655,6 +655,31 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
     return (pb->n_eval - n0) / (np + 1);
 }
 
+/* One start: Levenberg-Marquardt pulled towards th (the prior), again almost unpulled, the
+ * minimum-norm polish; best keeps the better of it and what it held (distinct cages first,
+ * then the smaller worst residual). Returns the start's worst residual, *distinct its cages. */
+static double run_start(problem *pb, cd_motor_fit_ws *ws, double *th, int lm_it, best_fit *best, int *distinct,
+                        int *iterations, int *starts)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb, w;
+    memcpy(pb->prior, th, sizeof(double) * MAXP);
+    pb->w_prior = W_PRIOR;
+    *iterations += levmar(pb, ws, th, lm_it);
+    pb->w_prior = W_PRIOR_FINE;
+    *iterations += levmar(pb, ws, th, lm_it / 4);
+    *iterations += gauss_newton_polish(pb, ws, th);
+    (*starts)++;
+    w = worst_of(pb, th, val, &sb);
+    *distinct = cages_distinct(pb, th);
+    if (!best->found || (*distinct && !best->distinct) || (*distinct == best->distinct && w < best->worst)) {
+        memcpy(best->th, th, sizeof best->th);
+        best->worst = w;
+        best->distinct = *distinct;
+        best->found = 1;
+    }
+    return w;
+}
+
 static void fit_all_starts(problem *pb, cd_motor_fit_ws *ws, double core_share, double tol,
                            double tol_accept, int max_it, best_fit *best, int *iterations,
                            int *starts)
@@ -666,27 +691,11 @@ static void fit_all_starts(problem *pb, cd_motor_fit_ws *ws, double core_share, 
     best->distinct = 0;
     for (k = 0; k < N_START; k++) {
         cd_motor_circuit c;
-        double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb, w;
+        double th[MAXP], w;
         int distinct;
         typical_circuit(pb, &START[k], core_share, &c);
         circuit_to_theta(pb, &c, th);
-        memcpy(pb->prior, th, sizeof th);
-        pb->w_prior = W_PRIOR;
-        *iterations += levmar(pb, ws, th, max_it);
-        pb->w_prior = W_PRIOR_FINE;
-        *iterations += levmar(pb, ws, th, max_it / 4);
-        *iterations += gauss_newton_polish(pb, ws, th);
-        (*starts)++;
-        w = worst_of(pb, th, val, &sb);
-        distinct = cages_distinct(pb, th);
-        /* prefer distinct cages, then the smaller worst residual */
-        if (!best->found || (distinct && !best->distinct) ||
-            (distinct == best->distinct && w < best->worst)) {
-            memcpy(best->th, th, sizeof th);
-            best->worst = w;
-            best->distinct = distinct;
-            best->found = 1;
-        }
+        w = run_start(pb, ws, th, max_it, best, &distinct, iterations, starts);
         if (best->distinct && best->worst <= tol)
             break;
         /* two starts in a row ending at the same clear misfit: that is the data's best, not a
@@ -750,27 +759,13 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
             circuit_to_theta(&lin, &c, base);
         }
         for (k = 0; k < N_SAT_START; k++) {
-            double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb, w, share = SAT_START[k][0] / SAT_SHARE_MAX;
+            double th[MAXP], w, share = SAT_START[k][0] / SAT_SHARE_MAX;
             int distinct;
             memcpy(th, base, sizeof(double) * (size_t)pb->n_lin);
             th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
             th[pb->n_lin + 1] = log(SAT_START[k][1] - 1.0);
             th[pb->n_lin + 3] = log(SAT_START[k][1] - ROTOR_KNEE_MIN);
-            memcpy(pb->prior, th, sizeof th);
-            pb->w_prior = W_PRIOR;
-            *iterations += levmar(pb, ws, th, max_it / SAT_LM_DIV);
-            pb->w_prior = W_PRIOR_FINE;
-            *iterations += levmar(pb, ws, th, max_it / (4 * SAT_LM_DIV));
-            *iterations += gauss_newton_polish(pb, ws, th);
-            (*starts)++;
-            w = worst_of(pb, th, val, &sb);
-            distinct = cages_distinct(pb, th);
-            if (!best->found || (distinct && !best->distinct) || (distinct == best->distinct && w < best->worst)) {
-                memcpy(best->th, th, sizeof th);
-                best->worst = w;
-                best->distinct = distinct;
-                best->found = 1;
-            }
+            w = run_start(pb, ws, th, max_it / SAT_LM_DIV, best, &distinct, iterations, starts);
             if (best->distinct && best->worst <= tol_exact) {
                 done = 1;
                 break;

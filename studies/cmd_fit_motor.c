@@ -638,7 +638,8 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
             cd_version(), path, 100.0 * opt->tolerance, opt->core_loss_share < 0 ? "fitted, prior " : "",
             opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads);
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
-               "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct;"
+               "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct; model: 0 linear, 1 saturable "
+               "(the leakage saturation columns, motor_saturation.h: shares and knees 0 for 0);"
                " time_s: wall time of the motor's fit (blank with --no-timings)\n");
     fprintf(f, "motor,rs_pu,ls_pu,m_pu,rw1_pu,lw1_pu,rw2_pu,lw2_pu,gc_pu");
     for (t = 0; t < CD_MOTOR_FIT_IN; t++)
@@ -656,11 +657,12 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
         for (t = 0; t < CD_MOTOR_FIT_IN; t++)
             csv_number(f, "%.6e", 100.0 * r->resid[t], fitted);
         csv_number(f, "%.6e", 100.0 * r->worst, fitted);
-        fprintf(f, ",%d,%d,%s", r->iterations, r->status, cd_motor_fit_model_str(r->model));
+        fprintf(f, ",%d,%d,%d", r->iterations, r->status, r->model);
         {
             const double sat[4] = {r->ls_sat_share, r->ls_sat_knee, r->lw2_sat_share, r->lw2_sat_knee};
+            /* a linear circuit: shares 0 (no saturation), knees 0 */
             for (t = 0; t < 4; t++)
-                csv_number(f, "%.9g", sat[t], fitted && r->model == CD_MOTOR_FIT_SATURABLE);
+                csv_number(f, "%.9g", r->model == CD_MOTOR_FIT_SATURABLE ? sat[t] : 0.0, fitted);
         }
         fprintf(f, ",%d,", r->starts);
         if (report_timings)

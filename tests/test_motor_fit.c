@@ -610,8 +610,19 @@ static void test_cli(void)
                      "308 rows in input order");
             TK_CHECK(cd_csv_column(&t, "rs_pu") >= 0 && cd_csv_column(&t, "lw2_pu") >= 0 &&
                          cd_csv_column(&t, "resid_ilr_pct") >= 0 && cd_csv_column(&t, "status") >= 0 &&
-                         cd_csv_column(&t, "time_s") >= 0,
+                         cd_csv_column(&t, "time_s") >= 0 && cd_csv_column(&t, "model") >= 0 &&
+                         cd_csv_column(&t, "ls_sat_share") >= 0 && cd_csv_column(&t, "lw2_sat_knee_pu") >= 0,
                      "batch columns present");
+            {
+                /* a saturable row has its saturation, a linear one shares of 0 */
+                int mo = cd_csv_column(&t, "model"), sh = cd_csv_column(&t, "ls_sat_share"), n_sat = 0, bad = 0;
+                for (size_t i = 0; mo >= 0 && sh >= 0 && i < t.n_rows; i++) {
+                    double model = cd_csv_at(&t, i, (size_t)mo), share = cd_csv_at(&t, i, (size_t)sh);
+                    n_sat += model == 1.0;
+                    bad += model == 1.0 ? !(share > 0.0 && share < 1.0) : share != 0.0;
+                }
+                TK_CHECK(n_sat > 100 && bad == 0, "batch: %d saturable rows, %d with a wrong saturation cell", n_sat, bad);
+            }
             cd_csv_free(&t);
         }
     }
