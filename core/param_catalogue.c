@@ -273,6 +273,10 @@ static const cd_param_doc catalogue[] = {
     {"fit", "core_hysteresis_share", "-", "hysteresis part of the iron loss at the rated frequency", "A2"},
     {"fit", "windage_share", "-", "part of the friction torque that grows with the speed squared", "A2"},
     {"fit", "tolerance_pct", "%", "largest residual any target may keep, or the fit fails", "O4"},
+    {"fit", "ls_sat_share", "-", "a stator-leakage saturation given, not fitted: its saturable share (the seven parameters fitted around it)", "A2, O4"},
+    {"fit", "ls_sat_knee_ratio", "-", "its knee over the rated current (> 1)", "A2, O4"},
+    {"fit", "lw2_sat_share", "-", "an outer-cage leakage saturation given: its saturable share", "A2, O4"},
+    {"fit", "lw2_sat_knee_ratio", "-", "its knee over the rated current", "A2, O4"},
 };
 
 #define N_DOCS (sizeof catalogue / sizeof catalogue[0])

@@ -96,8 +96,10 @@ static const cd_cli_command commands[] = {
         "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4) to the rated "
         "power, efficiency and power factor, the breakdown and locked-rotor torque and the locked-rotor current "
         "(and the rated current where given) of section [motor catalogue] of MOTOR.ini (every key is documented "
-        "in data/r130/motor_catalogue.ini). It prints every target's residual and the INI block machine A reads; "
-        "when no circuit matches the data, it names the conflicting targets.",
+        "in data/r130/motor_catalogue.ini). Where the linear circuit cannot meet them it fits saturable stator "
+        "and outer-cage leakages too (their share and knee; [fit] ls_sat_share and the like give a saturation "
+        "instead) and says which model the motor needed. It prints every target's residual and the INI block "
+        "machine A reads; when no circuit matches the data, it names the conflicting targets.",
         {{CD_CLI_FILE, "*.ini"}},
         fit_motor_options,
         {{0, "fitted: every target within the tolerance (with --csv: every motor)"},
