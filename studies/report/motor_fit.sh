@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # motor_fit: the R-130 motor's double-cage circuit from its catalogue data (residuals and
-# characteristic curves), and the batch fit over the public 4,002-motor IEC set.
+# characteristic curves), the batch fit over the public 4,002-motor IEC set (linear circuit,
+# saturable leakages where it fails), and machine A with saturable leakages beside the linear
+# motor (saturation.md: start-up and 25 Hz cut).
 . "$(dirname "$0")/common.sh"
 step "the machine's motor"
 # --no-timings: the committed report is the same bytes on every rerun
@@ -42,14 +44,17 @@ for line in open(sys.argv[1]):
         print('--set'); print(f'motor.{k}={v}')
 PY
 )
+# the summaries carry wall times: kept out of the report folder, which reruns to the same bytes
+sums=$(mktemp -d)
+trap 'rm -rf "$sums"' EXIT
 for c in startup cutting_25Hz; do
-  "$CUTDRIVE" simulate "$DATA_A/$c.ini" --summary "$OUT/sat_${c}_linear.json" --quiet &
-  "$CUTDRIVE" simulate "$DATA_A/$c.ini" "${sat_sets[@]}" --summary "$OUT/sat_${c}_saturable.json" --quiet &
+  "$CUTDRIVE" simulate "$DATA_A/$c.ini" --summary "$sums/sat_${c}_linear.json" --quiet &
+  "$CUTDRIVE" simulate "$DATA_A/$c.ini" "${sat_sets[@]}" --summary "$sums/sat_${c}_saturable.json" --quiet &
 done
 wait
-python3 - "$OUT" "$("$CUTDRIVE" version | head -1)" <<'PY'
+python3 - "$OUT" "$("$CUTDRIVE" version | head -1 | cut -d" " -f1-2)" "$sums" <<'PY'
 import json, sys
-out, version = sys.argv[1], sys.argv[2]
+out, version, sums = sys.argv[1], sys.argv[2], sys.argv[3]
 rows = [("startup", "startup_peak_phase_current_A", "switch-on peak phase current (A)"),
         ("startup", "peak_rms_current_A", "peak RMS current (A)"),
         ("startup", "startup_peak_motor_torque_Nm", "start-up peak shaft torque (N m)"),
@@ -62,7 +67,7 @@ rows = [("startup", "startup_peak_phase_current_A", "switch-on peak phase curren
         ("cutting_25Hz", "mean_head_speed_rad_s", "25 Hz cut: mean head speed (rad/s)"),
         ("cutting_25Hz", "specific_energy_kWh_m3", "25 Hz cut: specific energy (kWh/m3)"),
         ("cutting_25Hz", "efficiency", "25 Hz cut: motor efficiency")]
-s = {(c, m): json.load(open(f"{out}/sat_{c}_{m}.json")) for c in ("startup", "cutting_25Hz") for m in ("linear", "saturable")}
+s = {(c, m): json.load(open(f"{sums}/sat_{c}_{m}.json")) for c in ("startup", "cutting_25Hz") for m in ("linear", "saturable")}
 head = [f"# {version}; cases startup.ini and cutting_25Hz.ini of the machine's data, each with the linear motor",
         "# (motor.ini) and with the saturable one (motor_saturable.ini: Ls 40 % saturable above 2.5 x rated",
         "# current, Lw2 40 % above 2 x, the seven parameters refitted to the same catalogue)"]
