@@ -98,7 +98,7 @@
  * slip), the minimax refinement with the distinct cages as bounds, restarted while it gains.
  * The result says which model a motor needed (cd_motor_fit_result.model). The main flux stays
  * linear: the catalogue has no point above the rated flux to fit a knee to. On the IEC set:
- * 95.4 % within 1 % (42.2 % linear, 53.2 % saturable), residual median 1.3e-7 %, 95th
+ * 95.5 % within 1 % (42.2 % linear, 53.3 % saturable), residual median 1.3e-7 %, 95th
  * percentile 0.95 %; for the rest the linear certificate above still holds (their best fit,
  * linear or saturable, and its residuals are reported). The shares the data ask for are large:
  * median 0.86 of the stator leakage, 90th percentile 0.96, knees near 1.2-1.9 x the rated
