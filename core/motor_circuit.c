@@ -5,6 +5,7 @@
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #define TWO_PI 6.283185307179586476925286766559
 
@@ -39,6 +40,23 @@ int cd_motor_circuit_check(const cd_motor_circuit *c, char *err, size_t errlen)
         snprintf(err, errlen, "motor circuit: core_ref_Hz = %g, core_hysteresis_share = %g: must be "
                  ">= 0 and in [0, 1]", c->core_ref_Hz, c->core_hysteresis_share);
         return -1;
+    }
+    {
+        const cd_motor_saturation *t = &c->sat;
+        const char *nm[3] = {"ls", "lw1", "lw2"};
+        const double share[3] = {t->ls_share, t->lw1_share, t->lw2_share};
+        const double knee[3] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A};
+        for (k = 0; k < 3; k++)
+            if (!(share[k] >= 0.0 && share[k] < 1.0) || (share[k] > 0.0 && !(knee[k] > 0.0 && isfinite(knee[k])))) {
+                snprintf(err, errlen, "motor circuit: %s saturation share %g, knee %g A: the share must be in [0, 1) "
+                         "and, when > 0, the knee finite and > 0", nm[k], share[k], knee[k]);
+                return -1;
+            }
+        if (!(t->m_coeff >= 0.0 && isfinite(t->m_coeff)) || (t->m_coeff > 0.0 && !(t->m_knee_Wb > 0.0 && isfinite(t->m_knee_Wb)))) {
+            snprintf(err, errlen, "motor circuit: main-flux saturation coefficient %g, knee %g Wb: the coefficient must "
+                     "be finite and >= 0 and, when > 0, the knee finite and > 0", t->m_coeff, t->m_knee_Wb);
+            return -1;
+        }
     }
     if (!(c->friction_torque_Nm >= 0.0 && isfinite(c->friction_torque_Nm)) ||
         !(c->windage_share >= 0.0 && c->windage_share <= 1.0) ||
@@ -86,8 +104,276 @@ static double complex rotor_admittance(const cd_motor_circuit *c, double w, doub
     return 1.0 / (I * (w * c->m)) + *y1 + *y2;
 }
 
+/* ---- saturation: the chord-inductance fixed point ------------------------------------------
+ * Unknowns z: the magnitudes that the active laws depend on (|Is|, |Iw1|, |Iw2| RMS, |E| / w).
+ * Given z, the chord values make the circuit linear; its solution gives the magnitudes m(z), and
+ * the saturated point is z = m(z). Newton on g(z) = m(z) - z with a difference Jacobian, from
+ * the unsaturated solution, steps halved while |g| does not fall. */
+
+#define SAT_MAX_LAWS 4
+
+typedef struct sat_laws {
+    int n;                   /* active laws */
+    int which[SAT_MAX_LAWS]; /* 0 ls, 1 lw1, 2 lw2, 3 m */
+} sat_laws;
+
+static void active_laws(const cd_motor_saturation *t, sat_laws *l)
+{
+    l->n = 0;
+    if (t->ls_share > 0.0)
+        l->which[l->n++] = 0;
+    if (t->lw1_share > 0.0)
+        l->which[l->n++] = 1;
+    if (t->lw2_share > 0.0)
+        l->which[l->n++] = 2;
+    if (t->m_coeff > 0.0)
+        l->which[l->n++] = 3;
+}
+
+/* The linear circuit c at (u_rms, w, s): magnitudes |Is|, |Iw1|, |Iw2|, |E| / w into mag[4].
+ * Real arithmetic only (the inner loop of every saturated point): with Yk = s / (Rk + j s w Lk),
+ * Yr = 1 / (j w M) + Y1 + Y2 and D = 1 + (Rs + j w Ls) Yr, |E| = U / |D|, |Is| = |E| |Yr|,
+ * |Iwk| = |E| |Yk|. */
+static void linear_magnitudes(const cd_motor_circuit *c, double u_rms, double w, double s, double mag[4])
+{
+    double x1 = s * w * c->lw1, x2 = s * w * c->lw2, d1 = c->rw1 * c->rw1 + x1 * x1, d2 = c->rw2 * c->rw2 + x2 * x2;
+    double yr_re = s * c->rw1 / d1 + s * c->rw2 / d2;
+    double yr_im = -1.0 / (w * c->m) - s * x1 / d1 - s * x2 / d2;
+    double xs = w * c->ls, den_re = 1.0 + c->rs * yr_re - xs * yr_im, den_im = c->rs * yr_im + xs * yr_re;
+    double e = u_rms / sqrt(den_re * den_re + den_im * den_im);
+    mag[0] = e * sqrt(yr_re * yr_re + yr_im * yr_im);
+    mag[1] = e * fabs(s) / sqrt(d1);
+    mag[2] = e * fabs(s) / sqrt(d2);
+    mag[3] = e / w;
+}
+
+/* Chord values of the unsaturated circuit c at magnitudes z (of the active laws) into lin. */
+static void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, const double *z, cd_motor_circuit *lin)
+{
+    const cd_motor_saturation *t = &c->sat;
+    for (int k = 0; k < l->n; k++) {
+        double x = fmax(z[k], 0.0);
+        switch (l->which[k]) {
+        case 0:
+            lin->ls = c->ls * cd_sat_leak_ratio(t->ls_share, x / t->ls_knee_A);
+            break;
+        case 1:
+            lin->lw1 = c->lw1 * cd_sat_leak_ratio(t->lw1_share, x / t->lw1_knee_A);
+            break;
+        case 2:
+            lin->lw2 = c->lw2 * cd_sat_leak_ratio(t->lw2_share, x / t->lw2_knee_A);
+            break;
+        default:
+            lin->m = c->m * cd_sat_main_ratio(t->m_coeff, x / t->m_knee_Wb);
+            break;
+        }
+    }
+}
+
+/* g(z) = m(z) - z, scaled by the knees; returns |g|. */
+static double sat_residual(const cd_motor_circuit *c, const sat_laws *l, double u_rms, double w, double s,
+                           const double *z, const double *knee, cd_motor_circuit *lin, double *g, double *mag)
+{
+    double n = 0.0;
+    chord_circuit(c, l, z, lin);
+    linear_magnitudes(lin, u_rms, w, s, mag);
+    for (int k = 0; k < l->n; k++) {
+        g[k] = (mag[l->which[k]] - z[k]) / knee[k];
+        n += g[k] * g[k];
+    }
+    return sqrt(n);
+}
+
+/* Solves the n x n system a x = b (n <= 4, row-major a) by elimination with partial pivoting;
+ * -1 when singular. */
+static int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
+{
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int r = c + 1; r < n; r++)
+            if (fabs(a[r][c]) > fabs(a[p][c]))
+                p = r;
+        if (!(fabs(a[p][c]) > 1e-300))
+            return -1;
+        for (int k = 0; k < n; k++) {
+            double t = a[c][k];
+            a[c][k] = a[p][k];
+            a[p][k] = t;
+        }
+        {
+            double t = b[c];
+            b[c] = b[p];
+            b[p] = t;
+        }
+        for (int r = c + 1; r < n; r++) {
+            double f = a[r][c] / a[c][c];
+            for (int k = c; k < n; k++)
+                a[r][k] -= f * a[c][k];
+            b[r] -= f * b[c];
+        }
+    }
+    for (int r = n - 1; r >= 0; r--) {
+        for (int k = r + 1; k < n; k++)
+            b[r] -= a[r][k] * b[k];
+        b[r] /= a[r][r];
+    }
+    return 0;
+}
+
+typedef cd_motor_sat_hint sat_hint;
+
+/* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
+ * linear_magnitudes into mag_out. */
+static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint)
+{
+    const cd_motor_saturation *t = &c->sat;
+    const double w = TWO_PI * f_hz;
+    double mag[4], mag_t[4], z[SAT_MAX_LAWS], knee[SAT_MAX_LAWS], g[SAT_MAX_LAWS], norm;
+    double jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
+    sat_laws l;
+    int above = 0, fresh = 0, rc;
+    *lin = *c;
+    memset(&lin->sat, 0, sizeof lin->sat);
+    if (!cd_motor_saturation_on(t)) {
+        linear_magnitudes(c, u_rms, w, slip, mag_out);
+        return 0;
+    }
+    active_laws(t, &l);
+    linear_magnitudes(c, u_rms, w, slip, mag);
+    for (int k = 0; k < l.n; k++) {
+        const double kn[4] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A, t->m_knee_Wb};
+        z[k] = mag[l.which[k]];
+        knee[k] = kn[l.which[k]];
+        above |= z[k] > knee[k];
+    }
+    if (!above) {
+        memcpy(mag_out, mag, sizeof mag);
+        return 0; /* every law linear at the unsaturated solution: it is the saturated one */
+    }
+    if (hint && hint->valid) {
+        memcpy(z, hint->z, sizeof z);
+        memcpy(jac, hint->jac, sizeof jac);
+        fresh = 1;
+    }
+    norm = sat_residual(c, &l, u_rms, w, slip, z, knee, lin, g, mag);
+    {
+        /* Newton with a difference Jacobian (in knee units) at the start, then Broyden's update
+         * of it ("good" Broyden: one residual per iteration); a step that does not lower |g| is
+         * halved, and the Jacobian recomputed when halving was needed. */
+        cd_motor_circuit tmp = *lin; /* every value the active laws do not touch */
+        for (int it = 0; it < 60 && norm > 1e-14; it++) {
+            double a[SAT_MAX_LAWS][SAT_MAX_LAWS], step[SAT_MAX_LAWS], lam = 1.0, zt[SAT_MAX_LAWS], gt[SAT_MAX_LAWS], nt = norm;
+            int h;
+            if (!fresh) {
+                for (int j = 0; j < l.n; j++) {
+                    double zp[SAT_MAX_LAWS], gp[SAT_MAX_LAWS], hh = 1e-7 * fmax(z[j], knee[j]);
+                    memcpy(zp, z, sizeof zp);
+                    zp[j] += hh;
+                    sat_residual(c, &l, u_rms, w, slip, zp, knee, &tmp, gp, mag_t);
+                    for (int i = 0; i < l.n; i++)
+                        jac[i][j] = (gp[i] - g[i]) * knee[j] / hh;
+                }
+                fresh = 1;
+            }
+            memcpy(a, jac, sizeof a);
+            for (int i = 0; i < l.n; i++)
+                step[i] = -g[i];
+            if (solve_small(a, step, l.n) != 0)
+                return -1;
+            for (h = 0; h < 40; h++, lam *= 0.5) {
+                for (int k = 0; k < l.n; k++)
+                    zt[k] = fmax(z[k] + lam * step[k] * knee[k], 0.0);
+                nt = sat_residual(c, &l, u_rms, w, slip, zt, knee, &tmp, gt, mag_t);
+                if (nt < norm)
+                    break;
+            }
+            if (h == 40)
+                break;
+            if (h > 0) {
+                fresh = 0; /* the model was poor: a new difference Jacobian */
+            } else {
+                /* Broyden: J += (dg - J dz) dz' / dz'dz, dz in knee units */
+                double dz[SAT_MAX_LAWS], dd = 0.0;
+                for (int k = 0; k < l.n; k++) {
+                    dz[k] = (zt[k] - z[k]) / knee[k];
+                    dd += dz[k] * dz[k];
+                }
+                for (int i = 0; dd > 0.0 && i < l.n; i++) {
+                    double r = gt[i] - g[i];
+                    for (int k = 0; k < l.n; k++)
+                        r -= jac[i][k] * dz[k];
+                    for (int k = 0; k < l.n; k++)
+                        jac[i][k] += r * dz[k] / dd;
+                }
+            }
+            memcpy(z, zt, sizeof z);
+            memcpy(g, gt, sizeof g);
+            memcpy(mag, mag_t, sizeof mag);
+            *lin = tmp;
+            norm = nt;
+        }
+    }
+    lin->sat = (cd_motor_saturation){0};
+    rc = norm <= 1e-12 ? 0 : -1;
+    if (hint) {
+        hint->valid = rc == 0 && fresh;
+        memcpy(hint->z, z, sizeof z);
+        memcpy(hint->jac, jac, sizeof jac);
+    }
+    memcpy(mag_out, mag, sizeof mag);
+    return rc;
+}
+
+int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                               cd_motor_circuit *lin)
+{
+    double mag[4];
+    return saturated_solve(c, u_rms, f_hz, slip, lin, mag, NULL);
+}
+
+static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                        cd_motor_point *out);
+
+void cd_motor_circuit_eval_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                cd_motor_sat_hint *hint, cd_motor_point *out)
+{
+    cd_motor_circuit lin;
+    double mag[4];
+    if (!cd_motor_saturation_on(&c->sat)) {
+        eval_linear(c, u_rms, f_hz, slip, out);
+        return;
+    }
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    eval_linear(&lin, u_rms, f_hz, slip, out);
+}
+
+/* Torque of a saturated circuit, 3 p / w sum |Iwk|^2 Rwk / s, from the fixed point's magnitudes
+ * (the chord circuit's own torque to rounding). */
+static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip, sat_hint *hint)
+{
+    cd_motor_circuit lin;
+    double mag[4], w = TWO_PI * f_hz;
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    if (slip == 0.0)
+        return 0.0;
+    return 3.0 * c->pole_pairs / w * (mag[1] * mag[1] * c->rw1 + mag[2] * mag[2] * c->rw2) / slip;
+}
+
 void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                            cd_motor_point *out)
+{
+    cd_motor_circuit lin;
+    if (!cd_motor_saturation_on(&c->sat)) {
+        eval_linear(c, u_rms, f_hz, slip, out);
+        return;
+    }
+    cd_motor_circuit_saturated(c, u_rms, f_hz, slip, &lin);
+    eval_linear(&lin, u_rms, f_hz, slip, out);
+}
+
+static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                        cd_motor_point *out)
 {
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, z, is, e, iw1, iw2, it;
@@ -132,13 +418,20 @@ void cd_motor_circuit_eval(const cd_motor_circuit *c, double u_rms, double f_hz,
     s_abs = 3.0 * u_rms * out->i_terminal;
     out->power_factor = s_abs > 0.0 ? out->p_in / s_abs : 0.0;
     out->efficiency = (out->p_in > 0.0 && out->p_mech > 0.0) ? out->p_mech / out->p_in : 0.0;
+    out->ls = c->ls;
+    out->lw1 = c->lw1;
+    out->lw2 = c->lw2;
+    out->m = c->m;
 }
 
-double cd_motor_circuit_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip)
+double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, double f_hz, double slip)
 {
     const double w = TWO_PI * f_hz;
     double complex y1, y2, yr, zs, e;
     double e2, x1, x2, t1, t2;
+    const cd_motor_circuit *c = c_in;
+    if (cd_motor_saturation_on(&c_in->sat))
+        return saturated_torque(c_in, u_rms, f_hz, slip, NULL);
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
@@ -152,16 +445,32 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c, double u_rms, double f
     return 3.0 * c->pole_pairs / w * e2 * (t1 + t2);
 }
 
+double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                    cd_motor_sat_hint *hint)
+{
+    if (cd_motor_saturation_on(&c->sat))
+        return saturated_torque(c, u_rms, f_hz, slip, hint);
+    return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
+}
+
+/* Torque in a search: the saturated points start from the previous one's solution. */
+static double torque_h(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double slip)
+{
+    if (cd_motor_saturation_on(&c->sat))
+        return saturated_torque(c, u_rms, f_hz, slip, h);
+    return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
+}
+
 /* Brent's minimisation of -torque(exp(u)) on [a, b]: parabolic steps with golden-section
  * fall-back (Brent 1973, "Algorithms for minimization without derivatives", ch. 5). */
-static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, double a, double b,
+static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double a, double b,
                         double *t_best)
 {
     const double cgold = 0.3819660112501051;
     double x, w, v, fx, fw, fv, d = 0.0, e = 0.0;
     int it;
     x = w = v = a + cgold * (b - a);
-    fx = fw = fv = -cd_motor_circuit_torque(c, u_rms, f_hz, exp(x));
+    fx = fw = fv = -torque_h(c, u_rms, f_hz, h, exp(x));
     for (it = 0; it < BRENT_MAX_IT; it++) {
         double xm = 0.5 * (a + b);
         double tol1 = BRENT_TOL * 0.5, tol2 = 2.0 * tol1;
@@ -192,7 +501,7 @@ static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, do
             d = cgold * e;
         }
         u = (fabs(d) >= tol1) ? x + d : x + ((d >= 0.0) ? tol1 : -tol1);
-        fu = -cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        fu = -torque_h(c, u_rms, f_hz, h, exp(u));
         if (fu <= fx) {
             if (u >= x)
                 a = x;
@@ -226,12 +535,12 @@ static double brent_max(const cd_motor_circuit *c, double u_rms, double f_hz, do
 
 /* Maximum in [lo, hi] (ln-slip bounds), also comparing the end points: Brent converges to an
  * interior point and a maximum sitting on a bound (s = 1) must not be missed. */
-static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz, double lo,
+static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double lo,
                            double hi, double *s_b, double *t_b)
 {
-    double t_in, x = brent_max(c, u_rms, f_hz, lo, hi, &t_in);
-    double t_hi = cd_motor_circuit_torque(c, u_rms, f_hz, exp(hi));
-    double t_lo = cd_motor_circuit_torque(c, u_rms, f_hz, exp(lo));
+    double t_in, x = brent_max(c, u_rms, f_hz, h, lo, hi, &t_in);
+    double t_hi = torque_h(c, u_rms, f_hz, h, exp(hi));
+    double t_lo = torque_h(c, u_rms, f_hz, h, exp(lo));
     *s_b = exp(x);
     *t_b = t_in;
     if (t_hi > *t_b) {
@@ -247,20 +556,21 @@ static void max_in_bracket(const cd_motor_circuit *c, double u_rms, double f_hz,
 int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f_hz,
                                double slip_from, double *slip_b, double *torque_b)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double u0, du, t_prev, t_cur, sb, tb;
     int k;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
     u0 = log(slip_from);
     du = -u0 / (SCAN_POINTS - 1);
-    t_prev = cd_motor_circuit_torque(c, u_rms, f_hz, slip_from);
+    t_prev = torque_h(c, u_rms, f_hz, h, slip_from);
     for (k = 1; k < SCAN_POINTS; k++) {
         double u = (k == SCAN_POINTS - 1) ? 0.0 : u0 + k * du;
-        t_cur = cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        t_cur = torque_h(c, u_rms, f_hz, h, exp(u));
         if (t_cur < t_prev) {
             /* first descent: the maximum lies between grid points k-2 and k */
             double lo = (k >= 2) ? u0 + (k - 2) * du : u0;
-            max_in_bracket(c, u_rms, f_hz, lo, u, &sb, &tb);
+            max_in_bracket(c, u_rms, f_hz, h, lo, u, &sb, &tb);
             if (slip_b)
                 *slip_b = sb;
             if (torque_b)
@@ -280,23 +590,24 @@ int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f
 int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                 double slip_from, double *slip_max, double *torque_max)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double u0, du, t_best, sb, tb;
     int k, k_best = 0;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
     u0 = log(slip_from);
     du = -u0 / (SCAN_POINTS - 1);
-    t_best = cd_motor_circuit_torque(c, u_rms, f_hz, slip_from);
+    t_best = torque_h(c, u_rms, f_hz, h, slip_from);
     for (k = 1; k < SCAN_POINTS; k++) {
         double u = (k == SCAN_POINTS - 1) ? 0.0 : u0 + k * du;
-        double t = cd_motor_circuit_torque(c, u_rms, f_hz, exp(u));
+        double t = torque_h(c, u_rms, f_hz, h, exp(u));
         if (t > t_best) {
             t_best = t;
             k_best = k;
         }
     }
     /* the largest grid torque lies within one grid step of the maximum */
-    max_in_bracket(c, u_rms, f_hz, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
+    max_in_bracket(c, u_rms, f_hz, h, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
                    k_best + 1 >= SCAN_POINTS - 1 ? 0.0 : u0 + (k_best + 1) * du, &sb, &tb);
     if (slip_max)
         *slip_max = sb;
@@ -309,10 +620,11 @@ int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, doub
                                    double slip_lo, double slip_hi, double *slip_b,
                                    double *torque_b)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double sb, tb;
     if (!(slip_lo > 0.0 && slip_lo < slip_hi && slip_hi <= 1.0))
         return -1;
-    max_in_bracket(c, u_rms, f_hz, log(slip_lo), log(slip_hi), &sb, &tb);
+    max_in_bracket(c, u_rms, f_hz, h, log(slip_lo), log(slip_hi), &sb, &tb);
     if (slip_b)
         *slip_b = sb;
     if (torque_b)
@@ -323,11 +635,12 @@ int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, doub
 int cd_motor_circuit_slip_at_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                     double torque_nm, double slip_max, double *slip)
 {
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double lo = 0.0, hi = slip_max, f_lo = -torque_nm, f_hi;
     int it, side = 0;
     if (!(slip_max > 0.0))
         return -1;
-    f_hi = cd_motor_circuit_torque(c, u_rms, f_hz, hi) - torque_nm;
+    f_hi = torque_h(c, u_rms, f_hz, h, hi) - torque_nm;
     if (f_hi < 0.0 || torque_nm < 0.0)
         return -1;
     /* Illinois variant of regula falsi: keeps the bracket, and halving the function value of
@@ -337,7 +650,7 @@ int cd_motor_circuit_slip_at_torque(const cd_motor_circuit *c, double u_rms, dou
         double fs;
         if (!(s > lo && s < hi))
             s = 0.5 * (lo + hi);
-        fs = cd_motor_circuit_torque(c, u_rms, f_hz, s) - torque_nm;
+        fs = torque_h(c, u_rms, f_hz, h, s) - torque_nm;
         if (fs == 0.0) {
             lo = hi = s;
             break;

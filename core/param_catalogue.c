@@ -76,6 +76,14 @@ static const cd_param_doc catalogue[] = {
     {"motor", "core_hysteresis_share", "-", "hysteresis part a of the iron loss at the rated frequency (the rest is eddy current)", "A2"},
     {"motor", "friction_torque_Nm", "N m", "friction and windage torque on the rotor at the rated speed", "A2"},
     {"motor", "windage_share", "-", "part of the friction torque that grows with the speed squared (windage)", "A2"},
+    {"motor", "ls_sat_share", "-", "saturable share k of the stator leakage (tooth tips): Ls falls towards (1 - k) Ls above its knee; 0 = linear (motor_saturation.h)", "A2"},
+    {"motor", "ls_sat_knee_A", "A", "RMS stator current above which the stator leakage saturates (needed with ls_sat_share > 0)", "A2"},
+    {"motor", "lw1_sat_share", "-", "saturable share of cage 1's leakage, as ls_sat_share", "A2"},
+    {"motor", "lw1_sat_knee_A", "A", "RMS cage-1 current (referred to the stator) above which its leakage saturates", "A2"},
+    {"motor", "lw2_sat_share", "-", "saturable share of cage 2's leakage (the outer cage's slot bridges), as ls_sat_share", "A2"},
+    {"motor", "lw2_sat_knee_A", "A", "RMS cage-2 current (referred to the stator) above which its leakage saturates", "A2"},
+    {"motor", "m_sat_coeff", "-", "main-flux saturation c: M = M_u / (1 + c (psi/psi_knee - 1)^2) above the knee; 0 = linear", "A2"},
+    {"motor", "m_sat_knee_Wb", "Wb", "RMS magnetising flux linkage |E| / w above which M saturates (needed with m_sat_coeff > 0)", "A2"},
     {"motor rating", "rated_power_W", "W", "rated shaft power Pn", "A2"},
     {"motor rating", "rated_torque_Nm", "N m", "rated torque Mn", "A2"},
     {"motor rating", "rated_speed_rad_s", "rad/s", "rated rotor speed", "A2"},
@@ -270,6 +278,10 @@ static const cd_param_doc catalogue[] = {
     {"fit", "core_hysteresis_share", "-", "hysteresis part of the iron loss at the rated frequency", "A2"},
     {"fit", "windage_share", "-", "part of the friction torque that grows with the speed squared", "A2"},
     {"fit", "tolerance_pct", "%", "largest residual any target may keep, or the fit fails", "O4"},
+    {"fit", "ls_sat_share", "-", "a stator-leakage saturation given, not fitted: its saturable share (the seven parameters fitted around it)", "A2, O4"},
+    {"fit", "ls_sat_knee_ratio", "-", "its knee over the rated current (> 1)", "A2, O4"},
+    {"fit", "lw2_sat_share", "-", "an outer-cage leakage saturation given: its saturable share", "A2, O4"},
+    {"fit", "lw2_sat_knee_ratio", "-", "its knee over the rated current", "A2, O4"},
 };
 
 #define N_DOCS (sizeof catalogue / sizeof catalogue[0])

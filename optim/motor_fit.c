@@ -16,8 +16,12 @@
 #include <string.h>
 
 #define PU_F (1.0 / 6.283185307179586476925286766559) /* f giving w = 1 */
-#define MAXP 8                     /* unknowns: 7 circuit parameters + gc */
-#define MAXM (CD_MOTOR_FIT_N_TARGETS + MAXP)
+#define NLIN 8                     /* linear unknowns: 7 circuit parameters + gc */
+#define NSAT 4                     /* saturation unknowns: share and knee of Ls and of Lw2 */
+#define MAXP (NLIN + NSAT)
+#define MAXM (CD_MOTOR_FIT_N_TARGETS + 2 + MAXP)
+#define W_DISTINCT 1.0             /* saturable fit: weight of the distinct-cages rows */
+#define DISTINCT_THETA -2.302585092994046 /* ln(0.1): a ratio of 1.1 */
 #define THETA_MIN -30.0            /* log bounds keep every trial circuit finite */
 #define THETA_MAX 12.0
 #define FD_STEP 1e-6               /* forward-difference step in log parameters */
@@ -25,6 +29,10 @@
 #define W_PRIOR_FINE 1e-6          /* phase 2: the same pull, almost switched off */
 #define GN_ITER 12                 /* minimum-norm Gauss-Newton polish steps */
 #define MINIMAX_EVALS 150          /* SLSQP iterations of the minimax refinement */
+#define SAT_MINIMAX_RESTARTS 4     /* minimax restarts while the worst residual falls */
+#define MINIMAX_EVALS_SAT 600      /* the same for the saturable circuit (four more unknowns) */
+#define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
+#define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
 
 /* Typical-circuit knobs of one starting point. */
 typedef struct start_knobs {
@@ -60,7 +68,15 @@ typedef struct problem {
     double slip;
     double target[CD_MOTOR_FIT_N_TARGETS];
     unsigned mask;          /* targets in the residual vector */
-    int np;                 /* 8 with gc fitted, 7 with gc fixed */
+    int np;                 /* unknowns: n_lin, + 2 when sat */
+    int n_lin;              /* 8 with gc fitted, 7 with gc fixed */
+    int sat;                /* 1: the leakages saturate (theta[n_lin .. n_lin + 3]) */
+    /* saturable fit, Jacobian columns: the base point's fixed points at the breakdown slip and
+     * at standstill, from which every column's perturbed circuit starts (cd_motor_sat_hint) */
+    cd_motor_sat_hint hint_tb, hint_lr;
+    double minimax_skip_above; /* > 0: fit_best skips the minimax for a worse worst residual */
+    int sat_fixed;             /* 1: the saturation fixed_sat is given (opt.fixed_*), not fitted */
+    cd_motor_saturation fixed_sat;
     double gc_fixed;        /* pu, when np == 7 */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
@@ -100,6 +116,11 @@ const char *cd_motor_fit_status_str(int status)
     }
 }
 
+const char *cd_motor_fit_model_str(int model)
+{
+    return model == CD_MOTOR_FIT_SATURABLE ? "saturable" : "linear";
+}
+
 void cd_motor_fit_options_default(cd_motor_fit_options *opt)
 {
     opt->core_loss_share = -1.0;
@@ -107,6 +128,8 @@ void cd_motor_fit_options_default(cd_motor_fit_options *opt)
     opt->tolerance = 0.01;
     opt->max_iterations = 200;
     opt->diagnose = 1;
+    opt->saturation = 1;
+    opt->fixed_ls_share = opt->fixed_ls_knee = opt->fixed_lw2_share = opt->fixed_lw2_knee = 0.0;
 }
 
 cd_motor_fit_ws *cd_motor_fit_ws_create(void)
@@ -141,7 +164,17 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     c->rw2 = c->rw1 * (1.0 + exp(t[4]));
     c->lw2 = exp(t[5]);
     c->lw1 = c->lw2 * (1.0 + exp(t[6]));
-    c->gc = pb->np == MAXP ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    c->gc = pb->n_lin == NLIN ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    if (pb->sat_fixed) {
+        c->sat = pb->fixed_sat;
+    } else if (pb->sat) {
+        /* a law for the stator and one for the outer cage (motor_fit.h, "Saturation") */
+        const double *q = t + pb->n_lin;
+        c->sat.ls_share = SAT_SHARE_MAX / (1.0 + exp(-q[0]));
+        c->sat.ls_knee_A = 1.0 + exp(q[1]);
+        c->sat.lw2_share = SAT_SHARE_MAX / (1.0 + exp(-q[2]));
+        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + exp(q[3]);
+    }
 }
 
 static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, double *th)
@@ -153,8 +186,15 @@ static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, doubl
     th[4] = log(c->rw2 / c->rw1 - 1.0);
     th[5] = log(c->lw2);
     th[6] = log(c->lw1 / c->lw2 - 1.0);
-    if (pb->np == MAXP)
+    if (pb->n_lin == NLIN)
         th[7] = log(c->gc / pb->gc_ref);
+    if (pb->sat) {
+        double s1 = c->sat.ls_share / SAT_SHARE_MAX, s2 = c->sat.lw2_share / SAT_SHARE_MAX;
+        th[pb->n_lin] = log(s1 / (1.0 - s1));
+        th[pb->n_lin + 1] = log(c->sat.ls_knee_A - 1.0);
+        th[pb->n_lin + 2] = log(s2 / (1.0 - s2));
+        th[pb->n_lin + 3] = log(c->sat.lw2_knee_A - ROTOR_KNEE_MIN);
+    }
 }
 
 /* ---- the circuit's catalogue quantities -------------------------------------------------- */
@@ -171,7 +211,19 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
     val[CD_MOTOR_FIT_EFF] = pt.efficiency;
     val[CD_MOTOR_FIT_PF] = pt.power_factor;
     val[CD_MOTOR_FIT_IN] = pt.i_terminal;
-    if (sb_hint > 0.0) {
+    if (sb_hint > 0.0 && pb->sat) {
+        /* Jacobian columns of the saturable fit: d T_max / d theta = d T(s_b) / d theta at the
+         * maximum's own slip (envelope theorem, dT/ds = 0 there or s_b = 1 on the bound), one
+         * saturated point instead of a search, started from the base point's */
+        cd_motor_sat_hint h_tb = pb->hint_tb, h_lr = pb->hint_lr;
+        sb = sb_hint;
+        tb = cd_motor_circuit_torque_warm(c, 1.0, PU_F, sb, &h_tb);
+        val[CD_MOTOR_FIT_TB] = tb / 3.0;
+        cd_motor_circuit_eval_warm(c, 1.0, PU_F, 1.0, &h_lr, &pt);
+        val[CD_MOTOR_FIT_TLR] = pt.torque / 3.0;
+        val[CD_MOTOR_FIT_ILR] = pt.i_terminal;
+        return sb;
+    } else if (sb_hint > 0.0) {
         double lo = fmax(pb->slip, sb_hint * 0.78), hi = fmin(1.0, sb_hint * 1.28);
         if (lo >= hi)
             lo = hi * 0.78;
@@ -205,6 +257,12 @@ static int residuals(problem *pb, const double *th, double sb_hint, double *r, d
             r[m] = 1e6;
         m++;
     }
+    if (pb->sat) {
+        /* keep the cages apart (Rw2/Rw1, Xw1/Xw2 >= 1.1): saturation can otherwise meet the
+         * catalogue with two equal cages, which identify nothing */
+        r[m++] = W_DISTINCT * fmax(0.0, DISTINCT_THETA - th[4]);
+        r[m++] = W_DISTINCT * fmax(0.0, DISTINCT_THETA - th[6]);
+    }
     for (k = 0; k < pb->np; k++)
         r[m++] = pb->w_prior * (th[k] - pb->prior[k]);
     if (sb_out)
@@ -227,6 +285,15 @@ static void jacobian(problem *pb, const double *th, const double *r0, int m, dou
 {
     double tp[MAXP], rp[MAXM];
     int k, i;
+    if (pb->sat) {
+        cd_motor_circuit c;
+        cd_motor_point pt;
+        theta_to_circuit(pb, th, &c);
+        memset(&pb->hint_tb, 0, sizeof pb->hint_tb);
+        memset(&pb->hint_lr, 0, sizeof pb->hint_lr);
+        cd_motor_circuit_torque_warm(&c, 1.0, PU_F, sb, &pb->hint_tb);
+        cd_motor_circuit_eval_warm(&c, 1.0, PU_F, 1.0, &pb->hint_lr, &pt);
+    }
     memcpy(tp, th, sizeof(double) * (size_t)pb->np);
     for (k = 0; k < pb->np; k++) {
         double h = FD_STEP;
@@ -537,7 +604,7 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
 }
 
 /* Refines th in place when the minimax optimum beats it; returns the evaluations used. */
-static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst)
+static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst, int max_evals)
 {
     const int np = pb->np;
     minimax_data d;
@@ -562,6 +629,12 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
         lb[k] = THETA_MIN;
         ub[k] = THETA_MAX;
     }
+    if (pb->sat) {
+        /* the cages stay distinct as bounds, not as the least-squares rows they are elsewhere */
+        lb[4] = lb[6] = DISTINCT_THETA;
+        x[4] = fmax(x[4], lb[4]);
+        x[6] = fmax(x[6], lb[6]);
+    }
     x[np] = worst;
     lb[np] = 0.0;
     ub[np] = HUGE_VAL;
@@ -572,7 +645,7 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
     nlopt_set_min_objective(opt, minimax_objective, NULL);
     nlopt_add_inequality_mconstraint(opt, (unsigned)(2 * m), minimax_constraints, &d, tol_c);
     nlopt_set_xtol_rel(opt, 1e-9);
-    nlopt_set_maxeval(opt, MINIMAX_EVALS);
+    nlopt_set_maxeval(opt, max_evals);
     nlopt_optimize(opt, x, &f); /* any outcome: x is judged below like every other candidate */
     nlopt_destroy(opt);
     pb->w_prior = w_keep;
@@ -580,6 +653,31 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
     if (worst_of(pb, x, val, &sb) < worst && (cages_distinct(pb, x) || !cages_distinct(pb, th)))
         memcpy(th, x, sizeof(double) * (size_t)np);
     return (pb->n_eval - n0) / (np + 1);
+}
+
+/* One start: Levenberg-Marquardt pulled towards th (the prior), again almost unpulled, the
+ * minimum-norm polish; best keeps the better of it and what it held (distinct cages first,
+ * then the smaller worst residual). Returns the start's worst residual, *distinct its cages. */
+static double run_start(problem *pb, cd_motor_fit_ws *ws, double *th, int lm_it, best_fit *best, int *distinct,
+                        int *iterations, int *starts)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb, w;
+    memcpy(pb->prior, th, sizeof(double) * MAXP);
+    pb->w_prior = W_PRIOR;
+    *iterations += levmar(pb, ws, th, lm_it);
+    pb->w_prior = W_PRIOR_FINE;
+    *iterations += levmar(pb, ws, th, lm_it / 4);
+    *iterations += gauss_newton_polish(pb, ws, th);
+    (*starts)++;
+    w = worst_of(pb, th, val, &sb);
+    *distinct = cages_distinct(pb, th);
+    if (!best->found || (*distinct && !best->distinct) || (*distinct == best->distinct && w < best->worst)) {
+        memcpy(best->th, th, sizeof best->th);
+        best->worst = w;
+        best->distinct = *distinct;
+        best->found = 1;
+    }
+    return w;
 }
 
 static void fit_all_starts(problem *pb, cd_motor_fit_ws *ws, double core_share, double tol,
@@ -593,27 +691,11 @@ static void fit_all_starts(problem *pb, cd_motor_fit_ws *ws, double core_share, 
     best->distinct = 0;
     for (k = 0; k < N_START; k++) {
         cd_motor_circuit c;
-        double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb, w;
+        double th[MAXP], w;
         int distinct;
         typical_circuit(pb, &START[k], core_share, &c);
         circuit_to_theta(pb, &c, th);
-        memcpy(pb->prior, th, sizeof th);
-        pb->w_prior = W_PRIOR;
-        *iterations += levmar(pb, ws, th, max_it);
-        pb->w_prior = W_PRIOR_FINE;
-        *iterations += levmar(pb, ws, th, max_it / 4);
-        *iterations += gauss_newton_polish(pb, ws, th);
-        (*starts)++;
-        w = worst_of(pb, th, val, &sb);
-        distinct = cages_distinct(pb, th);
-        /* prefer distinct cages, then the smaller worst residual */
-        if (!best->found || (distinct && !best->distinct) ||
-            (distinct == best->distinct && w < best->worst)) {
-            memcpy(best->th, th, sizeof th);
-            best->worst = w;
-            best->distinct = distinct;
-            best->found = 1;
-        }
+        w = run_start(pb, ws, th, max_it, best, &distinct, iterations, starts);
         if (best->distinct && best->worst <= tol)
             break;
         /* two starts in a row ending at the same clear misfit: that is the data's best, not a
@@ -632,11 +714,82 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
 {
     const double tol_exact = 1e-3 * tol_accept;
     fit_all_starts(pb, ws, core_share, tol_exact, tol_accept, max_it, best, iterations, starts);
-    if (best->found && best->worst > tol_exact) {
+    /* far misses skip the minimax when the saturable fit follows (it gains some 30 %, never 4x) */
+    if (best->found && best->worst > tol_exact && !(pb->minimax_skip_above > 0.0 && best->worst > pb->minimax_skip_above)) {
         double val[CD_MOTOR_FIT_N_TARGETS], sb;
-        *iterations += minimax_refine(pb, ws, best->th, best->worst);
+        *iterations += minimax_refine(pb, ws, best->th, best->worst, pb->sat ? MINIMAX_EVALS_SAT : MINIMAX_EVALS);
         best->worst = worst_of(pb, best->th, val, &sb);
         best->distinct = cages_distinct(pb, best->th);
+    }
+}
+
+/* ---- the saturable circuit ---------------------------------------------------------------- */
+
+/* Starting saturation of the leakages: share, knee (pu of the rated current). The knee between
+ * the breakdown current (~2-4 pu) and the locked-rotor current (5-8 pu) lets the rated point and
+ * the breakdown torque keep the unsaturated leakage while the locked rotor draws more current. */
+static const double SAT_START[][2] = {{0.85, 1.3}, {0.5, 3.0}, {0.3, 2.0}, {0.7, 1.8}};
+#define N_SAT_START ((int)(sizeof SAT_START / sizeof SAT_START[0]))
+#ifndef SAT_LM_DIV
+#define SAT_LM_DIV 4 /* the saturable fit's LM iterations: a quarter of the linear fit's */
+#endif
+
+/* The fit with saturable leakages (pb->sat = 1): from the linear fit's best circuit and from the
+ * typical circuits, each with every starting saturation in turn, until one fits; then the
+ * minimax refinement of the best when it is not exact. */
+static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, double tol_accept, int max_it,
+                          const double *th_lin, best_fit *best, int *iterations, int *starts)
+{
+    const double tol_exact = 1e-3 * tol_accept;
+    double prev_w = -1.0;
+    int b, k, prev_distinct = -1, done = 0;
+    best->found = 0;
+    best->worst = INFINITY;
+    best->distinct = 0;
+    for (b = 0; b < 3 && !done; b++) {
+        double base[MAXP];
+        if (b == 1) {
+            memcpy(base, th_lin, sizeof(double) * (size_t)pb->n_lin);
+        } else {
+            cd_motor_circuit c;
+            problem lin = *pb;
+            lin.sat = 0;
+            lin.np = lin.n_lin;
+            typical_circuit(pb, &START[b / 2], core_share, &c);
+            circuit_to_theta(&lin, &c, base);
+        }
+        for (k = 0; k < N_SAT_START; k++) {
+            double th[MAXP], w, share = SAT_START[k][0] / SAT_SHARE_MAX;
+            int distinct;
+            memcpy(th, base, sizeof(double) * (size_t)pb->n_lin);
+            th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
+            th[pb->n_lin + 1] = log(SAT_START[k][1] - 1.0);
+            th[pb->n_lin + 3] = log(SAT_START[k][1] - ROTOR_KNEE_MIN);
+            w = run_start(pb, ws, th, max_it / SAT_LM_DIV, best, &distinct, iterations, starts);
+            if (best->distinct && best->worst <= tol_exact) {
+                done = 1;
+                break;
+            }
+            if (prev_w >= 0.0 && w > 2.0 * tol_accept && distinct == prev_distinct && fabs(w - prev_w) <= 1e-2 * w) {
+                done = 1;
+                break;
+            }
+            prev_w = w;
+            prev_distinct = distinct;
+        }
+    }
+    if (best->found && best->worst > tol_exact) {
+        double val[CD_MOTOR_FIT_N_TARGETS], sb;
+        /* SLSQP stalls where the largest residual changes hands (the breakdown torque moving
+         * between the hump and standstill): restarted from its own end point while that gains */
+        for (int r = 0; r < SAT_MINIMAX_RESTARTS && best->worst > tol_accept; r++) {
+            double before = best->worst;
+            *iterations += minimax_refine(pb, ws, best->th, best->worst, MINIMAX_EVALS_SAT);
+            best->worst = worst_of(pb, best->th, val, &sb);
+            best->distinct = cages_distinct(pb, best->th);
+            if (!(best->worst < 0.98 * before))
+                break;
+        }
     }
 }
 
@@ -683,6 +836,12 @@ static void fill_result(const problem *pb, const double *th, cd_motor_fit_result
     res->rw2 = c.rw2;
     res->xw2 = c.lw2;
     res->gc = c.gc;
+    res->model = (pb->sat || pb->sat_fixed) ? CD_MOTOR_FIT_SATURABLE : CD_MOTOR_FIT_LINEAR;
+    res->sat_given = pb->sat_fixed;
+    res->ls_sat_share = c.sat.ls_share;
+    res->ls_sat_knee = c.sat.ls_knee_A;
+    res->lw2_sat_share = c.sat.lw2_share;
+    res->lw2_sat_knee = c.sat.lw2_knee_A;
     sb = circuit_values(pb, &c, 0.0, val);
     res->breakdown_slip = sb;
     res->worst = 0.0;
@@ -1012,6 +1171,16 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
+    if (!(opt.fixed_ls_share >= 0.0 && opt.fixed_ls_share < 1.0 && opt.fixed_lw2_share >= 0.0 && opt.fixed_lw2_share < 1.0) ||
+        (opt.fixed_ls_share > 0.0 && !(opt.fixed_ls_knee > 1.0)) || (opt.fixed_lw2_share > 0.0 && !(opt.fixed_lw2_knee > 0.0))) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message,
+                 "given saturation: shares %g, %g must be in [0, 1), the stator knee above the rated current (%g pu) "
+                 "and the cage knee positive (%g pu)", opt.fixed_ls_share, opt.fixed_lw2_share, opt.fixed_ls_knee,
+                 opt.fixed_lw2_knee);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
@@ -1041,11 +1210,11 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     pb.gc_ref = rem;
     res->friction_torque = fw_ratio * shaft_cat->eff * shaft_cat->pf / (1.0 - shaft_cat->slip); /* x T_n, pu */
     if (opt.core_loss_share < 0.0) {
-        pb.np = MAXP;
+        pb.np = pb.n_lin = NLIN;
         core_share = CD_MOTOR_FIT_CORE_PRIOR;
     } else {
         /* the share is of the total rated losses, pf (1 - eff) at the shaft */
-        pb.np = MAXP - 1;
+        pb.np = pb.n_lin = NLIN - 1;
         pb.gc_fixed = opt.core_loss_share * shaft_cat->pf * (1.0 - shaft_cat->eff);
         core_share = pb.gc_fixed / rem; /* of the stator copper + core losses: the starts' split */
         if (core_share >= 1.0) {
@@ -1059,9 +1228,36 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
 
     /* aim at 1e-3 of the tolerance: a start that only meets the tolerance does not stop the
      * search, but is accepted below when no start does better */
+    if (opt.fixed_ls_share > 0.0 || opt.fixed_lw2_share > 0.0) {
+        /* the saturation is given: every circuit tried carries it */
+        pb.sat_fixed = 1;
+        pb.fixed_sat.ls_share = opt.fixed_ls_share;
+        pb.fixed_sat.ls_knee_A = opt.fixed_ls_knee;
+        pb.fixed_sat.lw2_share = opt.fixed_lw2_share;
+        pb.fixed_sat.lw2_knee_A = opt.fixed_lw2_knee;
+        opt.saturation = 0;
+    }
+    pb.minimax_skip_above = opt.saturation ? 4.0 * opt.tolerance : 0.0;
     fit_best(&pb, ws, core_share, opt.tolerance, opt.max_iterations, &best, &res->iterations,
              &res->starts);
+    pb.minimax_skip_above = 0.0;
     fill_result(&pb, best.th, res);
+    if (!(res->worst <= opt.tolerance && best.distinct) && opt.saturation) {
+        /* the linear circuit cannot meet the catalogue: saturable leakages (motor_fit.h) */
+        problem ps = pb;
+        best_fit bs;
+        ps.sat = 1;
+        ps.np = pb.n_lin + NSAT;
+        fit_saturable(&ps, ws, core_share, opt.tolerance, opt.max_iterations, best.th, &bs, &res->iterations,
+                      &res->starts);
+        res->sat_worst = bs.found ? bs.worst : INFINITY;
+        /* the saturable circuit when it fits, or when it misses by less (then reported as the
+         * best fit, with the failure) */
+        if (bs.found && (bs.distinct || !best.distinct) && bs.worst < res->worst) {
+            fill_result(&ps, bs.th, res);
+            best = bs;
+        }
+    }
     if (res->worst <= opt.tolerance && best.distinct) {
         res->status = CD_MOTOR_FIT_OK;
     } else if (res->worst <= opt.tolerance) {
@@ -1201,4 +1397,10 @@ void cd_motor_fit_to_si(const cd_motor_fit_result *res, double u_rms, double i_b
     c->friction_torque_Nm = res->friction_torque * 3.0 * u_rms * i_base * pole_pairs /
                             (6.283185307179586476925286766559 * f_hz);
     c->core_ref_Hz = f_hz;
+    if (res->model == CD_MOTOR_FIT_SATURABLE) {
+        c->sat.ls_share = res->ls_sat_share;
+        c->sat.ls_knee_A = res->ls_sat_knee * i_base;
+        c->sat.lw2_share = res->lw2_sat_share;
+        c->sat.lw2_knee_A = res->lw2_sat_knee * i_base;
+    }
 }

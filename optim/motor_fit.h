@@ -87,6 +87,24 @@
  * leave-one-out refits. The certificate is a scan (5 x 20 x 20 family members), so near the
  * floor it is good to a fraction of a percent, not to the last digit.
  *
+ * Saturation (issue 21). Where the linear circuit cannot meet the catalogue (the certificate
+ * above), the fit tries the circuit with saturable leakages (core/motor_saturation.h): the
+ * stator leakage Xs with its share and knee, the outer cage's Xw2 likewise (four more unknowns,
+ * log/logistic so that every circuit tried is physical: shares in (0, SAT_SHARE_MAX), the
+ * stator knee above the rated current, so the rated point stays linear, the cage knee above
+ * 0.2 pu, where closed rotor slots' bridges saturate). Starts: the typical circuits and the
+ * linear best fit, each with four starting saturations; Levenberg-Marquardt with rows that keep
+ * the cages distinct, the breakdown torque's Jacobian by the envelope theorem (at the maximum's
+ * slip), the minimax refinement with the distinct cages as bounds, restarted while it gains.
+ * The result says which model a motor needed (cd_motor_fit_result.model). The main flux stays
+ * linear: the catalogue has no point above the rated flux to fit a knee to. On the IEC set:
+ * 95.5 % within 1 % (42.2 % linear, 53.3 % saturable), residual median 1.3e-7 %, 95th
+ * percentile 0.95 %; for the rest the linear certificate above still holds (their best fit,
+ * linear or saturable, and its residuals are reported). The shares the data ask for are large:
+ * median 0.86 of the stator leakage, 90th percentile 0.96, knees near 1.2-1.9 x the rated
+ * current: the catalogues of small motors need much more leakage saturation than the tooth
+ * tips alone plausibly give.
+ *
  * Threads: everything here is re-entrant; a workspace belongs to one thread at a time.
  */
 #ifndef CUTDRIVE_MOTOR_FIT_H
@@ -154,7 +172,20 @@ typedef struct cd_motor_fit_options {
     double tolerance;       /* acceptance on every |residual|, relative (default 0.01) */
     int max_iterations;     /* Levenberg-Marquardt iterations per start (default 200) */
     int diagnose;           /* on failure, refit leaving each target out (default 1) */
+    int saturation;         /* 1 (default): where the linear circuit fails, fit saturable
+                               leakages (see "Saturation"); 0: the linear circuit only */
+    /* a saturation given, not fitted: ls_share > 0 or lw2_share > 0 makes the fit meet the
+       catalogue with these laws (knees in pu of the rated current, > 1) and the seven
+       parameters; all zero (default): none */
+    double fixed_ls_share, fixed_ls_knee, fixed_lw2_share, fixed_lw2_knee;
 } cd_motor_fit_options;
+
+/* Which circuit a fit needed. */
+typedef enum cd_motor_fit_model {
+    CD_MOTOR_FIT_LINEAR = 0,   /* A2's linear double cage */
+    CD_MOTOR_FIT_SATURABLE = 1 /* with the stator and outer-cage leakages saturating */
+} cd_motor_fit_model;
+const char *cd_motor_fit_model_str(int model); /* "linear", "saturable"; static strings */
 
 /* Fills the defaults. */
 void cd_motor_fit_options_default(cd_motor_fit_options *opt);
@@ -163,6 +194,13 @@ typedef struct cd_motor_fit_result {
     int status;                          /* cd_motor_fit_status */
     double rs, xs, xm, rw1, xw1, rw2, xw2; /* the seven parameters, pu (reactances at f_n) */
     double gc;                           /* core-loss conductance, pu (0 when share = 0) */
+    int model;                           /* cd_motor_fit_model of the circuit reported */
+    int sat_given;                       /* 1: the saturation was given (options), not fitted */
+    double ls_sat_share, ls_sat_knee;    /* saturable share of Xs (0: linear) and its knee,
+                                            RMS stator current in pu of the rated current (> 1) */
+    double lw2_sat_share, lw2_sat_knee;  /* the same for the outer cage's Xw2 (its current) */
+    double sat_worst;                    /* the saturable fit's worst residual where it was tried
+                                            and failed (INFINITY: no circuit); else 0 */
     double friction_torque;              /* friction and windage torque at the rated speed, pu of
                                             the torque base (0 when friction_share = 0) */
     double target[CD_MOTOR_FIT_N_TARGETS]; /* catalogue values, pu (0 = inactive) */

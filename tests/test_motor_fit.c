@@ -24,11 +24,12 @@
 #define TWO_PI 6.283185307179586476925286766559
 
 /* Measured on tests/data/iec_subset.csv with the breakdown torque read as the largest torque
- * (asm_toolkit's calc_pqt.m, see motor_fit.h): 39.6 % within 1 %, 31.8 % within 0.1 %. The
- * rest have no circuit (the certificate of motor_fit.h, checked below). The floor leaves room for
- * last-bit differences between compilers, not for a worse method. */
-#define SUBSET_SHARE_1PCT_MIN 0.385
-#define SUBSET_SHARE_01PCT_MIN 0.305
+ * (asm_toolkit's calc_pqt.m, see motor_fit.h): the linear circuit alone 39.6 % within 1 %,
+ * 31.8 % within 0.1 % (the rest have no linear circuit: the certificate of motor_fit.h, checked
+ * below); with the saturable leakages where the linear circuit fails, 97.4 % and 83.4 %. The
+ * floors leave room for last-bit differences between compilers, not for a worse method. */
+#define SUBSET_SHARE_1PCT_MIN 0.955
+#define SUBSET_SHARE_01PCT_MIN 0.80
 
 static const cd_motor_circuit EXAMPLE = {.pole_pairs = 2, .rs = 0.036, .ls = 55e-6, .m = 11.4e-3, .rw1 = 0.0217,
                                          .lw1 = 674e-6, .rw2 = 0.63, .lw2 = 117e-6};
@@ -121,7 +122,7 @@ static void test_subset(void)
     cd_motor_fit_result *r1, *r2, *r3;
     cd_motor_fit_quality q;
     cd_motor_fit_options opt;
-    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0;
+    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0, n_sat = 0;
     int col[6], k;
     const char *names[6] = {"FL_Slip", "FL_Eff", "FL_PF", "T_b / T_n", "T_LR / T_n", "I_LR / I_n"};
 
@@ -161,8 +162,10 @@ static void test_subset(void)
         const cd_motor_fit_result *others[2] = {&r2[i], &r3[i]};
         for (k = 0; k < 2; k++) {
             const cd_motor_fit_result *b = others[k];
-            same = same && a->status == b->status && a->iterations == b->iterations &&
+            same = same && a->status == b->status && a->iterations == b->iterations && a->model == b->model &&
                    memcmp(&a->rs, &b->rs, 8 * sizeof(double)) == 0 &&
+                   a->ls_sat_share == b->ls_sat_share && a->ls_sat_knee == b->ls_sat_knee &&
+                   a->lw2_sat_share == b->lw2_sat_share && a->lw2_sat_knee == b->lw2_sat_knee &&
                    memcmp(a->resid, b->resid, sizeof a->resid) == 0;
         }
         n_same += (size_t)same;
@@ -171,7 +174,12 @@ static void test_subset(void)
             n_phys += a->rs > 0 && a->xs > 0 && a->xm > 0 && a->rw1 > 0 && a->xw1 > 0 &&
                       a->rw2 > 0 && a->xw2 > 0 && a->gc >= 0 &&
                       a->rw2 / a->rw1 >= CD_MOTOR_FIT_MIN_CAGE_RATIO &&
-                      a->xw1 / a->xw2 >= CD_MOTOR_FIT_MIN_CAGE_RATIO && a->worst <= 0.01;
+                      a->xw1 / a->xw2 >= CD_MOTOR_FIT_MIN_CAGE_RATIO && a->worst <= 0.01 &&
+                      /* saturable: shares in [0, 1), the stator's knee above the rated current */
+                      (a->model == CD_MOTOR_FIT_LINEAR ||
+                       (a->ls_sat_share >= 0 && a->ls_sat_share < 1 && a->lw2_sat_share >= 0 && a->lw2_sat_share < 1 &&
+                        a->ls_sat_knee > 1.0 && a->lw2_sat_knee > 0.0));
+            n_sat += a->model == CD_MOTOR_FIT_SATURABLE;
         }
     }
     /* The certificate agrees with the fit: a motor fitted within 0.1 % has a family member whose
@@ -180,11 +188,14 @@ static void test_subset(void)
      * the floor by about five times as much); none fitted has an empty family. And the failures
      * are explained: nearly every motor not fitted has a certificate. */
     {
-        size_t n_exact = 0, n_bad = 0, n_empty = 0, n_above = 0, n_unexplained = 0;
+        size_t n_exact = 0, n_bad = 0, n_empty = 0, n_above = 0, n_unexplained = 0, n_sat_cert = 0;
         for (i = 0; i < n; i++) {
             double ratio;
             int fam = cd_motor_fit_tb_floor(&cat[i], &ratio);
-            int ok = r1[i].status == CD_MOTOR_FIT_OK;
+            /* the certificate is the linear circuit's: it judges the linear fits */
+            int ok = r1[i].status == CD_MOTOR_FIT_OK && r1[i].model == CD_MOTOR_FIT_LINEAR;
+            n_sat_cert += r1[i].status == CD_MOTOR_FIT_OK && r1[i].model == CD_MOTOR_FIT_SATURABLE &&
+                          fam == 1 && ratio <= 1.0 + opt.tolerance;
             n_empty += fam == 0;
             n_above += fam == 1 && ratio > 1.0 + opt.tolerance;
             if (ok && r1[i].worst <= 1e-3) {
@@ -192,8 +203,12 @@ static void test_subset(void)
                 n_bad += !(fam == 1 && ratio <= 1.0 + opt.tolerance);
             }
             n_bad += ok && !(fam == 1 && ratio <= 1.0 + 6.0 * opt.tolerance);
-            n_unexplained += !ok && fam == 1 && ratio <= 1.0 + opt.tolerance;
+            n_unexplained += r1[i].status != CD_MOTOR_FIT_OK && fam == 1 && ratio <= 1.0 + opt.tolerance;
         }
+        /* the saturable fits are the motors the linear circuit cannot meet: nearly all of them
+         * carry the linear certificate (a few sit within the scan's error of the floor) */
+        TK_CHECK(n_sat_cert <= n_sat / 20 + 1, "saturable fits of motors without a linear certificate: %zu of %zu",
+                 n_sat_cert, n_sat);
         printf("  subset certificate: %zu with no circuit for the five other targets, %zu with a tb "
                "floor above 1 + tol, %zu failures unexplained; %zu exact fits checked\n",
                n_empty, n_above, n_unexplained, n_exact);
@@ -204,6 +219,7 @@ static void test_subset(void)
     TK_CHECK(n_same == n, "results independent of the thread count: %zu of %zu identical", n_same, n);
     TK_CHECK(n_phys == n_ok, "every accepted circuit positive, distinct and within 1 %%: %zu of %zu",
              n_phys, n_ok);
+    printf("  subset: %zu of %zu fits needed the saturable leakages\n", n_sat, n_ok);
     TK_CHECK(cd_motor_fit_quality_of(r1, n, &q) == 0, "quality figures");
     printf("  subset: %.1f %% within 1 %%, %.1f %% within 0.1 %%, median worst %.3g %%, p95 %.3g %%\n",
            100 * q.share_within_1pct, 100 * q.share_within_01pct, 100 * q.median_worst,
@@ -305,6 +321,7 @@ static void test_certificate(void)
     double ratio;
     cd_motor_fit_options_default(&opt);
     opt.diagnose = 0;
+    opt.saturation = 0; /* the linear circuit's certificate */
     TK_CHECK(cd_motor_fit_tb_floor(&empty, &ratio) == 0 && isinf(ratio), "0.4 kW motor: no family");
     cd_motor_fit(&empty, &opt, ws, &r);
     TK_CHECK(r.status == CD_MOTOR_FIT_INCONSISTENT && (r.conflict & (1u << CD_MOTOR_FIT_ILR)) &&
@@ -322,6 +339,80 @@ static void test_certificate(void)
     cd_motor_fit(&fits, &opt, ws, &r);
     TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.worst < 1e-3 && r.tb_floor == 0.0,
              "30 kW motor fits: worst %.3g %%", 100 * r.worst);
+    /* with the saturable leakages the two motors the linear circuit cannot meet fit, and the one
+     * that fits linearly stays linear */
+    opt.saturation = 1;
+    cd_motor_fit(&empty, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 0.01,
+             "0.4 kW motor, saturable: %s, worst %.3g %% (%s)", cd_motor_fit_status_str(r.status), 100 * r.worst, r.message);
+    cd_motor_fit(&above, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 0.01,
+             "11 kW motor, saturable: %s, worst %.3g %% (%s)", cd_motor_fit_status_str(r.status), 100 * r.worst, r.message);
+    cd_motor_fit(&fits, &opt, ws, &r);
+    TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_LINEAR, "30 kW motor stays linear");
+    cd_motor_fit_ws_destroy(ws);
+}
+
+/* Synthetic saturable motors: circuits with known saturation (the saturable fits of the two
+ * certificate motors of test_certificate with their saturation moved: shares x 0.97 and 0.95,
+ * knees x 1.1) give catalogues that no linear circuit meets (the certificate says so); the fit
+ * meets them exactly with the saturable circuit and recovers what six catalogue figures
+ * determine: Rs (the losses, split with the fitted gc) within 15 %, the stator saturation (share within 0.05, knee within
+ * 15 %), every other parameter within a factor 2.5. Six figures cannot fix ten unknowns (a family
+ * of four dimensions remains): the fit picks the member nearest its typical circuit. */
+static void test_synthetic_saturable(void)
+{
+    const cd_motor_catalogue base[2] = {{0.1, 0.505, 0.48, 1.683544304, 1.493670886, 2.090909091, 0.0},
+                                        {0.021, 0.907, 0.9, 3.407821229, 2.905027933, 9.902564103, 0.0}};
+    const double pu_f = 1.0 / TWO_PI; /* w = 1: reactances are the inductances (motor_fit.c) */
+    cd_motor_fit_ws *ws = cd_motor_fit_ws_create();
+    for (int m = 0; m < 2; m++) {
+        cd_motor_fit_options opt;
+        cd_motor_fit_result r0, r;
+        cd_motor_circuit c;
+        cd_motor_point rated, lr;
+        cd_motor_catalogue cat;
+        double sb, tb, ratio;
+        int fam;
+        cd_motor_fit_options_default(&opt);
+        opt.diagnose = 0;
+        opt.core_loss_share = 0.2;
+        cd_motor_fit(&base[m], &opt, ws, &r0);
+        TK_CHECK(r0.status == CD_MOTOR_FIT_OK && r0.model == CD_MOTOR_FIT_SATURABLE, "synthetic %d: a saturable base", m);
+        memset(&c, 0, sizeof c);
+        c.pole_pairs = 1;
+        c.rs = r0.rs, c.ls = r0.xs, c.m = r0.xm, c.rw1 = r0.rw1, c.lw1 = r0.xw1, c.rw2 = r0.rw2, c.lw2 = r0.xw2, c.gc = r0.gc;
+        c.sat.ls_share = 0.97 * r0.ls_sat_share;
+        c.sat.ls_knee_A = 1.1 * r0.ls_sat_knee;
+        c.sat.lw2_share = 0.95 * r0.lw2_sat_share;
+        c.sat.lw2_knee_A = 1.1 * r0.lw2_sat_knee;
+        cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
+        cd_motor_circuit_eval(&c, 1.0, pu_f, 1.0, &lr);
+        cd_motor_circuit_max_torque(&c, 1.0, pu_f, base[m].slip, &sb, &tb);
+        cat = (cd_motor_catalogue){base[m].slip, rated.efficiency, rated.power_factor, tb / rated.torque,
+                                   lr.torque / rated.torque, lr.i_terminal / rated.i_terminal, 0.0};
+        TK_CLOSE(rated.i_terminal, 1.0, 1e-6, 0, "synthetic: the rated point draws 1 pu (below the knees)");
+        fam = cd_motor_fit_tb_floor(&cat, &ratio);
+        TK_CHECK(fam == 0 || ratio > 1.0 + opt.tolerance, "synthetic %d: no linear circuit meets it (family %d, floor %g)", m,
+                 fam, ratio);
+        opt.core_loss_share = -1.0; /* gc fitted, as for a catalogue of unknown losses */
+        cd_motor_fit(&cat, &opt, ws, &r);
+        printf("  synthetic %d: true Rs %.4g Xs %.4g Xw2 %.4g, Ls share %.3f knee %.3f, Lw2 share %.3f knee %.3f; fitted "
+               "Rs %.4g Xs %.4g Xw2 %.4g, %.3f %.3f, %.3f %.3f\n", m, c.rs, c.ls, c.lw2, c.sat.ls_share, c.sat.ls_knee_A,
+               c.sat.lw2_share, c.sat.lw2_knee_A, r.rs, r.xs, r.xw2, r.ls_sat_share, r.ls_sat_knee, r.lw2_sat_share, r.lw2_sat_knee);
+        TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.model == CD_MOTOR_FIT_SATURABLE && r.worst <= 1e-6,
+                 "synthetic %d: fitted saturable, worst %.3g %%", m, 100 * r.worst);
+        TK_CLOSE(r.rs, c.rs, 0.15, 0, "synthetic: Rs recovered");
+        TK_CLOSE(r.ls_sat_share, c.sat.ls_share, 0, 0.05, "synthetic: stator saturable share recovered");
+        TK_CLOSE(r.ls_sat_knee, c.sat.ls_knee_A, 0.15, 0, "synthetic: stator knee recovered (pu)");
+        {
+            const double fit[8] = {r.rs, r.xs, r.xm, r.rw1, r.xw1, r.rw2, r.xw2, r.lw2_sat_share};
+            const double tru[8] = {c.rs, c.ls, c.m, c.rw1, c.lw1, c.rw2, c.lw2, c.sat.lw2_share};
+            for (int k = 0; k < 8; k++)
+                TK_CHECK(fit[k] > tru[k] / 2.5 && fit[k] < 2.5 * tru[k], "synthetic %d: parameter %d within a factor 2.5 "
+                         "(%g vs %g)", m, k, fit[k], tru[k]);
+        }
+    }
     cd_motor_fit_ws_destroy(ws);
 }
 
@@ -519,8 +610,19 @@ static void test_cli(void)
                      "308 rows in input order");
             TK_CHECK(cd_csv_column(&t, "rs_pu") >= 0 && cd_csv_column(&t, "lw2_pu") >= 0 &&
                          cd_csv_column(&t, "resid_ilr_pct") >= 0 && cd_csv_column(&t, "status") >= 0 &&
-                         cd_csv_column(&t, "time_s") >= 0,
+                         cd_csv_column(&t, "time_s") >= 0 && cd_csv_column(&t, "model") >= 0 &&
+                         cd_csv_column(&t, "ls_sat_share") >= 0 && cd_csv_column(&t, "lw2_sat_knee_pu") >= 0,
                      "batch columns present");
+            {
+                /* a saturable row has its saturation, a linear one shares of 0 */
+                int mo = cd_csv_column(&t, "model"), sh = cd_csv_column(&t, "ls_sat_share"), n_sat = 0, bad = 0;
+                for (size_t i = 0; mo >= 0 && sh >= 0 && i < t.n_rows; i++) {
+                    double model = cd_csv_at(&t, i, (size_t)mo), share = cd_csv_at(&t, i, (size_t)sh);
+                    n_sat += model == 1.0;
+                    bad += model == 1.0 ? !(share > 0.0 && share < 1.0) : share != 0.0;
+                }
+                TK_CHECK(n_sat > 100 && bad == 0, "batch: %d saturable rows, %d with a wrong saturation cell", n_sat, bad);
+            }
             cd_csv_free(&t);
         }
     }
@@ -536,6 +638,7 @@ int main(void)
     test_inconsistent();
     test_certificate();
     test_r130_file();
+    test_synthetic_saturable();
     test_subset();
     test_cli();
     return tk_finish();
