@@ -138,7 +138,7 @@ static int parse(int argc, char **argv, modes_args *a)
  * message printed. */
 static int steady_overrides(modes_args *a)
 {
-    char err[1024];
+    char err[1024], why[512];
     double cut_start = 0.0;
     cd_case *probe = cd_case_load(a->case_path, a->n_user, a->overrides, err, sizeof err);
     int has_profile, has_cutting, csv_profile;
@@ -149,26 +149,23 @@ static int steady_overrides(modes_args *a)
     has_profile = cd_case_has_section(probe, "load profile");
     has_cutting = cd_case_param_value(probe, "cutting.start_s", &cut_start) == 0;
     csv_profile = has_profile && cd_case_param_value(probe, "load profile.initial_Nm", &(double){0}) != 0;
-    for (int e = 0; e < cd_case_drivetrain(probe)->n_elements; e++)
-        if (cd_case_drivetrain(probe)->elements[e].tvms.on) {
-            fprintf(stderr, "cutdrive modes: --steady: %s: mesh %s has a time-varying stiffness, so the drive has a "
-                            "periodic state, never a steady one; --set mesh.model=mean, or linearise at an instant "
-                            "with --at-time T\n", a->case_path, cd_case_drivetrain(probe)->elements[e].name);
-            cd_case_destroy(probe);
-            return 2;
-        }
-    if (cd_case_param_value(probe, "run.duration_s", &(double){0}) != 0 ||
-        cd_case_param_value(probe, "cutting.revolutions", &(double){0}) == 0 ||
-        cd_case_param_value(probe, "cutting.volume_m3", &(double){0}) == 0) {
-        fprintf(stderr, "cutdrive modes: --steady: %s: the run must end at a time ([run] duration_s), not on "
-                        "[cutting] revolutions or volume_m3: with the picks off it would never cut\n", a->case_path);
-        cd_case_destroy(probe);
-        return 2;
-    }
-    if (cd_case_has_section(probe, "load step") || csv_profile) {
-        fprintf(stderr, "cutdrive modes: --steady: %s: the case's %s is not a constant load; --steady replaces only a "
-                        "[load profile] kind = step (or none)\n", a->case_path,
-                cd_case_has_section(probe, "load step") ? "[load step]" : "[load profile] series");
+    /* what leaves the case without a steady state to take, said once below */
+    why[0] = '\0';
+    for (int e = 0; e < cd_case_drivetrain(probe)->n_elements && !why[0]; e++)
+        if (cd_case_drivetrain(probe)->elements[e].tvms.on)
+            snprintf(why, sizeof why, "mesh %s has a time-varying stiffness, so the drive has a periodic state, never a "
+                     "steady one; --set mesh.model=mean, or linearise at an instant with --at-time T",
+                     cd_case_drivetrain(probe)->elements[e].name);
+    if (!why[0] && (cd_case_param_value(probe, "run.duration_s", &(double){0}) != 0 ||
+                    cd_case_param_value(probe, "cutting.revolutions", &(double){0}) == 0 ||
+                    cd_case_param_value(probe, "cutting.volume_m3", &(double){0}) == 0))
+        snprintf(why, sizeof why, "the run must end at a time ([run] duration_s), not on [cutting] revolutions or "
+                 "volume_m3: with the picks off it would never cut");
+    if (!why[0] && (cd_case_has_section(probe, "load step") || csv_profile))
+        snprintf(why, sizeof why, "the case's %s is not a constant load; --steady replaces only a [load profile] kind = "
+                 "step (or none)", cd_case_has_section(probe, "load step") ? "[load step]" : "[load profile] series");
+    if (why[0]) {
+        fprintf(stderr, "cutdrive modes: --steady: %s: %s\n", a->case_path, why);
         cd_case_destroy(probe);
         return 2;
     }
