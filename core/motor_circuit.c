@@ -13,6 +13,9 @@
  * slip (>= 0.003 in practice) and 1 are spaced by <= 13 % in slip: a torque hump narrower than
  * that would not be a physical double-cage characteristic. */
 #define SCAN_POINTS 48
+/* A saturated circuit's points cost a fixed-point solve each: 32 points, <= 20 % apart in slip,
+ * still bracket a hump of the double cage's width (the refinement then gives the maximum). */
+#define SCAN_POINTS_SAT 32
 #define BRENT_TOL 1e-8   /* in ln(slip); torque error ~ 1e-16 relative at the maximum */
 #define BRENT_MAX_IT 100
 
@@ -111,6 +114,8 @@ static double complex rotor_admittance(const cd_motor_circuit *c, double w, doub
  * the unsaturated solution, steps halved while |g| does not fall. */
 
 #define SAT_MAX_LAWS 4
+#define SAT_TOL 1e-14      /* |g| (knee units) of a saturated point */
+#define SCAN_SAT_TOL 1e-6  /* the same at the points of a bracketing scan */
 
 typedef struct sat_laws {
     int n;                   /* active laws */
@@ -225,7 +230,7 @@ typedef cd_motor_sat_hint sat_hint;
 /* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
  * linear_magnitudes into mag_out. */
 static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
-                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint)
+                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint, double tol)
 {
     const cd_motor_saturation *t = &c->sat;
     const double w = TWO_PI * f_hz;
@@ -233,6 +238,8 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
     double jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
     sat_laws l;
     int above = 0, fresh = 0, rc;
+    if (hint && hint->tol > 0.0)
+        tol = hint->tol;
     *lin = *c;
     memset(&lin->sat, 0, sizeof lin->sat);
     if (!cd_motor_saturation_on(t)) {
@@ -240,14 +247,20 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
         return 0;
     }
     active_laws(t, &l);
-    linear_magnitudes(c, u_rms, w, slip, mag);
     for (int k = 0; k < l.n; k++) {
         const double kn[4] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A, t->m_knee_Wb};
-        z[k] = mag[l.which[k]];
         knee[k] = kn[l.which[k]];
-        above |= z[k] > knee[k];
     }
-    if (!above) {
+    if (!(hint && hint->valid)) {
+        /* cold: from the unsaturated solution, exact when it is below every knee (a warm start
+         * goes straight to the iteration, which lands on that same solution there) */
+        linear_magnitudes(c, u_rms, w, slip, mag);
+        for (int k = 0; k < l.n; k++) {
+            z[k] = mag[l.which[k]];
+            above |= z[k] > knee[k];
+        }
+    }
+    if (!above && !(hint && hint->valid)) {
         memcpy(mag_out, mag, sizeof mag);
         return 0; /* every law linear at the unsaturated solution: it is the saturated one */
     }
@@ -255,6 +268,15 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
         memcpy(z, hint->z, sizeof z);
         memcpy(jac, hint->jac, sizeof jac);
         fresh = 1;
+        if (hint->prev_valid && slip > 0.0 && hint->slip > 0.0 && hint->slip_prev > 0.0 &&
+            hint->slip != hint->slip_prev) {
+            /* along a sequence of slips (a scan): the line through the last two fixed points,
+             * in ln s, where the new slip is not much further than they are apart */
+            double r = log(slip / hint->slip) / log(hint->slip / hint->slip_prev);
+            if (fabs(r) <= 1.5)
+                for (int k = 0; k < l.n; k++)
+                    z[k] = fmax(z[k] + r * (z[k] - hint->z_prev[k]), 0.0);
+        }
     }
     norm = sat_residual(c, &l, u_rms, w, slip, z, knee, lin, g, mag);
     {
@@ -262,7 +284,7 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
          * of it ("good" Broyden: one residual per iteration); a step that does not lower |g| is
          * halved, and the Jacobian recomputed when halving was needed. */
         cd_motor_circuit tmp = *lin; /* every value the active laws do not touch */
-        for (int it = 0; it < 60 && norm > 1e-14; it++) {
+        for (int it = 0; it < 60 && norm > tol; it++) {
             double a[SAT_MAX_LAWS][SAT_MAX_LAWS], step[SAT_MAX_LAWS], lam = 1.0, zt[SAT_MAX_LAWS], gt[SAT_MAX_LAWS], nt = norm;
             int h;
             if (!fresh) {
@@ -315,9 +337,13 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
         }
     }
     lin->sat = (cd_motor_saturation){0};
-    rc = norm <= 1e-12 ? 0 : -1;
+    rc = norm <= 100.0 * tol ? 0 : -1;
     if (hint) {
+        hint->prev_valid = hint->valid && rc == 0 && fresh;
+        hint->slip_prev = hint->slip;
+        memcpy(hint->z_prev, hint->z, sizeof z);
         hint->valid = rc == 0 && fresh;
+        hint->slip = slip;
         memcpy(hint->z, z, sizeof z);
         memcpy(hint->jac, jac, sizeof jac);
     }
@@ -329,7 +355,7 @@ int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f
                                cd_motor_circuit *lin)
 {
     double mag[4];
-    return saturated_solve(c, u_rms, f_hz, slip, lin, mag, NULL);
+    return saturated_solve(c, u_rms, f_hz, slip, lin, mag, NULL, SAT_TOL);
 }
 
 static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
@@ -344,17 +370,18 @@ void cd_motor_circuit_eval_warm(const cd_motor_circuit *c, double u_rms, double 
         eval_linear(c, u_rms, f_hz, slip, out);
         return;
     }
-    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint, SAT_TOL);
     eval_linear(&lin, u_rms, f_hz, slip, out);
 }
 
 /* Torque of a saturated circuit, 3 p / w sum |Iwk|^2 Rwk / s, from the fixed point's magnitudes
  * (the chord circuit's own torque to rounding). */
-static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip, sat_hint *hint)
+static double saturated_torque(const cd_motor_circuit *c, double u_rms, double f_hz, double slip, sat_hint *hint,
+                               double tol)
 {
     cd_motor_circuit lin;
     double mag[4], w = TWO_PI * f_hz;
-    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint);
+    saturated_solve(c, u_rms, f_hz, slip, &lin, mag, hint, tol);
     if (slip == 0.0)
         return 0.0;
     return 3.0 * c->pole_pairs / w * (mag[1] * mag[1] * c->rw1 + mag[2] * mag[2] * c->rw2) / slip;
@@ -431,7 +458,7 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
     double e2, x1, x2, t1, t2;
     const cd_motor_circuit *c = c_in;
     if (cd_motor_saturation_on(&c_in->sat))
-        return saturated_torque(c_in, u_rms, f_hz, slip, NULL);
+        return saturated_torque(c_in, u_rms, f_hz, slip, NULL, SAT_TOL);
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
@@ -448,8 +475,10 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
 double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                                     cd_motor_sat_hint *hint)
 {
-    if (cd_motor_saturation_on(&c->sat))
-        return saturated_torque(c, u_rms, f_hz, slip, hint);
+    if (cd_motor_saturation_on(&c->sat)) {
+        double tq = saturated_torque(c, u_rms, f_hz, slip, hint, SAT_TOL);
+        return tq;
+    }
     return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
 }
 
@@ -457,7 +486,16 @@ double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, dou
 static double torque_h(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double slip)
 {
     if (cd_motor_saturation_on(&c->sat))
-        return saturated_torque(c, u_rms, f_hz, slip, h);
+        return saturated_torque(c, u_rms, f_hz, slip, h, SAT_TOL);
+    return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
+}
+
+/* The same at a point of the bracketing scan, whose torques are only compared with each other:
+ * the fixed point to SCAN_SAT_TOL (the refinement, at SAT_TOL, gives the value). */
+static double torque_scan(const cd_motor_circuit *c, double u_rms, double f_hz, sat_hint *h, double slip)
+{
+    if (cd_motor_saturation_on(&c->sat))
+        return saturated_torque(c, u_rms, f_hz, slip, h, SCAN_SAT_TOL);
     return cd_motor_circuit_torque(c, u_rms, f_hz, slip);
 }
 
@@ -592,15 +630,15 @@ int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double 
 {
     sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
     double u0, du, t_best, sb, tb;
-    int k, k_best = 0;
+    int k, k_best = 0, np = cd_motor_saturation_on(&c->sat) ? SCAN_POINTS_SAT : SCAN_POINTS;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
     u0 = log(slip_from);
-    du = -u0 / (SCAN_POINTS - 1);
-    t_best = torque_h(c, u_rms, f_hz, h, slip_from);
-    for (k = 1; k < SCAN_POINTS; k++) {
-        double u = (k == SCAN_POINTS - 1) ? 0.0 : u0 + k * du;
-        double t = torque_h(c, u_rms, f_hz, h, exp(u));
+    du = -u0 / (np - 1);
+    t_best = torque_scan(c, u_rms, f_hz, h, slip_from);
+    for (k = 1; k < np; k++) {
+        double u = (k == np - 1) ? 0.0 : u0 + k * du;
+        double t = torque_scan(c, u_rms, f_hz, h, exp(u));
         if (t > t_best) {
             t_best = t;
             k_best = k;
@@ -608,7 +646,7 @@ int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double 
     }
     /* the largest grid torque lies within one grid step of the maximum */
     max_in_bracket(c, u_rms, f_hz, h, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
-                   k_best + 1 >= SCAN_POINTS - 1 ? 0.0 : u0 + (k_best + 1) * du, &sb, &tb);
+                   k_best + 1 >= np - 1 ? 0.0 : u0 + (k_best + 1) * du, &sb, &tb);
     if (slip_max)
         *slip_max = sb;
     if (torque_max)

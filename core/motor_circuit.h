@@ -111,14 +111,17 @@ int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f
                                cd_motor_circuit *lin);
 
 /* Warm starts for a saturated circuit evaluated at many nearby points (a slip search, the
- * columns of a difference Jacobian): the last fixed point and its Jacobian. Zero it before the
+ * columns of a difference Jacobian): the last fixed point, its slip and Jacobian, and the fixed
+ * point before it (a new slip starts on the line through the two, in ln s). Zero it before the
  * first use (valid = 0: start from the unsaturated solution); one hint per sequence. */
 typedef struct cd_motor_sat_hint {
-    int valid;
-    double z[4], jac[4][4];
+    double tol; /* > 0: the fixed point's tolerance (|residual| in knee units); 0: 1e-14 */
+    int valid, prev_valid;
+    double slip, slip_prev;
+    double z[4], z_prev[4], jac[4][4];
 } cd_motor_sat_hint;
 /* cd_motor_circuit_eval and cd_motor_circuit_torque started from *hint (updated): the same
- * point to the fixed point's tolerance (1e-14 of the knees). hint borrowed. */
+ * point to the fixed point's tolerance (hint->tol, 0 = 1e-14 of the knees). hint borrowed. */
 void cd_motor_circuit_eval_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
                                 cd_motor_sat_hint *hint, cd_motor_point *out);
 double cd_motor_circuit_torque_warm(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,

@@ -25,6 +25,8 @@
 #define THETA_MIN -30.0            /* log bounds keep every trial circuit finite */
 #define THETA_MAX 12.0
 #define FD_STEP 1e-6               /* forward-difference step in log parameters */
+#define SAT_COLUMN_TOL 1e-13       /* a Jacobian column's saturated points: the base point's (1e-14)
+                                    * would only refine the difference below 1e-5 of itself */
 #define W_PRIOR 1e-2               /* Tikhonov weight of phase 1 (picks the family member) */
 #define W_PRIOR_FINE 1e-6          /* phase 2: the same pull, almost switched off */
 #define GN_ITER 12                 /* minimum-norm Gauss-Newton polish steps */
@@ -32,6 +34,7 @@
 #define SAT_MINIMAX_RESTARTS 4     /* minimax restarts while the worst residual falls */
 #define MINIMAX_EVALS_SAT 600      /* the same for the saturable circuit (four more unknowns) */
 #define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
+#define SAT_GOOD_ENOUGH 0.1         /* saturable fit: a start within this share of the tolerance ends the search */
 #define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
 
 /* Typical-circuit knobs of one starting point. */
@@ -216,6 +219,7 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
          * maximum's own slip (envelope theorem, dT/ds = 0 there or s_b = 1 on the bound), one
          * saturated point instead of a search, started from the base point's */
         cd_motor_sat_hint h_tb = pb->hint_tb, h_lr = pb->hint_lr;
+        h_tb.tol = h_lr.tol = SAT_COLUMN_TOL;
         sb = sb_hint;
         tb = cd_motor_circuit_torque_warm(c, 1.0, PU_F, sb, &h_tb);
         val[CD_MOTOR_FIT_TB] = tb / 3.0;
@@ -730,6 +734,7 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
  * the breakdown torque keep the unsaturated leakage while the locked rotor draws more current. */
 static const double SAT_START[][2] = {{0.85, 1.3}, {0.5, 3.0}, {0.3, 2.0}, {0.7, 1.8}};
 #define N_SAT_START ((int)(sizeof SAT_START / sizeof SAT_START[0]))
+#define N_SAT_BASE 4 /* bases of the saturable starts (fit_saturable) */
 #ifndef SAT_LM_DIV
 #define SAT_LM_DIV 4 /* the saturable fit's LM iterations: a quarter of the linear fit's */
 #endif
@@ -746,7 +751,9 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
     best->found = 0;
     best->worst = INFINITY;
     best->distinct = 0;
-    for (b = 0; b < 3 && !done; b++) {
+    /* the bases in turn: typical START[0], the linear fit's best, START[1]; then, only while no
+     * start is within the tolerance, the typical circuits of the further starts */
+    for (b = 0; b < N_SAT_BASE && !done && (b < 3 || !(best->distinct && best->worst <= tol_accept)); b++) {
         double base[MAXP];
         if (b == 1) {
             memcpy(base, th_lin, sizeof(double) * (size_t)pb->n_lin);
@@ -755,7 +762,7 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
             problem lin = *pb;
             lin.sat = 0;
             lin.np = lin.n_lin;
-            typical_circuit(pb, &START[b / 2], core_share, &c);
+            typical_circuit(pb, &START[b == 0 ? 0 : b - 1], core_share, &c);
             circuit_to_theta(&lin, &c, base);
         }
         for (k = 0; k < N_SAT_START; k++) {
@@ -767,6 +774,12 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
             th[pb->n_lin + 3] = log(SAT_START[k][1] - ROTOR_KNEE_MIN);
             w = run_start(pb, ws, th, max_it / SAT_LM_DIV, best, &distinct, iterations, starts);
             if (best->distinct && best->worst <= tol_exact) {
+                done = 1;
+                break;
+            }
+            /* well inside the tolerance: the remaining starts could only polish a residual that
+             * is already a tenth of it (the rough saturable landscape gives them ~1e-3 each) */
+            if (best->distinct && best->worst <= SAT_GOOD_ENOUGH * tol_accept) {
                 done = 1;
                 break;
             }
