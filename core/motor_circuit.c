@@ -13,9 +13,9 @@
  * slip (>= 0.003 in practice) and 1 are spaced by <= 13 % in slip: a torque hump narrower than
  * that would not be a physical double-cage characteristic. */
 #define SCAN_POINTS 48
-/* A saturated circuit's points cost a fixed-point solve each: 32 points, <= 20 % apart in slip,
+/* A saturated circuit's points cost a fixed-point solve each: 24 points, <= 30 % apart in slip,
  * still bracket a hump of the double cage's width (the refinement then gives the maximum). */
-#define SCAN_POINTS_SAT 32
+#define SCAN_POINTS_SAT 24
 #define BRENT_TOL 1e-8   /* in ln(slip); torque error ~ 1e-16 relative at the maximum */
 #define BRENT_MAX_IT 100
 

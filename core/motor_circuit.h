@@ -147,7 +147,9 @@ int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f
 /* The largest torque over slips [slip_from, 1] (0 < slip_from < 1): the "maximum torque" of
  * catalogues and the breakdown torque of susantoj/asm_toolkit (calc_pqt.m takes the largest
  * torque of a slip scan up to standstill). It equals the IEC first maximum above for a curve with
- * one hump, and exceeds it when the torque rises again after a dip. Same scan and refinement.
+ * one hump, and exceeds it when the torque rises again after a dip. Same scan and refinement (a saturated
+ * circuit: 24 scan points, their fixed points to 1e-6, compared with each other only; the
+ * refinement solves to 1e-14).
  * Returns 0, or -1 when slip_from is not in (0, 1). slip_max, torque_max may be NULL. */
 int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                 double slip_from, double *slip_max, double *torque_max);

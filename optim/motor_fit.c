@@ -34,6 +34,7 @@
 #define SAT_MINIMAX_RESTARTS 4     /* minimax restarts while the worst residual falls */
 #define MINIMAX_EVALS_SAT 600      /* the same for the saturable circuit (four more unknowns) */
 #define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
+#define SAT_SECOND_CHANCE 2.0       /* saturable fit: a best missing by less than this many tolerances refines the runner-up too */
 #define SAT_GOOD_ENOUGH 0.1         /* saturable fit: a start within this share of the tolerance ends the search */
 #define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
 
@@ -734,26 +735,41 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
  * the breakdown torque keep the unsaturated leakage while the locked rotor draws more current. */
 static const double SAT_START[][2] = {{0.85, 1.3}, {0.5, 3.0}, {0.3, 2.0}, {0.7, 1.8}};
 #define N_SAT_START ((int)(sizeof SAT_START / sizeof SAT_START[0]))
-#define N_SAT_BASE 4 /* bases of the saturable starts (fit_saturable) */
 #ifndef SAT_LM_DIV
 #define SAT_LM_DIV 4 /* the saturable fit's LM iterations: a quarter of the linear fit's */
 #endif
 
+/* The minimax refinement of a saturable fit. SLSQP stalls where the largest residual changes
+ * hands (the breakdown torque moving between the hump and standstill): restarted from its own
+ * end point while that gains. */
+static void sat_minimax_chain(problem *pb, cd_motor_fit_ws *ws, best_fit *bf, double tol_accept, int *iterations)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb;
+    for (int r = 0; r < SAT_MINIMAX_RESTARTS && bf->worst > tol_accept; r++) {
+        double before = bf->worst;
+        *iterations += minimax_refine(pb, ws, bf->th, bf->worst, MINIMAX_EVALS_SAT);
+        bf->worst = worst_of(pb, bf->th, val, &sb);
+        bf->distinct = cages_distinct(pb, bf->th);
+        if (!(bf->worst < 0.98 * before))
+            break;
+    }
+}
+
 /* The fit with saturable leakages (pb->sat = 1): from the linear fit's best circuit and from the
- * typical circuits, each with every starting saturation in turn, until one fits; then the
- * minimax refinement of the best when it is not exact. */
+ * typical circuits, each with every starting saturation in turn, until one fits exactly or within
+ * a tenth of the tolerance; then the minimax refinement of the best when it is not exact, and of
+ * the runner-up too when the best still misses narrowly. */
 static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, double tol_accept, int max_it,
                           const double *th_lin, best_fit *best, int *iterations, int *starts)
 {
+    best_fit second = {.worst = INFINITY}; /* the best distinct start in another basin */
     const double tol_exact = 1e-3 * tol_accept;
     double prev_w = -1.0;
     int b, k, prev_distinct = -1, done = 0;
     best->found = 0;
     best->worst = INFINITY;
     best->distinct = 0;
-    /* the bases in turn: typical START[0], the linear fit's best, START[1]; then, only while no
-     * start is within the tolerance, the typical circuits of the further starts */
-    for (b = 0; b < N_SAT_BASE && !done && (b < 3 || !(best->distinct && best->worst <= tol_accept)); b++) {
+    for (b = 0; b < 3 && !done; b++) {
         double base[MAXP];
         if (b == 1) {
             memcpy(base, th_lin, sizeof(double) * (size_t)pb->n_lin);
@@ -762,17 +778,27 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
             problem lin = *pb;
             lin.sat = 0;
             lin.np = lin.n_lin;
-            typical_circuit(pb, &START[b == 0 ? 0 : b - 1], core_share, &c);
+            typical_circuit(pb, &START[b / 2], core_share, &c);
             circuit_to_theta(&lin, &c, base);
         }
         for (k = 0; k < N_SAT_START; k++) {
-            double th[MAXP], w, share = SAT_START[k][0] / SAT_SHARE_MAX;
+            double th[MAXP] = {0}, w, share = SAT_START[k][0] / SAT_SHARE_MAX;
             int distinct;
             memcpy(th, base, sizeof(double) * (size_t)pb->n_lin);
             th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
             th[pb->n_lin + 1] = log(SAT_START[k][1] - 1.0);
             th[pb->n_lin + 3] = log(SAT_START[k][1] - ROTOR_KNEE_MIN);
+            best_fit held = *best;
             w = run_start(pb, ws, th, max_it / SAT_LM_DIV, best, &distinct, iterations, starts);
+            /* the runner-up: the start that did not become (or stopped being) the best */
+            if (memcmp(best->th, th, sizeof best->th) == 0) {
+                if (held.found && held.distinct && held.worst < second.worst)
+                    second = held;
+            } else if (distinct && w < second.worst) {
+                memcpy(second.th, th, sizeof second.th);
+                second.worst = w;
+                second.distinct = second.found = 1;
+            }
             if (best->distinct && best->worst <= tol_exact) {
                 done = 1;
                 break;
@@ -792,16 +818,12 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
         }
     }
     if (best->found && best->worst > tol_exact) {
-        double val[CD_MOTOR_FIT_N_TARGETS], sb;
-        /* SLSQP stalls where the largest residual changes hands (the breakdown torque moving
-         * between the hump and standstill): restarted from its own end point while that gains */
-        for (int r = 0; r < SAT_MINIMAX_RESTARTS && best->worst > tol_accept; r++) {
-            double before = best->worst;
-            *iterations += minimax_refine(pb, ws, best->th, best->worst, MINIMAX_EVALS_SAT);
-            best->worst = worst_of(pb, best->th, val, &sb);
-            best->distinct = cages_distinct(pb, best->th);
-            if (!(best->worst < 0.98 * before))
-                break;
+        sat_minimax_chain(pb, ws, best, tol_accept, iterations);
+        /* a near miss: the runner-up's basin may hold a fit the best's does not */
+        if (best->worst > tol_accept && best->worst <= SAT_SECOND_CHANCE * tol_accept && second.found) {
+            sat_minimax_chain(pb, ws, &second, tol_accept, iterations);
+            if (second.distinct && second.worst < best->worst)
+                *best = second;
         }
     }
 }

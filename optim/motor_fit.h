@@ -93,13 +93,16 @@
  * log/logistic so that every circuit tried is physical: shares in (0, SAT_SHARE_MAX), the
  * stator knee above the rated current, so the rated point stays linear, the cage knee above
  * 0.2 pu, where closed rotor slots' bridges saturate). Starts: the typical circuits and the
- * linear best fit, each with four starting saturations; Levenberg-Marquardt with rows that keep
- * the cages distinct, the breakdown torque's Jacobian by the envelope theorem (at the maximum's
- * slip), the minimax refinement with the distinct cages as bounds, restarted while it gains.
+ * linear best fit, each with four starting saturations, until one fits exactly or within a
+ * tenth of the tolerance (the rough saturable landscape leaves starts at ~1e-3; more starts would
+ * only polish that); Levenberg-Marquardt with rows that keep the cages distinct, the breakdown
+ * torque's Jacobian by the envelope theorem (at the maximum's slip), the minimax refinement with
+ * the distinct cages as bounds, restarted while it gains, and, when the best still misses by
+ * less than twice the tolerance, the same refinement of the runner-up start (another basin).
  * The result says which model a motor needed (cd_motor_fit_result.model). The main flux stays
  * linear: the catalogue has no point above the rated flux to fit a knee to. On the IEC set:
- * 95.5 % within 1 % (42.2 % linear, 53.3 % saturable), residual median 1.3e-7 %, 95th
- * percentile 0.95 %; for the rest the linear certificate above still holds (their best fit,
+ * 95.75 % within 1 % (42.2 % linear, 53.6 % saturable), residual median 1.6e-7 %, 95th
+ * percentile 0.93 %; for the rest the linear certificate above still holds (their best fit,
  * linear or saturable, and its residuals are reported). The shares the data ask for are large:
  * median 0.86 of the stator leakage, 90th percentile 0.96, knees near 1.2-1.9 x the rated
  * current: the catalogues of small motors need much more leakage saturation than the tooth
