@@ -69,4 +69,11 @@ printf 'simulate --replicates 200 (data/r130/cutting.ini): 1 thread %.2f s, 2 th
   "$r1" "$r2" "$(awk -v a="$r1" -v b="$r2" 'BEGIN { print a / b }')"
 # fit-motor on the 4,002 public IEC motors (MODELS.md O4, issue 4): quality report and wall time
 iec=../shared/data/motors/iec_test_set.csv
-if [ -f "$iec" ]; then "$bin" fit-motor --csv "$iec" --out "${TMPDIR:-/tmp}/cutdrive_fit_iec.csv"; else echo "bench fit-motor: $iec not found, skipped"; fi
+# exit 3: the table is written and some motors do not fit (the report says how many): a result
+if [ -f "$iec" ]; then
+  rc=0
+  "$bin" fit-motor --csv "$iec" --out "${TMPDIR:-/tmp}/cutdrive_fit_iec.csv" --threads 2 || rc=$?
+  [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || { echo "bench fit-motor: failed (exit $rc)"; exit "$rc"; }
+else
+  echo "bench fit-motor: $iec not found, skipped"
+fi
