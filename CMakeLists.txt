@@ -28,14 +28,15 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(Threads REQUIRED)
 
 # Debian's SUNDIALS config exports *_shared targets; give them the plain names.
-foreach(comp cvodes nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
+foreach(comp cvodes arkode nvecserial sunmatrixdense sunlinsoldense sunmatrixband sunlinsolband)
   if(NOT TARGET SUNDIALS::${comp})
     add_library(SUNDIALS::${comp} ALIAS SUNDIALS::${comp}_shared)
   endif()
 endforeach()
 
-# CVODES: CVODE plus the quadratures the run integrates its energy flows with
-set(CUTDRIVE_SUNDIALS_LIBS SUNDIALS::cvodes SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+# CVODES: CVODE plus the quadratures the run integrates its energy flows with; ARKODE: the
+# ESDIRK methods of [solver] method = esdirk (core/solver_ark.c)
+set(CUTDRIVE_SUNDIALS_LIBS SUNDIALS::cvodes SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixband SUNDIALS::sunlinsolband LAPACK::LAPACK m)
 
 set(CUTDRIVE_WARNINGS -Wall -Wextra -Wshadow -Wpedantic -Wno-unused-parameter)

@@ -467,8 +467,12 @@ unsigned long long cd_case_inputs_hash(const cd_case *c)
 
 void cd_case_solver_description(const cd_case *c, char *buf, size_t buflen)
 {
-    snprintf(buf, buflen, "%s max order %d, rtol %g, %s linear solver, %s Jacobian, sample interval %g s",
-             cd_method_name(c->solver.method), c->solver.max_order, c->solver.rtol,
+    char method[64]; /* a one-step method has a table, not a varying order */
+    if (c->solver.method == CD_METHOD_ESDIRK)
+        snprintf(method, sizeof method, "esdirk %s", cd_esdirk_table_name(c->solver.esdirk_table));
+    else
+        snprintf(method, sizeof method, "%s max order %d", cd_method_name(c->solver.method), c->solver.max_order);
+    snprintf(buf, buflen, "%s, rtol %g, %s linear solver, %s Jacobian, sample interval %g s", method, c->solver.rtol,
              cd_linsol_name(c->solver.linear_solver),
              c->solver.analytic_jacobian ? "analytic" : "difference-quotient", c->sample_dt);
 }

@@ -193,8 +193,9 @@ static const cd_param_doc catalogue[] = {
     {"uncertainty", "batch", "-", "with until: the replicates of each further round (default min_replicates)", "A4"},
 
     /* solver.c, case.c, machine_a.c, machine_b.c */
-    {"solver", "method", "word", "bdf | adams", ""},
-    {"solver", "max_order", "-", "highest order of the method", ""},
+    {"solver", "method", "word", "bdf | adams (CVODE's multistep methods) | esdirk (an L-stable diagonally implicit Runge-Kutta method of ARKODE, esdirk_table)", ""},
+    {"solver", "max_order", "-", "highest order of bdf or adams", ""},
+    {"solver", "esdirk_table", "word", "ARKODE's table for esdirk, its name without ARKODE_ (default ESDIRK547L2SA2_7_4_5, order 5 with an order-4 error estimate; any L-stable DIRK table of ARKODE 5.4 of order 3 to 5)", ""},
     {"solver", "rtol", "-", "relative tolerance", ""},
     {"solver", "atol_energy_J", "J", "absolute tolerance of the energy integrals where they are pulse trains", ""},
     {"solver", "linear_solver", "word", "sparse (LU on the Newton matrix's pattern, default) | dense (the project's dense LU) | sundials_dense | band", ""},

@@ -16,9 +16,11 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "fast_kernels.h"
+#include "solver_ark.h"
 #include "sparse_lu.h"
 
 struct cd_solver {
+    cd_ark *ark; /* method = esdirk: ARKStep runs it (solver_ark.c) and the CVODE fields stay unused */
     cd_ode ode;
     cd_solver_settings set;
     SUNContext ctx;
@@ -41,6 +43,7 @@ void cd_solver_defaults(cd_solver_settings *s)
     memset(s, 0, sizeof *s);
     s->method = CD_METHOD_BDF;
     s->max_order = 3; /* measured on machine A: see data/r130/machine.ini */
+    s->esdirk_table = 0;
     s->rtol = 1e-5;
     s->atol_energy = 1e-3; /* measured: no-filter PWM start-up balance 2e-4 (1e-2 J: 9e-3) */
     s->linear_solver = CD_LINSOL_SPARSE; /* issue 20: a fifth of dense LU's instructions */
@@ -49,7 +52,22 @@ void cd_solver_defaults(cd_solver_settings *s)
     s->band_width = 0;
 }
 
-const char *cd_method_name(cd_method m) { return m == CD_METHOD_ADAMS ? "adams" : "bdf"; }
+const char *cd_method_name(cd_method m)
+{
+    return m == CD_METHOD_ADAMS ? "adams" : m == CD_METHOD_ESDIRK ? "esdirk" : "bdf";
+}
+
+/* ARKODE 5.4's L-stable diagonally implicit tables of order 3 to 5 (arkode_butcher_dirk.h) */
+static const char *const esdirk_tables[] = {
+    "ESDIRK547L2SA2_7_4_5", "ESDIRK547L2SA_7_4_5", "ARK548L2SA_DIRK_8_4_5", "ARK548L2SAb_DIRK_8_4_5",
+    "KVAERNO_7_4_5", "ESDIRK436L2SA_6_3_4", "ESDIRK43I6L2SA_6_3_4", "QESDIRK436L2SA_6_3_4", "ESDIRK437L2SA_7_3_4",
+    "ARK436L2SA_DIRK_6_3_4", "ARK437L2SA_DIRK_7_3_4", "SDIRK_5_3_4", "KVAERNO_5_3_4", "ESDIRK324L2SA_4_2_3",
+    "ESDIRK325L2SA_5_2_3", "ESDIRK32I5L2SA_5_2_3", "ARK324L2SA_DIRK_4_2_3", NULL};
+
+const char *cd_esdirk_table_name(int i)
+{
+    return i >= 0 && i < (int)(sizeof esdirk_tables / sizeof esdirk_tables[0]) ? esdirk_tables[i] : NULL;
+}
 
 const char *cd_linsol_name(cd_linsol l)
 {
@@ -74,19 +92,23 @@ static int check_count(cd_params *p, const char *key, double v, double lo, char 
 
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen)
 {
-    static const char *const methods[] = {"bdf", "adams", NULL};
+    static const char *const methods[] = {"bdf", "adams", "esdirk", NULL}; /* cd_method's order */
     static const char *const linsols[] = {"dense", "sundials_dense", "band", "sparse", NULL}; /* cd_linsol's order */
     static const char *const jacs[] = {"difference", "analytic", NULL};
-    int idx = s->method == CD_METHOD_ADAMS, rc; /* each choice's default is the setting in force */
+    int idx = (int)s->method, rc; /* each choice's default is the setting in force */
     double v;
     if ((rc = cd_params_get_choice(p, "solver", "method", methods, &idx, err, errlen)) < 0)
         return -1;
     if (rc == 0)
-        s->method = idx == 1 ? CD_METHOD_ADAMS : CD_METHOD_BDF;
+        s->method = (cd_method)idx;
     if (s->method == CD_METHOD_ADAMS && s->max_order > 12)
         s->max_order = 12;
     if (cd_params_get_int(p, "solver", "max_order", 1, s->method == CD_METHOD_BDF ? 5 : 12, &s->max_order, err, errlen) < 0)
         return -1;
+    idx = s->esdirk_table;
+    if (cd_params_get_choice(p, "solver", "esdirk_table", esdirk_tables, &idx, err, errlen) < 0)
+        return -1;
+    s->esdirk_table = idx;
     if ((rc = cd_params_get_double(p, "solver", "rtol", CD_PARAM_POSITIVE, &s->rtol, err, errlen)) < 0)
         return -1;
     if (rc == 0 && (s->rtol < 1e-12 || s->rtol > 1e-1)) {
@@ -100,6 +122,11 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
         return -1;
     if (rc == 0)
         s->linear_solver = (cd_linsol)idx;
+    if (s->method == CD_METHOD_ESDIRK && s->linear_solver != CD_LINSOL_SPARSE && s->linear_solver != CD_LINSOL_FAST_DENSE) {
+        cd_params_error(p, "solver", "linear_solver", err, errlen, "method = esdirk takes sparse or dense, not %s",
+                        cd_linsol_name(s->linear_solver));
+        return -1;
+    }
     idx = s->analytic_jacobian;
     if ((rc = cd_params_get_choice(p, "solver", "jacobian", jacs, &idx, err, errlen)) < 0)
         return -1;
@@ -179,6 +206,7 @@ void cd_solver_destroy(cd_solver *s)
 {
     if (!s)
         return;
+    cd_ark_destroy(s->ark);
     if (s->cvode)
         CVodeFree(&s->cvode);
     if (s->LS)
@@ -260,6 +288,12 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
     }
     s->ode = *ode;
     s->set = *set;
+    s->t_reached = t0;
+    if (set->method == CD_METHOD_ESDIRK) {
+        if (!(s->ark = cd_ark_create(ode, set, atol, t0, y0, err, errlen)))
+            goto fail;
+        return s;
+    }
     if (SUNContext_Create(NULL, &s->ctx) != 0) {
         snprintf(err, errlen, "SUNContext_Create failed");
         goto fail;
@@ -328,6 +362,8 @@ fail:
 int cd_solver_set_hmax(cd_solver *s, double hmax)
 {
     s->set.hmax = hmax;
+    if (s->ark)
+        return cd_ark_set_hmax(s->ark, hmax);
     return CVodeSetMaxStep(s->cvode, hmax) == CV_SUCCESS ? 0 : -1;
 }
 
@@ -336,6 +372,10 @@ static void cvode_counters(const cd_solver *s, cd_solver_stats *st);
 int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t errlen)
 {
     cd_solver_stats now;
+    if (s->ark) {
+        s->reinits++;
+        return cd_ark_reinit(s->ark, t, y, err, errlen);
+    }
     cvode_counters(s, &now);
     s->before_reinit.steps += now.steps;
     s->before_reinit.rhs_evals += now.rhs_evals;
@@ -358,11 +398,37 @@ int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t 
     return 0;
 }
 
+/* [solver] step_budget and wall_budget_s after an advance that reached t: 0 within, -1 over. */
+static int check_budgets(const cd_solver *s, double t, char *err, size_t errlen)
+{
+    if (s->set.step_budget > 0) {
+        cd_solver_stats st;
+        cd_solver_get_stats(s, &st);
+        if (st.steps > s->set.step_budget) {
+            snprintf(err, errlen, "step budget exceeded at t = %.6g s (%ld steps > [solver] step_budget = %ld)", t,
+                     st.steps, s->set.step_budget);
+            return -1;
+        }
+    }
+    if (s->set.wall_budget_s > 0.0 && s->wall_s > s->set.wall_budget_s) {
+        snprintf(err, errlen, "wall-time budget exceeded at t = %.6g s (%.3g s > [solver] wall_budget_s = %g)", t,
+                 s->wall_s, s->set.wall_budget_s);
+        return -1;
+    }
+    return 0;
+}
+
 int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *err, size_t errlen)
 {
     double t_reached = 0.0, t0 = now_s();
     int flag;
     /* SUNDIALS 6.4 has no CVodeClearStopTime; a stop time is consumed once reached */
+    if (s->ark) {
+        flag = cd_ark_advance(s->ark, tout, tstop, y, &t_reached, err, errlen);
+        s->wall_s += now_s() - t0;
+        s->t_reached = t_reached;
+        return flag < 0 ? flag : check_budgets(s, t_reached, err, errlen) < 0 ? -1 : flag;
+    }
     if (isfinite(tstop))
         CVodeSetStopTime(s->cvode, tstop);
     flag = CVode(s->cvode, tout, s->y, &t_reached, CV_NORMAL);
@@ -382,21 +448,8 @@ int cd_solver_advance(cd_solver *s, double tout, double tstop, double *y, char *
     }
     memcpy(y, N_VGetArrayPointer(s->y), (size_t)s->ode.n * sizeof(double));
     s->q_fresh = 0;
-    if (s->set.step_budget > 0) {
-        long steps = 0;
-        CVodeGetNumSteps(s->cvode, &steps);
-        steps += s->before_reinit.steps;
-        if (steps > s->set.step_budget) {
-            snprintf(err, errlen, "step budget exceeded at t = %.6g s (%ld steps > [solver] step_budget = %ld)",
-                     t_reached, steps, s->set.step_budget);
-            return -1;
-        }
-    }
-    if (s->set.wall_budget_s > 0.0 && s->wall_s > s->set.wall_budget_s) {
-        snprintf(err, errlen, "wall-time budget exceeded at t = %.6g s (%.3g s > [solver] wall_budget_s = %g)",
-                 t_reached, s->wall_s, s->set.wall_budget_s);
+    if (check_budgets(s, t_reached, err, errlen) < 0)
         return -1;
-    }
     return flag == CV_ROOT_RETURN ? 1 : 0;
 }
 
@@ -405,6 +458,10 @@ double cd_solver_time(const cd_solver *s) { return s->t_reached; }
 void cd_solver_get_quad(cd_solver *s, double *q)
 {
     double t_q;
+    if (s->ark) {
+        cd_ark_get_quad(s->ark, q);
+        return;
+    }
     if (!s->q)
         return;
     /* right after a (re)start CVODES has no step to interpolate in (its step size is 0): the
@@ -435,7 +492,10 @@ static void cvode_counters(const cd_solver *s, cd_solver_stats *st)
 
 void cd_solver_get_stats(const cd_solver *s, cd_solver_stats *st)
 {
-    cvode_counters(s, st);
+    if (s->ark)
+        cd_ark_get_stats(s->ark, st);
+    else
+        cvode_counters(s, st);
     st->steps += s->before_reinit.steps;
     st->rhs_evals += s->before_reinit.rhs_evals;
     st->lin_setups += s->before_reinit.lin_setups;

@@ -39,14 +39,17 @@ typedef struct cd_ode {
     void *root_user;
 } cd_ode;
 
-typedef enum { CD_METHOD_BDF, CD_METHOD_ADAMS } cd_method;
+/* bdf, adams: CVODE's multistep methods; esdirk: an L-stable singly diagonally implicit
+ * Runge-Kutta method of ARKODE's ARKStep (solver_ark.h), the table chosen by esdirk_table. */
+typedef enum { CD_METHOD_BDF, CD_METHOD_ADAMS, CD_METHOD_ESDIRK } cd_method;
 /* sparse: LU on the Newton matrix's pattern (sparse_lu.h); dense: the project's dense LU
  * (fast_kernels.h); sundials_dense, band: SUNDIALS' own (Debian's library: -O0). */
 typedef enum { CD_LINSOL_FAST_DENSE, CD_LINSOL_SUNDIALS_DENSE, CD_LINSOL_SUNDIALS_BAND, CD_LINSOL_SPARSE } cd_linsol;
 
 typedef struct cd_solver_settings {
     cd_method method;
-    int max_order;
+    int max_order;         /* bdf and adams */
+    int esdirk_table;      /* esdirk: the index of its table in cd_esdirk_table_name */
     double rtol;
     double atol_energy;    /* J per step, for quadratures under error control (cd_ode) */
     cd_linsol linear_solver;
@@ -67,12 +70,15 @@ typedef struct cd_solver_stats {
 
 typedef struct cd_solver cd_solver;
 
-/* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, atol_energy_J, linear_solver =
+/* Defaults, then [solver] keys: method = bdf|adams|esdirk, max_order, esdirk_table, rtol, atol_energy_J, linear_solver =
  * sparse|dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
  * wall_budget_s, hmax_s, hmin_s, band_width. */
 void cd_solver_defaults(cd_solver_settings *s);
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen);
 const char *cd_method_name(cd_method m);
+/* ARKODE's name of esdirk table i without its ARKODE_ prefix (ESDIRK547L2SA2_7_4_5), NULL past
+ * the last. */
+const char *cd_esdirk_table_name(int i);
 const char *cd_linsol_name(cd_linsol l);
 
 /* atol[n] per-state absolute tolerances (copied). */
