@@ -129,6 +129,7 @@ int cd_cmd_bench(int argc, char **argv)
         {"max order 2", {"solver.max_order=2"}, 1},
         {"max order 3", {"solver.max_order=3"}, 1},
         {"max order 5", {"solver.max_order=5"}, 1},
+        {"ESDIRK order 5 (ARKStep)", {"solver.method=esdirk"}, 1},
         {"rtol 1e-4", {"solver.rtol=1e-4"}, 1},
         {"rtol 1e-6", {"solver.rtol=1e-6"}, 1},
     };

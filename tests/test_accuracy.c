@@ -11,7 +11,15 @@
  * energy, damping power) add it up instead of averaging it out. It shrinks with the step
  * (hmax 5e-4 s: 1.6 % on the full cut; 1e-4 s: 0.15 %, ten times the steps), not with the output
  * grid or with how the figure is computed. Those figures are held to the bounds they meet, so
- * that a change that makes them worse fails here. */
+ * that a change that makes them worse fails here.
+ *
+ * [solver] method = esdirk (ARKStep's ESDIRK547L2SA2_7_4_5, core/solver_ark.c) meets 0.1 % on
+ * every figure of the summary (measured: 0.03 % at worst on this case, 0.053 % on the full cut),
+ * at 1.6 times the shipped settings' instructions; it is held to that here. delta_spring_J is the
+ * one figure held to a scale other than its own: it is the difference of the spring energy at the
+ * window's two ends (1.5 J, against a mean of 99 J that swings to 470 J), so its relative error
+ * is the state's at one instant magnified 65 times (0.17 % here, 0.05 % on the full cut). It is
+ * held to 0.01 % of the mean spring energy, and to 0.5 % of itself. */
 #include "testkit.h"
 #include "cutdrive.h"
 
@@ -19,6 +27,7 @@
 #include <string.h>
 
 static const char *const shortened = "run.duration_s=3.5";
+static const char *const esdirk[] = {"run.duration_s=3.5", "solver.method=esdirk"};
 static const char *const reference[] = {"run.duration_s=3.5", "solver.rtol=1e-8", "solver.atol_twist_rad=1e-11",
                                         "solver.atol_speed_rad_s=1e-8", "solver.atol_flux_Wb=1e-8"};
 
@@ -29,6 +38,37 @@ static double rel_error(const cd_summary *s, const cd_summary *ref, const char *
     if (cd_summary_get(s, key, &a) != 0 || cd_summary_get(ref, key, &b) != 0 || !isfinite(b) || b == 0.0)
         return -1.0;
     return fabs(a - b) / fabs(b);
+}
+
+/* Every figure of the esdirk run es within 0.1 % of the reference (delta_spring_J: see the header). */
+static void check_esdirk(const cd_case *e, const cd_summary *es, const cd_summary *ref)
+{
+    int spring = cd_case_find_signal(e, "spring_energy"), checked = 0;
+    double spring_mean = spring >= 0 ? ref->signal_mean[spring] : NAN;
+    char solver[256];
+    cd_case_solver_description(e, solver, sizeof solver);
+    TK_CHECK(es->steps > 0 && strncmp(solver, "esdirk ESDIRK547L2SA2_7_4_5,", 28) == 0,
+             "the esdirk run ran on ARKStep's default table: %s", solver);
+    for (int i = 0; i < cd_summary_n_figures(ref); i++) {
+        double b, a;
+        const char *key = cd_summary_figure(ref, i, &b);
+        if (!isfinite(b) || b == 0.0)
+            continue;
+        TK_CHECK(cd_summary_get(es, key, &a) == 0 && isfinite(a), "esdirk has %s", key);
+        if (strcmp(key, "delta_spring_J") == 0) {
+            TK_CHECK(fabs(a - b) <= 1e-4 * spring_mean && fabs(a - b) <= 5e-3 * fabs(b),
+                     "esdirk %s within 0.01 %% of the mean spring energy (%g J) and 0.5 %% of itself: %g J against %g J",
+                     key, spring_mean, a, b);
+        } else {
+            TK_CHECK(fabs(a - b) <= 1e-3 * fabs(b), "esdirk %s within 0.1 %% of the reference: %.3g %%", key,
+                     100.0 * fabs(a - b) / fabs(b));
+        }
+        checked++;
+    }
+    TK_CHECK(checked >= 35, "esdirk: %d figures compared", checked); /* 39 on machine A */
+    TK_CHECK(spring >= 0 && fabs(es->signal_mean[spring] / spring_mean - 1.0) <= 1e-3,
+             "esdirk mean spring energy within 0.1 %% of the reference: %g J against %g J",
+             spring >= 0 ? es->signal_mean[spring] : NAN, spring_mean);
 }
 
 int main(void)
@@ -45,11 +85,13 @@ int main(void)
                                         "startup_peak_motor_torque_Nm", "startup_peak_phase_current_A"};
     cd_case *c = tk_load_case("data/r130/cutting.ini", 1, &shortened);
     cd_case *r = tk_load_case("data/r130/cutting.ini", 5, reference);
-    cd_summary s, ref;
-    if (!c || !r || !tk_run_case(c, NULL, &s) || !tk_run_case(r, NULL, &ref)) {
-        cd_case_destroy(c), cd_case_destroy(r);
+    cd_case *k = tk_load_case("data/r130/cutting.ini", 2, esdirk);
+    cd_summary s, ref, sk;
+    if (!c || !r || !k || !tk_run_case(c, NULL, &s) || !tk_run_case(r, NULL, &ref) || !tk_run_case(k, NULL, &sk)) {
+        cd_case_destroy(c), cd_case_destroy(r), cd_case_destroy(k);
         return tk_finish();
     }
+    check_esdirk(k, &sk, &ref);
     for (size_t i = 0; i < sizeof means / sizeof means[0]; i++) {
         double e = rel_error(&s, &ref, means[i]);
         TK_CHECK(e >= 0.0 && e <= 1e-3, "%s within 0.1 %% of the rtol-1e-8 reference: %.3g %%", means[i], 100.0 * e);
@@ -72,5 +114,6 @@ int main(void)
     }
     cd_case_destroy(c);
     cd_case_destroy(r);
+    cd_case_destroy(k);
     return tk_finish();
 }
