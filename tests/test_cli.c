@@ -468,6 +468,10 @@ int main(void)
     expect_error("simulate devzero_inc.ini", "devzero_inc.ini:1", "not a regular file", "a device file as include is refused");
     write_case("method.ini", "[solver]\nmethod = rk4\n");
     expect_error("simulate method.ini", "method.ini:3", "bdf", "unknown solver method lists the choices");
+    write_case("table.ini", "[solver]\nmethod = esdirk\nesdirk_table = RK4\n");
+    expect_error("simulate table.ini", "table.ini:4", "ESDIRK547L2SA2_7_4_5", "unknown ESDIRK table lists the choices");
+    write_case("esdirk_band.ini", "[solver]\nmethod = esdirk\nlinear_solver = band\nband_width = 4\n");
+    expect_error("simulate esdirk_band.ini", "esdirk_band.ini:4", "sparse or dense", "esdirk with the band solver");
 
     /* a short run: JSON summary on stdout with the A5 keys */
     snprintf(cmd, sizeof cmd, "%s simulate data/r130/cutting.ini --set run.duration_s=3 --summary - 2>/dev/null", bin);
