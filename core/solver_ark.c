@@ -221,8 +221,9 @@ int cd_ark_advance(cd_ark *a, double tout, double tstop, double *y, double *t_re
         const char *why = flag == ARK_RHSFUNC_FAIL || flag == ARK_FIRST_RHSFUNC_ERR || flag == ARK_REPTD_RHSFUNC_ERR
                               ? " (the model's derivative was not finite: check the parameters for absurd values)"
                           : flag == ARK_TOO_MUCH_WORK ? " (raise [solver] max_steps, or loosen rtol)"
-                          : flag == ARK_ERR_FAILURE || flag == ARK_CONV_FAILURE ? " (check [solver] hmin_s and the tolerances)"
-                                                                                : "";
+                          : flag == ARK_ERR_FAILURE || flag == ARK_CONV_FAILURE
+                              ? " (check [solver] hmin_s and the tolerances)"
+                              : "";
         char *name = ARKStepGetReturnFlagName(flag); /* malloc'd by SUNDIALS: ours to free */
         snprintf(err, errlen, "ARKStep failed near t = %.6g s (%s): %s%s", *t_reached, name ? name : "?",
                  a->msg[0] ? a->msg : "no message", why);

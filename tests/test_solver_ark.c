@@ -129,13 +129,15 @@ static void test_accuracy_against_bdf(void)
     TK_CHECK(e_ark >= 0.0 && e_ark < 1e-3, "esdirk keeps the 33-Hz mode's energy after 33 periods: %.3g", e_ark);
     TK_CLOSE(q[0], lost, 1e-3, 0.0, "the damping's energy as an appended quadrature");
     TK_CLOSE(y[2], exact_z(1.0), 1e-6, 0.0, "the stiff state on its slow manifold");
-    TK_CHECK(st.steps > 0 && st.steps < 3000, "esdirk: a stiff rate of 1e5 1/s does not set the step (%ld steps)", st.steps);
+    TK_CHECK(st.steps > 0 && st.steps < 3000, "esdirk: a stiff rate of 1e5 1/s does not set the step (%ld steps)",
+             st.steps);
     settings(&set, CD_METHOD_BDF);
     e_bdf = energy_error(&ode, &set, 1.0, y, q, &st_bdf);
     printf("bdf order 3: %ld steps, energy error %.3g\n", st_bdf.steps, e_bdf);
-    /* the reason for the method (solver_ark.h): BDF order 3 damps the mode by its steps */
-    TK_CHECK(e_bdf > 10.0 * e_ark, /* measured 2.8e-2 against 3.8e-4 */ "bdf order 3 loses more of the mode's energy at the same tolerances: %.3g against %.3g",
-             e_bdf, e_ark);
+    /* the reason for the method (solver_ark.h): BDF order 3 damps the mode by its steps
+     * (measured: 2.8e-2 in 3,252 steps against 3.8e-4 in 675) */
+    TK_CHECK(e_bdf > 10.0 * e_ark, "bdf order 3 loses more of the mode's energy at the same tolerances: %.3g, %.3g", e_bdf,
+             e_ark);
 }
 
 static void test_stop_root_restart(void)
@@ -172,7 +174,8 @@ static void test_stop_root_restart(void)
     TK_CHECK(cd_solver_advance(s, 1.0, INFINITY, y, err, sizeof err) == 1, "stopped at the root: %s", err);
     TK_CLOSE(cd_solver_time(s), t_root, 0.0, 1e-9, "the root's time");
     exact(cd_solver_time(s), &x, &v);
-    TK_CLOSE(y[0], x, 0.0, 2e-3, "the state at the root (interpolated; rtol 1e-5 drifts the phase by 5e-4 rad in 10 periods)");
+    /* rtol 1e-5 drifts the phase by about 5e-4 rad in 10 periods */
+    TK_CLOSE(y[0], x, 0.0, 2e-3, "the state at the root (interpolated)");
     cd_solver_get_stats(s, &st);
     TK_CHECK(st.steps > 0 && st.rhs_evals > st.steps && st.nonlin_iters > 0 && st.lin_setups > 0,
              "counters: %ld steps, %ld RHS, %ld Newton, %ld set-ups", st.steps, st.rhs_evals, st.nonlin_iters,
