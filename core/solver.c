@@ -401,12 +401,17 @@ int cd_solver_reinit(cd_solver *s, double t, const double *y, char *err, size_t 
 /* [solver] step_budget and wall_budget_s after an advance that reached t: 0 within, -1 over. */
 static int check_budgets(const cd_solver *s, double t, char *err, size_t errlen)
 {
-    if (s->set.step_budget > 0) {
-        cd_solver_stats st;
-        cd_solver_get_stats(s, &st);
-        if (st.steps > s->set.step_budget) {
-            snprintf(err, errlen, "step budget exceeded at t = %.6g s (%ld steps > [solver] step_budget = %ld)", t,
-                     st.steps, s->set.step_budget);
+    if (s->set.step_budget > 0) { /* at every output sample: the one counter, not all of them */
+        long steps = 0;
+        if (s->ark)
+            steps = cd_ark_steps(s->ark);
+        else {
+            CVodeGetNumSteps(s->cvode, &steps);
+            steps += s->before_reinit.steps;
+        }
+        if (steps > s->set.step_budget) {
+            snprintf(err, errlen, "step budget exceeded at t = %.6g s (%ld steps > [solver] step_budget = %ld)", t, steps,
+                     s->set.step_budget);
             return -1;
         }
     }

@@ -239,6 +239,13 @@ void cd_ark_get_quad(const cd_ark *a, double *q)
     memcpy(q, N_VGetArrayPointer(a->y) + a->ode.n, (size_t)a->ode.n_quad * sizeof(double));
 }
 
+long cd_ark_steps(const cd_ark *a)
+{
+    long steps = 0;
+    ARKStepGetNumSteps(a->ark, &steps);
+    return steps;
+}
+
 void cd_ark_get_stats(const cd_ark *a, cd_solver_stats *st)
 {
     long nfe = 0, nfi = 0, fe_ls = 0;

@@ -35,5 +35,6 @@ int cd_ark_reinit(cd_ark *a, double t, const double *y, char *err, size_t errlen
 int cd_ark_set_hmax(cd_ark *a, double hmax);
 void cd_ark_get_quad(const cd_ark *a, double *q);
 void cd_ark_get_stats(const cd_ark *a, cd_solver_stats *st); /* all but reinits and wall_s */
+long cd_ark_steps(const cd_ark *a); /* the steps taken (the step budget's count) */
 
 #endif
