@@ -238,6 +238,23 @@ void cd_drivetrain_energy_flows(const cd_drivetrain *dt, const double *y, const 
     *damping_power = pw;
 }
 
+double cd_drivetrain_damping_power(const cd_drivetrain *dt, const double *y)
+{
+    /* energy_flows' sum without the deflections (the same terms in the same order) */
+    const double *w = y + dt->n_dof;
+    double pw = 0.0;
+    for (int i = 0; i < dt->n_elements; i++) {
+        const cd_element *el = &dt->elements[i];
+        double dd = 0.0;
+        for (int t = 0; t < el->n_terms; t++)
+            dd += el->coef[t] * w[el->dof[t]];
+        pw += el->c * dd * dd;
+    }
+    for (int k = 0; k < dt->n_dof; k++)
+        pw += dt->ground_damping[k] * w[k] * w[k];
+    return pw;
+}
+
 /* Solves the n x n system a x = b in place (partial pivoting); -1 when singular. */
 static int solve_dense(double *a, double *b, int n)
 {

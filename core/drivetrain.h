@@ -112,6 +112,9 @@ double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y,
 double cd_tvms_stiffness(const cd_tvms *tv, double x);
 /* kv making K's mean over a mesh cycle equal k_mean (0 when no positive kv does). */
 double cd_tvms_kv_for_mean(const cd_tvms *tv, double k_mean);
+/* The power dissipated in element dampers and ground damping (W), as energy_flows gives it,
+ * without the element states (machine B's energy integrals, at every step). */
+double cd_drivetrain_damping_power(const cd_drivetrain *dt, const double *y);
 /* Static twists y[k] (k != input) under the generalised torques q_ext, which must balance
  * (sum q_ext[k] / n_k = 0), with the mean mesh stiffnesses. 0, or -1 (singular, memory). */
 int cd_drivetrain_static_twists(const cd_drivetrain *dt, const double *q_ext, double *y);

@@ -29,7 +29,6 @@ void cd_machine_b_free(cd_machine_b *m)
     free(m->signal_name);
     free(m->signal_unit);
     free(m->delta);
-    free(m->work);
     memset(m, 0, sizeof *m);
 }
 
@@ -70,8 +69,7 @@ static int name_layout(cd_machine_b *m)
     m->signal_name = calloc((size_t)m->n_signals, sizeof *m->signal_name);
     m->signal_unit = calloc((size_t)m->n_signals, sizeof *m->signal_unit);
     m->delta = calloc((size_t)(2 * m->dt.n_elements + 2), sizeof(double));
-    m->work = calloc((size_t)(3 * m->n_states), sizeof(double));
-    if (!m->state_name || !m->state_unit || !m->signal_name || !m->signal_unit || !m->delta || !m->work)
+    if (!m->state_name || !m->state_unit || !m->signal_name || !m->signal_unit || !m->delta)
         return -1;
     m->rate = m->delta + m->dt.n_elements;
     for (int k = 0; k < n; k++) {
@@ -300,6 +298,7 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
     const cd_machine_b *m = self;
     int n = m->dt.n_dof;
     point_b pt;
+    (void)ydot; /* the difference quotients below need only the hydraulics' own derivatives */
     evaluate(m, t, y, NULL, &pt, 0);
     cd_drivetrain_jacobian(&m->dt, y, jac, ld);
     JAC(n + m->em_dof, n + m->em_dof) += pt.dme_dw / m->dt.inertia[m->em_dof];
@@ -309,31 +308,31 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
     }
     if (m->hybrid) {
         /* the hydraulic columns by difference quotients (saturations and the valve's square
-         * root); the HM speed's stiff path into its chamber pressure analytically */
-        double *yp = m->work, *fp = m->work + m->n_states, *f0 = m->work + 2 * m->n_states;
-        if (!ydot) {
-            if (cd_machine_b_rhs(t, y, f0, (void *)m) != 0)
-                return 1;
-            ydot = f0;
-        }
-        memcpy(yp, y, (size_t)m->n_states * sizeof(double));
-        for (int j = m->off_hyd; j < m->off_hyd + CD_HYDRAULICS_N_STATES; j++) {
-            double h = 1e-7 * fmax(fabs(y[j]), j - m->off_hyd == CD_HYD_PS || j - m->off_hyd == CD_HYD_PL ? 1e4 : 1e-3);
-            yp[j] = y[j] + h;
-            if (cd_machine_b_rhs(t, yp, fp, (void *)m) != 0)
-                return 1;
-            for (int i = 0; i < m->n_states; i++)
-                JAC(i, j) = (fp[i] - ydot[i]) / h;
-            yp[j] = y[j];
+         * root) of the hydraulics alone: the oil states reach the rest of the machine only
+         * through the HM's torque on its own DOF (a whole right-hand side per column cost a
+         * third of machine B's Jacobian under the time-varying mesh stiffness); the HM speed's
+         * stiff path into its chamber pressure analytically */
+        const double *x = y + m->off_hyd;
+        double xp[CD_HYDRAULICS_N_STATES], d0[CD_HYDRAULICS_N_STATES], dp[CD_HYDRAULICS_N_STATES];
+        cd_hyd_out o0, op;
+        cd_hydraulics_rhs(&m->hyd, x, pt.w_hm, pt.me, d0, &o0);
+        memcpy(xp, x, sizeof xp);
+        for (int j = 0; j < CD_HYDRAULICS_N_STATES; j++) {
+            double h = 1e-7 * fmax(fabs(x[j]), j == CD_HYD_PS || j == CD_HYD_PL ? 1e4 : 1e-3);
+            xp[j] = x[j] + h;
+            cd_hydraulics_rhs(&m->hyd, xp, pt.w_hm, pt.me, dp, &op);
+            for (int i = 0; i < CD_HYDRAULICS_N_STATES; i++)
+                JAC(m->off_hyd + i, m->off_hyd + j) = (dp[i] - d0[i]) / h;
+            JAC(n + m->hm_dof, m->off_hyd + j) = (op.hm_torque - o0.hm_torque) / h / m->dt.inertia[m->hm_dof];
+            xp[j] = x[j];
         }
         JAC(m->off_hyd + CD_HYD_PL, n + m->hm_dof) -= pt.hyd.displacement * 4.0 * m->hyd.beta_m / m->hyd.v_m;
         /* the displacement control's response to the EM's speed, through its torque */
         {
-            double dh[CD_HYDRAULICS_N_STATES], dl[CD_HYDRAULICS_N_STATES], h = 1e-6 * fmax(fabs(pt.me), 1.0);
-            cd_hydraulics_rhs(&m->hyd, y + m->off_hyd, pt.w_hm, pt.me + h, dh, NULL);
-            cd_hydraulics_rhs(&m->hyd, y + m->off_hyd, pt.w_hm, pt.me, dl, NULL);
+            double h = 1e-6 * fmax(fabs(pt.me), 1.0);
+            cd_hydraulics_rhs(&m->hyd, x, pt.w_hm, pt.me + h, dp, NULL);
             for (int i = CD_HYD_EM; i <= CD_HYD_EI; i++)
-                JAC(m->off_hyd + i, n + m->em_dof) += (dh[i] - dl[i]) / h * pt.dme_dw;
+                JAC(m->off_hyd + i, n + m->em_dof) += (dp[i] - d0[i]) / h * pt.dme_dw;
         }
     }
     return 0;
@@ -341,8 +340,8 @@ int cd_machine_b_jac(double t, const double *y, const double *ydot, double *jac,
 
 #undef JAC
 
-/* The power flows at an evaluated point; the element states (m->delta, m->rate) and the spring
- * energy (when spring is not NULL) come with them. */
+/* The power flows at an evaluated point; with spring not NULL the element states (m->delta,
+ * m->rate) and the spring energy come with them. */
 static void point_powers(cd_machine_b *m, const double *y, const point_b *pt, double *p, double *spring)
 {
     p[CD_B_Q_EM_INPUT] = cd_em_static_input_power(&m->em, pt->w_em);
@@ -352,6 +351,10 @@ static void point_powers(cd_machine_b *m, const double *y, const point_b *pt, do
     p[CD_B_Q_PUMP] = pt->hyd.pump_power;
     p[CD_B_Q_THROTTLING] = pt->hyd.throttling_power;
     p[CD_B_Q_LEAKAGE] = pt->hyd.leakage_power;
+    if (!spring) { /* the integrals: no element states needed */
+        p[CD_B_Q_DAMPING] = cd_drivetrain_damping_power(&m->dt, y);
+        return;
+    }
     cd_drivetrain_element_state(&m->dt, y, m->delta, m->rate);
     cd_drivetrain_energy_flows(&m->dt, y, m->delta, m->rate, spring, &p[CD_B_Q_DAMPING]);
 }

@@ -48,7 +48,7 @@ typedef struct cd_machine_b {
     const char **state_unit;
     char (*signal_name)[48];
     const char **signal_unit;
-    double *delta, *rate, *work;
+    double *delta, *rate;
 } cd_machine_b;
 
 int cd_machine_b_build(cd_machine_b *m, cd_params *p, char *err, size_t errlen);

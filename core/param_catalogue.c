@@ -205,6 +205,7 @@ static const cd_param_doc catalogue[] = {
     {"solver", "hmax_s", "s", "largest step, 0: none", ""},
     {"solver", "hmin_s", "s", "smallest step, 0: none", ""},
     {"solver", "band_width", "-", "half bandwidth of the band linear solver", ""},
+    {"solver", "setup_every_steps", "-", "most steps between two set-ups of the Newton matrix (I - gamma J and its LU), 0: CVODE's 20", ""},
     {"solver", "steps_per_ramp", "-", "the step while cutting is at most the shortest pick-force ramp over this", "A4"},
     {"solver", "atol_angle_rad", "rad", "absolute tolerance of the input angle", ""},
     {"solver", "atol_twist_rad", "rad", "absolute tolerance of the twists", ""},

@@ -118,7 +118,8 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
     if (cd_params_get_double(p, "solver", "wall_budget_s", CD_PARAM_NONNEGATIVE, &s->wall_budget_s, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmax_s", CD_PARAM_NONNEGATIVE, &s->hmax, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmin_s", CD_PARAM_NONNEGATIVE, &s->hmin, err, errlen) < 0 ||
-        cd_params_get_int(p, "solver", "band_width", 0, 1000, &s->band_width, err, errlen) < 0)
+        cd_params_get_int(p, "solver", "band_width", 0, 1000, &s->band_width, err, errlen) < 0 ||
+        cd_params_get_int(p, "solver", "setup_every_steps", 0, 100000, &s->setup_every, err, errlen) < 0)
         return -1;
     return 0;
 }
@@ -294,6 +295,10 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
     }
     if (setup_linear_solver(s, err, errlen) != 0)
         goto fail;
+    if (set->setup_every > 0 && CVodeSetLSetupFrequency(s->cvode, set->setup_every) != CV_SUCCESS) {
+        snprintf(err, errlen, "CVodeSetLSetupFrequency failed: %s", s->msg);
+        goto fail;
+    }
     if (ode->root) {
         int rising = 1; /* the first upward crossing: a head that rings back across it does not end twice */
         if (CVodeRootInit(s->cvode, 1, root_adapter) != CV_SUCCESS || CVodeSetRootDirection(s->cvode, &rising) != CV_SUCCESS) {

@@ -57,6 +57,7 @@ typedef struct cd_solver_settings {
     double hmax;           /* s, 0: none */
     double hmin;           /* s, 0: CVODE's default */
     int band_width;        /* half-bandwidth for the band solver */
+    int setup_every;       /* most steps between Newton matrix set-ups (0: CVODE's 20) */
 } cd_solver_settings;
 
 typedef struct cd_solver_stats {
@@ -69,7 +70,7 @@ typedef struct cd_solver cd_solver;
 
 /* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, atol_energy_J, linear_solver =
  * sparse|dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
- * wall_budget_s, hmax_s, hmin_s, band_width. */
+ * wall_budget_s, hmax_s, hmin_s, band_width, setup_every_steps. */
 void cd_solver_defaults(cd_solver_settings *s);
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen);
 const char *cd_method_name(cd_method m);
