@@ -87,7 +87,7 @@ static void test_sweep(void)
     tk_write_file(dir, "sweep.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.5\n"
                             "metrics = mean_em_torque_Nm, peak_mesh_force_stage2_sp_N\n"
                             "[parameter k]\nkey = coupler1.k_Nm_per_rad\nvalues = 1e3, 1e4\n"
-                            "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000\n");
+                            "[parameter steps]\nkey = solver.max_steps\nvalues = 2, 50000\n");
     TK_CHECK(run_cmd("sweep sweep.ini --out sw --threads 2", out, sizeof out) == 3, "a sweep with failed cases exits 3: %s", out);
     snprintf(path, sizeof path, "%s/sw/sweep.csv", dir);
     first = tk_read_file(path);

@@ -40,7 +40,7 @@ static int same_file(const char *a, const char *b)
 static const char study_text[] = "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.3\n"
                                  "metrics = mean_em_torque_Nm, peak_mesh_force_stage2_sp_N\n"
                                  "[parameter k]\nkey = coupler1.k_Nm_per_rad\nvalues = 1e3, 1e4, 1e5\n"
-                                 "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000, 60000\n";
+                                 "[parameter steps]\nkey = solver.max_steps\nvalues = 2, 50000, 60000\n";
 
 /* Split three ways and merged: the unsharded tables, byte for byte. */
 static void test_three_shards(void)
@@ -71,7 +71,7 @@ static void test_three_shards(void)
     TK_CHECK(same_file("whole/sweep.csv", "merged/sweep.csv"), "the merged CSV is the unsharded sweep's, byte for byte");
     TK_CHECK(same_file("whole/sweep.md", "merged/sweep.md"), "the merged Markdown is the unsharded sweep's, byte for byte");
     t = read_out("merged/sweep.csv");
-    TK_CHECK(t && strstr(t, "\n0,1000,20,\"failed: solver failed") && strstr(t, "CV_TOO_MUCH_WORK"), "failed rows keep their status and reason");
+    TK_CHECK(t && strstr(t, "\n0,1000,2,\"failed: solver failed") && strstr(t, "CV_TOO_MUCH_WORK"), "failed rows keep their status and reason");
     free(t);
     /* the merged folder is the one an unsharded sweep leaves: a sweep on it has nothing to run */
     TK_CHECK(run_cmd("sweep study.ini --out merged", out, sizeof out) == 3 && strstr(out, "resuming, 9 of 9"),
@@ -121,7 +121,7 @@ static void test_refusals(void)
     /* a shard of another study (the same cases, another figure), one cut short by an interruption */
     tk_write_file(dir, "other.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.3\n"
                                     "metrics = peak_em_torque_Nm\n[parameter k]\nkey = coupler1.k_Nm_per_rad\nvalues = 1e3, 1e4, 1e5\n"
-                                    "[parameter steps]\nkey = solver.max_steps\nvalues = 20, 50000, 60000\n");
+                                    "[parameter steps]\nkey = solver.max_steps\nvalues = 2, 50000, 60000\n");
     TK_CHECK(run_cmd("sweep other.ini --out other3 --shard 3/3", out, sizeof out) == 0, "a shard of another study: %s", out);
     {
         char *j = read_out("s2/sweep.journal"), *nl = j ? strchr(j, '\n') : NULL;
