@@ -20,8 +20,20 @@ INI
 sed -e 's#steady.ini#shock.ini#' -e 's#mean_em_power_W#peak_em_torque_Nm#' "$OUT/table4_steady.ini" > "$OUT/table4_shock.ini"
 "$CUTDRIVE" sweep "$OUT/table4_steady.ini" --out "$OUT/steady" --fresh >/dev/null
 "$CUTDRIVE" sweep "$OUT/table4_shock.ini" --out "$OUT/shock" --fresh >/dev/null
-step "O2 optimum"
+step "O2 optimum, time-varying mesh stiffness"
 "$CUTDRIVE" optimise coupling studies/coupling.ini --out "$OUT/optimum" --case "$DATA_B/shock.ini" >/dev/null
+# the same problem on the mean stiffness (the optimisers' law before issue 20 item 3), and its
+# optimum run on the time-varying law: does the ripple move the optimum, and what would the
+# mean-stiffness choice cost?
+step "O2 optimum, mean mesh stiffness"
+sed -e 's#^set = mesh.model=tvms#set = mesh.model=mean#' studies/coupling.ini > "$OUT/coupling_mean.ini"
+grep -q '^set = mesh.model=mean' "$OUT/coupling_mean.ini"
+"$CUTDRIVE" optimise coupling "$OUT/coupling_mean.ini" --out "$OUT/optimum_mean" --case "$DATA_B/shock.ini" >/dev/null
+read -r k_mean c_mean < <(python3 "$(dirname "$0")/coupling_optima.py" --decision "$OUT/optimum_mean/coupling.csv")
+"$CUTDRIVE" simulate "$DATA_B/shock.ini" --set mesh.model=tvms --set coupler1.k_Nm_per_rad="$k_mean" \
+  --set coupler1.c_Nms_per_rad="$c_mean" --summary "$OUT/mean_optimum_tvms.json" --quiet
+python3 "$(dirname "$0")/coupling_optima.py" "$OUT" \
+  "$("$CUTDRIVE" version | cut -d' ' -f1-2), case $DATA_B/shock.ini (studies/report/coupling.sh)" >&2
 step plots
 # the sweep tables by column name (columns.py: a quoted status cell may hold commas)
 python3 "$(dirname "$0")/columns.py" "$OUT/steady/sweep.csv" case,amplitude_mesh_force_stage1_sp_N,amplitude_mesh_force_stage2_sp_N > "$OUT/steady.dat"
