@@ -11,7 +11,8 @@
  * energy, damping power) add it up instead of averaging it out. It shrinks with the step
  * (hmax 5e-4 s: 1.6 % on the full cut; 1e-4 s: 0.15 %, ten times the steps), not with the output
  * grid or with how the figure is computed. Those figures are held to the bounds they meet, so
- * that a change that makes them worse fails here. */
+ * that a change that makes them worse fails here. Machine B's shock with the time-varying mesh
+ * stiffness is held to 1 % (machine_b_shock). */
 #include "testkit.h"
 #include "cutdrive.h"
 
@@ -29,6 +30,36 @@ static double rel_error(const cd_summary *s, const cd_summary *ref, const char *
     if (cd_summary_get(s, key, &a) != 0 || cd_summary_get(ref, key, &b) != 0 || !isfinite(b) || b == 0.0)
         return -1.0;
     return fabs(a - b) / fabs(b);
+}
+
+/* Machine B's shock with the time-varying mesh stiffness (issue 20 item 3: its shipped settings,
+ * Adams at rtol 5e-5, hold every figure to 1 %), cut to 0.6 s after the shock. Measured: the
+ * worst figure, the damping energy, 0.21 %; the meshing-force figures within 0.1 %. At rtol
+ * 3e-4 the damping energy is 13 % off and the meshing-force amplitudes 4-6 %. */
+static void machine_b_shock(void)
+{
+    static const char *const keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_hm_power_W",
+                                       "peak_total_power_W", "peak_mesh_force_stage1_sp_N", "peak_mesh_force_stage1_rp_N",
+                                       "peak_mesh_force_stage2_sp_N", "peak_mesh_force_stage2_rp_N",
+                                       "amplitude_mesh_force_stage1_sp_N", "amplitude_mesh_force_stage1_rp_N",
+                                       "amplitude_mesh_force_stage2_sp_N", "amplitude_mesh_force_stage2_rp_N",
+                                       "mean_electrical_power_W", "efficiency", "energy_electrical_J", "energy_hm_J",
+                                       "energy_pump_J", "energy_heads_J", "energy_damping_J"};
+    static const char *const shortened_b[] = {"run.duration_s=2.6", "mesh.model=tvms"};
+    static const char *const reference_b[] = {"run.duration_s=2.6", "mesh.model=tvms", "solver.rtol=1e-8",
+                                              "solver.atol_twist_rad=1e-12", "solver.atol_speed_rad_s=1e-8",
+                                              "solver.atol_pressure_Pa=1e-2"};
+    cd_case *c = tk_load_case("data/hybrid/shock.ini", 2, shortened_b);
+    cd_case *r = tk_load_case("data/hybrid/shock.ini", 6, reference_b);
+    cd_summary s, ref;
+    if (c && r && tk_run_case(c, NULL, &s) && tk_run_case(r, NULL, &ref))
+        for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+            double e = rel_error(&s, &ref, keys[i]);
+            TK_CHECK(e >= 0.0 && e <= 1e-2, "machine B, time-varying stiffness: %s within 1 %% of the reference: %.3g %%",
+                     keys[i], 100.0 * e);
+        }
+    cd_case_destroy(c);
+    cd_case_destroy(r);
 }
 
 int main(void)
@@ -72,5 +103,6 @@ int main(void)
     }
     cd_case_destroy(c);
     cd_case_destroy(r);
+    machine_b_shock();
     return tk_finish();
 }
