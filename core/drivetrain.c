@@ -51,11 +51,17 @@ double cd_drivetrain_angle(const cd_drivetrain *dt, const double *y, int k)
     return y[k] + y[dt->input_dof] / dt->ratio[k];
 }
 
-/* C1 step from 0 to 1 over [0, 1] */
-static double pair_stiffness(const cd_tvms *tv, double x)
+void cd_tvms_prepare(cd_tvms *tv)
 {
     double d = tv->k1 - tv->k2;
-    return tv->k2 + 4.0 / tv->eps * d * x - 4.0 / (tv->eps * tv->eps) * d * x * x;
+    tv->lin = 4.0 / tv->eps * d;
+    tv->quad = 4.0 / (tv->eps * tv->eps) * d;
+}
+
+/* one tooth pair's stiffness, k2 + (4/eps)(k1 - k2) x - (4/eps^2)(k1 - k2) x^2 */
+static double pair_stiffness(const cd_tvms *tv, double x)
+{
+    return tv->k2 + tv->lin * x - tv->quad * x * x;
 }
 
 /* The two regimes of the law: two tooth pairs (valid on [0, eps - 1]) and one (on (eps - 1, 1)),

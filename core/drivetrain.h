@@ -39,6 +39,7 @@ typedef struct cd_tvms {
     int phase_dof;
     double teeth, offset;
     double eps, k1, k2, kv, smoothing;
+    double lin, quad; /* (4/eps)(k1 - k2) and (4/eps^2)(k1 - k2): cd_tvms_prepare */
 } cd_tvms;
 
 typedef struct cd_element {
@@ -108,6 +109,9 @@ void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q
 void cd_drivetrain_jacobian(const cd_drivetrain *dt, const double *y, double *jac, int ld);
 /* Stiffness of element e at state y (its mesh law when time-varying). */
 double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e);
+/* Sets the law's coefficients from eps, k1 and k2 (before kv_for_mean and stiffness: the
+ * right-hand side evaluates the law at every mesh, and the divisions cost more than the rest). */
+void cd_tvms_prepare(cd_tvms *tv);
 /* The time-varying mesh stiffness K(x) of B2 at mesh phase x (any real; periodic in 1). */
 double cd_tvms_stiffness(const cd_tvms *tv, double x);
 /* kv making K's mean over a mesh cycle equal k_mean (0 when no positive kv does). */

@@ -203,6 +203,7 @@ static int set_mesh(cd_element *el, const char *stage_nm, const char *kind, int 
     el->tvms.k1 = md->k1;
     el->tvms.k2 = md->k2;
     el->tvms.smoothing = st->smoothing;
+    cd_tvms_prepare(&el->tvms);
     el->tvms.kv = cd_tvms_kv_for_mean(&el->tvms, md->k);
     if (!(el->tvms.kv > 0.0)) {
         char key[16];

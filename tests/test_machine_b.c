@@ -42,10 +42,11 @@ static double extra(const cd_summary *s, const char *key)
 /* B2's law: the formula between the hand-overs, the table's mean, continuity at the jumps. */
 static void test_tvms_law(void)
 {
-    cd_tvms tv = {1, 0, 99, 0, 1.839, 2.436e9, 1.392e9, 0, 0.05};
+    cd_tvms tv = {.on = 1, .phase_dof = 0, .teeth = 99, .offset = 0, .eps = 1.839, .k1 = 2.436e9, .k2 = 1.392e9, .smoothing = 0.05};
     double k_mean = 2.268e9, mean = 0.0, worst_jump = 0.0;
     const int n = 100000;
     int off_two = 0, off_one = 0;
+    cd_tvms_prepare(&tv);
     tv.kv = cd_tvms_kv_for_mean(&tv, k_mean);
     TK_CHECK(tv.kv > 0.3 && tv.kv < 0.7, "stage 2 ring-planet: kv = %.4f", tv.kv);
     for (int i = 0; i < n; i++) {
