@@ -19,7 +19,9 @@
  * one figure held to a scale other than its own: it is the difference of the spring energy at the
  * window's two ends (1.5 J, against a mean of 99 J that swings to 470 J), so its relative error
  * is the state's at one instant magnified 65 times (0.17 % here, 0.05 % on the full cut). It is
- * held to 0.01 % of the mean spring energy, and to 0.5 % of itself. */
+ * held to 0.01 % of the mean spring energy, and to 0.5 % of itself.
+ *
+ * Machine B's shock with the time-varying mesh stiffness is held to 1 % (machine_b_shock). */
 #include "testkit.h"
 #include "cutdrive.h"
 
@@ -71,6 +73,36 @@ static void check_esdirk(const cd_case *e, const cd_summary *es, const cd_summar
              spring >= 0 ? es->signal_mean[spring] : NAN, spring_mean);
 }
 
+/* Machine B's shock with the time-varying mesh stiffness (issue 20 item 3: its shipped settings,
+ * Adams at rtol 5e-5, hold every figure to 1 %), cut to 0.6 s after the shock. Measured: the
+ * worst figure, the damping energy, 0.21 %; the meshing-force figures within 0.1 %. At rtol
+ * 3e-4 the damping energy is 13 % off and the meshing-force amplitudes 4-6 %. */
+static void machine_b_shock(void)
+{
+    static const char *const keys[] = {"mean_em_torque_Nm", "peak_em_torque_Nm", "min_em_speed_rad_s", "mean_hm_power_W",
+                                       "peak_total_power_W", "peak_mesh_force_stage1_sp_N", "peak_mesh_force_stage1_rp_N",
+                                       "peak_mesh_force_stage2_sp_N", "peak_mesh_force_stage2_rp_N",
+                                       "amplitude_mesh_force_stage1_sp_N", "amplitude_mesh_force_stage1_rp_N",
+                                       "amplitude_mesh_force_stage2_sp_N", "amplitude_mesh_force_stage2_rp_N",
+                                       "mean_electrical_power_W", "efficiency", "energy_electrical_J", "energy_hm_J",
+                                       "energy_pump_J", "energy_heads_J", "energy_damping_J"};
+    static const char *const shortened_b[] = {"run.duration_s=2.6", "mesh.model=tvms"};
+    static const char *const reference_b[] = {"run.duration_s=2.6", "mesh.model=tvms", "solver.rtol=1e-8",
+                                              "solver.atol_twist_rad=1e-12", "solver.atol_speed_rad_s=1e-8",
+                                              "solver.atol_pressure_Pa=1e-2"};
+    cd_case *c = tk_load_case("data/hybrid/shock.ini", 2, shortened_b);
+    cd_case *r = tk_load_case("data/hybrid/shock.ini", 6, reference_b);
+    cd_summary s, ref;
+    if (c && r && tk_run_case(c, NULL, &s) && tk_run_case(r, NULL, &ref))
+        for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+            double e = rel_error(&s, &ref, keys[i]);
+            TK_CHECK(e >= 0.0 && e <= 1e-2, "machine B, time-varying stiffness: %s within 1 %% of the reference: %.3g %%",
+                     keys[i], 100.0 * e);
+        }
+    cd_case_destroy(c);
+    cd_case_destroy(r);
+}
+
 int main(void)
 {
     static const char *const means[] = {"mean_motor_torque_Nm", "mean_rotor_speed_rad_s", "mean_head_speed_rad_s",
@@ -115,5 +147,6 @@ int main(void)
     cd_case_destroy(c);
     cd_case_destroy(r);
     cd_case_destroy(k);
+    machine_b_shock();
     return tk_finish();
 }
