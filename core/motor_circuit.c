@@ -2,6 +2,8 @@
  * for the equations and the loss convention). */
 #include "motor_circuit.h"
 
+#include "complex_div.h"
+
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -102,9 +104,9 @@ double cd_motor_friction_torque(const cd_motor_circuit *c, double w, double *dto
 static double complex rotor_admittance(const cd_motor_circuit *c, double w, double s,
                                        double complex *y1, double complex *y2)
 {
-    *y1 = s / (c->rw1 + I * (s * w * c->lw1));
-    *y2 = s / (c->rw2 + I * (s * w * c->lw2));
-    return 1.0 / (I * (w * c->m)) + *y1 + *y2;
+    *y1 = cd_cdiv(s, c->rw1 + I * (s * w * c->lw1));
+    *y2 = cd_cdiv(s, c->rw2 + I * (s * w * c->lw2));
+    return cd_cdiv(1.0, I * (w * c->m)) + *y1 + *y2;
 }
 
 /* ---- saturation: the chord-inductance fixed point ------------------------------------------
@@ -408,9 +410,9 @@ static void eval_linear(const cd_motor_circuit *c, double u_rms, double f_hz, do
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
-    z = zs + 1.0 / yr;
-    is = u_rms / z;
-    e = is / yr;            /* air-gap (magnetising) voltage */
+    z = zs + cd_cdiv(1.0, yr);
+    is = cd_cdiv(u_rms, z);
+    e = cd_cdiv(is, yr);           /* air-gap (magnetising) voltage */
     iw1 = e * y1;
     iw2 = e * y2;
     it = is + g * u_rms;
@@ -462,7 +464,7 @@ double cd_motor_circuit_torque(const cd_motor_circuit *c_in, double u_rms, doubl
 
     yr = rotor_admittance(c, w, slip, &y1, &y2);
     zs = c->rs + I * (w * c->ls);
-    e = u_rms / (1.0 + zs * yr);
+    e = cd_cdiv(u_rms, 1.0 + zs * yr);
     e2 = creal(e * conj(e));
     /* |Iw|^2 Rw / s = |E|^2 s Rw / (Rw^2 + (s w Lw)^2) */
     x1 = slip * w * c->lw1;

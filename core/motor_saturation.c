@@ -6,16 +6,6 @@
 
 #define TWO_OVER_PI 0.63661977236758134307553505349006
 
-int cd_motor_saturation_on(const cd_motor_saturation *s)
-{
-    return !cd_motor_saturation_leakage_off(s) || s->m_coeff > 0.0;
-}
-
-int cd_motor_saturation_leakage_off(const cd_motor_saturation *s)
-{
-    return !(s->ls_share > 0.0) && !(s->lw1_share > 0.0) && !(s->lw2_share > 0.0);
-}
-
 /* The clipped flux's fundamental over the unclipped one, N(x), and x N(x). */
 static double clip_ratio(double x)
 {

@@ -44,10 +44,16 @@ typedef struct cd_motor_saturation {
     double m_coeff;               /* main flux: c >= 0 of the law above; 0 = linear */
 } cd_motor_saturation;
 
+/* 1 when the leakages are linear (every share 0). Inline: the circuit asks at every point. */
+static inline int cd_motor_saturation_leakage_off(const cd_motor_saturation *s)
+{
+    return !(s->ls_share > 0.0) && !(s->lw1_share > 0.0) && !(s->lw2_share > 0.0);
+}
 /* 1 when any law is on (a share > 0 or c > 0). */
-int cd_motor_saturation_on(const cd_motor_saturation *s);
-/* 1 when the leakages are linear (every share 0). */
-int cd_motor_saturation_leakage_off(const cd_motor_saturation *s);
+static inline int cd_motor_saturation_on(const cd_motor_saturation *s)
+{
+    return !cd_motor_saturation_leakage_off(s) || s->m_coeff > 0.0;
+}
 
 /* Leakage law, x = |i| / i_knee >= 0, k the saturable share: */
 double cd_sat_leak_ratio(double k, double x);    /* L / L_u */
