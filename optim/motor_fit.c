@@ -36,7 +36,13 @@
 #define ROTOR_KNEE_MIN 0.2         /* pu: closed rotor slots' bridges saturate below the rated current */
 #define SAT_SECOND_CHANCE 2.0       /* saturable fit: a best missing by less than this many tolerances refines the runner-up too */
 #define SAT_GOOD_ENOUGH 0.1         /* saturable fit: a start within this share of the tolerance ends the search */
+#define SAT_CHAIN_FAR 3.0           /* saturable minimax: restarts only while within this many tolerances */
 #define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
+#define CERT_EVALS 300              /* SLSQP iterations per pass of the certificate's min-max */
+#define CERT_PASSES 3               /* passes per start while the worst residual falls by 2 % */
+#define CERT_LIFT_SHARE 0.05        /* a linear start lifted into the saturable family: small shares */
+#define CERT_LIFT_KNEE 3.0          /* ... with knees at 3 pu (the stator knee above the breakdown current) */
+#define CERT_AT_MAX 0.99            /* a target is at the min-max level when |r| >= this x the worst */
 
 /* Typical-circuit knobs of one starting point. */
 typedef struct start_knobs {
@@ -118,6 +124,19 @@ const char *cd_motor_fit_status_str(int status)
     default:
         return "unknown";
     }
+}
+
+const char *cd_motor_fit_certificate_str(int cert)
+{
+    static const char *const name[] = {"none", "linear-no-family", "linear-tb-floor", "minimax", "losses"};
+    return (cert >= 0 && cert <= CD_MOTOR_FIT_CERT_LOSSES) ? name[cert] : "?";
+}
+
+const char *cd_motor_fit_bound_name(int k)
+{
+    static const char *const name[CD_MOTOR_FIT_N_BOUNDS] = {"ls_share", "ls_knee", "lw2_share", "lw2_knee",
+                                                           "rw_ratio", "xw_ratio"};
+    return (k >= 0 && k < CD_MOTOR_FIT_N_BOUNDS) ? name[k] : "?";
 }
 
 const char *cd_motor_fit_model_str(int model)
@@ -609,7 +628,8 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
 }
 
 /* Refines th in place when the minimax optimum beats it; returns the evaluations used. */
-static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst, int max_evals)
+static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double worst, int max_evals,
+                          int distinct_bounds)
 {
     const int np = pb->np;
     minimax_data d;
@@ -634,7 +654,7 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
         lb[k] = THETA_MIN;
         ub[k] = THETA_MAX;
     }
-    if (pb->sat) {
+    if (distinct_bounds) {
         /* the cages stay distinct as bounds, not as the least-squares rows they are elsewhere */
         lb[4] = lb[6] = DISTINCT_THETA;
         x[4] = fmax(x[4], lb[4]);
@@ -722,7 +742,7 @@ static void fit_best(problem *pb, cd_motor_fit_ws *ws, double core_share, double
     /* far misses skip the minimax when the saturable fit follows (it gains some 30 %, never 4x) */
     if (best->found && best->worst > tol_exact && !(pb->minimax_skip_above > 0.0 && best->worst > pb->minimax_skip_above)) {
         double val[CD_MOTOR_FIT_N_TARGETS], sb;
-        *iterations += minimax_refine(pb, ws, best->th, best->worst, pb->sat ? MINIMAX_EVALS_SAT : MINIMAX_EVALS);
+        *iterations += minimax_refine(pb, ws, best->th, best->worst, pb->sat ? MINIMAX_EVALS_SAT : MINIMAX_EVALS, pb->sat);
         best->worst = worst_of(pb, best->th, val, &sb);
         best->distinct = cages_distinct(pb, best->th);
     }
@@ -747,10 +767,14 @@ static void sat_minimax_chain(problem *pb, cd_motor_fit_ws *ws, best_fit *bf, do
     double val[CD_MOTOR_FIT_N_TARGETS], sb;
     for (int r = 0; r < SAT_MINIMAX_RESTARTS && bf->worst > tol_accept; r++) {
         double before = bf->worst;
-        *iterations += minimax_refine(pb, ws, bf->th, bf->worst, MINIMAX_EVALS_SAT);
+        *iterations += minimax_refine(pb, ws, bf->th, bf->worst, MINIMAX_EVALS_SAT, 1);
         bf->worst = worst_of(pb, bf->th, val, &sb);
         bf->distinct = cages_distinct(pb, bf->th);
         if (!(bf->worst < 0.98 * before))
+            break;
+        /* still far after a pass: no restart will fit it; the certificate's min-max
+         * (certify_minimax) then looks from other starts */
+        if (bf->worst > SAT_CHAIN_FAR * tol_accept)
             break;
     }
 }
@@ -828,6 +852,75 @@ static void fit_saturable(problem *pb, cd_motor_fit_ws *ws, double core_share, d
     }
 }
 
+/* ---- the certificate's min-max ----------------------------------------------------------- */
+
+/* The epigraph min-max of the certificate (motor_fit.h, MINIMAX): min t s.t. |r_i| <= t over the
+ * family of pb (bounds: the parameters' log range, the cages distinct by 1.1), by SLSQP from each
+ * start in turn, passes repeated while they gain 2 %. SLSQP stalls where the largest residual
+ * changes hands (the breakdown torque moving between the hump and standstill), hence the passes
+ * and the starts; refined0: the first start is a min-max end point already (evaluated only).
+ * best: the smallest worst residual found with distinct cages. */
+static void certify_minimax(const problem *pb_in, cd_motor_fit_ws *ws, double (*starts)[MAXP], int n_starts,
+                            int refined0, best_fit *best, int *iterations)
+{
+    problem pbw = *pb_in, *pb = &pbw; /* the evaluation counter and hints are scratch */
+    double val[CD_MOTOR_FIT_N_TARGETS], sb;
+    best->found = 0;
+    best->worst = INFINITY;
+    best->distinct = 0;
+    for (int k = 0; k < n_starts; k++) {
+        best_fit bf;
+        memcpy(bf.th, starts[k], sizeof bf.th);
+        for (int j = 0; j < pb->np; j++)
+            bf.th[j] = clampd(bf.th[j], THETA_MIN, THETA_MAX);
+        bf.th[4] = fmax(bf.th[4], DISTINCT_THETA);
+        bf.th[6] = fmax(bf.th[6], DISTINCT_THETA);
+        bf.worst = worst_of(pb, bf.th, val, &sb);
+        for (int pass = 0; pass < CERT_PASSES && !(k == 0 && refined0); pass++) {
+            double before = bf.worst;
+            *iterations += minimax_refine(pb, ws, bf.th, bf.worst, CERT_EVALS, 1);
+            bf.worst = worst_of(pb, bf.th, val, &sb);
+            if (!(bf.worst < 0.98 * before))
+                break;
+        }
+        bf.distinct = cages_distinct(pb, bf.th);
+        if (bf.distinct && bf.worst < best->worst) {
+            *best = bf;
+            best->found = 1;
+        }
+    }
+}
+
+/* The bounds of the family that the circuit th presses against (CD_MOTOR_FIT_BOUND_* bits). */
+static unsigned active_bounds_of(const problem *pb, const double *th)
+{
+    cd_motor_circuit c;
+    unsigned b = 0;
+    theta_to_circuit(pb, th, &c);
+    if (pb->sat) {
+        b |= c.sat.ls_share >= SAT_SHARE_MAX - 5e-3 ? CD_MOTOR_FIT_BOUND_LS_SHARE : 0u;
+        b |= c.sat.ls_knee_A <= 1.01 ? CD_MOTOR_FIT_BOUND_LS_KNEE : 0u;
+        b |= c.sat.lw2_share >= SAT_SHARE_MAX - 5e-3 ? CD_MOTOR_FIT_BOUND_LW2_SHARE : 0u;
+        b |= c.sat.lw2_knee_A <= 1.01 * ROTOR_KNEE_MIN ? CD_MOTOR_FIT_BOUND_LW2_KNEE : 0u;
+    }
+    b |= th[4] <= DISTINCT_THETA + 1e-3 ? CD_MOTOR_FIT_BOUND_RW : 0u;
+    b |= th[6] <= DISTINCT_THETA + 1e-3 ? CD_MOTOR_FIT_BOUND_XW : 0u;
+    return b;
+}
+
+/* A linear circuit's parameters as a start in pb's family: the saturable one gets small shares. */
+static void lift_start(const problem *pb, const double *th_lin, double *th)
+{
+    memset(th, 0, sizeof(double) * MAXP);
+    memcpy(th, th_lin, sizeof(double) * (size_t)pb->n_lin);
+    if (pb->sat) {
+        double share = CERT_LIFT_SHARE / SAT_SHARE_MAX;
+        th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
+        th[pb->n_lin + 1] = log(CERT_LIFT_KNEE - 1.0);
+        th[pb->n_lin + 3] = log(CERT_LIFT_KNEE - ROTOR_KNEE_MIN);
+    }
+}
+
 static int check_catalogue(const cd_motor_catalogue *cat, char *msg, size_t len)
 {
     struct {
@@ -879,6 +972,15 @@ static void fill_result(const problem *pb, const double *th, cd_motor_fit_result
     res->lw2_sat_knee = c.sat.lw2_knee_A;
     sb = circuit_values(pb, &c, 0.0, val);
     res->breakdown_slip = sb;
+    res->ls_lr_ratio = res->lw2_lr_ratio = 1.0;
+    if (cd_motor_saturation_on(&c.sat)) {
+        /* the chord leakages of the saturated locked-rotor point over the unsaturated ones */
+        cd_motor_point lr;
+        cd_motor_circuit_eval(&c, 1.0, PU_F, 1.0, &lr);
+        res->ls_lr_ratio = lr.ls / c.ls;
+        res->lw2_lr_ratio = lr.lw2 / c.lw2;
+    }
+    res->implausible = res->ls_lr_ratio < CD_MOTOR_FIT_LR_LEAKAGE_MIN || res->lw2_lr_ratio < CD_MOTOR_FIT_LR_LEAKAGE_MIN;
     res->worst = 0.0;
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         res->target[t] = (pb->mask & (1u << t)) ? pb->target[t] : 0.0;
@@ -1024,7 +1126,8 @@ static int family_circuit(double s, double pf, double tn, double tlr, double ilr
 #define FLOOR_GC 5   /* core-loss conductance: 0, 1/5, ... of its largest value */
 #define FLOOR_GRID 20 /* stator leakage and magnetising susceptance, each */
 
-int cd_motor_fit_tb_floor(const cd_motor_catalogue *cat, double *ratio)
+/* The floor's scan; *floor_c (may be NULL) the family member at the floor. */
+static int tb_floor_scan(const cd_motor_catalogue *cat, double *ratio, cd_motor_circuit *floor_c)
 {
     const double s = cat->slip, pf = cat->pf, tn = cat->eff * cat->pf / (1.0 - cat->slip);
     const double tb = cat->tb_ratio * tn, tlr = cat->tlr_ratio * tn, ilr = cat->ilr_ratio;
@@ -1046,8 +1149,11 @@ int cd_motor_fit_tb_floor(const cd_motor_catalogue *cat, double *ratio)
                 if (cd_motor_circuit_max_torque(&c, 1.0, PU_F, s, NULL, &t_max) != 0)
                     continue;
                 found = 1;
-                if (t_max / 3.0 < best)
+                if (t_max / 3.0 < best) {
                     best = t_max / 3.0;
+                    if (floor_c)
+                        *floor_c = c;
+                }
             }
         }
     }
@@ -1055,6 +1161,11 @@ int cd_motor_fit_tb_floor(const cd_motor_catalogue *cat, double *ratio)
         return 0;
     *ratio = best / tb;
     return 1;
+}
+
+int cd_motor_fit_tb_floor(const cd_motor_catalogue *cat, double *ratio)
+{
+    return tb_floor_scan(cat, ratio, NULL);
 }
 
 /* Appends to res->message, never overflowing. */
@@ -1084,6 +1195,31 @@ static void msg_add_conflicts(cd_motor_fit_result *res)
         msg_add_s(res, TARGET_NAME[t]);
         first = 0;
     }
+}
+
+/* Appends the MINIMAX certificate: the level reached, the targets at it, the bounds pressed. */
+static void msg_add_minimax(cd_motor_fit_result *res)
+{
+    int first = 1;
+    msg_add(res, "the min-max (min t with every |residual| <= t) over this family from %.0f starts reaches "
+                 "%.3g %% at best, targets at that level: ", (double)res->minimax_starts, 100.0 * res->worst);
+    for (int t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
+        if (!(res->conflict & (1u << t)))
+            continue;
+        msg_add_s(res, first ? "" : ", ");
+        msg_add_s(res, TARGET_NAME[t]);
+        first = 0;
+    }
+    msg_add_s(res, "; bounds active: ");
+    first = 1;
+    for (int k = 0; k < CD_MOTOR_FIT_N_BOUNDS; k++) {
+        if (!(res->active_bounds & (1u << k)))
+            continue;
+        msg_add_s(res, first ? "" : ", ");
+        msg_add_s(res, cd_motor_fit_bound_name(k));
+        first = 0;
+    }
+    msg_add_s(res, first ? "none; " : "; ");
 }
 
 /* Leave-one-out refits: which targets make the others impossible to meet. */
@@ -1169,6 +1305,7 @@ static void report_at_shaft(const cd_motor_catalogue *shaft, double x, cd_motor_
 static int losses_conflict(cd_motor_fit_result *res, double t0)
 {
     res->status = CD_MOTOR_FIT_INCONSISTENT;
+    res->certificate = CD_MOTOR_FIT_CERT_LOSSES;
     res->conflict = (1u << CD_MOTOR_FIT_EFF) | (1u << CD_MOTOR_FIT_PN);
     res->worst = INFINITY;
     res->seconds = omp_get_wtime() - t0;
@@ -1181,10 +1318,12 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     cd_motor_fit_options opt;
     cd_motor_catalogue air;
     const cd_motor_catalogue *cat = &air;
-    problem pb;
+    problem pb, ps;
+    const problem *pm = &pb; /* the family of the model reported */
     best_fit best;
-    double t0 = omp_get_wtime(), tn, core_share, rem, fw_ratio;
-    int t;
+    cd_motor_circuit floor_c;
+    double t0 = omp_get_wtime(), tn, core_share, rem, fw_ratio, floor_ratio = INFINITY, th_lin[MAXP];
+    int t, fam;
 
     if (opt_in)
         opt = *opt_in;
@@ -1277,9 +1416,10 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
              &res->starts);
     pb.minimax_skip_above = 0.0;
     fill_result(&pb, best.th, res);
+    memcpy(th_lin, best.th, sizeof th_lin);
+    ps = pb;
     if (!(res->worst <= opt.tolerance && best.distinct) && opt.saturation) {
         /* the linear circuit cannot meet the catalogue: saturable leakages (motor_fit.h) */
-        problem ps = pb;
         best_fit bs;
         ps.sat = 1;
         ps.np = pb.n_lin + NSAT;
@@ -1291,10 +1431,50 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         if (bs.found && (bs.distinct || !best.distinct) && bs.worst < res->worst) {
             fill_result(&ps, bs.th, res);
             best = bs;
+            pm = &ps;
         }
+    }
+    fam = tb_floor_scan(cat, &floor_ratio, &floor_c);
+    if (!(res->worst <= opt.tolerance && best.distinct)) {
+        /* no fit yet: the certificate's min-max over the family of the model reported, from its
+         * best fit, the linear best fit and the linear floor circuit (lifted into the saturable
+         * family with small shares), and the best fit with more and with less saturation */
+        double starts[5][MAXP];
+        int n_st = 0;
+        best_fit bm;
+        memcpy(starts[n_st++], best.th, sizeof starts[0]);
+        if (pm->sat)
+            lift_start(pm, th_lin, starts[n_st++]);
+        if (fam == 1) {
+            problem lin = *pm;
+            double th_f[MAXP] = {0};
+            lin.sat = 0;
+            lin.np = lin.n_lin;
+            circuit_to_theta(&lin, &floor_c, th_f); /* gc = 0 at the floor: clamped to the bound */
+            lift_start(pm, th_f, starts[n_st++]);
+        }
+        if (pm->sat) {
+            for (int d = -1; d <= 1; d += 2) {
+                memcpy(starts[n_st], best.th, sizeof starts[0]);
+                starts[n_st][pm->n_lin] += 1.5 * d;
+                starts[n_st][pm->n_lin + 2] += 1.5 * d;
+                n_st++;
+            }
+        }
+        /* the saturable best fit comes out of the minimax chain already (fit_saturable) */
+        certify_minimax(pm, ws, starts, n_st, pm->sat, &bm, &res->iterations);
+        res->refine_worst = res->worst;
+        res->minimax_worst = bm.found ? bm.worst : INFINITY;
+        res->minimax_starts = n_st;
+        if (bm.found && bm.distinct && (!best.distinct || bm.worst < res->worst)) {
+            fill_result(pm, bm.th, res);
+            best = bm;
+        }
+        res->active_bounds = active_bounds_of(pm, best.th);
     }
     if (res->worst <= opt.tolerance && best.distinct) {
         res->status = CD_MOTOR_FIT_OK;
+        res->active_bounds = 0;
     } else if (res->worst <= opt.tolerance) {
         res->status = CD_MOTOR_FIT_NOT_DISTINCT;
         snprintf(res->message, sizeof res->message,
@@ -1303,11 +1483,12 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
                  res->rw2 / res->rw1, res->xw1 / res->xw2);
     } else {
         res->status = CD_MOTOR_FIT_INCONSISTENT;
-        int fam = cd_motor_fit_tb_floor(cat, &res->tb_floor);
+        res->tb_floor = fam == 1 ? floor_ratio : INFINITY;
         snprintf(res->message, sizeof res->message,
-                 "no double-cage circuit meets every target within %.3g %%: best fit misses by "
-                 "%.3g %%; ", 100.0 * opt.tolerance, 100.0 * res->worst);
-        if (fam == 0) {
+                 "no %s double-cage circuit meets every target within %.3g %%: best fit misses by "
+                 "%.3g %%; ", cd_motor_fit_model_str(res->model), 100.0 * opt.tolerance, 100.0 * res->worst);
+        if (res->model == CD_MOTOR_FIT_LINEAR && fam == 0) {
+            res->certificate = CD_MOTOR_FIT_CERT_NO_FAMILY;
             res->conflict = (1u << CD_MOTOR_FIT_PN) | (1u << CD_MOTOR_FIT_EFF) |
                             (1u << CD_MOTOR_FIT_PF) | (1u << CD_MOTOR_FIT_TLR) |
                             (1u << CD_MOTOR_FIT_ILR);
@@ -1315,13 +1496,23 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
                            "pf, tlr and ilr together, whatever tb (the rated point and the locked "
                            "rotor conflict: the cages cannot give that locked-rotor current and "
                            "torque with that rated slip and power factor); ");
-        } else if (fam == 1 && res->tb_floor > 1.0 + opt.tolerance) {
+        } else if (res->model == CD_MOTOR_FIT_LINEAR && fam == 1 && floor_ratio > 1.0 + opt.tolerance) {
+            res->certificate = CD_MOTOR_FIT_CERT_TB_FLOOR;
+            res->cert_bound = floor_ratio - 1.0;
             res->conflict = (1u << CD_MOTOR_FIT_TB) | (1u << CD_MOTOR_FIT_EFF);
             msg_add(res, "tb conflicts with eff (and pn, pf, tlr, ilr): every circuit meeting those "
                          "exactly has a maximum torque of at least %.4g x the catalogue's, the "
                          "floor being reached with all non-rotor losses in Rs (the most the "
                          "efficiency allows); ",
-                    res->tb_floor, 0.0);
+                    floor_ratio, 0.0);
+        } else {
+            res->certificate = CD_MOTOR_FIT_CERT_MINIMAX;
+            res->cert_bound = res->worst;
+            res->conflict = 0;
+            for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++)
+                if ((res->active & (1u << t)) && fabs(res->resid[t]) >= CERT_AT_MAX * res->worst)
+                    res->conflict |= 1u << t;
+            msg_add_minimax(res);
         }
         if (opt.diagnose) {
             unsigned cert = res->conflict;

@@ -193,6 +193,53 @@ const char *cd_motor_fit_model_str(int model); /* "linear", "saturable"; static 
 /* Fills the defaults. */
 void cd_motor_fit_options_default(cd_motor_fit_options *opt);
 
+/* Why a motor does not fit (issue 21): one certificate per failure, about the model its best fit
+ * was made with.
+ *   NO_FAMILY   linear: no circuit with positive parameters and distinct cages meets pn, eff, pf,
+ *               tlr and ilr (the exact reduction of "Where it fails");
+ *   TB_FLOOR    linear: every such circuit has a maximum torque above the catalogue's by more than
+ *               the tolerance; the floor circuit itself misses by floor - 1 on tb alone, which is a
+ *               worst residual any min-max must reach (cert_bound);
+ *   MINIMAX     the model's own family (the saturable one where the fit needed it): the epigraph
+ *               min-max min t s.t. |r_i| <= t over the circuits within the fit's bounds, from
+ *               several starts, ends at cert_bound > tolerance, with the targets at that level
+ *               (conflict) and the bounds it presses against (active_bounds). A numerical
+ *               certificate: the smallest worst residual found, not a proof that none is lower;
+ *   LOSSES      the efficiency cannot be met with the rated slip (or the loss shares asked). */
+typedef enum cd_motor_fit_certificate {
+    CD_MOTOR_FIT_CERT_NONE = 0,
+    CD_MOTOR_FIT_CERT_NO_FAMILY,
+    CD_MOTOR_FIT_CERT_TB_FLOOR,
+    CD_MOTOR_FIT_CERT_MINIMAX,
+    CD_MOTOR_FIT_CERT_LOSSES
+} cd_motor_fit_certificate;
+/* "none", "linear-no-family", "linear-tb-floor", "minimax", "losses"; static strings */
+const char *cd_motor_fit_certificate_str(int cert);
+
+/* Bounds of the fit's family that a min-max optimum can press against (active_bounds bits). */
+enum {
+    CD_MOTOR_FIT_BOUND_LS_SHARE = 1u << 0,  /* stator saturable share at its cap (SAT_SHARE_MAX) */
+    CD_MOTOR_FIT_BOUND_LS_KNEE = 1u << 1,   /* stator knee at the rated current */
+    CD_MOTOR_FIT_BOUND_LW2_SHARE = 1u << 2, /* outer-cage share at its cap */
+    CD_MOTOR_FIT_BOUND_LW2_KNEE = 1u << 3,  /* outer-cage knee at its floor (0.2 pu) */
+    CD_MOTOR_FIT_BOUND_RW = 1u << 4,        /* Rw2/Rw1 at the distinct-cages limit (1.1) */
+    CD_MOTOR_FIT_BOUND_XW = 1u << 5,        /* Xw1/Xw2 at the distinct-cages limit (1.1) */
+    CD_MOTOR_FIT_N_BOUNDS = 6
+};
+/* "ls_share", "ls_knee", ... (CSV cells join them with '|'); static strings */
+const char *cd_motor_fit_bound_name(int bit_index);
+
+/* Physical sense of a saturable fit: the leakage at the locked-rotor current over the unsaturated
+ * leakage, L(I_lr) / L_u (the chord inductance of the saturated locked-rotor point). Below this
+ * limit a fit counts as implausible (cd_motor_fit_result.implausible): more than half of a
+ * leakage gone at locked rotor. The limit is a judgement, not a measured law: the tooth tips and
+ * slot bridges that saturate carry a part of the leakage, the slot body and the end windings
+ * (which do not saturate) the rest (Agarwal and Alger 1961; Boldea and Nasar, "The Induction
+ * Machine Handbook", 2002, leakage saturation), so that a locked-rotor leakage of a few tens of
+ * per cent below the unsaturated one is the expected order; half is a generous bound. With the
+ * share cap SAT_SHARE_MAX = 0.99 of motor_fit.c the law itself allows down to 0.01. */
+#define CD_MOTOR_FIT_LR_LEAKAGE_MIN 0.5
+
 typedef struct cd_motor_fit_result {
     int status;                          /* cd_motor_fit_status */
     double rs, xs, xm, rw1, xw1, rw2, xw2; /* the seven parameters, pu (reactances at f_n) */
@@ -218,6 +265,16 @@ typedef struct cd_motor_fit_result {
     double seconds;                      /* wall time of this fit */
     double tb_floor;                     /* on failure: cd_motor_fit_tb_floor's ratio (INFINITY:
                                             no circuit meets the five other targets); else 0 */
+    int certificate;                     /* cd_motor_fit_certificate (NONE when it fits) */
+    double cert_bound;                   /* TB_FLOOR: floor - 1; MINIMAX: its worst residual; else 0 */
+    unsigned active_bounds;              /* MINIMAX: CD_MOTOR_FIT_BOUND_* bits at its optimum */
+    double refine_worst;                 /* where the multi-start min-max ran: the worst residual
+                                            the refinement had before it (else 0) */
+    double minimax_worst;                /* the multi-start min-max's smallest worst residual (else 0) */
+    int minimax_starts;                  /* its starts */
+    double ls_lr_ratio, lw2_lr_ratio;    /* L(I_lr) / L_u of Xs and Xw2 (1: linear) */
+    int implausible;                     /* 1: a locked-rotor leakage ratio below
+                                            CD_MOTOR_FIT_LR_LEAKAGE_MIN */
     char message[512];                   /* one line: what went wrong, or empty */
 } cd_motor_fit_result;
 

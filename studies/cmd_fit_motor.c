@@ -640,11 +640,21 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
                "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct; model: 0 linear, 1 saturable "
                "(the leakage saturation columns, motor_saturation.h: shares and knees 0 for 0);"
-               " time_s: wall time of the motor's fit (blank with --no-timings)\n");
+               " time_s: wall time of the motor's fit (blank with --no-timings)\n"
+               "# certificate (why a motor does not fit, motor_fit.h): 0 none (fits), 1 linear-no-family, 2 linear-tb-floor, "
+               "3 minimax, 4 losses; cert_bound_pct: tb floor - 1 (2) or the min-max's worst residual (3); lin_floor_pct: "
+               "the linear tb floor - 1 of a failure (the worst residual of the linear floor circuit, a bound any min-max "
+               "must reach; blank: no linear family); "
+               "refine_worst_pct / minimax_worst_pct: the worst residual before / from the multi-start min-max (failures); "
+               "active_bounds: bits 1 ls_share at cap, 2 ls_knee at rated current, 4 lw2_share at cap, 8 lw2_knee at floor, "
+               "16 Rw2/Rw1 and 32 Xw1/Xw2 at 1.1; ls_lr_ratio, lw2_lr_ratio: leakage at the locked-rotor current over "
+               "unsaturated; implausible: 1 when one is below %.2g (motor_fit.h)\n", CD_MOTOR_FIT_LR_LEAKAGE_MIN);
     fprintf(f, "motor,rs_pu,ls_pu,m_pu,rw1_pu,lw1_pu,rw2_pu,lw2_pu,gc_pu");
     for (t = 0; t < CD_MOTOR_FIT_IN; t++)
         fprintf(f, ",resid_%s_pct", cd_motor_fit_target_name(t));
-    fprintf(f, ",worst_pct,iterations,status,model,ls_sat_share,ls_sat_knee_pu,lw2_sat_share,lw2_sat_knee_pu,starts,time_s\n");
+    fprintf(f, ",worst_pct,iterations,status,model,ls_sat_share,ls_sat_knee_pu,lw2_sat_share,lw2_sat_knee_pu,"
+               "certificate,cert_bound_pct,lin_floor_pct,refine_worst_pct,minimax_worst_pct,active_bounds,ls_lr_ratio,lw2_lr_ratio,"
+               "implausible,starts,time_s\n");
     for (i = 0; i < n; i++) {
         const cd_motor_fit_result *r = &res[i];
         /* a motor refused as bad input has no circuit and no residuals: blank cells, never the
@@ -664,7 +674,16 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
             for (t = 0; t < 4; t++)
                 csv_number(f, "%.9g", r->model == CD_MOTOR_FIT_SATURABLE ? sat[t] : 0.0, fitted);
         }
-        fprintf(f, ",%d,", r->starts);
+        fprintf(f, ",%d", r->certificate);
+        csv_number(f, "%.6e", 100.0 * r->cert_bound, r->certificate == CD_MOTOR_FIT_CERT_TB_FLOOR ||
+                                                           r->certificate == CD_MOTOR_FIT_CERT_MINIMAX);
+        csv_number(f, "%.6e", 100.0 * (r->tb_floor - 1.0), r->status == CD_MOTOR_FIT_INCONSISTENT && r->tb_floor > 0.0);
+        csv_number(f, "%.6e", 100.0 * r->refine_worst, r->minimax_starts > 0);
+        csv_number(f, "%.6e", 100.0 * r->minimax_worst, r->minimax_starts > 0);
+        fprintf(f, ",%u", r->active_bounds);
+        csv_number(f, "%.6g", r->ls_lr_ratio, fitted);
+        csv_number(f, "%.6g", r->lw2_lr_ratio, fitted);
+        fprintf(f, ",%d,%d,", r->implausible, r->starts);
         if (report_timings)
             fprintf(f, "%.6f", r->seconds);
         fputc('\n', f);
