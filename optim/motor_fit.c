@@ -88,6 +88,7 @@ typedef struct problem {
     int sat_fixed;             /* 1: the saturation fixed_sat is given (opt.fixed_*), not fitted */
     cd_motor_saturation fixed_sat;
     double gc_fixed;        /* pu, when np == 7 */
+    double xm_fixed;        /* pu, > 0: Xm given (opt.fixed_xm) */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
     double w_prior;
@@ -153,6 +154,7 @@ void cd_motor_fit_options_default(cd_motor_fit_options *opt)
     opt->diagnose = 1;
     opt->saturation = 1;
     opt->fixed_ls_share = opt->fixed_ls_knee = opt->fixed_lw2_share = opt->fixed_lw2_knee = 0.0;
+    opt->fixed_xm = 0.0;
 }
 
 cd_motor_fit_ws *cd_motor_fit_ws_create(void)
@@ -182,7 +184,7 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     c->pole_pairs = 1;
     c->rs = exp(t[0]);
     c->ls = exp(t[1]);
-    c->m = exp(t[2]);
+    c->m = pb->xm_fixed > 0.0 ? pb->xm_fixed : exp(t[2]); /* given: theta[2] is inert */
     c->rw1 = exp(t[3]);
     c->rw2 = c->rw1 * (1.0 + exp(t[4]));
     c->lw2 = exp(t[5]);
@@ -1355,6 +1357,14 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         res->seconds = omp_get_wtime() - t0;
         return res->status;
     }
+    if (!(opt.fixed_xm >= 0.0 && isfinite(opt.fixed_xm))) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message, "given magnetising reactance %g pu: must be positive (0 = fitted)",
+                 opt.fixed_xm);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
+    pb.xm_fixed = opt.fixed_xm;
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);

@@ -181,6 +181,12 @@ typedef struct cd_motor_fit_options {
        catalogue with these laws (knees in pu of the rated current, > 1) and the seven
        parameters; all zero (default): none */
     double fixed_ls_share, fixed_ls_knee, fixed_lw2_share, fixed_lw2_knee;
+    /* > 0: the magnetising reactance given (pu, e.g. from a no-load test), not fitted (default
+       0). What the catalogue identifies: its six figures against seven parameters and gc leave
+       every exact circuit in a three-parameter family (gc, Xs, Xm; "Where it fails"), so gc
+       (core_loss_share), Xm (this) and any saturation must be given for the other six
+       parameters to be fixed by the six figures (tests/test_motor_fit.c, recovery) */
+    double fixed_xm;
 } cd_motor_fit_options;
 
 /* Which circuit a fit needed. */

@@ -644,7 +644,8 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
                "# certificate (why a motor does not fit, motor_fit.h): 0 none (fits), 1 linear-no-family, 2 linear-tb-floor, "
                "3 minimax, 4 losses; cert_bound_pct: tb floor - 1 (2) or the min-max's worst residual (3); lin_floor_pct: "
                "the linear tb floor - 1 of a failure (the worst residual of the linear floor circuit, a bound any min-max "
-               "must reach; blank: no linear family); "
+               "must reach; -1: no linear family); every figure 0 where it does not apply, -1 for a min-max without a "
+               "distinct-cage end point; "
                "refine_worst_pct / minimax_worst_pct: the worst residual before / from the multi-start min-max (failures); "
                "active_bounds: bits 1 ls_share at cap, 2 ls_knee at rated current, 4 lw2_share at cap, 8 lw2_knee at floor, "
                "16 Rw2/Rw1 and 32 Xw1/Xw2 at 1.1; ls_lr_ratio, lw2_lr_ratio: leakage at the locked-rotor current over "
@@ -675,11 +676,12 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
                 csv_number(f, "%.9g", r->model == CD_MOTOR_FIT_SATURABLE ? sat[t] : 0.0, fitted);
         }
         fprintf(f, ",%d", r->certificate);
-        csv_number(f, "%.6e", 100.0 * r->cert_bound, r->certificate == CD_MOTOR_FIT_CERT_TB_FLOOR ||
-                                                           r->certificate == CD_MOTOR_FIT_CERT_MINIMAX);
-        csv_number(f, "%.6e", 100.0 * (r->tb_floor - 1.0), r->status == CD_MOTOR_FIT_INCONSISTENT && r->tb_floor > 0.0);
-        csv_number(f, "%.6e", 100.0 * r->refine_worst, r->minimax_starts > 0);
-        csv_number(f, "%.6e", 100.0 * r->minimax_worst, r->minimax_starts > 0);
+        /* 0 where a figure does not apply (the table reader takes numbers only) */
+        csv_number(f, "%.6e", 100.0 * r->cert_bound, fitted);
+        csv_number(f, "%.6e", r->status != CD_MOTOR_FIT_INCONSISTENT ? 0.0 : isfinite(r->tb_floor) ? 100.0 * (r->tb_floor - 1.0) : -1.0,
+                   fitted);
+        csv_number(f, "%.6e", 100.0 * r->refine_worst, fitted);
+        csv_number(f, "%.6e", isfinite(r->minimax_worst) ? 100.0 * r->minimax_worst : -1.0, fitted);
         fprintf(f, ",%u", r->active_bounds);
         csv_number(f, "%.6g", r->ls_lr_ratio, fitted);
         csv_number(f, "%.6g", r->lw2_lr_ratio, fitted);

@@ -122,7 +122,7 @@ static void test_subset(void)
     cd_motor_fit_result *r1, *r2, *r3;
     cd_motor_fit_quality q;
     cd_motor_fit_options opt;
-    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0, n_sat = 0;
+    size_t i, n, n_same = 0, n_phys = 0, n_ok = 0, n_sat = 0, n_cert_bad = 0;
     int col[6], k;
     const char *names[6] = {"FL_Slip", "FL_Eff", "FL_PF", "T_b / T_n", "T_LR / T_n", "I_LR / I_n"};
 
@@ -166,9 +166,26 @@ static void test_subset(void)
                    memcmp(&a->rs, &b->rs, 8 * sizeof(double)) == 0 &&
                    a->ls_sat_share == b->ls_sat_share && a->ls_sat_knee == b->ls_sat_knee &&
                    a->lw2_sat_share == b->lw2_sat_share && a->lw2_sat_knee == b->lw2_sat_knee &&
-                   memcmp(a->resid, b->resid, sizeof a->resid) == 0;
+                   memcmp(a->resid, b->resid, sizeof a->resid) == 0 && a->certificate == b->certificate &&
+                   a->cert_bound == b->cert_bound && a->active_bounds == b->active_bounds &&
+                   a->ls_lr_ratio == b->ls_lr_ratio && a->lw2_lr_ratio == b->lw2_lr_ratio;
         }
         n_same += (size_t)same;
+        /* every failure carries one certificate about its model, a fit none; a min-max certificate
+         * names a level above the tolerance, the targets at it, and is the worst residual reported */
+        n_cert_bad += (a->status < 0) != (a->certificate != CD_MOTOR_FIT_CERT_NONE);
+        n_cert_bad += a->certificate == CD_MOTOR_FIT_CERT_MINIMAX &&
+                      !(a->cert_bound > opt.tolerance && a->conflict != 0 && a->cert_bound == a->worst &&
+                        a->worst <= a->refine_worst);
+        n_cert_bad += a->certificate == CD_MOTOR_FIT_CERT_TB_FLOOR && !(a->model == CD_MOTOR_FIT_LINEAR &&
+                                                                          a->cert_bound > opt.tolerance);
+        /* the locked-rotor leakage ratios: 1 for a linear circuit, in (1 - share, 1] for a saturable one */
+        n_cert_bad += !(a->model == CD_MOTOR_FIT_LINEAR ? a->ls_lr_ratio == 1.0 && a->lw2_lr_ratio == 1.0
+                                                        : a->ls_lr_ratio > 1.0 - a->ls_sat_share && a->ls_lr_ratio <= 1.0 &&
+                                                              a->lw2_lr_ratio > 1.0 - a->lw2_sat_share &&
+                                                              a->lw2_lr_ratio <= 1.0) ||
+                      a->implausible != (a->ls_lr_ratio < CD_MOTOR_FIT_LR_LEAKAGE_MIN ||
+                                         a->lw2_lr_ratio < CD_MOTOR_FIT_LR_LEAKAGE_MIN);
         if (a->status == CD_MOTOR_FIT_OK) {
             n_ok++;
             n_phys += a->rs > 0 && a->xs > 0 && a->xm > 0 && a->rw1 > 0 && a->xw1 > 0 &&
@@ -217,6 +234,7 @@ static void test_subset(void)
                  n_unexplained, n);
     }
     TK_CHECK(n_same == n, "results independent of the thread count: %zu of %zu identical", n_same, n);
+    TK_CHECK(n_cert_bad == 0, "certificates and locked-rotor leakages consistent: %zu motors not", n_cert_bad);
     TK_CHECK(n_phys == n_ok, "every accepted circuit positive, distinct and within 1 %%: %zu of %zu",
              n_phys, n_ok);
     printf("  subset: %zu of %zu fits needed the saturable leakages\n", n_sat, n_ok);
@@ -412,6 +430,82 @@ static void test_synthetic_saturable(void)
                 TK_CHECK(fit[k] > tru[k] / 2.5 && fit[k] < 2.5 * tru[k], "synthetic %d: parameter %d within a factor 2.5 "
                          "(%g vs %g)", m, k, fit[k], tru[k]);
         }
+    }
+    cd_motor_fit_ws_destroy(ws);
+}
+
+/* Recovery: what the catalogue identifies, recovered to tight tolerance. Six catalogue figures
+ * leave the exact circuits a three-parameter family (gc, Xs, Xm; motor_fit.h), and a saturation
+ * adds four unknowns more, so the test gives what the catalogue cannot fix, as a user would in
+ * [fit] (core_loss_share for gc, the saturation's shares and knees, Xm from a no-load test), and
+ * checks that the six remaining parameters (Rs, Xs, Rw1, Xw1, Rw2, Xw2) come back from the six
+ * figures of known saturable circuits to 1e-6, and Xm, gc and the saturation unchanged. */
+static void test_recovery(void)
+{
+    const cd_motor_catalogue base[2] = {{0.1, 0.505, 0.48, 1.683544304, 1.493670886, 2.090909091, 0.0},
+                                        {0.021, 0.907, 0.9, 3.407821229, 2.905027933, 9.902564103, 0.0}};
+    const double pu_f = 1.0 / TWO_PI;
+    cd_motor_fit_ws *ws = cd_motor_fit_ws_create();
+    for (int m = 0; m < 2; m++) {
+        cd_motor_fit_options opt;
+        cd_motor_fit_result r0, r;
+        cd_motor_circuit c;
+        cd_motor_point rated, lr;
+        cd_motor_catalogue cat;
+        double sb, tb;
+        cd_motor_fit_options_default(&opt);
+        opt.diagnose = 0;
+        opt.core_loss_share = 0.2;
+        cd_motor_fit(&base[m], &opt, ws, &r0);
+        TK_CHECK(r0.status == CD_MOTOR_FIT_OK && r0.model == CD_MOTOR_FIT_SATURABLE, "recovery %d: a saturable base", m);
+        /* a known circuit near the base, every parameter moved so that none is a start's */
+        memset(&c, 0, sizeof c);
+        c.pole_pairs = 1;
+        c.rs = 1.05 * r0.rs, c.ls = 0.93 * r0.xs, c.m = 1.1 * r0.xm, c.rw1 = 0.96 * r0.rw1, c.lw1 = 1.07 * r0.xw1;
+        c.rw2 = 1.04 * r0.rw2, c.lw2 = 0.95 * r0.xw2, c.gc = r0.gc;
+        c.sat.ls_share = 0.97 * r0.ls_sat_share;
+        c.sat.ls_knee_A = 1.1 * r0.ls_sat_knee;
+        c.sat.lw2_share = 0.95 * r0.lw2_sat_share;
+        c.sat.lw2_knee_A = 1.1 * r0.lw2_sat_knee;
+        cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
+        cd_motor_circuit_eval(&c, 1.0, pu_f, 1.0, &lr);
+        cd_motor_circuit_max_torque(&c, 1.0, pu_f, base[m].slip, &sb, &tb);
+        cat = (cd_motor_catalogue){base[m].slip, rated.efficiency, rated.power_factor, tb / rated.torque,
+                                   lr.torque / rated.torque, lr.i_terminal / rated.i_terminal, 0.0};
+        /* the per-unit base is the rated input: the circuit must draw 1 pu at its rated point */
+        {
+            /* rescale to the base of the catalogue: impedances times |I|, currents and knees over it,
+             * the same motor drawing 1 pu (every ratio of the catalogue unchanged) */
+            const double k = rated.i_terminal;
+            c.rs *= k, c.ls *= k, c.m *= k, c.rw1 *= k, c.lw1 *= k, c.rw2 *= k, c.lw2 *= k, c.gc /= k;
+            c.sat.ls_knee_A /= k, c.sat.lw2_knee_A /= k;
+            cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
+            TK_CLOSE(rated.i_terminal, 1.0, 1e-12, 0, "recovery: rescaled to 1 pu");
+        }
+        /* what the catalogue cannot fix, given */
+        opt.core_loss_share = c.gc / (cat.pf * (1.0 - cat.eff));
+        opt.fixed_ls_share = c.sat.ls_share;
+        opt.fixed_ls_knee = c.sat.ls_knee_A;
+        opt.fixed_lw2_share = c.sat.lw2_share;
+        opt.fixed_lw2_knee = c.sat.lw2_knee_A;
+        opt.fixed_xm = c.m;
+        cd_motor_fit(&cat, &opt, ws, &r);
+        TK_CHECK(r.status == CD_MOTOR_FIT_OK && r.worst <= 1e-9, "recovery %d: exact fit, worst %.3g %%", m, 100 * r.worst);
+        {
+            const char *name[6] = {"Rs", "Xs", "Rw1", "Xw1", "Rw2", "Xw2"};
+            const double fit[6] = {r.rs, r.xs, r.rw1, r.xw1, r.rw2, r.xw2};
+            const double tru[6] = {c.rs, c.ls, c.rw1, c.lw1, c.rw2, c.lw2};
+            for (int k = 0; k < 6; k++) {
+                char what[64];
+                snprintf(what, sizeof what, "recovery %d: %s", m, name[k]);
+                TK_CLOSE(fit[k], tru[k], 1e-6, 0, what);
+            }
+        }
+        TK_CHECK(r.xm == c.m && fabs(r.gc - c.gc) <= 1e-12 * c.gc && r.ls_sat_share == c.sat.ls_share &&
+                     r.lw2_sat_knee == c.sat.lw2_knee_A,
+                 "recovery %d: the given Xm, gc and saturation kept", m);
+        printf("  recovery %d: Rs %.9g/%.9g Xs %.9g/%.9g Rw2 %.9g/%.9g Xw2 %.9g/%.9g (fitted/true)\n", m, r.rs, c.rs,
+               r.xs, c.ls, r.rw2, c.rw2, r.xw2, c.lw2);
     }
     cd_motor_fit_ws_destroy(ws);
 }
@@ -639,6 +733,7 @@ int main(void)
     test_certificate();
     test_r130_file();
     test_synthetic_saturable();
+    test_recovery();
     test_subset();
     test_cli();
     return tk_finish();
