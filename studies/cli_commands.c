@@ -96,7 +96,7 @@ static const cd_cli_command commands[] = {
         {"fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv] [--tol PCT] [--quiet] "
          "[--no-timings]",
          "fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT] [--core-loss-share X] "
-         "[--diagnose] [--no-timings]"},
+         "[--diagnose] [--linear-only] [--no-timings]"},
         "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4) to the rated "
         "power, efficiency and power factor, the breakdown and locked-rotor torque and the locked-rotor current "
         "(and the rated current where given) of section [motor catalogue] of MOTOR.ini (every key is documented "

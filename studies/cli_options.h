@@ -74,6 +74,8 @@
     X(FIT_MOTOR_DIAGNOSE, "--diagnose", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "With --csv: refits each motor that does not fit with each target left out in turn, to name the conflicting targets " \
       "(slower).") \
+    X(FIT_MOTOR_LINEAR_ONLY, "--linear-only", NULL, NULL, CD_CLI_NOTHING, NULL, \
+      "With --csv: the linear circuit only, no saturable leakages (the linear certificates and their min-max).") \
     X(FIT_MOTOR_QUIET, "--quiet", NULL, NULL, CD_CLI_NOTHING, NULL, "One motor: prints no report, only the files asked for.") \
     X(FIT_MOTOR_NO_TIMINGS, "--no-timings", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "Leaves every wall time out of the outputs, so that a rerun writes the same bytes.")

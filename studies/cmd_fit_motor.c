@@ -195,6 +195,13 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
             cd_params_error(p, "fit", "lw2_sat_knee_ratio", err, errlen, "with lw2_sat_share in (0, 1) the knee must be given");
             goto done;
         }
+        {
+            /* Xm given in H, the fit's per unit: reactance at f_rated over Z_b */
+            double m_h = 0.0;
+            if (cd_params_get_double(p, "fit", "m_H", CD_PARAM_POSITIVE, &m_h, err, errlen) < 0)
+                goto done;
+            opt->fixed_xm = m_h * TWO_PI * c->freq_Hz / (c->u_rms_V / c->i_base_A);
+        }
         rc = cd_params_get_double(p, "fit", "tolerance_pct", CD_PARAM_POSITIVE, &tol_pct, err, errlen);
         if (rc < 0)
             goto done;
@@ -634,9 +641,10 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     size_t i;
     int t;
     fprintf(f, "# cutdrive %s fit-motor --csv %s; tolerance %.3g %%, core_loss_share %s%.3g, "
-               "%d threads\n",
+               "%d threads%s\n",
             cd_version(), path, 100.0 * opt->tolerance, opt->core_loss_share < 0 ? "fitted, prior " : "",
-            opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads);
+            opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads,
+            opt->saturation ? "" : ", linear circuit only");
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
                "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct; model: 0 linear, 1 saturable "
                "(the leakage saturation columns, motor_saturation.h: shares and knees 0 for 0);"
@@ -766,7 +774,7 @@ static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *
 }
 
 static int fit_table(const char *path, const char *out, int threads, double tol_cli,
-                     double core_share, int have_core_share, int diagnose)
+                     double core_share, int have_core_share, int diagnose, int linear_only)
 {
     cd_motor_catalogue *cats = NULL;
     cd_motor_fit_result *res = NULL;
@@ -787,6 +795,7 @@ static int fit_table(const char *path, const char *out, int threads, double tol_
     if (have_core_share)
         opt.core_loss_share = core_share;
     opt.diagnose = diagnose;
+    opt.saturation = !linear_only;
     if (threads <= 0)
         threads = omp_get_max_threads();
     res = calloc(n ? n : 1, sizeof *res);
@@ -837,7 +846,7 @@ int cd_cmd_fit_motor(int argc, char **argv)
     const char *ini = NULL, *table = NULL, *out = NULL, *json = NULL, *curves = NULL;
     double tol = 0.0, core_share = -1.0, v;
     const char *a;
-    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, o;
+    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, linear_only = 0, o;
     cd_cli_parser p;
 
     cd_cli_begin(&p, "fit-motor", argc, argv);
@@ -890,6 +899,9 @@ int cd_cmd_fit_motor(int argc, char **argv)
         case CD_OPT_FIT_MOTOR_DIAGNOSE:
             diagnose = 1;
             break;
+        case CD_OPT_FIT_MOTOR_LINEAR_ONLY:
+            linear_only = 1;
+            break;
         case CD_OPT_FIT_MOTOR_QUIET:
             quiet = 1;
             break;
@@ -908,10 +920,10 @@ int cd_cmd_fit_motor(int argc, char **argv)
             fprintf(stderr, "cutdrive fit-motor: --json and --curves are for one motor, not --csv\n");
             return 2;
         }
-        return fit_table(table, out, threads, tol, core_share, have_core, diagnose);
+        return fit_table(table, out, threads, tol, core_share, have_core, diagnose, linear_only);
     }
-    if (have_core || threads || diagnose) {
-        fprintf(stderr, "cutdrive fit-motor: --core-loss-share, --threads and --diagnose are for "
+    if (have_core || threads || diagnose || linear_only) {
+        fprintf(stderr, "cutdrive fit-motor: --core-loss-share, --threads, --diagnose and --linear-only are for "
                         "--csv; set [fit] core_loss_share in the motor file\n");
         return 2;
     }

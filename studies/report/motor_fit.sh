@@ -11,6 +11,11 @@ iec=../shared/data/motors/iec_test_set.csv
 if [ -f "$iec" ]; then
   step "batch fit over the IEC set"
   finished "$CUTDRIVE" fit-motor --csv "$iec" --no-timings --out "$OUT/iec_fits.csv" > "$OUT/iec_quality.txt" 2>&1
+  # the linear circuit alone: its certificates' bound against the min-max (issue 21 item 4)
+  step "batch fit over the IEC set, linear circuit only"
+  finished "$CUTDRIVE" fit-motor --csv "$iec" --no-timings --linear-only --out "$OUT/iec_fits_linear.csv" > "$OUT/iec_quality_linear.txt" 2>&1
+  python3 "$(dirname "$0")/motor_fit_summary.py" "$OUT/iec_fits.csv" "$("$CUTDRIVE" version | head -1 | cut -d" " -f1-2)" \
+    "$OUT/iec_fits_linear.csv" > "$OUT/iec_summary.md"
 fi
 head -1 "$OUT/curves.csv" > "$OUT/curves_head.txt"
 plot "$OUT/curves.png" <<'GP'

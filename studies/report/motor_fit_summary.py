@@ -3,7 +3,8 @@
 (issue 21): coverage by model, the certificates of the failures, the multi-start min-max against
 the refinement before it and against the linear bound, the locked-rotor leakage of the saturable
 fits with its plausibility flag, and the dependence of the coverage on the saturable-share cap.
-Usage: motor_fit_summary.py FITS.csv VERSION > summary.md"""
+Usage: motor_fit_summary.py FITS.csv VERSION [LINEAR_FITS.csv] > summary.md (the last from
+fit-motor --csv --linear-only: the min-max against the linear certificate's bound)"""
 import csv
 import sys
 
@@ -21,17 +22,40 @@ def quantile(v, q):
     return v[-1] if lo + 1 >= len(v) else v[lo] + (h - lo) * (v[lo + 1] - v[lo])
 
 
-def main():
-    path, version = sys.argv[1], sys.argv[2]
+def read_table(path):
+    """The rows of a fit-motor table and the plausibility limit its head states."""
     limit = None
     lines = []
     for line in open(path):
         if line.startswith("#"):
             if "implausible: 1 when one is below" in line:
-                limit = float(line.split("implausible: 1 when one is below")[1].split()[0])
+                limit = float(line.split("implausible: 1 when one is below")[1].split()[0].rstrip(")"))
             continue
         lines.append(line)
-    rows = list(csv.DictReader(lines))
+    return list(csv.DictReader(lines)), limit
+
+
+def bound_lines(rows, what):
+    """The reported worst residual and the one before the multi-start min-max, over the bound
+    floor - 1 of the linear tb-floor certificates."""
+    fl = [r for r in rows if r["certificate"] == "2" and float(r["lin_floor_pct"]) > 0.0]
+    if not fl:
+        return [f"- {what}: no failure with a linear tb-floor certificate to compare with."]
+    now = [float(r["worst_pct"]) / float(r["lin_floor_pct"]) for r in fl]
+    before = [float(r["refine_worst_pct"]) / float(r["lin_floor_pct"]) for r in fl if float(r["refine_worst_pct"]) > 0]
+    out = [f"- {what}: on the {len(fl)} failures with a linear tb-floor certificate, the worst residual over the "
+           f"bound floor - 1 (the floor circuit meets five targets exactly and misses tb by floor - 1, so a min-max "
+           f"must reach it): median {quantile(now, 0.5):.3f}, largest {max(now):.3f}, "
+           f"{sum(x <= 1.0 + 1e-9 for x in now)} at or below the bound"]
+    if before:
+        out[0] += (f"; before the multi-start min-max (the refinement alone): median {quantile(before, 0.5):.3f}, "
+                   f"largest {max(before):.3f}, {sum(x > 1.0 + 1e-9 for x in before)} above the bound.")
+    return out
+
+
+def main():
+    path, version = sys.argv[1], sys.argv[2]
+    rows, limit = read_table(path)
     n = len(rows)
     ok = [r for r in rows if r["status"] == "1"]
     fail = [r for r in rows if r["status"] != "1"]
@@ -80,15 +104,10 @@ def main():
                    f"{quantile(gain, 0.5):.3f}, 90th percentile {quantile(gain, 0.9):.3f}, largest {max(gain):.3g}; "
                    f"{sum(g > 1.01 for g in gain)} gain more than 1 %, "
                    f"{sum(1 for r in ran if r['status'] == '1')} of them fit after it.")
-    fl = [r for r in fail if float(r["lin_floor_pct"]) > 1.0]
-    if fl:
-        ratio = [float(r["worst_pct"]) / float(r["lin_floor_pct"]) for r in fl]
-        out.append(f"- Against the linear bound (the floor circuit meets five targets and misses tb by floor - 1, "
-                   f"so any min-max must reach floor - 1): on the {len(fl)} failures with a floor above 1 %, the "
-                   f"worst residual reported over floor - 1 is median {quantile(ratio, 0.5):.3f}, worst (largest) "
-                   f"{max(ratio):.3f}; {sum(x <= 1.0 + 1e-9 for x in ratio)} at or below the bound.")
-    else:
-        out.append("- No failure has a linear floor above 1 % to compare with.")
+    out += bound_lines(rows, "The batch")
+    if len(sys.argv) > 3:
+        lin, _ = read_table(sys.argv[3])
+        out += bound_lines(lin, "The linear circuit alone (`--linear-only`, iec_fits_linear.csv)")
     lsr = [float(r["ls_lr_ratio"]) for r in sat_ok]
     lwr = [float(r["lw2_lr_ratio"]) for r in sat_ok]
     flag = [r for r in ok if r["implausible"] == "1"]
