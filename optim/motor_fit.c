@@ -1444,7 +1444,7 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
             pm = &ps;
         }
     }
-    fam = tb_floor_scan(cat, &floor_ratio, &floor_c);
+    fam = -1; /* the linear floor: scanned for the motors that miss only (a scan costs about a fit) */
     if (!(res->worst <= opt.tolerance && best.distinct)) {
         /* no fit yet: the certificate's min-max over the family of the model reported, from its
          * best fit, the linear best fit and the linear floor circuit (lifted into the saturable
@@ -1452,6 +1452,7 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         double starts[5][MAXP];
         int n_st = 0;
         best_fit bm;
+        fam = tb_floor_scan(cat, &floor_ratio, &floor_c);
         memcpy(starts[n_st++], best.th, sizeof starts[0]);
         if (pm->sat)
             lift_start(pm, th_lin, starts[n_st++]);

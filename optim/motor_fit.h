@@ -101,12 +101,21 @@
  * less than twice the tolerance, the same refinement of the runner-up start (another basin).
  * The result says which model a motor needed (cd_motor_fit_result.model). The main flux stays
  * linear: the catalogue has no point above the rated flux to fit a knee to. On the IEC set:
- * 95.75 % within 1 % (42.2 % linear, 53.6 % saturable), residual median 1.6e-7 %, 95th
- * percentile 0.93 %; for the rest the linear certificate above still holds (their best fit,
- * linear or saturable, and its residuals are reported). The shares the data ask for are large:
- * median 0.86 of the stator leakage, 90th percentile 0.96, knees near 1.2-1.9 x the rated
- * current: the catalogues of small motors need much more leakage saturation than the tooth
- * tips alone plausibly give.
+ * 95.83 % within 1 % (42.2 % linear, 53.6 % saturable), residual median 1.6e-7 %, 95th
+ * percentile 0.93 %. The shares the data ask for are large: median 0.86 of the stator leakage,
+ * 90th percentile 0.96, knees near 1.2-1.9 x the rated current, so that the stator leakage at the
+ * locked-rotor current is a median 0.41 of the unsaturated one (cd_motor_fit_result.ls_lr_ratio):
+ * 1843 of the 2147 saturable fits fall below CD_MOTOR_FIT_LR_LEAKAGE_MIN. The catalogues of
+ * small motors need much more leakage saturation than the tooth tips alone plausibly give.
+ *
+ * Certificates and the min-max (issue 21). A motor that still misses gets the epigraph min-max
+ * min t s.t. |r_i| <= t (SLSQP; bounds: the log ranges, the cages distinct by 1.1) over the
+ * family of the model reported, from its best fit, the linear best fit and the linear floor
+ * circuit (lifted into the saturable family with small shares) and the best fit with more and
+ * with less saturation; the best end point replaces the fit when it is lower. Its certificate
+ * (cd_motor_fit_certificate) is the linear one when the model is linear and one holds, else
+ * MINIMAX: the level reached, the targets at it and the bounds pressed. Only motors that miss
+ * run it: every fit is unchanged.
  *
  * Threads: everything here is re-entrant; a workspace belongs to one thread at a time.
  */
