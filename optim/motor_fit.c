@@ -1185,43 +1185,38 @@ static void msg_add_s(cd_motor_fit_result *res, const char *s)
         snprintf(res->message + used, sizeof res->message - used, "%s", s);
 }
 
+/* Appends the names of the bits set in bits (name(k) for bit k < n), joined by ", "; "none"
+ * for no bit. */
+static void msg_add_names(cd_motor_fit_result *res, unsigned bits, int n, const char *(*name)(int))
+{
+    int first = 1;
+    for (int k = 0; k < n; k++) {
+        if (!(bits & (1u << k)))
+            continue;
+        msg_add_s(res, first ? "" : ", ");
+        msg_add_s(res, name(k));
+        first = 0;
+    }
+    if (first)
+        msg_add_s(res, "none");
+}
+
 /* Appends "conflicting targets: a, b, ..." for the targets flagged in res->conflict. */
 static void msg_add_conflicts(cd_motor_fit_result *res)
 {
-    int first = 1;
     msg_add_s(res, "conflicting targets: ");
-    for (int t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
-        if (!(res->conflict & (1u << t)))
-            continue;
-        msg_add_s(res, first ? "" : ", ");
-        msg_add_s(res, TARGET_NAME[t]);
-        first = 0;
-    }
+    msg_add_names(res, res->conflict, CD_MOTOR_FIT_N_TARGETS, cd_motor_fit_target_name);
 }
 
 /* Appends the MINIMAX certificate: the level reached, the targets at it, the bounds pressed. */
 static void msg_add_minimax(cd_motor_fit_result *res)
 {
-    int first = 1;
     msg_add(res, "the min-max (min t with every |residual| <= t) over this family from %.0f starts reaches "
                  "%.3g %% at best, targets at that level: ", (double)res->minimax_starts, 100.0 * res->worst);
-    for (int t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
-        if (!(res->conflict & (1u << t)))
-            continue;
-        msg_add_s(res, first ? "" : ", ");
-        msg_add_s(res, TARGET_NAME[t]);
-        first = 0;
-    }
+    msg_add_names(res, res->conflict, CD_MOTOR_FIT_N_TARGETS, cd_motor_fit_target_name);
     msg_add_s(res, "; bounds active: ");
-    first = 1;
-    for (int k = 0; k < CD_MOTOR_FIT_N_BOUNDS; k++) {
-        if (!(res->active_bounds & (1u << k)))
-            continue;
-        msg_add_s(res, first ? "" : ", ");
-        msg_add_s(res, cd_motor_fit_bound_name(k));
-        first = 0;
-    }
-    msg_add_s(res, first ? "none; " : "; ");
+    msg_add_names(res, res->active_bounds, CD_MOTOR_FIT_N_BOUNDS, cd_motor_fit_bound_name);
+    msg_add_s(res, "; ");
 }
 
 /* Leave-one-out refits: which targets make the others impossible to meet. */

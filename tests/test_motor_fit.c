@@ -4,8 +4,9 @@
  * Oracles: the power balance of the circuit against its torque formula; a circuit whose two cages
  * are equal and whose magnetising branch is open, where breakdown torque and slip have the closed
  * single-cage form; the fit on a fixed subset of the public IEC set (tests/data/iec_subset.csv);
- * the same results whatever the number of threads; data no circuit can meet; the R-130 motor
- * file reproducing its catalogue. Runs from the repository root; CUTDRIVE_BIN names the program.
+ * the same results whatever the number of threads; data no circuit can meet, each failure with
+ * its certificate; parameters recovered from known saturable circuits once what the catalogue
+ * cannot identify is given; the R-130 motor file reproducing its catalogue. Runs from the repository root; CUTDRIVE_BIN names the program.
  */
 #define _POSIX_C_SOURCE 200809L /* getpid for unique temporary names */
 #include <math.h>
@@ -378,37 +379,68 @@ static void test_certificate(void)
  * determine: Rs (the losses, split with the fitted gc) within 15 %, the stator saturation (share within 0.05, knee within
  * 15 %), every other parameter within a factor 2.5. Six figures cannot fix ten unknowns (a family
  * of four dimensions remains): the fit picks the member nearest its typical circuit. */
+/* Two catalogues of the IEC set that only the saturable circuit meets (a small and a large motor):
+ * the bases of the synthetic motors. */
+static const cd_motor_catalogue SAT_BASE[2] = {{0.1, 0.505, 0.48, 1.683544304, 1.493670886, 2.090909091, 0.0},
+                                               {0.021, 0.907, 0.9, 3.407821229, 2.905027933, 9.902564103, 0.0}};
+
+/* A saturable circuit near the fit r0 (per unit): the shares a little lower, the knees higher;
+ * move != 1 also moves each of the seven parameters by a different factor near it. */
+static void saturable_near(const cd_motor_fit_result *r0, double move, cd_motor_circuit *c)
+{
+    const double d = move - 1.0;
+    memset(c, 0, sizeof *c);
+    c->pole_pairs = 1;
+    c->rs = (1.0 + d) * r0->rs, c->ls = (1.0 - 1.4 * d) * r0->xs, c->m = (1.0 + 2.0 * d) * r0->xm;
+    c->rw1 = (1.0 - 0.8 * d) * r0->rw1, c->lw1 = (1.0 + 1.4 * d) * r0->xw1, c->rw2 = (1.0 + 0.8 * d) * r0->rw2;
+    c->lw2 = (1.0 - d) * r0->xw2, c->gc = r0->gc;
+    c->sat.ls_share = 0.97 * r0->ls_sat_share;
+    c->sat.ls_knee_A = 1.1 * r0->ls_sat_knee;
+    c->sat.lw2_share = 0.95 * r0->lw2_sat_share;
+    c->sat.lw2_knee_A = 1.1 * r0->lw2_sat_knee;
+}
+
+/* The catalogue (per unit, w = 1) of circuit c with rated slip s; *rated its rated point. */
+static void catalogue_of(const cd_motor_circuit *c, double s, cd_motor_catalogue *cat, cd_motor_point *rated)
+{
+    const double pu_f = 1.0 / TWO_PI; /* w = 1: reactances are the inductances (motor_fit.c) */
+    cd_motor_point lr;
+    double sb, tb;
+    cd_motor_circuit_eval(c, 1.0, pu_f, s, rated);
+    cd_motor_circuit_eval(c, 1.0, pu_f, 1.0, &lr);
+    cd_motor_circuit_max_torque(c, 1.0, pu_f, s, &sb, &tb);
+    *cat = (cd_motor_catalogue){s, rated->efficiency, rated->power_factor, tb / rated->torque, lr.torque / rated->torque,
+                                lr.i_terminal / rated->i_terminal, 0.0};
+}
+
+/* Synthetic motor m: the saturable fit of SAT_BASE[m] (gc a fixed 0.2 of the losses), moved by
+ * saturable_near; its catalogue and rated point. opt: the defaults the base was fitted with.
+ * Returns 1 when the base fitted saturable. */
+static int synthetic_motor(cd_motor_fit_ws *ws, int m, double move, cd_motor_fit_options *opt, cd_motor_circuit *c,
+                           cd_motor_catalogue *cat, cd_motor_point *rated)
+{
+    cd_motor_fit_result r0;
+    cd_motor_fit_options_default(opt);
+    opt->diagnose = 0;
+    opt->core_loss_share = 0.2;
+    cd_motor_fit(&SAT_BASE[m], opt, ws, &r0);
+    saturable_near(&r0, move, c);
+    catalogue_of(c, SAT_BASE[m].slip, cat, rated);
+    return r0.status == CD_MOTOR_FIT_OK && r0.model == CD_MOTOR_FIT_SATURABLE;
+}
+
 static void test_synthetic_saturable(void)
 {
-    const cd_motor_catalogue base[2] = {{0.1, 0.505, 0.48, 1.683544304, 1.493670886, 2.090909091, 0.0},
-                                        {0.021, 0.907, 0.9, 3.407821229, 2.905027933, 9.902564103, 0.0}};
-    const double pu_f = 1.0 / TWO_PI; /* w = 1: reactances are the inductances (motor_fit.c) */
     cd_motor_fit_ws *ws = cd_motor_fit_ws_create();
     for (int m = 0; m < 2; m++) {
         cd_motor_fit_options opt;
-        cd_motor_fit_result r0, r;
+        cd_motor_fit_result r;
         cd_motor_circuit c;
-        cd_motor_point rated, lr;
+        cd_motor_point rated;
         cd_motor_catalogue cat;
-        double sb, tb, ratio;
+        double ratio;
         int fam;
-        cd_motor_fit_options_default(&opt);
-        opt.diagnose = 0;
-        opt.core_loss_share = 0.2;
-        cd_motor_fit(&base[m], &opt, ws, &r0);
-        TK_CHECK(r0.status == CD_MOTOR_FIT_OK && r0.model == CD_MOTOR_FIT_SATURABLE, "synthetic %d: a saturable base", m);
-        memset(&c, 0, sizeof c);
-        c.pole_pairs = 1;
-        c.rs = r0.rs, c.ls = r0.xs, c.m = r0.xm, c.rw1 = r0.rw1, c.lw1 = r0.xw1, c.rw2 = r0.rw2, c.lw2 = r0.xw2, c.gc = r0.gc;
-        c.sat.ls_share = 0.97 * r0.ls_sat_share;
-        c.sat.ls_knee_A = 1.1 * r0.ls_sat_knee;
-        c.sat.lw2_share = 0.95 * r0.lw2_sat_share;
-        c.sat.lw2_knee_A = 1.1 * r0.lw2_sat_knee;
-        cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
-        cd_motor_circuit_eval(&c, 1.0, pu_f, 1.0, &lr);
-        cd_motor_circuit_max_torque(&c, 1.0, pu_f, base[m].slip, &sb, &tb);
-        cat = (cd_motor_catalogue){base[m].slip, rated.efficiency, rated.power_factor, tb / rated.torque,
-                                   lr.torque / rated.torque, lr.i_terminal / rated.i_terminal, 0.0};
+        TK_CHECK(synthetic_motor(ws, m, 1.0, &opt, &c, &cat, &rated), "synthetic %d: a saturable base", m);
         TK_CLOSE(rated.i_terminal, 1.0, 1e-6, 0, "synthetic: the rated point draws 1 pu (below the knees)");
         fam = cd_motor_fit_tb_floor(&cat, &ratio);
         TK_CHECK(fam == 0 || ratio > 1.0 + opt.tolerance, "synthetic %d: no linear circuit meets it (family %d, floor %g)", m,
@@ -442,36 +474,16 @@ static void test_synthetic_saturable(void)
  * figures of known saturable circuits to 1e-6, and Xm, gc and the saturation unchanged. */
 static void test_recovery(void)
 {
-    const cd_motor_catalogue base[2] = {{0.1, 0.505, 0.48, 1.683544304, 1.493670886, 2.090909091, 0.0},
-                                        {0.021, 0.907, 0.9, 3.407821229, 2.905027933, 9.902564103, 0.0}};
     const double pu_f = 1.0 / TWO_PI;
     cd_motor_fit_ws *ws = cd_motor_fit_ws_create();
     for (int m = 0; m < 2; m++) {
         cd_motor_fit_options opt;
-        cd_motor_fit_result r0, r;
+        cd_motor_fit_result r;
         cd_motor_circuit c;
-        cd_motor_point rated, lr;
+        cd_motor_point rated;
         cd_motor_catalogue cat;
-        double sb, tb;
-        cd_motor_fit_options_default(&opt);
-        opt.diagnose = 0;
-        opt.core_loss_share = 0.2;
-        cd_motor_fit(&base[m], &opt, ws, &r0);
-        TK_CHECK(r0.status == CD_MOTOR_FIT_OK && r0.model == CD_MOTOR_FIT_SATURABLE, "recovery %d: a saturable base", m);
         /* a known circuit near the base, every parameter moved so that none is a start's */
-        memset(&c, 0, sizeof c);
-        c.pole_pairs = 1;
-        c.rs = 1.05 * r0.rs, c.ls = 0.93 * r0.xs, c.m = 1.1 * r0.xm, c.rw1 = 0.96 * r0.rw1, c.lw1 = 1.07 * r0.xw1;
-        c.rw2 = 1.04 * r0.rw2, c.lw2 = 0.95 * r0.xw2, c.gc = r0.gc;
-        c.sat.ls_share = 0.97 * r0.ls_sat_share;
-        c.sat.ls_knee_A = 1.1 * r0.ls_sat_knee;
-        c.sat.lw2_share = 0.95 * r0.lw2_sat_share;
-        c.sat.lw2_knee_A = 1.1 * r0.lw2_sat_knee;
-        cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
-        cd_motor_circuit_eval(&c, 1.0, pu_f, 1.0, &lr);
-        cd_motor_circuit_max_torque(&c, 1.0, pu_f, base[m].slip, &sb, &tb);
-        cat = (cd_motor_catalogue){base[m].slip, rated.efficiency, rated.power_factor, tb / rated.torque,
-                                   lr.torque / rated.torque, lr.i_terminal / rated.i_terminal, 0.0};
+        TK_CHECK(synthetic_motor(ws, m, 1.05, &opt, &c, &cat, &rated), "recovery %d: a saturable base", m);
         /* the per-unit base is the rated input: the circuit must draw 1 pu at its rated point */
         {
             /* rescale to the base of the catalogue: impedances times |I|, currents and knees over it,
@@ -479,7 +491,7 @@ static void test_recovery(void)
             const double k = rated.i_terminal;
             c.rs *= k, c.ls *= k, c.m *= k, c.rw1 *= k, c.lw1 *= k, c.rw2 *= k, c.lw2 *= k, c.gc /= k;
             c.sat.ls_knee_A /= k, c.sat.lw2_knee_A /= k;
-            cd_motor_circuit_eval(&c, 1.0, pu_f, base[m].slip, &rated);
+            cd_motor_circuit_eval(&c, 1.0, pu_f, SAT_BASE[m].slip, &rated);
             TK_CLOSE(rated.i_terminal, 1.0, 1e-12, 0, "recovery: rescaled to 1 pu");
         }
         /* what the catalogue cannot fix, given */
