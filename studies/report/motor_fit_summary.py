@@ -92,18 +92,18 @@ def main():
                 ", ".join(f"{BOUND[k]} {cnt[k]}" for k in range(len(BOUND))) +
                 f"; none: {sum(int(r['active_bounds']) == 0 for r in mm)}."]
     ran = [r for r in rows if float(r["refine_worst_pct"]) != 0.0 and float(r["minimax_worst_pct"]) > 0.0]
-    gain = [float(r["refine_worst_pct"]) / float(r["minimax_worst_pct"]) for r in ran
-            if float(r["minimax_worst_pct"]) > 0 and float(r["refine_worst_pct"]) < 1e3]
+    # over the motors still missing after it (a motor it fits has a ratio of no meaning)
+    gain = [float(r["refine_worst_pct"]) / float(r["worst_pct"]) for r in ran if r["status"] != "1"]
     out += ["", "## The min-max (item 4)", "",
             "Every motor that misses after the fit gets the epigraph min-max min t s.t. |r_i| <= t "
             "(NLopt SLSQP, the cages distinct as bounds) from up to five starts: the best fit, the linear "
             "best fit and the linear floor circuit lifted into the saturable family, the best fit with "
             "more and with less saturation.", ""]
     if gain:
-        out.append(f"- On {len(ran)} motors: the worst residual before it over the one after it, median "
+        out.append(f"- It ran on {len(ran)} motors and fits {sum(1 for r in ran if r['status'] == '1')} of them. On the "
+                   f"{len(gain)} still missing, the worst residual before it over the one after it: median "
                    f"{quantile(gain, 0.5):.3f}, 90th percentile {quantile(gain, 0.9):.3f}, largest {max(gain):.3g}; "
-                   f"{sum(g > 1.01 for g in gain)} gain more than 1 %, "
-                   f"{sum(1 for r in ran if r['status'] == '1')} of them fit after it.")
+                   f"{sum(g > 1.01 for g in gain)} lowered by more than 1 %.")
     out += bound_lines(rows, "The batch")
     if len(sys.argv) > 3:
         lin, _ = read_table(sys.argv[3])
