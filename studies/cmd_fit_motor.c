@@ -195,6 +195,13 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
             cd_params_error(p, "fit", "lw2_sat_knee_ratio", err, errlen, "with lw2_sat_share in (0, 1) the knee must be given");
             goto done;
         }
+        {
+            /* Xm given in H, the fit's per unit: reactance at f_rated over Z_b */
+            double m_h = 0.0;
+            if (cd_params_get_double(p, "fit", "m_H", CD_PARAM_POSITIVE, &m_h, err, errlen) < 0)
+                goto done;
+            opt->fixed_xm = m_h * TWO_PI * c->freq_Hz / (c->u_rms_V / c->i_base_A);
+        }
         rc = cd_params_get_double(p, "fit", "tolerance_pct", CD_PARAM_POSITIVE, &tol_pct, err, errlen);
         if (rc < 0)
             goto done;
@@ -634,17 +641,29 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     size_t i;
     int t;
     fprintf(f, "# cutdrive %s fit-motor --csv %s; tolerance %.3g %%, core_loss_share %s%.3g, "
-               "%d threads\n",
+               "%d threads%s\n",
             cd_version(), path, 100.0 * opt->tolerance, opt->core_loss_share < 0 ? "fitted, prior " : "",
-            opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads);
+            opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads,
+            opt->saturation ? "" : ", linear circuit only");
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
                "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct; model: 0 linear, 1 saturable "
                "(the leakage saturation columns, motor_saturation.h: shares and knees 0 for 0);"
-               " time_s: wall time of the motor's fit (blank with --no-timings)\n");
+               " time_s: wall time of the motor's fit (blank with --no-timings)\n"
+               "# certificate (why a motor does not fit, motor_fit.h): 0 none (fits), 1 linear-no-family, 2 linear-tb-floor, "
+               "3 minimax, 4 losses; cert_bound_pct: tb floor - 1 (2) or the min-max's worst residual (3); lin_floor_pct: "
+               "the linear tb floor - 1 of a failure (the worst residual of the linear floor circuit, a bound any min-max "
+               "must reach; -1: no linear family); every figure 0 where it does not apply, -1 for a min-max without a "
+               "distinct-cage end point; "
+               "refine_worst_pct / minimax_worst_pct: the worst residual before / from the multi-start min-max (failures); "
+               "active_bounds: bits 1 ls_share at cap, 2 ls_knee at rated current, 4 lw2_share at cap, 8 lw2_knee at floor, "
+               "16 Rw2/Rw1 and 32 Xw1/Xw2 at 1.1; ls_lr_ratio, lw2_lr_ratio: leakage at the locked-rotor current over "
+               "unsaturated; implausible: 1 when one is below %.2g (motor_fit.h)\n", CD_MOTOR_FIT_LR_LEAKAGE_MIN);
     fprintf(f, "motor,rs_pu,ls_pu,m_pu,rw1_pu,lw1_pu,rw2_pu,lw2_pu,gc_pu");
     for (t = 0; t < CD_MOTOR_FIT_IN; t++)
         fprintf(f, ",resid_%s_pct", cd_motor_fit_target_name(t));
-    fprintf(f, ",worst_pct,iterations,status,model,ls_sat_share,ls_sat_knee_pu,lw2_sat_share,lw2_sat_knee_pu,starts,time_s\n");
+    fprintf(f, ",worst_pct,iterations,status,model,ls_sat_share,ls_sat_knee_pu,lw2_sat_share,lw2_sat_knee_pu,"
+               "certificate,cert_bound_pct,lin_floor_pct,refine_worst_pct,minimax_worst_pct,active_bounds,ls_lr_ratio,lw2_lr_ratio,"
+               "implausible,starts,time_s\n");
     for (i = 0; i < n; i++) {
         const cd_motor_fit_result *r = &res[i];
         /* a motor refused as bad input has no circuit and no residuals: blank cells, never the
@@ -664,7 +683,17 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
             for (t = 0; t < 4; t++)
                 csv_number(f, "%.9g", r->model == CD_MOTOR_FIT_SATURABLE ? sat[t] : 0.0, fitted);
         }
-        fprintf(f, ",%d,", r->starts);
+        fprintf(f, ",%d", r->certificate);
+        /* 0 where a figure does not apply (the table reader takes numbers only) */
+        csv_number(f, "%.6e", 100.0 * r->cert_bound, fitted);
+        csv_number(f, "%.6e", r->status != CD_MOTOR_FIT_INCONSISTENT ? 0.0 : isfinite(r->tb_floor) ? 100.0 * (r->tb_floor - 1.0) : -1.0,
+                   fitted);
+        csv_number(f, "%.6e", 100.0 * r->refine_worst, fitted);
+        csv_number(f, "%.6e", isfinite(r->minimax_worst) ? 100.0 * r->minimax_worst : -1.0, fitted);
+        fprintf(f, ",%u", r->active_bounds);
+        csv_number(f, "%.6g", r->ls_lr_ratio, fitted);
+        csv_number(f, "%.6g", r->lw2_lr_ratio, fitted);
+        fprintf(f, ",%d,%d,", r->implausible, r->starts);
         if (report_timings)
             fprintf(f, "%.6f", r->seconds);
         fputc('\n', f);
@@ -745,7 +774,7 @@ static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *
 }
 
 static int fit_table(const char *path, const char *out, int threads, double tol_cli,
-                     double core_share, int have_core_share, int diagnose)
+                     double core_share, int have_core_share, int diagnose, int linear_only)
 {
     cd_motor_catalogue *cats = NULL;
     cd_motor_fit_result *res = NULL;
@@ -766,6 +795,7 @@ static int fit_table(const char *path, const char *out, int threads, double tol_
     if (have_core_share)
         opt.core_loss_share = core_share;
     opt.diagnose = diagnose;
+    opt.saturation = !linear_only;
     if (threads <= 0)
         threads = omp_get_max_threads();
     res = calloc(n ? n : 1, sizeof *res);
@@ -816,7 +846,7 @@ int cd_cmd_fit_motor(int argc, char **argv)
     const char *ini = NULL, *table = NULL, *out = NULL, *json = NULL, *curves = NULL;
     double tol = 0.0, core_share = -1.0, v;
     const char *a;
-    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, o;
+    int threads = 0, quiet = 0, diagnose = 0, have_core = 0, linear_only = 0, o;
     cd_cli_parser p;
 
     cd_cli_begin(&p, "fit-motor", argc, argv);
@@ -869,6 +899,9 @@ int cd_cmd_fit_motor(int argc, char **argv)
         case CD_OPT_FIT_MOTOR_DIAGNOSE:
             diagnose = 1;
             break;
+        case CD_OPT_FIT_MOTOR_LINEAR_ONLY:
+            linear_only = 1;
+            break;
         case CD_OPT_FIT_MOTOR_QUIET:
             quiet = 1;
             break;
@@ -887,10 +920,10 @@ int cd_cmd_fit_motor(int argc, char **argv)
             fprintf(stderr, "cutdrive fit-motor: --json and --curves are for one motor, not --csv\n");
             return 2;
         }
-        return fit_table(table, out, threads, tol, core_share, have_core, diagnose);
+        return fit_table(table, out, threads, tol, core_share, have_core, diagnose, linear_only);
     }
-    if (have_core || threads || diagnose) {
-        fprintf(stderr, "cutdrive fit-motor: --core-loss-share, --threads and --diagnose are for "
+    if (have_core || threads || diagnose || linear_only) {
+        fprintf(stderr, "cutdrive fit-motor: --core-loss-share, --threads, --diagnose and --linear-only are for "
                         "--csv; set [fit] core_loss_share in the motor file\n");
         return 2;
     }
