@@ -58,6 +58,8 @@ typedef struct run_state {
      * RMS current last) */
     double *step_sum, *step_min, *step_max;
     long step_n;
+    int step_stats; /* 0 in cd_case_run's own advance: nobody asks for them, and they cost a
+                       sixth of the sampling's instructions */
 } run_state;
 
 struct cd_case {
@@ -698,6 +700,31 @@ cd_status cd_case_begin(cd_case *c, const cd_run_options *opt, char *err, size_t
     return r->status;
 }
 
+/* The latest cd_case_advance's statistics (cd_case_step_statistics) take sample v[0..n-1] and
+ * the RMS current. The first sample sets them, so the loop over the rest has no branch on the
+ * count. A NaN propagates into min and max. */
+static void add_step_sample(run_state *r, const double *v, int n, double rms)
+{
+    double *restrict sum = r->step_sum, *restrict mn = r->step_min, *restrict mx = r->step_max;
+    if (r->step_n == 0) {
+        memcpy(sum, v, (size_t)n * sizeof(double));
+        memcpy(mn, v, (size_t)n * sizeof(double));
+        memcpy(mx, v, (size_t)n * sizeof(double));
+        sum[n] = mn[n] = mx[n] = rms;
+    } else {
+        for (int i = 0; i < n; i++) {
+            double x = v[i];
+            sum[i] += x;
+            mn[i] = mn[i] <= x ? mn[i] : x;
+            mx[i] = mx[i] >= x ? mx[i] : x;
+        }
+        sum[n] += rms;
+        mn[n] = mn[n] <= rms ? mn[n] : rms;
+        mx[n] = mx[n] >= rms ? mx[n] : rms;
+    }
+    r->step_n++;
+}
+
 /* Output sample k at t (the grid's, or the run's end between two grid times when last: it then
  * stands for its share of a grid interval): the metrics, the trace, the trip check. */
 static void record_sample(cd_case *c, long k, double t, int last)
@@ -713,13 +740,8 @@ static void record_sample(cd_case *c, long k, double t, int last)
     if (need_energy)
         cd_solver_get_quad(r->s, r->energy);
     cd_metrics_add_part(&c->metrics, t, w, c->sig, need_energy ? r->energy : NULL);
-    for (int i = 0; i <= m->n_signals; i++) {
-        double v = i < m->n_signals ? c->sig[i] : c->metrics.rms_last;
-        r->step_sum[i] = r->step_n ? r->step_sum[i] + v : v;
-        r->step_min[i] = r->step_n && r->step_min[i] <= v ? r->step_min[i] : v;
-        r->step_max[i] = r->step_n && r->step_max[i] >= v ? r->step_max[i] : v;
-    }
-    r->step_n++;
+    if (r->step_stats)
+        add_step_sample(r, c->sig, m->n_signals, c->metrics.rms_last);
     r->k = k + 1;
     if (r->tr && cd_trace_write(r->tr, t, c->sig, r->err, sizeof r->err) != 0) {
         r->status = CD_ERR_IO;
@@ -763,7 +785,8 @@ static void integrate_to(cd_case *c, double t)
     }
 }
 
-cd_status cd_case_advance(cd_case *c, double t_target, char *err, size_t errlen)
+/* cd_case_advance, with or without the step statistics */
+static cd_status advance(cd_case *c, double t_target, int step_stats, char *err, size_t errlen)
 {
     run_state *r = &c->run;
     if (errlen)
@@ -773,6 +796,7 @@ cd_status cd_case_advance(cd_case *c, double t_target, char *err, size_t errlen)
         return CD_ERR_INPUT;
     }
     r->step_n = 0;
+    r->step_stats = step_stats;
     if (isnan(t_target)) {
         snprintf(err, errlen, "cannot advance the run to t = NaN");
         return CD_ERR_INPUT;
@@ -887,8 +911,13 @@ cd_status cd_case_finish(cd_case *c, cd_summary *out, char *err, size_t errlen)
 cd_status cd_case_run(cd_case *c, const cd_run_options *opt, cd_summary *out, char *err, size_t errlen)
 {
     if (cd_case_begin(c, opt, err, errlen) == CD_OK)
-        cd_case_advance(c, INFINITY, err, errlen);
+        advance(c, INFINITY, 0, err, errlen);
     return cd_case_finish(c, out, err, errlen);
+}
+
+cd_status cd_case_advance(cd_case *c, double t_target, char *err, size_t errlen)
+{
+    return advance(c, t_target, 1, err, errlen);
 }
 
 double cd_case_time(const cd_case *c) { return c->run.t_now; }

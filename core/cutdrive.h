@@ -204,7 +204,7 @@ CD_API void cd_case_current_signals(cd_case *c, double *sig);
 CD_API double cd_case_rms_current(const cd_case *c);
 /* Over the output samples the latest cd_case_advance took: each signal's mean, min and max
  * (cd_case_n_signals + 1 entries each: the RMS current last). Their count (0: none, the arrays
- * untouched). */
+ * untouched; also after cd_case_run, whose summary has the run's statistics). */
 CD_API long cd_case_step_statistics(const cd_case *c, double *mean, double *min, double *max);
 /* The summary of the run so far (its figures over the samples taken; the energies at the
  * latest sample), without ending it. */
