@@ -202,6 +202,8 @@ static const cd_param_doc catalogue[] = {
     {"solver", "max_steps", "-", "most solver steps between two output samples", ""},
     {"solver", "step_budget", "-", "most solver steps in the run, 0: none (default: 2e6 per simulated second, at least 2e6)", ""},
     {"solver", "wall_budget_s", "s", "most wall time of the run, 0: none", ""},
+    {"solver", "setup_interval_steps", "-", "most steps between two set-ups of the Newton matrix, 0: CVODE's 20 (a step-size change or a convergence failure still forces one)", ""},
+    {"solver", "newton_tolerance", "-", "Newton's convergence test as a share of the local error test, below 1 (default: CVODE's 0.1)", ""},
     {"solver", "hmax_s", "s", "largest step, 0: none", ""},
     {"solver", "hmin_s", "s", "smallest step, 0: none", ""},
     {"solver", "band_width", "-", "half bandwidth of the band linear solver", ""},

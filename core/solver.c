@@ -115,6 +115,18 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
         check_count(p, "step_budget", v, 0.0, err, errlen) != 0)
         return -1;
     s->step_budget = (long)v;
+    v = (double)s->setup_interval;
+    if (cd_params_get_double(p, "solver", "setup_interval_steps", CD_PARAM_NONNEGATIVE, &v, err, errlen) < 0 ||
+        check_count(p, "setup_interval_steps", v, 0.0, err, errlen) != 0)
+        return -1;
+    s->setup_interval = (long)v;
+    if ((rc = cd_params_get_double(p, "solver", "newton_tolerance", CD_PARAM_POSITIVE, &s->nonlin_coef, err, errlen)) < 0)
+        return -1;
+    if (rc == 0 && s->nonlin_coef >= 1.0) {
+        cd_params_error(p, "solver", "newton_tolerance", err, errlen,
+                        "must be below 1 (a share of the local error test), got %g", s->nonlin_coef);
+        return -1;
+    }
     if (cd_params_get_double(p, "solver", "wall_budget_s", CD_PARAM_NONNEGATIVE, &s->wall_budget_s, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmax_s", CD_PARAM_NONNEGATIVE, &s->hmax, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmin_s", CD_PARAM_NONNEGATIVE, &s->hmin, err, errlen) < 0 ||
@@ -294,6 +306,18 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
     }
     if (setup_linear_solver(s, err, errlen) != 0)
         goto fail;
+    /* msbp: CVODE re-forms the Newton matrix every 20 steps by default; the step-size rule
+     * (gamma moved by 30 %) and a failed convergence still force it, which is what keeps
+     * Newton at about one iteration per step (issue 20) */
+    if (set->setup_interval > 0 && CVodeSetLSetupFrequency(s->cvode, set->setup_interval) != CV_SUCCESS) {
+        snprintf(err, errlen, "CVodeSetLSetupFrequency failed: %s", s->msg);
+        goto fail;
+    }
+    /* an older Newton matrix converges more slowly: a tighter test keeps the corrector's error */
+    if (set->nonlin_coef > 0.0 && CVodeSetNonlinConvCoef(s->cvode, set->nonlin_coef) != CV_SUCCESS) {
+        snprintf(err, errlen, "CVodeSetNonlinConvCoef failed: %s", s->msg);
+        goto fail;
+    }
     if (ode->root) {
         int rising = 1; /* the first upward crossing: a head that rings back across it does not end twice */
         if (CVodeRootInit(s->cvode, 1, root_adapter) != CV_SUCCESS || CVodeSetRootDirection(s->cvode, &rising) != CV_SUCCESS) {

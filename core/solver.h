@@ -53,6 +53,8 @@ typedef struct cd_solver_settings {
     int analytic_jacobian; /* use cd_ode.jac when given */
     long max_steps;        /* per output interval, CVODE's mxstep */
     long step_budget;      /* total internal steps allowed for a run (0: unlimited) */
+    long setup_interval;   /* most steps between two Newton-matrix set-ups (0: CVODE's 20) */
+    double nonlin_coef;    /* Newton's convergence test as a share of the error test (0: CVODE's 0.1) */
     double wall_budget_s;  /* wall time allowed for a run (0: unlimited) */
     double hmax;           /* s, 0: none */
     double hmin;           /* s, 0: CVODE's default */
@@ -69,7 +71,8 @@ typedef struct cd_solver cd_solver;
 
 /* Defaults, then [solver] keys: method = bdf|adams, max_order, rtol, atol_energy_J, linear_solver =
  * sparse|dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
- * wall_budget_s, hmax_s, hmin_s, band_width. */
+ * wall_budget_s, hmax_s, hmin_s, band_width, setup_interval_steps,
+ * newton_tolerance. */
 void cd_solver_defaults(cd_solver_settings *s);
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen);
 const char *cd_method_name(cd_method m);
