@@ -64,6 +64,13 @@ double cd_strength_factor(const cd_cutting_load *cl, int pick, int64_t pass)
     return exp(cl->strength_sigma * z - 0.5 * cl->strength_sigma * cl->strength_sigma);
 }
 
+/* (int64_t)floor(x) for |x| < 2^63, without the library call (once per pick per evaluation) */
+static inline int64_t floor_to_int(double x)
+{
+    int64_t i = (int64_t)x; /* truncates toward zero: one too high for a negative non-integer */
+    return (double)i > x ? i - 1 : i;
+}
+
 void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, const double *w,
                              const double *w_feed, const double *theta_cut, double *torque, int *engaged)
 {
@@ -86,7 +93,7 @@ void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, con
         if (!pk->in_layer || !isfinite(theta_cut[pk->head]))
             continue;
         pos = theta[pk->head] + pk->angle;
-        pass = (int64_t)floor(pos / CD_TWO_PI);
+        pass = floor_to_int(pos / CD_TWO_PI);
         phi = pos - CD_TWO_PI * (double)pass;
         if (phi >= pk->arc)
             continue;
