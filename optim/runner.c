@@ -53,7 +53,7 @@ void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, 
     cd_case *c;
     cd_summary s;
     cd_replicate_rule rule = job->rule;
-    double t0 = now_s();
+    double t0 = now_s(), cpu0 = cd_thread_cpu_s();
     memset(r, 0, sizeof *r);
     r->n_values = n_keys < CD_JOB_MAX_VALUES ? n_keys : CD_JOB_MAX_VALUES;
     for (int k = 0; k < r->n_values; k++)
@@ -66,6 +66,7 @@ void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, 
         r->status = CD_ERR_INPUT;
         snprintf(r->message, sizeof r->message, "%s", err);
         r->wall_s = now_s() - t0;
+        r->cpu_s = cd_thread_cpu_s() - cpu0;
         return;
     }
     if (rule.replicates == 0)
@@ -74,6 +75,7 @@ void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, 
         cd_case_destroy(c); /* each replicate loads its own */
         run_replicated(job, over, &rule, keys, n_threads, r);
         r->wall_s = now_s() - t0;
+        r->cpu_s = cd_thread_cpu_s() - cpu0;
         return;
     }
     r->status = cd_case_run(c, NULL, &s, err, sizeof err);
@@ -85,6 +87,7 @@ void cd_run_job_threads(const cd_job *job, const char *const *keys, int n_keys, 
             r->values[k] = NAN;
     cd_case_destroy(c);
     r->wall_s = now_s() - t0;
+    r->cpu_s = cd_thread_cpu_s() - cpu0;
 }
 
 const char *cd_row_status_str(cd_row_status s)

@@ -33,6 +33,7 @@ typedef struct cd_job_result {
     int n_values;
     double values[CD_JOB_MAX_VALUES]; /* the figures of `keys`, NaN where absent */
     double wall_s;
+    double cpu_s; /* CPU time of the thread that ran it (replicates on other threads not counted) */
 } cd_job_result;
 
 /* The status of a table row. Any run status but CD_OK is FAILED, whatever it is (the solver,

@@ -52,8 +52,9 @@ unsigned long long cd_jobs_hash(const cd_job *jobs, int n_jobs, const char *cons
 
 /* ---- records ---- */
 
-/* index, status, wall_s, the values, warning, message */
-static int record_fields(int n_keys) { return 3 + n_keys + 2; }
+/* index, status, wall_s, cpu_s, the values, warning, message (cpu_s: the bench's per-case
+ * costs, tests/bench.sh) */
+static int record_fields(int n_keys) { return 4 + n_keys + 2; }
 
 /* A text field: tabs and newlines flattened, "-" for empty. */
 static void text_field(char *dst, size_t len, const char *s)
@@ -68,7 +69,8 @@ static int write_record(cd_journal *j, int index, const cd_job_result *r)
 {
     char body[8192], text[520];
     size_t n;
-    int w = snprintf(body, sizeof body, "%d\t%d\t%d\t%.6g", record_fields(j->n_keys), index, r->status, r->wall_s);
+    int w = snprintf(body, sizeof body, "%d\t%d\t%d\t%.6g\t%.6g", record_fields(j->n_keys), index, r->status, r->wall_s,
+                     r->cpu_s);
     for (int k = 0; k < j->n_keys && w > 0 && (size_t)w < sizeof body; k++)
         w += isnan(r->values[k]) ? snprintf(body + w, sizeof body - (size_t)w, "\tnan")
                                  : snprintf(body + w, sizeof body - (size_t)w, "\t%.17g", r->values[k]);
@@ -128,14 +130,14 @@ static int parse_record(const cd_journal *j, char *line, int n_jobs, int *index,
         return -1;
     memset(r, 0, sizeof *r);
     if (field_int(field[1], 0, n_jobs - 1, index) != 0 || field_int(field[2], -1000, 1000, &r->status) != 0 ||
-        field_double(field[3], &r->wall_s) != 0)
+        field_double(field[3], &r->wall_s) != 0 || field_double(field[4], &r->cpu_s) != 0)
         return -1;
     r->n_values = j->n_keys;
     for (int k = 0; k < j->n_keys; k++)
-        if (field_double(field[4 + k], &r->values[k]) != 0)
+        if (field_double(field[5 + k], &r->values[k]) != 0)
             return -1;
-    snprintf(r->warning, sizeof r->warning, "%s", strcmp(field[4 + j->n_keys], "-") ? field[4 + j->n_keys] : "");
-    snprintf(r->message, sizeof r->message, "%s", strcmp(field[5 + j->n_keys], "-") ? field[5 + j->n_keys] : "");
+    snprintf(r->warning, sizeof r->warning, "%s", strcmp(field[5 + j->n_keys], "-") ? field[5 + j->n_keys] : "");
+    snprintf(r->message, sizeof r->message, "%s", strcmp(field[6 + j->n_keys], "-") ? field[6 + j->n_keys] : "");
     r->done = 1;
     return 0;
 }

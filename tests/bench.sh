@@ -36,11 +36,37 @@ sweep_walls() { # BIN CASE: "1-thread 2-thread" seconds, the best of 3 each
   done
   echo "$best1 $best2"
 }
+# Why the speed-up is what it is, from CPU times (the machine's other load does not enter them):
+# the 1-thread sweep's process CPU time, and each case's CPU time from its journal (cpu_s). The
+# process's time outside the cases is the serial part (start-up, loading and checking the study,
+# the tables); the cases dealt in their order to 2 threads, each to the first free one
+# (schedule(dynamic, 1)), give the parallel part's makespan. Prints "sum max serial ideal lpt".
+sweep_costs() { # BIN CASE
+  local b=$1 c=$2 cpu TIMEFORMAT='%3U %3S'
+  cpu=$( { time "$b" sweep studies/bench_sweep.ini --case "$c" --out "$out_tmp/costs" --threads 1 --fresh >/dev/null 2>&1; } 2>&1 )
+  awk -F'\t' -v cpu="$cpu" 'NR > 1 { t[$3] = $6; n++ }
+    END {
+      split(cpu, u, " "); total = u[1] + u[2]
+      for (i = 0; i < n; i++) { sum += t[i]; if (t[i] > mx) mx = t[i] }
+      a = b = 0; for (i = 0; i < n; i++) { if (a <= b) a += t[i]; else b += t[i] }
+      ms = a > b ? a : b
+      for (i = 0; i < n; i++) s[i] = t[i]; # longest first: the best order a scheduler could know
+      for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (s[j] > s[i]) { x = s[i]; s[i] = s[j]; s[j] = x }
+      a = b = 0; for (i = 0; i < n; i++) { if (a <= b) a += s[i]; else b += s[i] }
+      lpt = a > b ? a : b
+      serial = total - sum; if (serial < 0) serial = 0
+      printf "%.4f %.4f %.4f %.4f %.4f\n", sum, mx, serial, (serial + sum) / (serial + ms), (serial + sum) / (serial + lpt)
+    }' "$out_tmp/costs/sweep.journal"
+  awk -F'\t' 'NR == 1 { print "case,wall_s,cpu_s" } NR > 1 { print $3 "," $5 "," $6 }' "$out_tmp/costs/sweep.journal" | sort -t, -k1,1n > "$out_tmp/cases.csv"
+}
 out_tmp=$(mktemp -d)
 trap 'rm -rf "$out_tmp"' EXIT
 read -r s1 s2 < <(sweep_walls "$bin" data/r130/cutting.ini)
 printf 'sweep of 32 cases (studies/bench_sweep.ini, best of 3): 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f (aim: >= 1.9)\n' \
   "$s1" "$s2" "$(awk -v a="$s1" -v b="$s2" 'BEGIN { print a / b }')"
+read -r c_sum c_max c_serial c_ideal c_lpt < <(sweep_costs "$bin" data/r130/cutting.ini)
+printf '  its CPU times on 1 thread: the 32 cases %.3f s (the longest %.4f s), outside them %.3f s (serial fraction %.2f %%); ideal 2-thread speed-up %.3f in case order, %.3f longest first\n' \
+  "$c_sum" "$c_max" "$c_serial" "$(awk -v a="$c_serial" -v b="$c_sum" 'BEGIN { print 100 * a / (a + b) }')" "$c_ideal" "$c_lpt"
 if [ -n "$base" ]; then
   read -r b1 b2 < <(sweep_walls "$base" "$base_dir/data/r130/cutting.ini")
   printf 'the same with the baseline %s: 1 thread %.2f s, 2 threads %.2f s, speed-up %.2f\n' "$base" "$b1" "$b2" \
@@ -53,7 +79,14 @@ if [ -n "$base" ]; then
     awk -v a="$s1" -v b="$b1" 'BEGIN { printf "sweep on 1 thread,s,%.4g,%.4g,%.4g\n", a, b, a / b }'
     awk -v a="$s2" -v b="$b2" 'BEGIN { printf "sweep on 2 threads,s,%.4g,%.4g,%.4g\n", a, b, a / b }'
     awk -v a="$s1" -v b="$s2" -v c="$b1" -v d="$b2" 'BEGIN { printf "2-thread speed-up,,%.4g,%.4g,%.4g\n", a / b, c / d, (a / b) / (c / d) }'
+    # CPU-time analysis of this build only (the baseline's journal has no cpu_s)
+    echo "cases' CPU time on 1 thread,s,$c_sum,,"
+    echo "CPU time outside the cases (serial),s,$c_serial,,"
+    awk -v a="$c_serial" -v b="$c_sum" 'BEGIN { printf "serial fraction,%%,%.4g,,\n", 100 * a / (a + b) }'
+    echo "ideal 2-thread speed-up (case order),,$c_ideal,,"
+    echo "ideal 2-thread speed-up (longest first),,$c_lpt,,"
   } > "$out/sweep.csv"
+  cp "$out_tmp/cases.csv" "$out/sweep_cases.csv" # each case's wall and CPU time on 1 thread
   awk -F, 'BEGIN { print "## bench: the 32-case sweep beside the baseline"; print "" }
     /^# / { print "- " substr($0, 3); next }
     !h { print ""; print "| " $1 " | " $2 " | " $3 " | " $4 " | " $5 " |"; print "|---|---|---|---|---|"; h = 1; next }
