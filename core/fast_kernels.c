@@ -413,6 +413,35 @@ static void k_lincomb3(int nsum, const real *c, N_Vector *Xf, N_Vector **Xc, int
     }
 }
 
+/* z = c0 x0 + c1 x1 + c2 x2 (+ c3 x3) in one pass, for z none of the x: the sums in k_lincomb3's
+ * order (a scaled first term, then each further term added), so the result is bitwise the
+ * same, with one store per element instead of one per term. CVodeGetDky's interpolation at
+ * every output sample (BDF order 2 and 3) is this case. */
+static void k_lincomb_fused(sunindextype n, const real *c, const real *restrict x0, const real *restrict x1,
+                            const real *restrict x2, const real *restrict x3, real *restrict z)
+{
+    real c0 = c[0], c1 = c[1], c2 = c[2], c3 = x3 ? c[3] : ZERO;
+    sunindextype i = 0;
+#define LC3(k) (((c0 * x0[k]) + (c1 * x1[k])) + (c2 * x2[k]))
+    if (x3) { /* blocks of four, as CD_MAP2, so that gcc -O2 vectorises them */
+        for (; i + 4 <= n; i += 4) {
+            real a0 = LC3(i) + (c3 * x3[i]), a1 = LC3(i + 1) + (c3 * x3[i + 1]);
+            real a2 = LC3(i + 2) + (c3 * x3[i + 2]), a3 = LC3(i + 3) + (c3 * x3[i + 3]);
+            z[i] = a0, z[i + 1] = a1, z[i + 2] = a2, z[i + 3] = a3;
+        }
+        for (; i < n; i++)
+            z[i] = LC3(i) + (c3 * x3[i]);
+    } else {
+        for (; i + 4 <= n; i += 4) {
+            real a0 = LC3(i), a1 = LC3(i + 1), a2 = LC3(i + 2), a3 = LC3(i + 3);
+            z[i] = a0, z[i + 1] = a1, z[i + 2] = a2, z[i + 3] = a3;
+        }
+        for (; i < n; i++)
+            z[i] = LC3(i);
+    }
+#undef LC3
+}
+
 static int fv_linearcombination(int nvec, real *c, N_Vector *X, N_Vector z)
 {
     if (nvec < 1)
@@ -423,6 +452,11 @@ static int fv_linearcombination(int nvec, real *c, N_Vector *X, N_Vector z)
     }
     if (nvec == 2) {
         fv_linearsum(c[0], X[0], c[1], X[1], z);
+        return 0;
+    }
+    if (nvec <= 4 && X[0] != z && X[1] != z && X[2] != z && (nvec == 3 || X[3] != z)) {
+        k_lincomb_fused(NV_LENGTH_S(z), c, NV_DATA_S(X[0]), NV_DATA_S(X[1]), NV_DATA_S(X[2]),
+                        nvec == 4 ? NV_DATA_S(X[3]) : NULL, NV_DATA_S(z));
         return 0;
     }
     k_lincomb3(nvec, c, X, NULL, 0, z);

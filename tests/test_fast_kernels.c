@@ -282,10 +282,12 @@ static void test_fused_ops(Set *s, Rng *rng)
     N_Vector Xr[8], Xf[8], Yr[8], Yf[8], Zr[8], Zf[8];
     double c[8];
 
-    /* N_VLinearCombination: z distinct, z = X[0] (c0 = 1 and c0 != 1), z = X[2] */
-    for (int a = 0; a < 4; a++)
+    /* N_VLinearCombination: z distinct, z = X[0] (c0 = 1 and c0 != 1), z = X[2]; 3 and 4
+     * vectors with z distinct take the fused pass (CVodeGetDky's case) */
+    static const int NV_LC[] = {1, 2, 3, 4, 5};
+    for (int a = 0; a < 5; a++)
         for (int mode = 0; mode < 5; mode++) {
-            int nv = NV[a], idx[8] = {0, 1, 2, 3, 4, 5, 6, 7}, z;
+            int nv = NV_LC[a], idx[8] = {0, 1, 2, 3, 4, 5, 6, 7}, z;
             for (int i = 0; i < nv; i++)
                 c[i] = (mode == 4) ? 2.5 : rng_val(rng, 0); /* mode 4: equal coefficients */
             if (mode == 2 || (a == 1 && mode == 3))
