@@ -20,6 +20,7 @@ void cd_cutting_load_free(cd_cutting_load *cl)
     free(cl->picks);
     free(cl->cached_pass);
     free(cl->cached_factor);
+    free(cl->layer_pick);
     memset(cl, 0, sizeof *cl);
 }
 
@@ -86,11 +87,12 @@ void cd_cutting_load_torques(const cd_cutting_load *cl, const double *theta, con
          * stopped meets the rock with the whole reach of its picks, not an infinite chip */
         feed_mm[h] = n_rev * 1e5 > cl->slew_speed_m_s ? 1000.0 * cl->slew_speed_m_s / n_rev : 1e8;
     }
-    for (int i = 0; i < cl->n_picks; i++) {
+    for (int l = 0; l < cl->n_layer; l++) {
+        int i = cl->layer_pick[l];
         const cd_pick *pk = &cl->picks[i];
         double pos, phi, weight, h_mm;
         int64_t pass;
-        if (!pk->in_layer || !isfinite(theta_cut[pk->head]))
+        if (!isfinite(theta_cut[pk->head]))
             continue;
         pos = theta[pk->head] + pk->angle;
         pass = floor_to_int(pos / CD_TWO_PI);
@@ -268,7 +270,8 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
     derive_line_geometry(cl);
     cl->cached_pass = malloc((size_t)cl->n_picks * sizeof *cl->cached_pass);
     cl->cached_factor = malloc((size_t)cl->n_picks * sizeof *cl->cached_factor);
-    if (!cl->cached_pass || !cl->cached_factor) {
+    cl->layer_pick = malloc((size_t)(cl->n_picks > 0 ? cl->n_picks : 1) * sizeof *cl->layer_pick);
+    if (!cl->cached_pass || !cl->cached_factor || !cl->layer_pick) {
         snprintf(err, errlen, "out of memory");
         cd_cutting_load_free(cl);
         return -1;
@@ -290,6 +293,7 @@ int cd_cutting_load_load(cd_cutting_load *cl, cd_params *p, char *err, size_t er
             pk->ramp_out /= scale;
         }
         if (pk->in_layer) {
+            cl->layer_pick[cl->n_layer++] = i;
             if (pk->ramp_in < cl->min_ramp_rad)
                 cl->min_ramp_rad = pk->ramp_in;
             if (pk->ramp_out < cl->min_ramp_rad)

@@ -66,6 +66,10 @@ typedef struct cd_cutting_load {
      * draw), so results do not depend on evaluation order. Owned; one case per thread. */
     int64_t *cached_pass;
     double *cached_factor;
+    /* The picks whose line is inside the cut layer, in lacing order (the others never cut):
+     * the load's loop visits only these. Owned. */
+    int n_layer;
+    int *layer_pick;
 } cd_cutting_load;
 
 /* The head load kind "picks" (head_load.h): a cd_cutting_load read from [cutting] and [rock]. */
