@@ -122,10 +122,10 @@ double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y,
     return stiffness(dt, y, &dt->elements[e]);
 }
 
-void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e, double *delta,
-                                double *load)
+/* The element's load and deflection: inlined into the right-hand side's loop (a call per
+ * element and evaluation was a tenth of the loop's instructions). */
+static inline double element_load(const cd_drivetrain *dt, const double *y, const cd_element *el, double *delta)
 {
-    const cd_element *el = &dt->elements[e];
     const double *w = y + dt->n_dof;
     double d = 0.0, dd = 0.0;
     for (int t = 0; t < el->n_terms; t++) {
@@ -135,9 +135,17 @@ void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e,
             d += el->coef[t] * y[k];
         dd += el->coef[t] * w[k];
     }
+    *delta = d;
+    return stiffness(dt, y, el) * d + el->c * dd;
+}
+
+void cd_drivetrain_element_load(const cd_drivetrain *dt, const double *y, int e, double *delta,
+                                double *load)
+{
+    double d;
+    *load = element_load(dt, y, &dt->elements[e], &d);
     if (delta)
         *delta = d;
-    *load = stiffness(dt, y, el) * d + el->c * dd;
 }
 
 void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q_ext, double *ydot)
@@ -151,8 +159,7 @@ void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q
     }
     for (int e = 0; e < dt->n_elements; e++) {
         const cd_element *el = &dt->elements[e];
-        double load;
-        cd_drivetrain_element_load(dt, y, e, NULL, &load);
+        double d, load = element_load(dt, y, el, &d);
         for (int t = 0; t < el->n_terms; t++)
             acc[el->dof[t]] -= el->coef[t] * load;
     }
