@@ -261,7 +261,7 @@ int cd_cmd_merge(int argc, char **argv)
     }
     if (check_cover(sd, n_dirs, first.shard.count, err, sizeof err) != 0)
         goto done;
-    if (cd_sweep_plan_load(&plan, first.study, first.case_path, replicates, err, sizeof err) != 0) {
+    if (cd_sweep_plan_load(&plan, first.study, first.case_path, replicates, 1, err, sizeof err) != 0) {
         char why[sizeof err];
         snprintf(why, sizeof why, "%s", err);
         snprintf(err, sizeof err, "cannot load the study the shards ran, %.300s (named in %s/sweep.journal; its paths are relative to the "

@@ -93,7 +93,7 @@ int cd_cmd_sweep(int argc, char **argv)
         fprintf(stderr, "cutdrive sweep: --shard %s\n", why);
         return 2;
     }
-    if (cd_sweep_plan_load(&plan, a.study, a.case_path, a.replicates, err, sizeof err) != 0 ||
+    if (cd_sweep_plan_load(&plan, a.study, a.case_path, a.replicates, a.threads, err, sizeof err) != 0 ||
         shard_tag(&plan, &shard, tag, sizeof tag, err, sizeof err) != 0)
         goto done;
     n = plan.n;

@@ -334,6 +334,57 @@ static int check_value(const cd_study *s, const double *x, int i, double v, cons
     return 0;
 }
 
+/* Every value but the first of every parameter (the first is the case cd_study_check loaded),
+ * the others at x. The loads are a sweep's serial part before its cases run (a tenth of a short
+ * sweep's CPU time, issue 20): they run on s->check_threads threads, and the first value refused
+ * in the study's order is the one named, whatever the thread count. */
+static int check_values(const cd_study *s, const double *x, char *err, size_t errlen)
+{
+    int n = 0, first = -1, *param, *value;
+    char (*why)[512];
+    for (int i = 0; i < s->n_params; i++)
+        n += s->params[i].n_values > 1 ? s->params[i].n_values - 1 : 0;
+    param = malloc((size_t)(n > 0 ? n : 1) * sizeof *param);
+    value = malloc((size_t)(n > 0 ? n : 1) * sizeof *value);
+    why = malloc((size_t)(n > 0 ? n : 1) * sizeof *why);
+    if (!param || !value || !why) {
+        free(param), free(value), free(why);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    n = 0;
+    for (int i = 0; i < s->n_params; i++)
+        for (int k = 1; k < s->params[i].n_values; k++)
+            param[n] = i, value[n++] = k;
+#ifdef _OPENMP /* the fuzz targets build this file without OpenMP: one thread */
+#pragma omp parallel for schedule(dynamic, 1) num_threads(s->check_threads > 1 ? s->check_threads : 1)
+#endif
+    for (int q = 0; q < n; q++) {
+        double y[CD_STUDY_MAX_PARAMS];
+        cd_job job;
+        memcpy(y, x, (size_t)s->n_params * sizeof *y);
+        y[param[q]] = s->params[param[q]].values[value[q]];
+        if (cd_study_job(s, y, &job) != 0)
+            snprintf(why[q], sizeof why[q], "an override does not fit (a key of over %d characters)", CD_STUDY_MAX_KEY);
+        else if (cd_job_load_check(&job, NULL, why[q], sizeof why[q]) == 0)
+            why[q][0] = '\0';
+        else if (!why[q][0])
+            snprintf(why[q], sizeof why[q], "refused");
+    }
+    for (int q = 0; q < n && first < 0; q++)
+        if (why[q][0])
+            first = q;
+    if (first >= 0) {
+        const cd_study_param *pp = &s->params[param[first]];
+        char sec[80];
+        snprintf(sec, sizeof sec, "parameter %s", pp->name);
+        cd_params_error(s->p, sec, cd_params_where(s->p, sec, "values")[0] != '?' ? "values" : "range", err, errlen,
+                        "the base case refuses %s = %.17g: %s", pp->key, pp->values[value[first]], why[first]);
+    }
+    free(param), free(value), free(why);
+    return first >= 0 ? -1 : 0;
+}
+
 /* The base case with the study's fixed settings (the caller destroys it), or NULL with err. */
 static cd_case *load_base(const cd_study *s, char *err, size_t errlen)
 {
@@ -448,18 +499,10 @@ int cd_study_check(cd_study *s, int mode, unsigned long long *inputs, char *err,
     cd_case_destroy(c);
     /* every value of every parameter, before anything runs: a value the case refuses is bad
      * input found now, not a failed row after the sweep */
-    for (int i = 0; i < s->n_params; i++) {
-        const cd_study_param *pp = &s->params[i];
-        if (mode == 0) {
-            char sec[80];
-            const char *key;
-            snprintf(sec, sizeof sec, "parameter %s", pp->name);
-            key = cd_params_where(s->p, sec, "values")[0] != '?' ? "values" : "range";
-            for (int k = 1; k < pp->n_values; k++)
-                if (check_value(s, x, i, pp->values[k], key, err, errlen) != 0)
-                    return -1;
-        } else if (check_value(s, x, i, pp->max, "max", err, errlen) != 0)
+    if (mode == 0)
+        return check_values(s, x, err, errlen);
+    for (int i = 0; i < s->n_params; i++)
+        if (check_value(s, x, i, s->params[i].max, "max", err, errlen) != 0)
             return -1;
-    }
     return 0;
 }

@@ -45,6 +45,7 @@ typedef struct cd_study_param {
 typedef struct cd_study {
     cd_params *p;
     char path[1024], case_path[1024];
+    int check_threads; /* threads for cd_study_check's loads of every value (0 or 1: one) */
     int n_fixed;
     char fixed[CD_JOB_MAX_OVERRIDES][160];
     int n_params;
@@ -111,7 +112,8 @@ int cd_job_load_check(const cd_job *job, unsigned long long *inputs, char *why, 
 int cd_study_resolve_rule(cd_study *s, int n_cli, char *err, size_t errlen);
 /* Checks the study against the base case before anything runs: the case loads with the study's
  * settings, the metrics are its summary keys (over replicates also <figure>_<statistic>), and it
- * accepts every value of every parameter (mode 0, sweep) or both bounds (mode 1, optimise).
+ * accepts every value of every parameter (mode 0, sweep) or both bounds (mode 1, optimise),
+ * the values loaded on s->check_threads threads (the first refused in the study's order named).
  * Fills the columns. *inputs: the base case's cd_case_inputs_hash (the resume key's data part).
  * 0, or -1 naming the study's line. */
 int cd_study_check(cd_study *s, int mode, unsigned long long *inputs, char *err, size_t errlen);

@@ -9,7 +9,10 @@
 #include "journal.h"
 #include "result_table.h"
 
-int cd_sweep_plan_load(cd_sweep_plan *p, const char *path, const char *case_path, int replicates, char *err, size_t errlen)
+#include <omp.h>
+
+int cd_sweep_plan_load(cd_sweep_plan *p, const char *path, const char *case_path, int replicates, int threads, char *err,
+                       size_t errlen)
 {
     static const char *const modes[] = {"grid", "list", NULL};
     int list = 0;
@@ -18,6 +21,7 @@ int cd_sweep_plan_load(cd_sweep_plan *p, const char *path, const char *case_path
         return -1;
     if (case_path)
         snprintf(p->s.case_path, sizeof p->s.case_path, "%s", case_path);
+    p->s.check_threads = threads > 0 ? threads : omp_get_max_threads(); /* as cd_run_jobs deals them */
     if (cd_params_get_choice(p->s.p, "sweep", "mode", modes, &list, err, errlen) < 0 ||
         cd_params_check_unused(p->s.p, err, errlen) != 0 || (p->n = cd_study_points(&p->s, list, &p->points, err, errlen)) < 0 ||
         cd_study_resolve_rule(&p->s, replicates, err, errlen) != 0 || cd_study_check(&p->s, 0, &p->inputs, err, errlen) != 0)

@@ -23,9 +23,11 @@ typedef struct cd_sweep_plan {
 
 /* Loads the study at path (case_path, when not NULL, replaces its [study] case; replicates > 0:
  * --replicates N, cd_study_resolve_rule), checks it
- * against the base case and makes every case's job. 0, or -1 with a message (bad input: the
- * study or the case refused); either way cd_sweep_plan_free frees it. */
-int cd_sweep_plan_load(cd_sweep_plan *p, const char *path, const char *case_path, int replicates, char *err, size_t errlen);
+ * against the base case (its values' loads on `threads` threads, the sweep's) and makes every
+ * case's job. 0, or -1 with a message (bad input: the study or the case refused); either way
+ * cd_sweep_plan_free frees it. */
+int cd_sweep_plan_load(cd_sweep_plan *p, const char *path, const char *case_path, int replicates, int threads, char *err,
+                       size_t errlen);
 void cd_sweep_plan_free(cd_sweep_plan *p);
 
 /* DIR/sweep.csv and .md: one row per case of the shard (every case when shard->count is 0) in

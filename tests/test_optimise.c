@@ -290,6 +290,20 @@ static void test_study_checks(void)
                  "bad sweep %zu: exit 2 before running, names the line and says '%s': %s", i, bad[i].expect, out);
     }
     {
+        /* the values are loaded on the sweep's threads (issue 20 item 5): with several refused,
+         * the one named is the first in the study's order, whatever the threads finish first */
+        char out[8192];
+        tk_write_file(dir, "bad_many.ini", "[study]\ncase = fast_case.ini\nset = run.duration_s=3\nmetrics = mean_motor_torque_Nm\n"
+                                           "[parameter a]\nkey = inverter.f_ref_Hz\nvalues = 40, 50, 45, 700, 48, 900\n"
+                                           "[parameter b]\nkey = rock.rc_MPa\nvalues = 30, -4\n");
+        for (int threads = 1; threads <= 2; threads++) {
+            char args[128];
+            snprintf(args, sizeof args, "sweep bad_many.ini --out bm --fresh --threads %d", threads);
+            TK_CHECK(run_cmd(args, out, sizeof out) == 2 && strstr(out, "refuses inverter.f_ref_Hz = 700") && !strstr(out, "cases:"),
+                     "%d thread(s): exit 2 naming the first refused value (700 Hz): %s", threads, out);
+        }
+    }
+    {
         /* a comparison point that runs but breaks a limit is infeasible, never ok */
         char out[8192], *table;
         tk_write_file(dir, "cmp.ini", "[study]\ncase = ../data/hybrid/shock.ini\nset = mesh.model=mean; run.duration_s=2.3\n"
