@@ -57,7 +57,7 @@ sweep_costs() { # BIN CASE
       serial = total - sum; if (serial < 0) serial = 0
       printf "%.4f %.4f %.4f %.4f %.4f\n", sum, mx, serial, (serial + sum) / (serial + ms), (serial + sum) / (serial + lpt)
     }' "$out_tmp/costs/sweep.journal"
-  awk -F'\t' 'NR == 1 { print "case,wall_s,cpu_s" } NR > 1 { print $3 "," $5 "," $6 }' "$out_tmp/costs/sweep.journal" | sort -t, -k1,1n > "$out_tmp/cases.csv"
+  { echo "case,wall_s,cpu_s"; awk -F'\t' 'NR > 1 { print $3 "," $5 "," $6 }' "$out_tmp/costs/sweep.journal" | sort -t, -k1,1n; } > "$out_tmp/cases.csv"
 }
 out_tmp=$(mktemp -d)
 trap 'rm -rf "$out_tmp"' EXIT
