@@ -39,6 +39,7 @@ typedef struct cd_tvms {
     int phase_dof;
     double teeth, offset;
     double eps, k1, k2, kv, smoothing;
+    double lin, quad; /* (4/eps)(k1 - k2) and (4/eps^2)(k1 - k2): cd_tvms_prepare */
 } cd_tvms;
 
 typedef struct cd_element {
@@ -108,10 +109,16 @@ void cd_drivetrain_rhs(const cd_drivetrain *dt, const double *y, const double *q
 void cd_drivetrain_jacobian(const cd_drivetrain *dt, const double *y, double *jac, int ld);
 /* Stiffness of element e at state y (its mesh law when time-varying). */
 double cd_drivetrain_element_stiffness(const cd_drivetrain *dt, const double *y, int e);
+/* Sets the law's coefficients from eps, k1 and k2 (before kv_for_mean and stiffness: the
+ * right-hand side evaluates the law at every mesh, and the divisions cost more than the rest). */
+void cd_tvms_prepare(cd_tvms *tv);
 /* The time-varying mesh stiffness K(x) of B2 at mesh phase x (any real; periodic in 1). */
 double cd_tvms_stiffness(const cd_tvms *tv, double x);
 /* kv making K's mean over a mesh cycle equal k_mean (0 when no positive kv does). */
 double cd_tvms_kv_for_mean(const cd_tvms *tv, double k_mean);
+/* The power dissipated in element dampers and ground damping (W), as energy_flows gives it,
+ * without the element states (machine B's energy integrals, at every step). */
+double cd_drivetrain_damping_power(const cd_drivetrain *dt, const double *y);
 /* Static twists y[k] (k != input) under the generalised torques q_ext, which must balance
  * (sum q_ext[k] / n_k = 0), with the mean mesh stiffnesses. 0, or -1 (singular, memory). */
 int cd_drivetrain_static_twists(const cd_drivetrain *dt, const double *q_ext, double *y);
