@@ -142,6 +142,13 @@ int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size
         check_count(p, "step_budget", v, 0.0, err, errlen) != 0)
         return -1;
     s->step_budget = (long)v;
+    if ((rc = cd_params_get_double(p, "solver", "newton_tolerance", CD_PARAM_POSITIVE, &s->nonlin_coef, err, errlen)) < 0)
+        return -1;
+    if (rc == 0 && s->nonlin_coef >= 1.0) {
+        cd_params_error(p, "solver", "newton_tolerance", err, errlen,
+                        "must be below 1 (a share of the local error test), got %g", s->nonlin_coef);
+        return -1;
+    }
     if (cd_params_get_double(p, "solver", "wall_budget_s", CD_PARAM_NONNEGATIVE, &s->wall_budget_s, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmax_s", CD_PARAM_NONNEGATIVE, &s->hmax, err, errlen) < 0 ||
         cd_params_get_double(p, "solver", "hmin_s", CD_PARAM_NONNEGATIVE, &s->hmin, err, errlen) < 0 ||
@@ -331,6 +338,11 @@ cd_solver *cd_solver_create(const cd_ode *ode, const cd_solver_settings *set, co
         goto fail;
     if (set->setup_every > 0 && CVodeSetLSetupFrequency(s->cvode, set->setup_every) != CV_SUCCESS) {
         snprintf(err, errlen, "CVodeSetLSetupFrequency failed: %s", s->msg);
+        goto fail;
+    }
+    /* an older Newton matrix converges more slowly: a tighter test keeps the corrector's error */
+    if (set->nonlin_coef > 0.0 && CVodeSetNonlinConvCoef(s->cvode, set->nonlin_coef) != CV_SUCCESS) {
+        snprintf(err, errlen, "CVodeSetNonlinConvCoef failed: %s", s->msg);
         goto fail;
     }
     if (ode->root) {

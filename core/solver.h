@@ -56,6 +56,7 @@ typedef struct cd_solver_settings {
     int analytic_jacobian; /* use cd_ode.jac when given */
     long max_steps;        /* per output interval, CVODE's mxstep */
     long step_budget;      /* total internal steps allowed for a run (0: unlimited) */
+    double nonlin_coef;    /* Newton's convergence test as a share of the error test (0: CVODE's 0.1) */
     double wall_budget_s;  /* wall time allowed for a run (0: unlimited) */
     double hmax;           /* s, 0: none */
     double hmin;           /* s, 0: CVODE's default */
@@ -73,7 +74,7 @@ typedef struct cd_solver cd_solver;
 
 /* Defaults, then [solver] keys: method = bdf|adams|esdirk, max_order, esdirk_table, rtol, atol_energy_J, linear_solver =
  * sparse|dense|sundials_dense|band, jacobian = analytic|difference, max_steps, step_budget,
- * wall_budget_s, hmax_s, hmin_s, band_width, setup_every_steps. */
+ * wall_budget_s, hmax_s, hmin_s, band_width, setup_every_steps, newton_tolerance. */
 void cd_solver_defaults(cd_solver_settings *s);
 int cd_solver_settings_load(cd_solver_settings *s, cd_params *p, char *err, size_t errlen);
 const char *cd_method_name(cd_method m);

@@ -132,6 +132,9 @@ int cd_cmd_bench(int argc, char **argv)
         {"ESDIRK order 5 (ARKStep)", {"solver.method=esdirk"}, 1},
         {"rtol 1e-4", {"solver.rtol=1e-4"}, 1},
         {"rtol 1e-6", {"solver.rtol=1e-6"}, 1},
+        /* fewer Newton-matrix set-ups (issue 20): 10 % fewer instructions on machine A's cut, but
+         * not the default: the 25 Hz cut stalls with it, the speed-loop step takes 4x the steps */
+        {"250-step set-ups, Newton 0.05", {"solver.setup_every_steps=250", "solver.newton_tolerance=0.05"}, 2},
     };
     cd_cli_begin(&p, "bench", argc, argv);
     while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
