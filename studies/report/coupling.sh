@@ -30,9 +30,12 @@ sed -e 's#^set = mesh.model=tvms#set = mesh.model=mean#' studies/coupling.ini > 
 grep -q '^set = mesh.model=mean' "$OUT/coupling_mean.ini"
 "$CUTDRIVE" optimise coupling "$OUT/coupling_mean.ini" --out "$OUT/optimum_mean" --case "$DATA_B/shock.ini" >/dev/null
 read -r k_mean c_mean < <(python3 "$(dirname "$0")/coupling_optima.py" --decision "$OUT/optimum_mean/coupling.csv")
+# its summary carries wall times, so it stays out of the report (which must regenerate unchanged)
+cross=$(mktemp)
+trap 'rm -f "$cross"' EXIT
 "$CUTDRIVE" simulate "$DATA_B/shock.ini" --set mesh.model=tvms --set coupler1.k_Nm_per_rad="$k_mean" \
-  --set coupler1.c_Nms_per_rad="$c_mean" --summary "$OUT/mean_optimum_tvms.json" --quiet
-python3 "$(dirname "$0")/coupling_optima.py" "$OUT" \
+  --set coupler1.c_Nms_per_rad="$c_mean" --summary "$cross" --quiet
+python3 "$(dirname "$0")/coupling_optima.py" "$OUT" "$cross" \
   "$("$CUTDRIVE" version | cut -d' ' -f1-2), case $DATA_B/shock.ini (studies/report/coupling.sh)" >&2
 step plots
 # the sweep tables by column name (columns.py: a quoted status cell may hold commas)

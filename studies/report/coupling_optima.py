@@ -2,9 +2,9 @@
 """O2 on both mesh-stiffness laws, side by side (issue 20 item 3).
 
 usage: coupling_optima.py --decision TABLE.csv  -- prints the optimum row's k and c
-       coupling_optima.py OUT PROVENANCE  -- reads OUT/optimum/coupling.csv (O2 on the
-time-varying law, studies/coupling.ini), OUT/optimum_mean/coupling.csv (the same study on the
-mean stiffness) and OUT/mean_optimum_tvms.json (the mean-stiffness optimum run on the
+       coupling_optima.py OUT CROSS.json PROVENANCE  -- reads OUT/optimum/coupling.csv (O2 on
+the time-varying law, studies/coupling.ini), OUT/optimum_mean/coupling.csv (the same study on
+the mean stiffness) and CROSS.json (the summary of the mean-stiffness optimum run on the
 time-varying law), writes OUT/optima.{csv,md}: each optimum's coupler and figures, and whether
 the optimum moved. Columns by name, never by position. PROVENANCE heads both tables.
 """
@@ -17,9 +17,9 @@ FIGURES = [OBJ, 'peak_mesh_force_stage1_sp_N', 'amplitude_mesh_force_stage2_sp_N
 MOVED = 0.05  # a decision that changes by more than 5 % has moved (COBYLA's xtol is 2e-3)
 
 
-if len(sys.argv) != 3:
+if len(sys.argv) not in (3, 4) or (len(sys.argv) == 3) != (sys.argv[1] == '--decision'):
     sys.exit(__doc__)
-out, provenance = sys.argv[1], sys.argv[2]
+out, provenance = sys.argv[1], sys.argv[-1]
 
 
 def optimum_row(path):
@@ -37,7 +37,7 @@ if out == '--decision':
     sys.exit(0)
 tvms = optimum_row('%s/optimum/coupling.csv' % out)
 mean = optimum_row('%s/optimum_mean/coupling.csv' % out)
-with open('%s/mean_optimum_tvms.json' % out) as f:
+with open(sys.argv[2]) as f:
     cross = json.load(f)
 
 rows = [
