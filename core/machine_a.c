@@ -768,6 +768,7 @@ void cd_machine_a_signals(cd_machine_a *m, double t, const double *y, double *si
     sig[CD_SIG_FILTER_LOSSES] = p[CD_POWER_FILTER];
     sig[CD_SIG_FILTER_ENERGY] = filter_energy(m, y);
     sig[CD_SIG_STALL_TIME] = fmax(isnan(m->slow_since) ? 0.0 : t - m->slow_since, isnan(m->fmin_since) ? 0.0 : t - m->fmin_since);
-    for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers */
-        sig[CD_SIG_N_FIXED + e] = m->dt.elements[e].k * m->delta[e] + m->dt.elements[e].c * m->rate[e];
+    for (int e = 0; e < m->dt.n_elements; e++) /* m->delta, m->rate: from point_powers; a planetary mesh's
+                                                  * stiffness may vary with its phase, as in machine B */
+        sig[CD_SIG_N_FIXED + e] = cd_drivetrain_element_stiffness(&m->dt, y, e) * m->delta[e] + m->dt.elements[e].c * m->rate[e];
 }
