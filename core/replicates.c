@@ -115,8 +115,11 @@ void cd_replicates_compute(const cd_summary *runs, int n, unsigned long long see
             snprintf(out->message, sizeof out->message, "%s: %s: %s", who, cd_status_str((cd_status)runs[i].status),
                      runs[i].message);
         }
-        if (runs[i].warning[0] && !out->warning[0])
-            snprintf(out->warning, sizeof out->warning, "%s: %s", who, runs[i].warning);
+        /* a prefixed warning longer than the field is cut at its end on purpose (the replicate's own
+         * summary keeps it whole); testing snprintf's count says so to GCC's -Wformat-truncation */
+        if (runs[i].warning[0] && !out->warning[0] &&
+            snprintf(out->warning, sizeof out->warning, "%s: %s", who, runs[i].warning) >= (int)sizeof out->warning)
+            out->warning[sizeof out->warning - 1] = '\0';
     }
     n_fig = cd_summary_figures(&runs[0], keys, values, CD_REPLICATES_MAX_FIGURES);
     out->n_figures = (int)n_fig;
