@@ -126,9 +126,9 @@ int cd_cmd_bench(int argc, char **argv)
     static const struct { const char *label; const char *over[2]; int n; } variants[] = {
         {"SUNDIALS' own dense LU (-O0 lib)", {"solver.linear_solver=sundials_dense"}, 1},
         {"difference-quotient Jacobian", {"solver.jacobian=difference"}, 1},
-        {"max order 2", {"solver.max_order=2"}, 1},
-        {"max order 3", {"solver.max_order=3"}, 1},
-        {"max order 5", {"solver.max_order=5"}, 1},
+        {"max order 2, the case's method", {"solver.max_order=2"}, 1},
+        {"max order 3, the case's method", {"solver.max_order=3"}, 1},
+        {"max order 5, the case's method", {"solver.max_order=5"}, 1},
         {"ESDIRK order 5 (ARKStep)", {"solver.method=esdirk"}, 1},
         {"rtol 1e-4", {"solver.rtol=1e-4"}, 1},
         {"rtol 1e-6", {"solver.rtol=1e-6"}, 1},
