@@ -1,4 +1,4 @@
-/* machine: the one interface the run loop (case.c) and the metrics see, over the machines of
+/* machine: the one interface the run loop (case_stepping.c) and the metrics see, over the machines of
  * MODELS.md. A machine is a table of operations (cd_machine_ops) registered under its
  * [machine] kind in machine.c: inverter (machine A, the R-130's inverter-fed drive; the
  * default; machine_a_ops.c) | hybrid (machine B, the electro-hydraulic hybrid drive;
@@ -130,7 +130,7 @@ int cd_machine_set_input(cd_machine *m, int i, double value, double t);
 
 /* For the machines' finish_summary: appends a machine figure to s->extra. 0, or -1 when the
  * summary already holds CD_SUMMARY_MAX_EXTRA of them (the caller's machine lists too many).
- * A machine lists at most CD_SUMMARY_MACHINE_EXTRA: the rest is the run's own (case.c). */
+ * A machine lists at most CD_SUMMARY_MACHINE_EXTRA: the rest is the run's own (case_stepping.c). */
 int cd_summary_add_extra(cd_summary *s, const char *key, double v);
 
 #endif

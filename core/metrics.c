@@ -234,7 +234,7 @@ void cd_metrics_finish(const cd_metrics *m, cd_summary *s)
     s->delta_spring_J = m->last_energy[1] - m->first_energy[1];
     s->delta_magnetic_J = m->last_energy[2] - m->first_energy[2];
     s->delta_filter_J = mp->filter_energy >= 0 ? m->last_energy[3] - m->first_energy[3] : NAN;
-    s->signal_mean = m->sum; /* finished into means by the caller (case.c) */
+    s->signal_mean = m->sum; /* finished into means by the caller (case_stepping.c) */
     s->signal_min = m->min;
     s->signal_max = m->max;
     s->samples = m->n_samples;

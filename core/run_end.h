@@ -1,4 +1,4 @@
-/* run_end: what ends a run (case.c's loop). A time, [run] duration_s; or equal work since the
+/* run_end: what ends a run (case_stepping.c's loop). A time, [run] duration_s; or equal work since the
  * cut started, so that designs are compared over the same rock instead of the same seconds:
  * [cutting] revolutions of the heads (found during the run, a root of the solver) or
  * [cutting] volume_m3 of rock (cut rate x time cutting: a computed end). Exactly one of the

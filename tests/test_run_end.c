@@ -1,4 +1,4 @@
-/* test_run_end: what ends a run (core/case.c): [run] duration_s, or equal work since the cut
+/* test_run_end: what ends a run (core/case_stepping.c): [run] duration_s, or equal work since the cut
  * started, [cutting] revolutions (a root of the solver) or [cutting] volume_m3 (a computed end).
  *  - 50 Hz and 25 Hz cuts over the same revolutions: each ends where its heads have turned them,
  *    to rounding (the run's own figure) and to the trace (its head speed integrated
