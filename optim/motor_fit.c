@@ -591,6 +591,11 @@ typedef struct minimax_data {
     problem *pb;
     cd_motor_fit_ws *ws;
     int m; /* active targets */
+    /* the last point evaluated: SLSQP asks for the gradient at the point its line search has
+     * just accepted, whose residuals (a full breakdown-torque search, as costly as the whole
+     * Jacobian) are then taken from here */
+    int have_last;
+    double x_last[MAXP], r_last[MAXM], sb_last;
 } minimax_data;
 
 static double minimax_objective(unsigned n, const double *x, double *grad, void *data)
@@ -611,7 +616,17 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
     double sb;
     int i, k;
     (void)n_con;
-    residuals(d->pb, x, 0.0, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
+    if (d->have_last && memcmp(x, d->x_last, sizeof(double) * (size_t)np) == 0) {
+        memcpy(d->ws->r, d->r_last, sizeof(double) * (size_t)(m + np));
+        sb = d->sb_last;
+        d->pb->n_eval++; /* an evaluation asked for: the iteration count stays that of SLSQP */
+    } else {
+        residuals(d->pb, x, 0.0, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
+        memcpy(d->x_last, x, sizeof(double) * (size_t)np);
+        memcpy(d->r_last, d->ws->r, sizeof(double) * (size_t)(m + np));
+        d->sb_last = sb;
+        d->have_last = 1;
+    }
     if (grad)
         jacobian(d->pb, x, d->ws->r, m + np, sb, d->ws->jac);
     for (i = 0; i < m; i++) {
@@ -651,6 +666,7 @@ static int minimax_refine(problem *pb, cd_motor_fit_ws *ws, double *th, double w
     d.pb = pb;
     d.ws = ws;
     d.m = m;
+    d.have_last = 0;
     for (k = 0; k < np; k++) {
         x[k] = th[k];
         lb[k] = THETA_MIN;
