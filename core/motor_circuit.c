@@ -101,12 +101,22 @@ double cd_motor_friction_torque(const cd_motor_circuit *c, double w, double *dto
 
 /* Rotor-side admittance (magnetising branch and both cages in parallel) and the cage
  * admittances, per phase. */
+/* 1 / (j x): Smith's division by a purely imaginary x > 0 is exactly (+0, -1 / x) (ratio 0, so
+ * the real part is 0 / x and the imaginary -1 / x), hence the same bits as cd_cdiv without its
+ * branches; it runs at every point of every torque-speed search. */
+static double complex magnetising_admittance(double x)
+{
+    if (x > 0.0 && cd_cdiv_in_range(x))
+        return CMPLX(0.0, -1.0 / x);
+    return cd_cdiv(1.0, I * x);
+}
+
 static double complex rotor_admittance(const cd_motor_circuit *c, double w, double s,
                                        double complex *y1, double complex *y2)
 {
     *y1 = cd_cdiv(s, c->rw1 + I * (s * w * c->lw1));
     *y2 = cd_cdiv(s, c->rw2 + I * (s * w * c->lw2));
-    return cd_cdiv(1.0, I * (w * c->m)) + *y1 + *y2;
+    return magnetising_admittance(w * c->m) + *y1 + *y2;
 }
 
 /* ---- saturation: the chord-inductance fixed point ------------------------------------------
