@@ -15,6 +15,15 @@
 #include <float.h>
 #include <math.h>
 
+/* a complex from its two parts, exact for every value (x + I * y is not, for infinities and
+ * signed zeros): C11's CMPLX, which glibc defines for GCC only (the fuzz build is clang's);
+ * C11 6.2.5 lays a complex out as an array of its two reals */
+static inline double complex cd_cmplx(double re, double im)
+{
+    union { double complex z; double part[2]; } u = {.part = {re, im}};
+    return u.z;
+}
+
 #define CD_CDIV_SAFE_LO 1e-150
 #define CD_CDIV_SAFE_HI 1e150
 
@@ -59,7 +68,7 @@ static CD_CDIV_INLINE double complex cd_cdiv(double complex num, double complex 
             y = (b - (d * (a / c))) / denom;
         }
     }
-    return CMPLX(x, y);
+    return cd_cmplx(x, y);
 }
 
 #endif

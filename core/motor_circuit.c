@@ -107,7 +107,7 @@ double cd_motor_friction_torque(const cd_motor_circuit *c, double w, double *dto
 static double complex magnetising_admittance(double x)
 {
     if (x > 0.0 && cd_cdiv_in_range(x))
-        return CMPLX(0.0, -1.0 / x);
+        return cd_cmplx(0.0, -1.0 / x);
     return cd_cdiv(1.0, I * x);
 }
 
