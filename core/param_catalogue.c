@@ -285,6 +285,7 @@ static const cd_param_doc catalogue[] = {
     {"fit", "ls_sat_knee_ratio", "-", "its knee over the rated current (> 1)", "A2, O4"},
     {"fit", "lw2_sat_share", "-", "an outer-cage leakage saturation given: its saturable share", "A2, O4"},
     {"fit", "lw2_sat_knee_ratio", "-", "its knee over the rated current", "A2, O4"},
+    {"fit", "max_sat_share", "-", "cap of a fitted leakage's saturable share k (0.1 .. 0.99, default 0.99): the leakage keeps at least 1 - k of its unsaturated value; lower is the more conservative physics, and fewer motors fit", "A2, O4"},
     {"fit", "m_H", "H", "magnetising inductance given (a no-load test), not fitted: with core_loss_share and any saturation given the six catalogue figures fix the other six parameters", "A2, O4"},
 };
 

@@ -37,7 +37,10 @@
 #define SAT_SECOND_CHANCE 2.0       /* saturable fit: a best missing by less than this many tolerances refines the runner-up too */
 #define SAT_GOOD_ENOUGH 0.1         /* saturable fit: a start within this share of the tolerance ends the search */
 #define SAT_CHAIN_FAR 3.0           /* saturable minimax: restarts only while within this many tolerances */
-#define SAT_SHARE_MAX 0.99          /* saturable share of a leakage: some (end windings) never saturates */
+/* the shipped cap of a leakage's saturable share (some, the end windings', never saturates);
+ * the starts below are placed relative to it, so that another cap (opt.max_sat_share) moves
+ * them along */
+#define SAT_SHARE_MAX CD_MOTOR_FIT_MAX_SAT_SHARE
 #define CERT_EVALS 300              /* SLSQP iterations per pass of the certificate's min-max */
 #define CERT_PASSES 3               /* passes per start while the worst residual falls by 2 % */
 #define CERT_LIFT_SHARE 0.05        /* a linear start lifted into the saturable family: small shares */
@@ -89,6 +92,7 @@ typedef struct problem {
     cd_motor_saturation fixed_sat;
     double gc_fixed;        /* pu, when np == 7 */
     double xm_fixed;        /* pu, > 0: Xm given (opt.fixed_xm) */
+    double share_max;       /* cap of the saturable shares (opt.max_sat_share) */
     double gc_ref;          /* pu, scale of gc (the non-rotor-copper losses) */
     double prior[MAXP];
     double w_prior;
@@ -155,6 +159,7 @@ void cd_motor_fit_options_default(cd_motor_fit_options *opt)
     opt->saturation = 1;
     opt->fixed_ls_share = opt->fixed_ls_knee = opt->fixed_lw2_share = opt->fixed_lw2_knee = 0.0;
     opt->fixed_xm = 0.0;
+    opt->max_sat_share = CD_MOTOR_FIT_MAX_SAT_SHARE;
 }
 
 cd_motor_fit_ws *cd_motor_fit_ws_create(void)
@@ -195,9 +200,9 @@ static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circu
     } else if (pb->sat) {
         /* a law for the stator and one for the outer cage (motor_fit.h, "Saturation") */
         const double *q = t + pb->n_lin;
-        c->sat.ls_share = SAT_SHARE_MAX / (1.0 + exp(-q[0]));
+        c->sat.ls_share = pb->share_max / (1.0 + exp(-q[0]));
         c->sat.ls_knee_A = 1.0 + exp(q[1]);
-        c->sat.lw2_share = SAT_SHARE_MAX / (1.0 + exp(-q[2]));
+        c->sat.lw2_share = pb->share_max / (1.0 + exp(-q[2]));
         c->sat.lw2_knee_A = ROTOR_KNEE_MIN + exp(q[3]);
     }
 }
@@ -214,7 +219,7 @@ static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, doubl
     if (pb->n_lin == NLIN)
         th[7] = log(c->gc / pb->gc_ref);
     if (pb->sat) {
-        double s1 = c->sat.ls_share / SAT_SHARE_MAX, s2 = c->sat.lw2_share / SAT_SHARE_MAX;
+        double s1 = c->sat.ls_share / pb->share_max, s2 = c->sat.lw2_share / pb->share_max;
         th[pb->n_lin] = log(s1 / (1.0 - s1));
         th[pb->n_lin + 1] = log(c->sat.ls_knee_A - 1.0);
         th[pb->n_lin + 2] = log(s2 / (1.0 - s2));
@@ -916,9 +921,9 @@ static unsigned active_bounds_of(const problem *pb, const double *th)
     unsigned b = 0;
     theta_to_circuit(pb, th, &c);
     if (pb->sat) {
-        b |= c.sat.ls_share >= SAT_SHARE_MAX - 5e-3 ? CD_MOTOR_FIT_BOUND_LS_SHARE : 0u;
+        b |= c.sat.ls_share >= pb->share_max - 5e-3 ? CD_MOTOR_FIT_BOUND_LS_SHARE : 0u;
         b |= c.sat.ls_knee_A <= 1.01 ? CD_MOTOR_FIT_BOUND_LS_KNEE : 0u;
-        b |= c.sat.lw2_share >= SAT_SHARE_MAX - 5e-3 ? CD_MOTOR_FIT_BOUND_LW2_SHARE : 0u;
+        b |= c.sat.lw2_share >= pb->share_max - 5e-3 ? CD_MOTOR_FIT_BOUND_LW2_SHARE : 0u;
         b |= c.sat.lw2_knee_A <= 1.01 * ROTOR_KNEE_MIN ? CD_MOTOR_FIT_BOUND_LW2_KNEE : 0u;
     }
     b |= th[4] <= DISTINCT_THETA + 1e-3 ? CD_MOTOR_FIT_BOUND_RW : 0u;
@@ -932,7 +937,7 @@ static void lift_start(const problem *pb, const double *th_lin, double *th)
     memset(th, 0, sizeof(double) * MAXP);
     memcpy(th, th_lin, sizeof(double) * (size_t)pb->n_lin);
     if (pb->sat) {
-        double share = CERT_LIFT_SHARE / SAT_SHARE_MAX;
+        double share = CERT_LIFT_SHARE / pb->share_max; /* max_sat_share >= 0.1: below 1 */
         th[pb->n_lin] = th[pb->n_lin + 2] = log(share / (1.0 - share));
         th[pb->n_lin + 1] = log(CERT_LIFT_KNEE - 1.0);
         th[pb->n_lin + 3] = log(CERT_LIFT_KNEE - ROTOR_KNEE_MIN);
@@ -1376,6 +1381,14 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
         return res->status;
     }
     pb.xm_fixed = opt.fixed_xm;
+    if (!(opt.max_sat_share >= CD_MOTOR_FIT_MIN_SAT_SHARE && opt.max_sat_share <= CD_MOTOR_FIT_MAX_SAT_SHARE)) {
+        res->status = CD_MOTOR_FIT_BAD_INPUT;
+        snprintf(res->message, sizeof res->message, "cap of the saturable leakage share %g: must be in [%g, %g]",
+                 opt.max_sat_share, CD_MOTOR_FIT_MIN_SAT_SHARE, CD_MOTOR_FIT_MAX_SAT_SHARE);
+        res->seconds = omp_get_wtime() - t0;
+        return res->status;
+    }
+    pb.share_max = opt.max_sat_share;
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
     tn = cat->eff * cat->pf / (1.0 - cat->slip);

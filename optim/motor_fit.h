@@ -196,7 +196,15 @@ typedef struct cd_motor_fit_options {
        (core_loss_share), Xm (this) and any saturation must be given for the other six
        parameters to be fixed by the six figures (tests/test_motor_fit.c, recovery) */
     double fixed_xm;
+    /* the cap of a fitted leakage's saturable share k, so that the leakage keeps at least 1 - k of
+       its unsaturated value (default CD_MOTOR_FIT_MAX_SAT_SHARE; at least
+       CD_MOTOR_FIT_MIN_SAT_SHARE). The coverage of the IEC set rests on it (README: 0.99 95.8 %,
+       0.7 about 69 %, 0.5 about 49 %): a lower cap is the more conservative physics */
+    double max_sat_share;
 } cd_motor_fit_options;
+
+#define CD_MOTOR_FIT_MAX_SAT_SHARE 0.99
+#define CD_MOTOR_FIT_MIN_SAT_SHARE 0.1
 
 /* Which circuit a fit needed. */
 typedef enum cd_motor_fit_model {

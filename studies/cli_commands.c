@@ -94,9 +94,9 @@ static const cd_cli_command commands[] = {
         "fit-motor", {NULL, NULL}, cd_cmd_fit_motor,
         "fits a motor's double-cage circuit to its catalogue data",
         {"fit-motor MOTOR.ini [--out FILE.ini] [--json FILE|-] [--curves FILE.csv] [--tol PCT] [--quiet] "
-         "[--no-timings]",
+         "[--max-sat-share K] [--no-timings]",
          "fit-motor --csv TABLE.csv [--out FILE.csv|-] [--threads N] [--tol PCT] [--core-loss-share X] "
-         "[--diagnose] [--linear-only] [--no-timings]"},
+         "[--max-sat-share K] [--diagnose] [--linear-only] [--no-timings]"},
         "Fits the seven double-cage parameters (Rs, Ls, M, Rw1, Lw1, Rw2, Lw2; MODELS.md A2, O4) to the rated "
         "power, efficiency and power factor, the breakdown and locked-rotor torque and the locked-rotor current "
         "(and the rated current where given) of section [motor catalogue] of MOTOR.ini (every key is documented "

@@ -71,6 +71,10 @@
     X(FIT_MOTOR_CORE_LOSS_SHARE, "--core-loss-share", "X", NULL, CD_CLI_NOTHING, NULL, \
       "With --csv: fixes the iron losses' share of the rated losses at X (0 <= X < 1) instead of fitting it. One motor: " \
       "[fit] core_loss_share in the motor file.") \
+    X(FIT_MOTOR_MAX_SAT_SHARE, "--max-sat-share", "K", NULL, CD_CLI_NOTHING, NULL, \
+      "Caps a fitted leakage's saturable share at K (0.1 <= K <= 0.99, default 0.99), so that the leakage keeps at " \
+      "least 1 - K of its unsaturated value (one motor: also [fit] max_sat_share). The IEC set's coverage rests on " \
+      "it: see the README.") \
     X(FIT_MOTOR_DIAGNOSE, "--diagnose", NULL, NULL, CD_CLI_NOTHING, NULL, \
       "With --csv: refits each motor that does not fit with each target left out in turn, to name the conflicting targets " \
       "(slower).") \

@@ -202,6 +202,15 @@ static int load_catalogue(const char *path, si_catalogue *c, cd_motor_fit_option
                 goto done;
             opt->fixed_xm = m_h * TWO_PI * c->freq_Hz / (c->u_rms_V / c->i_base_A);
         }
+        rc = cd_params_get_double(p, "fit", "max_sat_share", CD_PARAM_POSITIVE, &opt->max_sat_share, err, errlen);
+        if (rc < 0)
+            goto done;
+        if (rc == 0 && !(opt->max_sat_share >= CD_MOTOR_FIT_MIN_SAT_SHARE && opt->max_sat_share <= CD_MOTOR_FIT_MAX_SAT_SHARE)) {
+            cd_params_error(p, "fit", "max_sat_share", err, errlen, "%g is outside [%g, %g]", opt->max_sat_share,
+                            CD_MOTOR_FIT_MIN_SAT_SHARE, CD_MOTOR_FIT_MAX_SAT_SHARE);
+            rc = -1;
+            goto done;
+        }
         rc = cd_params_get_double(p, "fit", "tolerance_pct", CD_PARAM_POSITIVE, &tol_pct, err, errlen);
         if (rc < 0)
             goto done;
@@ -527,7 +536,7 @@ static void curves_writer(FILE *f, const char *path, const si_catalogue *c,
 }
 
 static int fit_one(const char *path, const char *out_ini, const char *out_json,
-                   const char *out_curves, double tol_cli, int quiet)
+                   const char *out_curves, double tol_cli, double max_share_cli, int quiet)
 {
     si_catalogue c;
     cd_motor_catalogue pu;
@@ -544,6 +553,8 @@ static int fit_one(const char *path, const char *out_ini, const char *out_json,
     }
     if (tol_cli > 0.0)
         opt.tolerance = tol_cli;
+    if (max_share_cli > 0.0)
+        opt.max_sat_share = max_share_cli;
     to_pu(&c, &pu);
     ws = cd_motor_fit_ws_create();
     if (!ws) {
@@ -641,10 +652,13 @@ static int write_table(FILE *f, const char *path, const cd_motor_fit_options *op
     size_t i;
     int t;
     fprintf(f, "# cutdrive %s fit-motor --csv %s; tolerance %.3g %%, core_loss_share %s%.3g, "
-               "%d threads%s\n",
+               "%d threads%s",
             cd_version(), path, 100.0 * opt->tolerance, opt->core_loss_share < 0 ? "fitted, prior " : "",
             opt->core_loss_share < 0 ? CD_MOTOR_FIT_CORE_PRIOR : opt->core_loss_share, threads,
             opt->saturation ? "" : ", linear circuit only");
+    if (opt->saturation && opt->max_sat_share != CD_MOTOR_FIT_MAX_SAT_SHARE)
+        fprintf(f, ", saturable shares at most %g", opt->max_sat_share); /* the default's header is unchanged */
+    fputc('\n', f);
     fprintf(f, "# per unit of U_rated (phase) and I_rated = Pn / (3 U eff pf); reactances at f_rated\n"
                "# status: 1 ok, -1 bad-input, -2 inconsistent, -3 cages-not-distinct; model: 0 linear, 1 saturable "
                "(the leakage saturation columns, motor_saturation.h: shares and knees 0 for 0);"
@@ -773,7 +787,7 @@ static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *
     }
 }
 
-static int fit_table(const char *path, const char *out, int threads, double tol_cli,
+static int fit_table(const char *path, const char *out, int threads, double tol_cli, double max_share_cli,
                      double core_share, int have_core_share, int diagnose, int linear_only)
 {
     cd_motor_catalogue *cats = NULL;
@@ -792,6 +806,8 @@ static int fit_table(const char *path, const char *out, int threads, double tol_
     cd_motor_fit_options_default(&opt);
     if (tol_cli > 0.0)
         opt.tolerance = tol_cli;
+    if (max_share_cli > 0.0)
+        opt.max_sat_share = max_share_cli;
     if (have_core_share)
         opt.core_loss_share = core_share;
     opt.diagnose = diagnose;
@@ -844,7 +860,7 @@ static int parse_number(const char *s, double *out) { return cd_text_double(s, o
 int cd_cmd_fit_motor(int argc, char **argv)
 {
     const char *ini = NULL, *table = NULL, *out = NULL, *json = NULL, *curves = NULL;
-    double tol = 0.0, core_share = -1.0, v;
+    double tol = 0.0, max_share = 0.0, core_share = -1.0, v;
     const char *a;
     int threads = 0, quiet = 0, diagnose = 0, have_core = 0, linear_only = 0, o;
     cd_cli_parser p;
@@ -896,6 +912,14 @@ int cd_cmd_fit_motor(int argc, char **argv)
             core_share = v;
             have_core = 1;
             break;
+        case CD_OPT_FIT_MOTOR_MAX_SAT_SHARE:
+            if (parse_number(a, &v) != 0 || !(v >= CD_MOTOR_FIT_MIN_SAT_SHARE && v <= CD_MOTOR_FIT_MAX_SAT_SHARE)) {
+                fprintf(stderr, "cutdrive fit-motor: --max-sat-share needs a number in [%g, %g], got '%s'\n",
+                        CD_MOTOR_FIT_MIN_SAT_SHARE, CD_MOTOR_FIT_MAX_SAT_SHARE, a);
+                return 2;
+            }
+            max_share = v;
+            break;
         case CD_OPT_FIT_MOTOR_DIAGNOSE:
             diagnose = 1;
             break;
@@ -920,12 +944,12 @@ int cd_cmd_fit_motor(int argc, char **argv)
             fprintf(stderr, "cutdrive fit-motor: --json and --curves are for one motor, not --csv\n");
             return 2;
         }
-        return fit_table(table, out, threads, tol, core_share, have_core, diagnose, linear_only);
+        return fit_table(table, out, threads, tol, max_share, core_share, have_core, diagnose, linear_only);
     }
     if (have_core || threads || diagnose || linear_only) {
         fprintf(stderr, "cutdrive fit-motor: --core-loss-share, --threads, --diagnose and --linear-only are for "
                         "--csv; set [fit] core_loss_share in the motor file\n");
         return 2;
     }
-    return fit_one(ini, out, json, curves, tol, quiet);
+    return fit_one(ini, out, json, curves, tol, max_share, quiet);
 }

@@ -247,6 +247,35 @@ static void test_subset(void)
              q.share_within_1pct, SUBSET_SHARE_1PCT_MIN);
     TK_CHECK(q.share_within_01pct >= SUBSET_SHARE_01PCT_MIN, "share within 0.1 %% = %.4f, floor %.2f",
              q.share_within_01pct, SUBSET_SHARE_01PCT_MIN);
+    {
+        /* the cap of the saturable shares (opt.max_sat_share): every saturable fit keeps at least
+         * 1 - cap of each leakage, fewer motors fit than under the shipped cap, and a cap outside
+         * its range is bad input */
+        cd_motor_fit_quality qc;
+        size_t n_over = 0, n_sat_cap = 0;
+        opt.max_sat_share = 0.5;
+        TK_CHECK(cd_motor_fit_batch(cat, n, &opt, 2, r2) == 0, "batch with the shares capped at 0.5");
+        for (i = 0; i < n; i++) {
+            const cd_motor_fit_result *a = &r2[i];
+            if (a->status != CD_MOTOR_FIT_OK || a->model != CD_MOTOR_FIT_SATURABLE)
+                continue;
+            n_sat_cap++;
+            n_over += !(a->ls_sat_share <= 0.5 && a->lw2_sat_share <= 0.5 && a->ls_lr_ratio >= 0.5 && a->lw2_lr_ratio >= 0.5);
+        }
+        TK_CHECK(cd_motor_fit_quality_of(r2, n, &qc) == 0, "quality figures, capped");
+        printf("  subset, shares capped at 0.5: %.1f %% within 1 %% (%zu saturable fits)\n", 100 * qc.share_within_1pct,
+               n_sat_cap);
+        TK_CHECK(n_sat_cap > 0 && n_over == 0, "capped at 0.5: %zu of %zu saturable fits above the cap", n_over, n_sat_cap);
+        TK_CHECK(qc.share_within_1pct < q.share_within_1pct, "the cap costs coverage: %.4f against %.4f",
+                 qc.share_within_1pct, q.share_within_1pct);
+        {
+            cd_motor_fit_ws *ws = cd_motor_fit_ws_create();
+            opt.max_sat_share = 1.0;
+            TK_CHECK(ws && cd_motor_fit(&cat[0], &opt, ws, &r3[0]) == CD_MOTOR_FIT_BAD_INPUT && strstr(r3[0].message, "share"),
+                     "a cap of 1 is refused: %s", r3[0].message);
+            cd_motor_fit_ws_destroy(ws);
+        }
+    }
 done:
     free(cat);
     free(r1);
