@@ -939,6 +939,10 @@ int cd_cmd_fit_motor(int argc, char **argv)
         cd_cli_print_usage(stderr, p.cmd);
         return 2;
     }
+    if (linear_only && max_share > 0.0) {
+        fprintf(stderr, "cutdrive fit-motor: --max-sat-share caps the saturable leakages, which --linear-only leaves out\n");
+        return 2;
+    }
     if (table) {
         if (json || curves) {
             fprintf(stderr, "cutdrive fit-motor: --json and --curves are for one motor, not --csv\n");

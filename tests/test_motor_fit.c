@@ -709,8 +709,9 @@ static void test_cli(void)
     /* loss shares that leave nothing for the copper, and one out of [0, 1] */
     {
         static const char *const shares[] = {"core_loss_share = 0.6\nfriction_share = 0.3\nstray_load_share = 0.2\n",
-                                             "friction_share = 1.5\n"};
-        for (int k = 0; k < 2; k++) {
+                                             "friction_share = 1.5\n", "max_sat_share = 2\n"};
+        static const char *const named[] = {"core_loss_share", "friction_share", "max_sat_share"};
+        for (int k = 0; k < 3; k++) {
             f = fopen(ini_bad, "w");
             if (f) {
                 fprintf(f, "[motor catalogue]\npole_pairs = 2\nrated_power_W = 55000\nrated_frequency_Hz = 50\n"
@@ -721,11 +722,20 @@ static void test_cli(void)
             }
             snprintf(cmd, sizeof cmd, "'%s' fit-motor '%s' 2>&1", bin, ini_bad);
             rc = tk_run(cmd, out, sizeof out);
-            TK_CHECK(rc == 2 && strstr(out, "[fit]") && strstr(out, k == 0 ? "core_loss_share" : "friction_share"),
+            TK_CHECK(rc == 2 && strstr(out, "[fit]") && strstr(out, named[k]),
                      "bad loss shares %d: exit 2 naming the key (got %d): %s", k, rc, out);
         }
     }
     remove(ini_bad);
+    /* the cap of the saturable shares: out of its range, or with the linear circuit only */
+    {
+        static const char *const caps[] = {"--max-sat-share 1.5", "--max-sat-share 0.05", "--linear-only --max-sat-share 0.5"};
+        for (int k = 0; k < 3; k++) {
+            snprintf(cmd, sizeof cmd, "'%s' fit-motor --csv tests/data/iec_subset.csv --out /dev/null %s 2>&1", bin, caps[k]);
+            rc = tk_run(cmd, out, sizeof out);
+            TK_CHECK(rc == 2 && strstr(out, "--max-sat-share"), "%s: exit 2 naming the option (got %d): %s", caps[k], rc, out);
+        }
+    }
 
     /* batch: the subset, output rows in input order */
     snprintf(block, sizeof block, "%s/test_motor_fit_%d_batch.csv", tmpdir, (int)getpid());
