@@ -529,8 +529,10 @@ int main(void)
     /* solver failures: a clear status, exit 1, never a hang */
     {
         static const struct { const char *set, *needle; } fails[] = {
-            {"solver.max_steps=10", "CV_TOO_MUCH_WORK"},
-            {"solver.hmin_s=2e-3", "CV_ERR_FAILURE"},
+            {"solver.max_steps=2", "ARK_TOO_MUCH_WORK"}, /* the shipped esdirk: under one step per sample */
+            {"solver.hmin_s=2e-3", "ARK_ERR_FAILURE"},
+            {"solver.method=bdf --set solver.max_steps=10", "CV_TOO_MUCH_WORK"},
+            {"solver.method=bdf --set solver.hmin_s=2e-3", "CV_ERR_FAILURE"},
             /* (an absurd inertia, J = 1e-300, is now refused by the plausibility bounds) */
             {"'load step.head_torque_Nm=1e308' --set 'load step.start_s=0.1'", "not finite"},
             {"solver.wall_budget_s=0.002", "wall-time budget"},

@@ -157,7 +157,7 @@ static void test_failed_runs(void)
     samples = read_out("trips_out", "samples.csv");
     uq = read_out("trips_out", "uncertainty.csv");
     TK_CHECK(samples && strstr(samples, "\n1,0,AB(trip),0.875,48.9561242,\"failed: tripped, tripped at t = 0.05 s: the head turned below 0.875") &&
-                 strstr(samples, " time_s)\",,\n") && strstr(samples, "\n0,0,A,0.575,48.9561242,ok,19.61"),
+                 strstr(samples, " time_s)\",,\n") && strstr(samples, "\n0,0,A,0.575,48.9561242,ok,19.62"),
              "samples: a failed run's status and reason, its figures blank; the others' figures");
     TK_CHECK(uq && table(uq, head, sizeof head) == 2 &&
                  strstr(uq, "\nspecific_energy_kWh_m3,6,") && strstr(uq, "statistics over 6 of the 16 runs: 10 did not run ok (runs 3, 4, 7, 8, 11, 12, ...), left out") &&
