@@ -75,10 +75,12 @@ static void report(const char *label, const cd_summary *s, const cd_summary *ref
  * from the averaged model's. */
 static void bench_switching(const char *path, int repeat, const cd_summary *averaged)
 {
-    static const struct { const char *label; const char *over[2]; int n; } variants[] = {
-        {"svpwm, first-order filter (default)", {"inverter.mode=svpwm"}, 1},
-        {"svpwm, no output filter", {"inverter.mode=svpwm", "output filter.kind=none"}, 2},
-        {"svpwm, LC filter", {"inverter.mode=svpwm", "output filter.kind=lc"}, 2},
+    /* on BDF, as the shipped switching cases (data/r130/cutting_svpwm.ini): the carrier's edges
+     * end the steps, which keeps its error small at half esdirk's time */
+    static const struct { const char *label; const char *over[3]; int n; } variants[] = {
+        {"svpwm, first-order filter (default)", {"inverter.mode=svpwm", "solver.method=bdf"}, 2},
+        {"svpwm, no output filter", {"inverter.mode=svpwm", "output filter.kind=none", "solver.method=bdf"}, 3},
+        {"svpwm, LC filter", {"inverter.mode=svpwm", "output filter.kind=lc", "solver.method=bdf"}, 3},
     };
     static const char *const agree_keys[] = {"mean_motor_torque_Nm", "mean_rms_current_A", "mean_electrical_power_W"};
     char err[1024];
@@ -123,18 +125,21 @@ int cd_cmd_bench(int argc, char **argv)
                                               "solver.atol_pressure_Pa=1e-2"};
     const char *const *reference;
     int n_reference, hybrid;
-    static const struct { const char *label; const char *over[2]; int n; } variants[] = {
-        {"SUNDIALS' own dense LU (-O0 lib)", {"solver.linear_solver=sundials_dense"}, 1},
+    static const struct { const char *label; const char *over[3]; int n; } variants[] = {
+        {"BDF, SUNDIALS' own dense LU (-O0 lib)", {"solver.method=bdf", "solver.linear_solver=sundials_dense"}, 2},
         {"difference-quotient Jacobian", {"solver.jacobian=difference"}, 1},
-        {"max order 2, the case's method", {"solver.max_order=2"}, 1},
-        {"max order 3, the case's method", {"solver.max_order=3"}, 1},
-        {"max order 5, the case's method", {"solver.max_order=5"}, 1},
+        {"BDF, max order 2", {"solver.method=bdf", "solver.max_order=2"}, 2},
+        {"BDF, max order 3", {"solver.method=bdf", "solver.max_order=3"}, 2},
+        {"BDF, max order 5", {"solver.method=bdf", "solver.max_order=5"}, 2},
         {"ESDIRK order 5 (ARKStep)", {"solver.method=esdirk"}, 1},
         {"rtol 1e-4", {"solver.rtol=1e-4"}, 1},
         {"rtol 1e-6", {"solver.rtol=1e-6"}, 1},
-        /* fewer Newton-matrix set-ups (issue 20): 10 % fewer instructions on machine A's cut, but
-         * not the default: the 25 Hz cut stalls with it, the speed-loop step takes 4x the steps */
-        {"250-step set-ups, Newton 0.05", {"solver.setup_every_steps=250", "solver.newton_tolerance=0.05"}, 2},
+        /* fewer Newton-matrix set-ups (issue 20): 10 % fewer instructions on machine A's cut under
+         * BDF, but never its default: the 25 Hz cut stalls with it, the speed-loop step takes 4x
+         * the steps */
+        {"BDF, 250-step set-ups, Newton 0.05",
+         {"solver.method=bdf", "solver.setup_every_steps=250", "solver.newton_tolerance=0.05"},
+         3},
     };
     cd_cli_begin(&p, "bench", argc, argv);
     while ((o = cd_cli_next(&p, &word)) != CD_CLI_END) {
