@@ -747,6 +747,30 @@ static void print_misses(FILE *f, const cd_motor_fit_result *res, size_t n, doub
     fprintf(f, "\n");
 }
 
+/* Which circuit the motors within the tolerance needed, and how many of the saturable fits rest
+ * on a leakage that keeps less than CD_MOTOR_FIT_LR_LEAKAGE_MIN of its value at the locked-rotor
+ * current: the coverage a reader may trust depends on that limit, so the summary says it. */
+static void print_models(FILE *f, const cd_motor_fit_result *res, size_t n, double tol)
+{
+    size_t linear = 0, saturable = 0, flagged = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (res[i].status != CD_MOTOR_FIT_OK || !(res[i].worst <= tol))
+            continue;
+        if (res[i].model == CD_MOTOR_FIT_SATURABLE) {
+            saturable++;
+            flagged += res[i].implausible != 0;
+        } else {
+            linear++;
+        }
+    }
+    if (!n)
+        return;
+    fprintf(f, "  within %.3g %%: %zu on the linear circuit, %zu on saturable leakages, of which %zu keep less than %.2g\n"
+               "    of a leakage at the locked-rotor current (column implausible): %.2f %% of motors within %.3g %% without them\n",
+            100.0 * tol, linear, saturable, flagged, CD_MOTOR_FIT_LR_LEAKAGE_MIN,
+            100.0 * (double)(linear + saturable - flagged) / (double)n, 100.0 * tol);
+}
+
 static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *res, size_t n,
                           int threads, double wall, const cd_motor_fit_options *opt)
 {
@@ -773,6 +797,7 @@ static void print_quality(FILE *f, const char *path, const cd_motor_fit_result *
     fprintf(f, "  every target within 0.1 %%: %6.2f %% of motors\n", 100.0 * q.share_within_01pct);
     fprintf(f, "  worst-target |residual|: median %.3g %%, 95th percentile %.3g %%\n",
             100.0 * q.median_worst, 100.0 * q.p95_worst);
+    print_models(f, res, n, opt->tolerance);
     fprintf(f, "  status (tolerance %.3g %%): ok %zu, inconsistent %zu, cages-not-distinct %zu, "
                "bad-input %zu\n",
             100.0 * opt->tolerance, n_status[0], n_status[2], n_status[3], n_status[1]);
