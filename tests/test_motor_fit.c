@@ -768,6 +768,28 @@ static void test_cli(void)
                 }
                 TK_CHECK(n_sat > 100 && bad == 0, "batch: %d saturable rows, %d with a wrong saturation cell", n_sat, bad);
             }
+            {
+                /* the summary's counts of the circuits the fits within 1 % needed are the table's */
+                int mo = cd_csv_column(&t, "model"), st = cd_csv_column(&t, "status"), wo = cd_csv_column(&t, "worst_pct"),
+                    im = cd_csv_column(&t, "implausible");
+                size_t lin = 0, sat = 0, flagged = 0, s_lin = 0, s_sat = 0, s_flagged = 0;
+                const char *line = strstr(out, "\n  within 1 %: ");
+                for (size_t i = 0; mo >= 0 && st >= 0 && wo >= 0 && im >= 0 && i < t.n_rows; i++) {
+                    if (cd_csv_at(&t, i, (size_t)st) != 1.0 || !(cd_csv_at(&t, i, (size_t)wo) <= 1.0))
+                        continue;
+                    if (cd_csv_at(&t, i, (size_t)mo) == 1.0) {
+                        sat++;
+                        flagged += cd_csv_at(&t, i, (size_t)im) == 1.0;
+                    } else {
+                        lin++;
+                    }
+                }
+                TK_CHECK(line && sscanf(line, "\n  within 1 %%: %zu on the linear circuit, %zu on saturable leakages, of which %zu",
+                                        &s_lin, &s_sat, &s_flagged) == 3 &&
+                             s_lin == lin && s_sat == sat && s_flagged == flagged && flagged > 0,
+                         "summary: %zu linear, %zu saturable, %zu flagged within 1 %% as the table (%zu, %zu, %zu): %s", s_lin,
+                         s_sat, s_flagged, lin, sat, flagged, line ? line : out);
+            }
             cd_csv_free(&t);
         }
     }
