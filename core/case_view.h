@@ -8,6 +8,10 @@
 #include "drivetrain.h"
 #include "params.h"
 
+/* The longest run a case may ask for ([run] duration_s and max_duration_s: one run is a cutting
+ * cycle, a study runs many); analyses that set the run's end themselves check it first. */
+#define CD_RUN_LONGEST_S 3600.0
+
 /* The case's drivetrain (borrowed, valid while the case lives); its block is states 0 ..
  * 2 n_dof - 1 (drivetrain.h). */
 const cd_drivetrain *cd_case_drivetrain(const cd_case *c);

@@ -123,6 +123,11 @@ static int parse(int argc, char **argv, modes_args *a)
             fprintf(stderr, "cutdrive modes: --at-time '%s': a time in seconds > 0\n", a->at_time_word);
             return 2;
         }
+        if (a->at_time > CD_RUN_LONGEST_S) {
+            fprintf(stderr, "cutdrive modes: --at-time %g: the run to that instant would be longer than a run may be "
+                            "([run] duration_s at most %g s)\n", a->at_time, CD_RUN_LONGEST_S);
+            return 2;
+        }
         /* the run ends at T: the state there is the one linearised; the run's figures are not
          * wanted, and a metrics window past T would refuse the case */
         add_override(a, "run.duration_s=%.17g", a->at_time);

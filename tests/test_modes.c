@@ -351,6 +351,7 @@ static void test_errors(void)
         {"--out build/test_modes_out/e", "no case file", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-time abc", "--at-time 'abc'", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-time -1", "--at-time '-1'", 2},
+        {"data/r130/cutting.ini --out build/test_modes_out/e --at-time 4000", "--at-time 4000: the run to that instant", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --at-time 1 --drivetrain-only", "takes neither", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 60,10,5", "0 < F0 < F1", 2},
         {"data/r130/cutting.ini --out build/test_modes_out/e --campbell 10,60", "three numbers", 2},
