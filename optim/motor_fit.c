@@ -377,23 +377,29 @@ static int chol_solve(double *a, int n, double *b)
 static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
 {
     const int n = pb->np;
-    double mu = 1e-3, nu = 2.0, sb, cost, step[MAXP], tt[MAXP];
-    int m, it, i, j, k, slow = 0;
+    double mu = 1e-3, nu = 2.0, sb, cost, step[MAXP], tt[MAXP], gmax = 0.0;
+    int m, it, i, j, k, slow = 0, have_jac = 0;
 
     m = residuals(pb, th, 0.0, ws->r, &sb);
     cost = sumsq(ws->r, m);
     for (it = 0; it < max_it; it++) {
-        double pred, cost_try, sb_try, gmax = 0.0, smax = 0.0;
+        double pred, cost_try, sb_try, smax = 0.0;
         if (cost < 1e-26)
             break;
-        jacobian(pb, th, ws->r, m, sb, ws->jac);
-        for (j = 0; j < n; j++) {
-            double s = 0.0;
-            for (i = 0; i < m; i++)
-                s += ws->jac[i + m * j] * ws->r[i];
-            ws->g[j] = s;
-            if (fabs(s) > gmax)
-                gmax = fabs(s);
+        /* after a rejected step th is unchanged, and so are its Jacobian and gradient (the same
+         * bits: the columns are a function of th alone); only the damping changes */
+        if (!have_jac) {
+            jacobian(pb, th, ws->r, m, sb, ws->jac);
+            gmax = 0.0;
+            for (j = 0; j < n; j++) {
+                double s = 0.0;
+                for (i = 0; i < m; i++)
+                    s += ws->jac[i + m * j] * ws->r[i];
+                ws->g[j] = s;
+                if (fabs(s) > gmax)
+                    gmax = fabs(s);
+            }
+            have_jac = 1;
         }
         if (gmax < 1e-18)
             break;
@@ -439,6 +445,7 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
             memcpy(ws->r, ws->r_try, sizeof(double) * (size_t)m);
             cost = cost_try;
             sb = sb_try;
+            have_jac = 0;
             mu *= fmax(1.0 / 3.0, 1.0 - f * f * f);
             nu = 2.0;
             if (smax < 1e-12 || rel < 1e-14)
