@@ -179,32 +179,53 @@ static double clampd(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circuit *c)
+/* Index k of theta is a saturable share (the logistic's exp(-q), not exp(q)). */
+static int is_share(const problem *pb, int k)
 {
-    double t[MAXP];
-    int k;
-    for (k = 0; k < pb->np; k++)
-        t[k] = clampd(th[k], THETA_MIN, THETA_MAX);
+    return pb->sat && !pb->sat_fixed && (k == pb->n_lin || k == pb->n_lin + 2);
+}
+
+/* The exponential of theta[k] (clamped) that theta_to_circuit builds the circuit from. */
+static double theta_exp(const problem *pb, const double *th, int k)
+{
+    double t = clampd(th[k], THETA_MIN, THETA_MAX);
+    if (k == 2 && pb->xm_fixed > 0.0)
+        return 0.0; /* Xm given: theta[2] is inert */
+    return exp(is_share(pb, k) ? -t : t);
+}
+
+/* The circuit from the exponentials of theta (theta_exp): split from theta_to_circuit so that a
+ * Jacobian column, which moves one parameter, recomputes one exponential, not all of them. */
+static void exps_to_circuit(const problem *pb, const double *e, cd_motor_circuit *c)
+{
     memset(c, 0, sizeof *c); /* no iron-loss law, no friction: the per-unit circuit at f_n */
     c->pole_pairs = 1;
-    c->rs = exp(t[0]);
-    c->ls = exp(t[1]);
-    c->m = pb->xm_fixed > 0.0 ? pb->xm_fixed : exp(t[2]); /* given: theta[2] is inert */
-    c->rw1 = exp(t[3]);
-    c->rw2 = c->rw1 * (1.0 + exp(t[4]));
-    c->lw2 = exp(t[5]);
-    c->lw1 = c->lw2 * (1.0 + exp(t[6]));
-    c->gc = pb->n_lin == NLIN ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    c->rs = e[0];
+    c->ls = e[1];
+    c->m = pb->xm_fixed > 0.0 ? pb->xm_fixed : e[2];
+    c->rw1 = e[3];
+    c->rw2 = c->rw1 * (1.0 + e[4]);
+    c->lw2 = e[5];
+    c->lw1 = c->lw2 * (1.0 + e[6]);
+    c->gc = pb->n_lin == NLIN ? pb->gc_ref * e[7] : pb->gc_fixed;
     if (pb->sat_fixed) {
         c->sat = pb->fixed_sat;
     } else if (pb->sat) {
         /* a law for the stator and one for the outer cage (motor_fit.h, "Saturation") */
-        const double *q = t + pb->n_lin;
-        c->sat.ls_share = pb->share_max / (1.0 + exp(-q[0]));
-        c->sat.ls_knee_A = 1.0 + exp(q[1]);
-        c->sat.lw2_share = pb->share_max / (1.0 + exp(-q[2]));
-        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + exp(q[3]);
+        const double *q = e + pb->n_lin;
+        c->sat.ls_share = pb->share_max / (1.0 + q[0]);
+        c->sat.ls_knee_A = 1.0 + q[1];
+        c->sat.lw2_share = pb->share_max / (1.0 + q[2]);
+        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + q[3];
     }
+}
+
+static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circuit *c)
+{
+    double e[MAXP];
+    for (int k = 0; k < pb->np; k++)
+        e[k] = theta_exp(pb, th, k);
+    exps_to_circuit(pb, e, c);
 }
 
 static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, double *th)
@@ -271,14 +292,13 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
 
 /* Residual vector: active targets, then the prior pull. Returns its length; r[] non-finite
  * entries are replaced by a large value so a wild trial step is simply rejected. */
-static int residuals(problem *pb, const double *th, double sb_hint, double *r, double *sb_out)
+static int residuals_of(problem *pb, const double *th, const cd_motor_circuit *c, double sb_hint, double *r,
+                        double *sb_out)
 {
-    cd_motor_circuit c;
     double val[CD_MOTOR_FIT_N_TARGETS];
     int t, k, m = 0;
     double sb;
-    theta_to_circuit(pb, th, &c);
-    sb = circuit_values(pb, &c, sb_hint, val);
+    sb = circuit_values(pb, c, sb_hint, val);
     pb->n_eval++;
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         if (!(pb->mask & (1u << t)))
@@ -301,6 +321,14 @@ static int residuals(problem *pb, const double *th, double sb_hint, double *r, d
     return m;
 }
 
+/* The same for theta th (its circuit, theta_to_circuit). */
+static int residuals(problem *pb, const double *th, double sb_hint, double *r, double *sb_out)
+{
+    cd_motor_circuit c;
+    theta_to_circuit(pb, th, &c);
+    return residuals_of(pb, th, &c, sb_hint, r, sb_out);
+}
+
 static double sumsq(const double *r, int m)
 {
     double s = 0.0;
@@ -314,12 +342,14 @@ static double sumsq(const double *r, int m)
 static void jacobian(problem *pb, const double *th, const double *r0, int m, double sb,
                      double *jac)
 {
-    double tp[MAXP], rp[MAXM];
+    double tp[MAXP], rp[MAXM], e[MAXP];
     int k, i;
+    for (k = 0; k < pb->np; k++)
+        e[k] = theta_exp(pb, th, k);
     if (pb->sat) {
         cd_motor_circuit c;
         cd_motor_point pt;
-        theta_to_circuit(pb, th, &c);
+        exps_to_circuit(pb, e, &c);
         memset(&pb->hint_tb, 0, sizeof pb->hint_tb);
         memset(&pb->hint_lr, 0, sizeof pb->hint_lr);
         cd_motor_circuit_torque_warm(&c, 1.0, PU_F, sb, &pb->hint_tb);
@@ -327,12 +357,16 @@ static void jacobian(problem *pb, const double *th, const double *r0, int m, dou
     }
     memcpy(tp, th, sizeof(double) * (size_t)pb->np);
     for (k = 0; k < pb->np; k++) {
-        double h = FD_STEP;
+        double h = FD_STEP, e_k = e[k];
+        cd_motor_circuit c;
         tp[k] = th[k] + h;
-        residuals(pb, tp, sb, rp, NULL);
+        e[k] = theta_exp(pb, tp, k); /* the column's circuit: one exponential moves */
+        exps_to_circuit(pb, e, &c);
+        residuals_of(pb, tp, &c, sb, rp, NULL);
         for (i = 0; i < m; i++)
             jac[i + m * k] = (rp[i] - r0[i]) / h;
         tp[k] = th[k];
+        e[k] = e_k;
     }
 }
 
