@@ -77,6 +77,15 @@ struct cd_motor_fit_ws {
     double r[MAXM], r_try[MAXM];
 };
 
+/* The catalogue values of one theta (circuit_values without a slip hint), and what they hold for:
+ * the same bits of theta, targets and family. */
+typedef struct point_memo {
+    int valid;
+    unsigned mask;
+    int np, sat;
+    double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb;
+} point_memo;
+
 typedef struct problem {
     double slip;
     double target[CD_MOTOR_FIT_N_TARGETS];
@@ -97,6 +106,10 @@ typedef struct problem {
     double prior[MAXP];
     double w_prior;
     int n_eval;
+    /* the catalogue values at two points (values_at): the last one evaluated, and the point an
+     * optimiser stands on (memo_keep), whose values the next stage (a start's next phase, its
+     * polish, its judgement) would otherwise recompute with a full breakdown-torque search each */
+    point_memo last, memo;
 } problem;
 
 static const char *const TARGET_NAME[CD_MOTOR_FIT_N_TARGETS] = {
@@ -292,14 +305,9 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
 
 /* Residual vector: active targets, then the prior pull. Returns its length; r[] non-finite
  * entries are replaced by a large value so a wild trial step is simply rejected. */
-static int residuals_of(problem *pb, const double *th, const cd_motor_circuit *c, double sb_hint, double *r,
-                        double *sb_out)
+static int rows_of(const problem *pb, const double *th, const double *val, double *r)
 {
-    double val[CD_MOTOR_FIT_N_TARGETS];
     int t, k, m = 0;
-    double sb;
-    sb = circuit_values(pb, c, sb_hint, val);
-    pb->n_eval++;
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         if (!(pb->mask & (1u << t)))
             continue;
@@ -316,17 +324,61 @@ static int residuals_of(problem *pb, const double *th, const cd_motor_circuit *c
     }
     for (k = 0; k < pb->np; k++)
         r[m++] = pb->w_prior * (th[k] - pb->prior[k]);
-    if (sb_out)
-        *sb_out = sb;
     return m;
 }
 
-/* The same for theta th (its circuit, theta_to_circuit). */
-static int residuals(problem *pb, const double *th, double sb_hint, double *r, double *sb_out)
+/* The residuals of circuit c, theta th, with the breakdown slip hint sb_hint (circuit_values). */
+static int residuals_of(problem *pb, const double *th, const cd_motor_circuit *c, double sb_hint, double *r,
+                        double *sb_out)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb = circuit_values(pb, c, sb_hint, val);
+    pb->n_eval++;
+    if (sb_out)
+        *sb_out = sb;
+    return rows_of(pb, th, val, r);
+}
+
+static int memo_holds(const problem *pb, const point_memo *p, const double *th)
+{
+    return p->valid && p->mask == pb->mask && p->np == pb->np && p->sat == pb->sat &&
+           memcmp(p->th, th, sizeof(double) * (size_t)pb->np) == 0;
+}
+
+/* circuit_values at theta th (no slip hint): from the memo when it holds th, else evaluated and
+ * kept as the last point. Returns the breakdown slip. */
+static double values_at(problem *pb, const double *th, double *val)
 {
     cd_motor_circuit c;
+    if (memo_holds(pb, &pb->memo, th)) {
+        pb->last = pb->memo;
+        memcpy(val, pb->memo.val, sizeof pb->memo.val);
+        return pb->memo.sb;
+    }
     theta_to_circuit(pb, th, &c);
-    return residuals_of(pb, th, &c, sb_hint, r, sb_out);
+    pb->last.sb = circuit_values(pb, &c, 0.0, pb->last.val);
+    pb->last.valid = 1;
+    pb->last.mask = pb->mask;
+    pb->last.np = pb->np;
+    pb->last.sat = pb->sat;
+    memcpy(pb->last.th, th, sizeof(double) * (size_t)pb->np);
+    memcpy(val, pb->last.val, sizeof pb->last.val);
+    return pb->last.sb;
+}
+
+/* The point last evaluated by values_at is the one the optimiser now stands on. */
+static void memo_keep(problem *pb)
+{
+    pb->memo = pb->last;
+}
+
+/* The residuals at theta th without a slip hint (values_at). */
+static int residuals(problem *pb, const double *th, double *r, double *sb_out)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb = values_at(pb, th, val);
+    pb->n_eval++;
+    if (sb_out)
+        *sb_out = sb;
+    return rows_of(pb, th, val, r);
 }
 
 static double sumsq(const double *r, int m)
@@ -414,7 +466,8 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
     double mu = 1e-3, nu = 2.0, sb, cost, step[MAXP], tt[MAXP], gmax = 0.0;
     int m, it, i, j, k, slow = 0, have_jac = 0;
 
-    m = residuals(pb, th, 0.0, ws->r, &sb);
+    m = residuals(pb, th, ws->r, &sb);
+    memo_keep(pb);
     cost = sumsq(ws->r, m);
     for (it = 0; it < max_it; it++) {
         double pred, cost_try, sb_try, smax = 0.0;
@@ -462,7 +515,7 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
             if (fabs(step[j]) > smax)
                 smax = fabs(step[j]);
         }
-        residuals(pb, tt, 0.0, ws->r_try, &sb_try);
+        residuals(pb, tt, ws->r_try, &sb_try);
         cost_try = sumsq(ws->r_try, m);
         /* predicted decrease of the quadratic model: -step.(2 g) - step.J'J.step */
         pred = 0.0;
@@ -480,6 +533,7 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
             cost = cost_try;
             sb = sb_try;
             have_jac = 0;
+            memo_keep(pb);
             mu *= fmax(1.0 / 3.0, 1.0 - f * f * f);
             nu = 2.0;
             if (smax < 1e-12 || rel < 1e-14)
@@ -508,7 +562,8 @@ static int gauss_newton_polish(problem *pb, cd_motor_fit_ws *ws, double *th)
     int m, it, i, j, k;
 
     pb->w_prior = 0.0;
-    m = residuals(pb, th, 0.0, ws->r, &sb) - n; /* the zero prior rows are not used */
+    m = residuals(pb, th, ws->r, &sb) - n; /* the zero prior rows are not used */
+    memo_keep(pb);
     cost = sumsq(ws->r, m);
     for (it = 0; it < GN_ITER && cost > 1e-28; it++) {
         double lam, cost_try = 0.0, sb_try = sb;
@@ -533,13 +588,14 @@ static int gauss_newton_polish(problem *pb, cd_motor_fit_ws *ws, double *th)
                     s += ws->jac[i + (m + n) * j] * y[i];
                 tt[j] = clampd(th[j] - lam * s, THETA_MIN, THETA_MAX);
             }
-            residuals(pb, tt, 0.0, ws->r_try, &sb_try);
+            residuals(pb, tt, ws->r_try, &sb_try);
             cost_try = sumsq(ws->r_try, m);
             if (cost_try < cost)
                 break;
         }
         if (!(cost_try < cost))
             break;
+        memo_keep(pb);
         memcpy(th, tt, sizeof(double) * (size_t)n);
         memcpy(ws->r, ws->r_try, sizeof(double) * (size_t)m);
         cost = cost_try;
@@ -603,13 +659,11 @@ typedef struct best_fit {
     int found;
 } best_fit;
 
-static double worst_of(const problem *pb, const double *th, double *val, double *sb)
+static double worst_of(problem *pb, const double *th, double *val, double *sb)
 {
-    cd_motor_circuit c;
     double w = 0.0;
     int t;
-    theta_to_circuit(pb, th, &c);
-    *sb = circuit_values(pb, &c, 0.0, val);
+    *sb = values_at(pb, th, val);
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         double r;
         if (!(pb->mask & (1u << t)))
@@ -667,7 +721,7 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
         sb = d->sb_last;
         d->pb->n_eval++; /* an evaluation asked for: the iteration count stays that of SLSQP */
     } else {
-        residuals(d->pb, x, 0.0, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
+        residuals(d->pb, x, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
         memcpy(d->x_last, x, sizeof(double) * (size_t)np);
         memcpy(d->r_last, d->ws->r, sizeof(double) * (size_t)(m + np));
         d->sb_last = sb;
