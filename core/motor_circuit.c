@@ -134,6 +134,13 @@ typedef struct sat_laws {
     int which[SAT_MAX_LAWS]; /* 0 ls, 1 lw1, 2 lw2, 3 m */
 } sat_laws;
 
+/* fmax(x, 0.0) to the bit (+0 for -0 and for NaN, as glibc's maxsd-based fmax gives), inline:
+ * GCC calls libm's fmax, at every trial point of every saturated solve */
+static inline double nonneg(double x)
+{
+    return x > 0.0 ? x : 0.0;
+}
+
 static void active_laws(const cd_motor_saturation *t, sat_laws *l)
 {
     l->n = 0;
@@ -169,7 +176,7 @@ static void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, const do
 {
     const cd_motor_saturation *t = &c->sat;
     for (int k = 0; k < l->n; k++) {
-        double x = fmax(z[k], 0.0);
+        double x = nonneg(z[k]);
         switch (l->which[k]) {
         case 0:
             lin->ls = c->ls * cd_sat_leak_ratio(t->ls_share, x / t->ls_knee_A);
@@ -287,7 +294,7 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
             double r = log(slip / hint->slip) / log(hint->slip / hint->slip_prev);
             if (fabs(r) <= 1.5)
                 for (int k = 0; k < l.n; k++)
-                    z[k] = fmax(z[k] + r * (z[k] - hint->z_prev[k]), 0.0);
+                    z[k] = nonneg(z[k] + r * (z[k] - hint->z_prev[k]));
         }
     }
     norm = sat_residual(c, &l, u_rms, w, slip, z, knee, lin, g, mag);
@@ -317,7 +324,7 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
                 return -1;
             for (h = 0; h < 40; h++, lam *= 0.5) {
                 for (int k = 0; k < l.n; k++)
-                    zt[k] = fmax(z[k] + lam * step[k] * knee[k], 0.0);
+                    zt[k] = nonneg(z[k] + lam * step[k] * knee[k]);
                 nt = sat_residual(c, &l, u_rms, w, slip, zt, knee, &tmp, gt, mag_t);
                 if (nt < norm)
                     break;
