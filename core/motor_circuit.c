@@ -18,6 +18,8 @@
 /* A saturated circuit's points cost a fixed-point solve each: 24 points, <= 30 % apart in slip,
  * still bracket a hump of the double cage's width (the refinement then gives the maximum). */
 #define SCAN_POINTS_SAT 24
+_Static_assert(SCAN_POINTS <= CD_MOTOR_SCAN_POINTS_MAX && SCAN_POINTS_SAT <= CD_MOTOR_SCAN_POINTS_MAX,
+               "cd_motor_scan_grid holds every scan's points");
 #define BRENT_TOL 1e-8   /* in ln(slip); torque error ~ 1e-16 relative at the maximum */
 #define BRENT_MAX_IT 100
 
@@ -644,33 +646,54 @@ int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f
     return 0;
 }
 
-int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
-                                double slip_from, double *slip_max, double *torque_max)
+int cd_motor_scan_grid_init(cd_motor_scan_grid *g, double slip_from, int saturated)
 {
-    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
-    double u0, du, t_best, sb, tb;
-    int k, k_best = 0, np = cd_motor_saturation_on(&c->sat) ? SCAN_POINTS_SAT : SCAN_POINTS;
+    int k;
     if (!(slip_from > 0.0 && slip_from < 1.0))
         return -1;
-    u0 = log(slip_from);
-    du = -u0 / (np - 1);
-    t_best = torque_scan(c, u_rms, f_hz, h, slip_from);
+    g->n = saturated ? SCAN_POINTS_SAT : SCAN_POINTS;
+    g->u0 = log(slip_from);
+    g->du = -g->u0 / (g->n - 1);
+    g->slip[0] = slip_from; /* itself, not exp(ln slip_from) */
+    for (k = 1; k < g->n; k++)
+        g->slip[k] = exp(k == g->n - 1 ? 0.0 : g->u0 + k * g->du);
+    return 0;
+}
+
+int cd_motor_circuit_max_torque_on(const cd_motor_circuit *c, double u_rms, double f_hz,
+                                   const cd_motor_scan_grid *g, double *slip_max, double *torque_max)
+{
+    sat_hint hint = {0}, *h = &hint; /* warm starts along the search (saturated circuits) */
+    const int np = g->n;
+    double t_best, sb, tb;
+    int k, k_best = 0;
+    if (np != (cd_motor_saturation_on(&c->sat) ? SCAN_POINTS_SAT : SCAN_POINTS))
+        return -1;
+    t_best = torque_scan(c, u_rms, f_hz, h, g->slip[0]);
     for (k = 1; k < np; k++) {
-        double u = (k == np - 1) ? 0.0 : u0 + k * du;
-        double t = torque_scan(c, u_rms, f_hz, h, exp(u));
+        double t = torque_scan(c, u_rms, f_hz, h, g->slip[k]);
         if (t > t_best) {
             t_best = t;
             k_best = k;
         }
     }
     /* the largest grid torque lies within one grid step of the maximum */
-    max_in_bracket(c, u_rms, f_hz, h, u0 + (k_best > 0 ? k_best - 1 : 0) * du,
-                   k_best + 1 >= np - 1 ? 0.0 : u0 + (k_best + 1) * du, &sb, &tb);
+    max_in_bracket(c, u_rms, f_hz, h, g->u0 + (k_best > 0 ? k_best - 1 : 0) * g->du,
+                   k_best + 1 >= np - 1 ? 0.0 : g->u0 + (k_best + 1) * g->du, &sb, &tb);
     if (slip_max)
         *slip_max = sb;
     if (torque_max)
         *torque_max = tb;
     return 0;
+}
+
+int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
+                                double slip_from, double *slip_max, double *torque_max)
+{
+    cd_motor_scan_grid g;
+    if (cd_motor_scan_grid_init(&g, slip_from, cd_motor_saturation_on(&c->sat)) != 0)
+        return -1;
+    return cd_motor_circuit_max_torque_on(c, u_rms, f_hz, &g, slip_max, torque_max);
 }
 
 int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, double f_hz,

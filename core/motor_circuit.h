@@ -154,6 +154,25 @@ int cd_motor_circuit_breakdown(const cd_motor_circuit *c, double u_rms, double f
 int cd_motor_circuit_max_torque(const cd_motor_circuit *c, double u_rms, double f_hz,
                                 double slip_from, double *slip_max, double *torque_max);
 
+/* The log-spaced slips of cd_motor_circuit_max_torque's scan from slip_from, for a linear or a
+ * saturated circuit (they differ in the number of points), computed once for a caller that
+ * scans many circuits from the same slip (the catalogue fit: one exp per point saved per scan). */
+#define CD_MOTOR_SCAN_POINTS_MAX 48
+typedef struct cd_motor_scan_grid {
+    int n;          /* points */
+    double u0, du;  /* ln slip_from and the step in ln s */
+    double slip[CD_MOTOR_SCAN_POINTS_MAX];
+} cd_motor_scan_grid;
+
+/* Fills g for circuits with (saturated != 0) or without saturation. Returns 0, or -1 when
+ * slip_from is not in (0, 1). */
+int cd_motor_scan_grid_init(cd_motor_scan_grid *g, double slip_from, int saturated);
+
+/* cd_motor_circuit_max_torque on the grid g (borrowed), to the bit: g must be the grid for c's
+ * kind (saturated or not); returns -1 when it is not. */
+int cd_motor_circuit_max_torque_on(const cd_motor_circuit *c, double u_rms, double f_hz,
+                                   const cd_motor_scan_grid *g, double *slip_max, double *torque_max);
+
 /* The same maximum searched only inside [slip_lo, slip_hi] (0 < lo < hi <= 1): for callers that
  * already know where it is (finite-difference Jacobians). Returns 0, or -1 on a bad bracket. */
 int cd_motor_circuit_torque_max_in(const cd_motor_circuit *c, double u_rms, double f_hz,

@@ -99,6 +99,7 @@ typedef struct problem {
     double minimax_skip_above; /* > 0: fit_best skips the minimax for a worse worst residual */
     int sat_fixed;             /* 1: the saturation fixed_sat is given (opt.fixed_*), not fitted */
     cd_motor_saturation fixed_sat;
+    cd_motor_scan_grid grid_lin, grid_sat; /* the breakdown-torque scan's slips from the rated slip */
     double gc_fixed;        /* pu, when np == 7 */
     double xm_fixed;        /* pu, > 0: Xm given (opt.fixed_xm) */
     double share_max;       /* cap of the saturable shares (opt.max_sat_share) */
@@ -294,7 +295,8 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
             lo = hi * 0.78;
         cd_motor_circuit_torque_max_in(c, 1.0, PU_F, lo, hi, &sb, &tb);
     } else {
-        cd_motor_circuit_max_torque(c, 1.0, PU_F, pb->slip, &sb, &tb);
+        cd_motor_circuit_max_torque_on(c, 1.0, PU_F, cd_motor_saturation_on(&c->sat) ? &pb->grid_sat : &pb->grid_lin,
+                                       &sb, &tb);
     }
     val[CD_MOTOR_FIT_TB] = tb / 3.0;
     cd_motor_circuit_eval(c, 1.0, PU_F, 1.0, &pt);
@@ -1251,10 +1253,12 @@ static int tb_floor_scan(const cd_motor_catalogue *cat, double *ratio, cd_motor_
     const double tb = cat->tb_ratio * tn, tlr = cat->tlr_ratio * tn, ilr = cat->ilr_ratio;
     double best = INFINITY;
     int ig, ix, ik, found = 0;
+    cd_motor_scan_grid grid; /* the family's circuits are linear */
     *ratio = INFINITY;
     if (!(s > 0.0 && s < 1.0 && pf > 0.0 && pf <= 1.0 && pf - tn > 0.0 && tb > 0.0 && tlr > 0.0 &&
           ilr > 0.0))
         return -1;
+    cd_motor_scan_grid_init(&grid, s, 0);
     for (ig = 0; ig < FLOOR_GC; ig++) {
         const double gc = (pf - tn) * ig / FLOOR_GC;
         for (ix = 0; ix < FLOOR_GRID; ix++) {
@@ -1264,7 +1268,7 @@ static int tb_floor_scan(const cd_motor_catalogue *cat, double *ratio, cd_motor_
                 if (family_circuit(s, pf, tn, tlr, ilr, gc, (ix + 0.5) / FLOOR_GRID,
                                    (ik + 0.5) / FLOOR_GRID, &c) != 0)
                     continue;
-                if (cd_motor_circuit_max_torque(&c, 1.0, PU_F, s, NULL, &t_max) != 0)
+                if (cd_motor_circuit_max_torque_on(&c, 1.0, PU_F, &grid, NULL, &t_max) != 0)
                     continue;
                 found = 1;
                 if (t_max / 3.0 < best) {
@@ -1486,6 +1490,8 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     pb.share_max = opt.max_sat_share;
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
+    cd_motor_scan_grid_init(&pb.grid_lin, pb.slip, 0); /* the slip is in (0, 1): check_catalogue */
+    cd_motor_scan_grid_init(&pb.grid_sat, pb.slip, 1);
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
     pb.target[CD_MOTOR_FIT_PN] = cat->eff * cat->pf;
     pb.target[CD_MOTOR_FIT_EFF] = cat->eff;

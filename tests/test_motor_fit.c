@@ -104,6 +104,36 @@ static void test_breakdown_oracle(void)
     TK_CLOSE(tb, cd_motor_circuit_torque(&c, u, f, 1.0), 1e-12, 0.0, "rising curve: Tb = Tlr");
 }
 
+/* The scan's grid computed once (cd_motor_scan_grid, as the fit does per motor): its slips run
+ * from slip_from itself to standstill, log-spaced; on it the scan finds the single-cage maximum
+ * of test_breakdown_oracle, and a grid of the other kind (saturated or not) is refused. */
+static void test_scan_grid(void)
+{
+    const double u = 230.0, f = 50.0, w = TWO_PI * f;
+    cd_motor_circuit c = {.pole_pairs = 3, .rs = 0.5, .ls = 4e-3, .m = 1e6, .rw1 = 0.8, .lw1 = 12e-3, .rw2 = 0.8, .lw2 = 12e-3};
+    double x = w * (c.ls + c.lw1 / 2), sb, tb, sb2, tb2;
+    double t_exact = 3.0 * c.pole_pairs * u * u / (2.0 * w * (c.rs + hypot(c.rs, x)));
+    cd_motor_scan_grid g, gs;
+    TK_CHECK(cd_motor_scan_grid_init(&g, 0.01, 0) == 0 && cd_motor_scan_grid_init(&gs, 0.01, 1) == 0, "grids made");
+    TK_CHECK(g.slip[0] == 0.01 && g.slip[g.n - 1] == 1.0 && gs.n < g.n, "grid from slip_from to 1 (%d, %d points)", g.n,
+             gs.n);
+    TK_CLOSE(g.slip[2] / g.slip[1], g.slip[1] / g.slip[0], 1e-12, 0.0, "grid log-spaced");
+    TK_CHECK(cd_motor_scan_grid_init(&g, 1.0, 0) != 0 && cd_motor_scan_grid_init(&g, 0.0, 1) != 0,
+             "slip_from outside (0, 1) refused");
+    cd_motor_scan_grid_init(&g, 0.01, 0);
+    TK_CHECK(cd_motor_circuit_max_torque_on(&c, u, f, &g, &sb, &tb) == 0, "scan on the grid ran");
+    TK_CLOSE(tb, t_exact, 1e-7, 0.0, "grid scan: single-cage breakdown torque");
+    TK_CHECK(cd_motor_circuit_max_torque(&c, u, f, 0.01, &sb2, &tb2) == 0 && sb2 == sb && tb2 == tb,
+             "grid scan: the same bits as the scan from the slip");
+    TK_CHECK(cd_motor_circuit_max_torque_on(&c, u, f, &gs, &sb, &tb) != 0, "saturated grid refused for a linear circuit");
+    c.sat.ls_share = 0.5;
+    c.sat.ls_knee_A = 10.0;
+    TK_CHECK(cd_motor_circuit_max_torque_on(&c, u, f, &g, &sb, &tb) != 0, "linear grid refused for a saturated circuit");
+    TK_CHECK(cd_motor_circuit_max_torque_on(&c, u, f, &gs, &sb, &tb) == 0 &&
+                 cd_motor_circuit_max_torque(&c, u, f, 0.01, &sb2, &tb2) == 0 && sb2 == sb && tb2 == tb,
+             "saturated circuit: the grid scan gives the same bits");
+}
+
 static void test_circuit_check(void)
 {
     char err[256];
@@ -778,6 +808,7 @@ int main(void)
 {
     test_power_balance();
     test_breakdown_oracle();
+    test_scan_grid();
     test_circuit_check();
     test_round_trip();
     test_inconsistent();
