@@ -73,6 +73,7 @@ static const start_knobs START[] = {
 struct cd_motor_fit_ws {
     double jac[MAXM * MAXP];
     double a[MAXP * MAXP];
+    double jtj[MAXP * MAXP]; /* levmar: J'J of the current Jacobian, undamped */
     double g[MAXP];
     double r[MAXM], r_try[MAXM];
 };
@@ -475,8 +476,8 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
         double pred, cost_try, sb_try, smax = 0.0;
         if (cost < 1e-26)
             break;
-        /* after a rejected step th is unchanged, and so are its Jacobian and gradient (the same
-         * bits: the columns are a function of th alone); only the damping changes */
+        /* after a rejected step th is unchanged, and so are its Jacobian, gradient and J'J (the
+         * same bits: the columns are a function of th alone); only the damping changes */
         if (!have_jac) {
             jacobian(pb, th, ws->r, m, sb, ws->jac);
             gmax = 0.0;
@@ -488,19 +489,20 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
                 if (fabs(s) > gmax)
                     gmax = fabs(s);
             }
-            have_jac = 1;
-        }
-        if (gmax < 1e-18)
-            break;
-        for (;;) {
             for (j = 0; j < n; j++) {
                 for (k = 0; k <= j; k++) {
                     double s = 0.0;
                     for (i = 0; i < m; i++)
                         s += ws->jac[i + m * j] * ws->jac[i + m * k];
-                    ws->a[j + n * k] = ws->a[k + n * j] = s;
+                    ws->jtj[j + n * k] = ws->jtj[k + n * j] = s;
                 }
             }
+            have_jac = 1;
+        }
+        if (gmax < 1e-18)
+            break;
+        for (;;) {
+            memcpy(ws->a, ws->jtj, sizeof(double) * (size_t)(n * n)); /* chol_solve overwrites a */
             for (j = 0; j < n; j++) {
                 ws->a[j + n * j] += mu * fmax(ws->a[j + n * j], 1e-12);
                 step[j] = -ws->g[j];
