@@ -136,6 +136,10 @@ typedef struct sat_laws {
     int which[SAT_MAX_LAWS]; /* 0 ls, 1 lw1, 2 lw2, 3 m */
 } sat_laws;
 
+/* always_inline where the compiler has it (complex_div.h): the saturated solve's helpers are
+ * inlined into one copy per number of active laws, whose loops the compiler then unrolls */
+#define CD_ALWAYS_INLINE CD_CDIV_INLINE
+
 /* fmax(x, 0.0) to the bit (+0 for -0 and for NaN, as glibc's maxsd-based fmax gives), inline:
  * GCC calls libm's fmax, at every trial point of every saturated solve */
 static inline double nonneg(double x)
@@ -174,10 +178,11 @@ static void linear_magnitudes(const cd_motor_circuit *c, double u_rms, double w,
 }
 
 /* Chord values of the unsaturated circuit c at magnitudes z (of the active laws) into lin. */
-static void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, const double *z, cd_motor_circuit *lin)
+static CD_ALWAYS_INLINE void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, int nl, const double *z,
+                                           cd_motor_circuit *lin)
 {
     const cd_motor_saturation *t = &c->sat;
-    for (int k = 0; k < l->n; k++) {
+    for (int k = 0; k < nl; k++) {
         double x = nonneg(z[k]);
         switch (l->which[k]) {
         case 0:
@@ -196,14 +201,15 @@ static void chord_circuit(const cd_motor_circuit *c, const sat_laws *l, const do
     }
 }
 
-/* g(z) = m(z) - z, scaled by the knees; returns |g|. */
-static double sat_residual(const cd_motor_circuit *c, const sat_laws *l, double u_rms, double w, double s,
-                           const double *z, const double *knee, cd_motor_circuit *lin, double *g, double *mag)
+/* g(z) = m(z) - z, scaled by the knees, for the nl = l->n active laws; returns |g|. */
+static CD_ALWAYS_INLINE double sat_residual(const cd_motor_circuit *c, const sat_laws *l, int nl, double u_rms,
+                                            double w, double s, const double *z, const double *knee,
+                                            cd_motor_circuit *lin, double *g, double *mag)
 {
     double n = 0.0;
-    chord_circuit(c, l, z, lin);
+    chord_circuit(c, l, nl, z, lin);
     linear_magnitudes(lin, u_rms, w, s, mag);
-    for (int k = 0; k < l->n; k++) {
+    for (int k = 0; k < nl; k++) {
         g[k] = (mag[l->which[k]] - z[k]) / knee[k];
         n += g[k] * g[k];
     }
@@ -211,8 +217,8 @@ static double sat_residual(const cd_motor_circuit *c, const sat_laws *l, double 
 }
 
 /* Solves the n x n system a x = b (n <= 4, row-major a) by elimination with partial pivoting;
- * -1 when singular. */
-static int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
+ * -1 when singular. Inlined for each n by solve_small. */
+static CD_ALWAYS_INLINE int solve_n(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
 {
     for (int c = 0; c < n; c++) {
         int p = c;
@@ -246,38 +252,44 @@ static int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
     return 0;
 }
 
+/* solve_n with n a constant in each branch: the compiler unrolls the elimination of the two laws
+ * of a fitted circuit (the same operations in the same order, so the same bits) */
+static CD_ALWAYS_INLINE int solve_small(double a[SAT_MAX_LAWS][SAT_MAX_LAWS], double *b, int n)
+{
+    switch (n) {
+    case 1:
+        return solve_n(a, b, 1);
+    case 2:
+        return solve_n(a, b, 2);
+    case 3:
+        return solve_n(a, b, 3);
+    default:
+        return solve_n(a, b, n);
+    }
+}
+
 typedef cd_motor_sat_hint sat_hint;
 
-/* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
- * linear_magnitudes into mag_out. */
-static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
-                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint, double tol)
+/* saturated_solve's iteration for the laws l, nl = l->n of them (*lin: c without its laws). */
+static CD_ALWAYS_INLINE int saturated_solve_n(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                                              cd_motor_circuit *lin, double *mag_out, sat_hint *hint, double tol,
+                                              const sat_laws *lp, int nl)
 {
     const cd_motor_saturation *t = &c->sat;
     const double w = TWO_PI * f_hz;
     double mag[4], mag_t[4], z[SAT_MAX_LAWS], knee[SAT_MAX_LAWS], g[SAT_MAX_LAWS], norm;
     double jac[SAT_MAX_LAWS][SAT_MAX_LAWS];
-    sat_laws l;
     int above = 0, fresh = 0, rc;
-    if (hint && hint->tol > 0.0)
-        tol = hint->tol;
-    *lin = *c;
-    memset(&lin->sat, 0, sizeof lin->sat);
-    if (!cd_motor_saturation_on(t)) {
-        linear_magnitudes(c, u_rms, w, slip, mag_out);
-        return 0;
-    }
-    active_laws(t, &l);
-    for (int k = 0; k < l.n; k++) {
+    for (int k = 0; k < nl; k++) {
         const double kn[4] = {t->ls_knee_A, t->lw1_knee_A, t->lw2_knee_A, t->m_knee_Wb};
-        knee[k] = kn[l.which[k]];
+        knee[k] = kn[lp->which[k]];
     }
     if (!(hint && hint->valid)) {
         /* cold: from the unsaturated solution, exact when it is below every knee (a warm start
          * goes straight to the iteration, which lands on that same solution there) */
         linear_magnitudes(c, u_rms, w, slip, mag);
-        for (int k = 0; k < l.n; k++) {
-            z[k] = mag[l.which[k]];
+        for (int k = 0; k < nl; k++) {
+            z[k] = mag[lp->which[k]];
             above |= z[k] > knee[k];
         }
     }
@@ -295,11 +307,11 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
              * in ln s, where the new slip is not much further than they are apart */
             double r = log(slip / hint->slip) / log(hint->slip / hint->slip_prev);
             if (fabs(r) <= 1.5)
-                for (int k = 0; k < l.n; k++)
+                for (int k = 0; k < nl; k++)
                     z[k] = nonneg(z[k] + r * (z[k] - hint->z_prev[k]));
         }
     }
-    norm = sat_residual(c, &l, u_rms, w, slip, z, knee, lin, g, mag);
+    norm = sat_residual(c, lp, nl, u_rms, w, slip, z, knee, lin, g, mag);
     {
         /* Newton with a difference Jacobian (in knee units) at the start, then Broyden's update
          * of it ("good" Broyden: one residual per iteration); a step that does not lower |g| is
@@ -309,25 +321,25 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
             double a[SAT_MAX_LAWS][SAT_MAX_LAWS], step[SAT_MAX_LAWS], lam = 1.0, zt[SAT_MAX_LAWS], gt[SAT_MAX_LAWS], nt = norm;
             int h;
             if (!fresh) {
-                for (int j = 0; j < l.n; j++) {
+                for (int j = 0; j < nl; j++) {
                     double zp[SAT_MAX_LAWS], gp[SAT_MAX_LAWS], hh = 1e-7 * fmax(z[j], knee[j]);
                     memcpy(zp, z, sizeof zp);
                     zp[j] += hh;
-                    sat_residual(c, &l, u_rms, w, slip, zp, knee, &tmp, gp, mag_t);
-                    for (int i = 0; i < l.n; i++)
+                    sat_residual(c, lp, nl, u_rms, w, slip, zp, knee, &tmp, gp, mag_t);
+                    for (int i = 0; i < nl; i++)
                         jac[i][j] = (gp[i] - g[i]) * knee[j] / hh;
                 }
                 fresh = 1;
             }
             memcpy(a, jac, sizeof a);
-            for (int i = 0; i < l.n; i++)
+            for (int i = 0; i < nl; i++)
                 step[i] = -g[i];
-            if (solve_small(a, step, l.n) != 0)
+            if (solve_small(a, step, nl) != 0)
                 return -1;
             for (h = 0; h < 40; h++, lam *= 0.5) {
-                for (int k = 0; k < l.n; k++)
+                for (int k = 0; k < nl; k++)
                     zt[k] = nonneg(z[k] + lam * step[k] * knee[k]);
-                nt = sat_residual(c, &l, u_rms, w, slip, zt, knee, &tmp, gt, mag_t);
+                nt = sat_residual(c, lp, nl, u_rms, w, slip, zt, knee, &tmp, gt, mag_t);
                 if (nt < norm)
                     break;
             }
@@ -338,15 +350,15 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
             } else {
                 /* Broyden: J += (dg - J dz) dz' / dz'dz, dz in knee units */
                 double dz[SAT_MAX_LAWS], dd = 0.0;
-                for (int k = 0; k < l.n; k++) {
+                for (int k = 0; k < nl; k++) {
                     dz[k] = (zt[k] - z[k]) / knee[k];
                     dd += dz[k] * dz[k];
                 }
-                for (int i = 0; dd > 0.0 && i < l.n; i++) {
+                for (int i = 0; dd > 0.0 && i < nl; i++) {
                     double r = gt[i] - g[i];
-                    for (int k = 0; k < l.n; k++)
+                    for (int k = 0; k < nl; k++)
                         r -= jac[i][k] * dz[k];
-                    for (int k = 0; k < l.n; k++)
+                    for (int k = 0; k < nl; k++)
                         jac[i][k] += r * dz[k] / dd;
                 }
             }
@@ -370,6 +382,32 @@ static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz,
     }
     memcpy(mag_out, mag, sizeof mag);
     return rc;
+}
+
+
+/* cd_motor_circuit_saturated with a warm start (h may be NULL) and the final magnitudes of
+ * linear_magnitudes into mag_out. */
+static int saturated_solve(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
+                           cd_motor_circuit *lin, double *mag_out, sat_hint *hint, double tol)
+{
+    sat_laws l;
+    if (hint && hint->tol > 0.0)
+        tol = hint->tol;
+    *lin = *c;
+    memset(&lin->sat, 0, sizeof lin->sat);
+    if (!cd_motor_saturation_on(&c->sat)) {
+        linear_magnitudes(c, u_rms, TWO_PI * f_hz, slip, mag_out);
+        return 0;
+    }
+    active_laws(&c->sat, &l);
+    switch (l.n) {
+    case 1:
+        return saturated_solve_n(c, u_rms, f_hz, slip, lin, mag_out, hint, tol, &l, 1);
+    case 2: /* the fit's circuits: the stator and the outer cage */
+        return saturated_solve_n(c, u_rms, f_hz, slip, lin, mag_out, hint, tol, &l, 2);
+    default:
+        return saturated_solve_n(c, u_rms, f_hz, slip, lin, mag_out, hint, tol, &l, l.n);
+    }
 }
 
 int cd_motor_circuit_saturated(const cd_motor_circuit *c, double u_rms, double f_hz, double slip,
