@@ -73,9 +73,19 @@ static const start_knobs START[] = {
 struct cd_motor_fit_ws {
     double jac[MAXM * MAXP];
     double a[MAXP * MAXP];
+    double jtj[MAXP * MAXP]; /* levmar: J'J of the current Jacobian, undamped */
     double g[MAXP];
     double r[MAXM], r_try[MAXM];
 };
+
+/* The catalogue values of one theta (circuit_values without a slip hint), and what they hold for:
+ * the same bits of theta, targets and family. */
+typedef struct point_memo {
+    int valid;
+    unsigned mask;
+    int np, sat;
+    double th[MAXP], val[CD_MOTOR_FIT_N_TARGETS], sb;
+} point_memo;
 
 typedef struct problem {
     double slip;
@@ -90,6 +100,7 @@ typedef struct problem {
     double minimax_skip_above; /* > 0: fit_best skips the minimax for a worse worst residual */
     int sat_fixed;             /* 1: the saturation fixed_sat is given (opt.fixed_*), not fitted */
     cd_motor_saturation fixed_sat;
+    cd_motor_scan_grid grid_lin, grid_sat; /* the breakdown-torque scan's slips from the rated slip */
     double gc_fixed;        /* pu, when np == 7 */
     double xm_fixed;        /* pu, > 0: Xm given (opt.fixed_xm) */
     double share_max;       /* cap of the saturable shares (opt.max_sat_share) */
@@ -97,6 +108,10 @@ typedef struct problem {
     double prior[MAXP];
     double w_prior;
     int n_eval;
+    /* the catalogue values at two points (values_at): the last one evaluated, and the point an
+     * optimiser stands on (memo_keep), whose values the next stage (a start's next phase, its
+     * polish, its judgement) would otherwise recompute with a full breakdown-torque search each */
+    point_memo last, memo;
 } problem;
 
 static const char *const TARGET_NAME[CD_MOTOR_FIT_N_TARGETS] = {
@@ -179,32 +194,53 @@ static double clampd(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
-static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circuit *c)
+/* Index k of theta is a saturable share (the logistic's exp(-q), not exp(q)). */
+static int is_share(const problem *pb, int k)
 {
-    double t[MAXP];
-    int k;
-    for (k = 0; k < pb->np; k++)
-        t[k] = clampd(th[k], THETA_MIN, THETA_MAX);
+    return pb->sat && !pb->sat_fixed && (k == pb->n_lin || k == pb->n_lin + 2);
+}
+
+/* The exponential of theta[k] (clamped) that theta_to_circuit builds the circuit from. */
+static double theta_exp(const problem *pb, const double *th, int k)
+{
+    double t = clampd(th[k], THETA_MIN, THETA_MAX);
+    if (k == 2 && pb->xm_fixed > 0.0)
+        return 0.0; /* Xm given: theta[2] is inert */
+    return exp(is_share(pb, k) ? -t : t);
+}
+
+/* The circuit from the exponentials of theta (theta_exp): split from theta_to_circuit so that a
+ * Jacobian column, which moves one parameter, recomputes one exponential, not all of them. */
+static void exps_to_circuit(const problem *pb, const double *e, cd_motor_circuit *c)
+{
     memset(c, 0, sizeof *c); /* no iron-loss law, no friction: the per-unit circuit at f_n */
     c->pole_pairs = 1;
-    c->rs = exp(t[0]);
-    c->ls = exp(t[1]);
-    c->m = pb->xm_fixed > 0.0 ? pb->xm_fixed : exp(t[2]); /* given: theta[2] is inert */
-    c->rw1 = exp(t[3]);
-    c->rw2 = c->rw1 * (1.0 + exp(t[4]));
-    c->lw2 = exp(t[5]);
-    c->lw1 = c->lw2 * (1.0 + exp(t[6]));
-    c->gc = pb->n_lin == NLIN ? pb->gc_ref * exp(t[7]) : pb->gc_fixed;
+    c->rs = e[0];
+    c->ls = e[1];
+    c->m = pb->xm_fixed > 0.0 ? pb->xm_fixed : e[2];
+    c->rw1 = e[3];
+    c->rw2 = c->rw1 * (1.0 + e[4]);
+    c->lw2 = e[5];
+    c->lw1 = c->lw2 * (1.0 + e[6]);
+    c->gc = pb->n_lin == NLIN ? pb->gc_ref * e[7] : pb->gc_fixed;
     if (pb->sat_fixed) {
         c->sat = pb->fixed_sat;
     } else if (pb->sat) {
         /* a law for the stator and one for the outer cage (motor_fit.h, "Saturation") */
-        const double *q = t + pb->n_lin;
-        c->sat.ls_share = pb->share_max / (1.0 + exp(-q[0]));
-        c->sat.ls_knee_A = 1.0 + exp(q[1]);
-        c->sat.lw2_share = pb->share_max / (1.0 + exp(-q[2]));
-        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + exp(q[3]);
+        const double *q = e + pb->n_lin;
+        c->sat.ls_share = pb->share_max / (1.0 + q[0]);
+        c->sat.ls_knee_A = 1.0 + q[1];
+        c->sat.lw2_share = pb->share_max / (1.0 + q[2]);
+        c->sat.lw2_knee_A = ROTOR_KNEE_MIN + q[3];
     }
+}
+
+static void theta_to_circuit(const problem *pb, const double *th, cd_motor_circuit *c)
+{
+    double e[MAXP];
+    for (int k = 0; k < pb->np; k++)
+        e[k] = theta_exp(pb, th, k);
+    exps_to_circuit(pb, e, c);
 }
 
 static void circuit_to_theta(const problem *pb, const cd_motor_circuit *c, double *th)
@@ -260,7 +296,8 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
             lo = hi * 0.78;
         cd_motor_circuit_torque_max_in(c, 1.0, PU_F, lo, hi, &sb, &tb);
     } else {
-        cd_motor_circuit_max_torque(c, 1.0, PU_F, pb->slip, &sb, &tb);
+        cd_motor_circuit_max_torque_on(c, 1.0, PU_F, cd_motor_saturation_on(&c->sat) ? &pb->grid_sat : &pb->grid_lin,
+                                       &sb, &tb);
     }
     val[CD_MOTOR_FIT_TB] = tb / 3.0;
     cd_motor_circuit_eval(c, 1.0, PU_F, 1.0, &pt);
@@ -271,15 +308,9 @@ static double circuit_values(const problem *pb, const cd_motor_circuit *c, doubl
 
 /* Residual vector: active targets, then the prior pull. Returns its length; r[] non-finite
  * entries are replaced by a large value so a wild trial step is simply rejected. */
-static int residuals(problem *pb, const double *th, double sb_hint, double *r, double *sb_out)
+static int rows_of(const problem *pb, const double *th, const double *val, double *r)
 {
-    cd_motor_circuit c;
-    double val[CD_MOTOR_FIT_N_TARGETS];
     int t, k, m = 0;
-    double sb;
-    theta_to_circuit(pb, th, &c);
-    sb = circuit_values(pb, &c, sb_hint, val);
-    pb->n_eval++;
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         if (!(pb->mask & (1u << t)))
             continue;
@@ -296,9 +327,61 @@ static int residuals(problem *pb, const double *th, double sb_hint, double *r, d
     }
     for (k = 0; k < pb->np; k++)
         r[m++] = pb->w_prior * (th[k] - pb->prior[k]);
+    return m;
+}
+
+/* The residuals of circuit c, theta th, with the breakdown slip hint sb_hint (circuit_values). */
+static int residuals_of(problem *pb, const double *th, const cd_motor_circuit *c, double sb_hint, double *r,
+                        double *sb_out)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb = circuit_values(pb, c, sb_hint, val);
+    pb->n_eval++;
     if (sb_out)
         *sb_out = sb;
-    return m;
+    return rows_of(pb, th, val, r);
+}
+
+static int memo_holds(const problem *pb, const point_memo *p, const double *th)
+{
+    return p->valid && p->mask == pb->mask && p->np == pb->np && p->sat == pb->sat &&
+           memcmp(p->th, th, sizeof(double) * (size_t)pb->np) == 0;
+}
+
+/* circuit_values at theta th (no slip hint): from the memo when it holds th, else evaluated and
+ * kept as the last point. Returns the breakdown slip. */
+static double values_at(problem *pb, const double *th, double *val)
+{
+    cd_motor_circuit c;
+    if (memo_holds(pb, &pb->memo, th)) {
+        pb->last = pb->memo;
+        memcpy(val, pb->memo.val, sizeof pb->memo.val);
+        return pb->memo.sb;
+    }
+    theta_to_circuit(pb, th, &c);
+    pb->last.sb = circuit_values(pb, &c, 0.0, pb->last.val);
+    pb->last.valid = 1;
+    pb->last.mask = pb->mask;
+    pb->last.np = pb->np;
+    pb->last.sat = pb->sat;
+    memcpy(pb->last.th, th, sizeof(double) * (size_t)pb->np);
+    memcpy(val, pb->last.val, sizeof pb->last.val);
+    return pb->last.sb;
+}
+
+/* The point last evaluated by values_at is the one the optimiser now stands on. */
+static void memo_keep(problem *pb)
+{
+    pb->memo = pb->last;
+}
+
+/* The residuals at theta th without a slip hint (values_at). */
+static int residuals(problem *pb, const double *th, double *r, double *sb_out)
+{
+    double val[CD_MOTOR_FIT_N_TARGETS], sb = values_at(pb, th, val);
+    pb->n_eval++;
+    if (sb_out)
+        *sb_out = sb;
+    return rows_of(pb, th, val, r);
 }
 
 static double sumsq(const double *r, int m)
@@ -314,12 +397,14 @@ static double sumsq(const double *r, int m)
 static void jacobian(problem *pb, const double *th, const double *r0, int m, double sb,
                      double *jac)
 {
-    double tp[MAXP], rp[MAXM];
+    double tp[MAXP], rp[MAXM], e[MAXP];
     int k, i;
+    for (k = 0; k < pb->np; k++)
+        e[k] = theta_exp(pb, th, k);
     if (pb->sat) {
         cd_motor_circuit c;
         cd_motor_point pt;
-        theta_to_circuit(pb, th, &c);
+        exps_to_circuit(pb, e, &c);
         memset(&pb->hint_tb, 0, sizeof pb->hint_tb);
         memset(&pb->hint_lr, 0, sizeof pb->hint_lr);
         cd_motor_circuit_torque_warm(&c, 1.0, PU_F, sb, &pb->hint_tb);
@@ -327,12 +412,16 @@ static void jacobian(problem *pb, const double *th, const double *r0, int m, dou
     }
     memcpy(tp, th, sizeof(double) * (size_t)pb->np);
     for (k = 0; k < pb->np; k++) {
-        double h = FD_STEP;
+        double h = FD_STEP, e_k = e[k];
+        cd_motor_circuit c;
         tp[k] = th[k] + h;
-        residuals(pb, tp, sb, rp, NULL);
+        e[k] = theta_exp(pb, tp, k); /* the column's circuit: one exponential moves */
+        exps_to_circuit(pb, e, &c);
+        residuals_of(pb, tp, &c, sb, rp, NULL);
         for (i = 0; i < m; i++)
             jac[i + m * k] = (rp[i] - r0[i]) / h;
         tp[k] = th[k];
+        e[k] = e_k;
     }
 }
 
@@ -377,35 +466,43 @@ static int chol_solve(double *a, int n, double *b)
 static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
 {
     const int n = pb->np;
-    double mu = 1e-3, nu = 2.0, sb, cost, step[MAXP], tt[MAXP];
-    int m, it, i, j, k, slow = 0;
+    double mu = 1e-3, nu = 2.0, sb, cost, step[MAXP], tt[MAXP], gmax = 0.0;
+    int m, it, i, j, k, slow = 0, have_jac = 0;
 
-    m = residuals(pb, th, 0.0, ws->r, &sb);
+    m = residuals(pb, th, ws->r, &sb);
+    memo_keep(pb);
     cost = sumsq(ws->r, m);
     for (it = 0; it < max_it; it++) {
-        double pred, cost_try, sb_try, gmax = 0.0, smax = 0.0;
+        double pred, cost_try, sb_try, smax = 0.0;
         if (cost < 1e-26)
             break;
-        jacobian(pb, th, ws->r, m, sb, ws->jac);
-        for (j = 0; j < n; j++) {
-            double s = 0.0;
-            for (i = 0; i < m; i++)
-                s += ws->jac[i + m * j] * ws->r[i];
-            ws->g[j] = s;
-            if (fabs(s) > gmax)
-                gmax = fabs(s);
-        }
-        if (gmax < 1e-18)
-            break;
-        for (;;) {
+        /* after a rejected step th is unchanged, and so are its Jacobian, gradient and J'J (the
+         * same bits: the columns are a function of th alone); only the damping changes */
+        if (!have_jac) {
+            jacobian(pb, th, ws->r, m, sb, ws->jac);
+            gmax = 0.0;
+            for (j = 0; j < n; j++) {
+                double s = 0.0;
+                for (i = 0; i < m; i++)
+                    s += ws->jac[i + m * j] * ws->r[i];
+                ws->g[j] = s;
+                if (fabs(s) > gmax)
+                    gmax = fabs(s);
+            }
             for (j = 0; j < n; j++) {
                 for (k = 0; k <= j; k++) {
                     double s = 0.0;
                     for (i = 0; i < m; i++)
                         s += ws->jac[i + m * j] * ws->jac[i + m * k];
-                    ws->a[j + n * k] = ws->a[k + n * j] = s;
+                    ws->jtj[j + n * k] = ws->jtj[k + n * j] = s;
                 }
             }
+            have_jac = 1;
+        }
+        if (gmax < 1e-18)
+            break;
+        for (;;) {
+            memcpy(ws->a, ws->jtj, sizeof(double) * (size_t)(n * n)); /* chol_solve overwrites a */
             for (j = 0; j < n; j++) {
                 ws->a[j + n * j] += mu * fmax(ws->a[j + n * j], 1e-12);
                 step[j] = -ws->g[j];
@@ -422,7 +519,7 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
             if (fabs(step[j]) > smax)
                 smax = fabs(step[j]);
         }
-        residuals(pb, tt, 0.0, ws->r_try, &sb_try);
+        residuals(pb, tt, ws->r_try, &sb_try);
         cost_try = sumsq(ws->r_try, m);
         /* predicted decrease of the quadratic model: -step.(2 g) - step.J'J.step */
         pred = 0.0;
@@ -439,6 +536,8 @@ static int levmar(problem *pb, cd_motor_fit_ws *ws, double *th, int max_it)
             memcpy(ws->r, ws->r_try, sizeof(double) * (size_t)m);
             cost = cost_try;
             sb = sb_try;
+            have_jac = 0;
+            memo_keep(pb);
             mu *= fmax(1.0 / 3.0, 1.0 - f * f * f);
             nu = 2.0;
             if (smax < 1e-12 || rel < 1e-14)
@@ -467,7 +566,8 @@ static int gauss_newton_polish(problem *pb, cd_motor_fit_ws *ws, double *th)
     int m, it, i, j, k;
 
     pb->w_prior = 0.0;
-    m = residuals(pb, th, 0.0, ws->r, &sb) - n; /* the zero prior rows are not used */
+    m = residuals(pb, th, ws->r, &sb) - n; /* the zero prior rows are not used */
+    memo_keep(pb);
     cost = sumsq(ws->r, m);
     for (it = 0; it < GN_ITER && cost > 1e-28; it++) {
         double lam, cost_try = 0.0, sb_try = sb;
@@ -492,13 +592,14 @@ static int gauss_newton_polish(problem *pb, cd_motor_fit_ws *ws, double *th)
                     s += ws->jac[i + (m + n) * j] * y[i];
                 tt[j] = clampd(th[j] - lam * s, THETA_MIN, THETA_MAX);
             }
-            residuals(pb, tt, 0.0, ws->r_try, &sb_try);
+            residuals(pb, tt, ws->r_try, &sb_try);
             cost_try = sumsq(ws->r_try, m);
             if (cost_try < cost)
                 break;
         }
         if (!(cost_try < cost))
             break;
+        memo_keep(pb);
         memcpy(th, tt, sizeof(double) * (size_t)n);
         memcpy(ws->r, ws->r_try, sizeof(double) * (size_t)m);
         cost = cost_try;
@@ -562,13 +663,11 @@ typedef struct best_fit {
     int found;
 } best_fit;
 
-static double worst_of(const problem *pb, const double *th, double *val, double *sb)
+static double worst_of(problem *pb, const double *th, double *val, double *sb)
 {
-    cd_motor_circuit c;
     double w = 0.0;
     int t;
-    theta_to_circuit(pb, th, &c);
-    *sb = circuit_values(pb, &c, 0.0, val);
+    *sb = values_at(pb, th, val);
     for (t = 0; t < CD_MOTOR_FIT_N_TARGETS; t++) {
         double r;
         if (!(pb->mask & (1u << t)))
@@ -626,7 +725,7 @@ static void minimax_constraints(unsigned n_con, double *result, unsigned n, cons
         sb = d->sb_last;
         d->pb->n_eval++; /* an evaluation asked for: the iteration count stays that of SLSQP */
     } else {
-        residuals(d->pb, x, 0.0, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
+        residuals(d->pb, x, d->ws->r, &sb); /* prior weight is 0: the m target rows, then zeros */
         memcpy(d->x_last, x, sizeof(double) * (size_t)np);
         memcpy(d->r_last, d->ws->r, sizeof(double) * (size_t)(m + np));
         d->sb_last = sb;
@@ -1156,10 +1255,12 @@ static int tb_floor_scan(const cd_motor_catalogue *cat, double *ratio, cd_motor_
     const double tb = cat->tb_ratio * tn, tlr = cat->tlr_ratio * tn, ilr = cat->ilr_ratio;
     double best = INFINITY;
     int ig, ix, ik, found = 0;
+    cd_motor_scan_grid grid; /* the family's circuits are linear */
     *ratio = INFINITY;
     if (!(s > 0.0 && s < 1.0 && pf > 0.0 && pf <= 1.0 && pf - tn > 0.0 && tb > 0.0 && tlr > 0.0 &&
           ilr > 0.0))
         return -1;
+    cd_motor_scan_grid_init(&grid, s, 0);
     for (ig = 0; ig < FLOOR_GC; ig++) {
         const double gc = (pf - tn) * ig / FLOOR_GC;
         for (ix = 0; ix < FLOOR_GRID; ix++) {
@@ -1169,7 +1270,7 @@ static int tb_floor_scan(const cd_motor_catalogue *cat, double *ratio, cd_motor_
                 if (family_circuit(s, pf, tn, tlr, ilr, gc, (ix + 0.5) / FLOOR_GRID,
                                    (ik + 0.5) / FLOOR_GRID, &c) != 0)
                     continue;
-                if (cd_motor_circuit_max_torque(&c, 1.0, PU_F, s, NULL, &t_max) != 0)
+                if (cd_motor_circuit_max_torque_on(&c, 1.0, PU_F, &grid, NULL, &t_max) != 0)
                     continue;
                 found = 1;
                 if (t_max / 3.0 < best) {
@@ -1391,6 +1492,8 @@ int cd_motor_fit(const cd_motor_catalogue *shaft_cat, const cd_motor_fit_options
     pb.share_max = opt.max_sat_share;
     air_gap_catalogue(shaft_cat, opt.friction_share, &air, &fw_ratio);
     pb.slip = cat->slip;
+    cd_motor_scan_grid_init(&pb.grid_lin, pb.slip, 0); /* the slip is in (0, 1): check_catalogue */
+    cd_motor_scan_grid_init(&pb.grid_sat, pb.slip, 1);
     tn = cat->eff * cat->pf / (1.0 - cat->slip);
     pb.target[CD_MOTOR_FIT_PN] = cat->eff * cat->pf;
     pb.target[CD_MOTOR_FIT_EFF] = cat->eff;
