@@ -225,8 +225,10 @@ int cd_ark_advance(cd_ark *a, double tout, double tstop, double *y, double *t_re
                               ? " (check [solver] hmin_s and the tolerances)"
                               : "";
         char *name = ARKStepGetReturnFlagName(flag); /* malloc'd by SUNDIALS: ours to free */
-        snprintf(err, errlen, "ARKStep failed near t = %.6g s (%s): %s%s", *t_reached, name ? name : "?",
-                 a->msg[0] ? a->msg : "no message", why);
+        /* ARKODE reports some failures (an error test failing at hmin on the first step) by their
+         * flag alone: the flag's name and the hint then say it */
+        snprintf(err, errlen, "ARKStep failed near t = %.6g s (%s)%s%s%s", *t_reached, name ? name : "?",
+                 a->msg[0] ? ": " : "", a->msg, why);
         free(name);
         return -1;
     }
