@@ -656,9 +656,10 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
 
 /* ---- what the model description declares unsupported ---- */
 
-/* A saved state would have to hold CVODES' whole history (its Nordsieck array, step and order),
- * the metrics' rings and the trace: not honestly restorable through the core's API, so the model
- * description says canGetAndSetFMUstate = false and these refuse. */
+/* A saved state would have to hold the integrator's whole history (CVODES' Nordsieck array, step
+ * and order, or ARKStep's step-size history), the metrics' rings and the trace: not honestly
+ * restorable through the core's API, so the model description says canGetAndSetFMUstate = false
+ * and these refuse. */
 static fmi2Status unsupported(fmi2Component c, const char *function, const char *why)
 {
     slave *s = c;

@@ -32,7 +32,7 @@ const char cd_cli_program_description[] =
     "cutdrive simulates the cutting-head drives of boom-type roadheaders for design studies: machine A, an "
     "inverter-fed induction-motor drive (the R-130's), and machine B, an electro-hydraulic hybrid drive. A case is "
     "a set of INI parameter files, every number with its unit; a run integrates the drivetrain, the motor, the "
-    "inverter and the cutting load with SUNDIALS CVODES and reports the figures of MODELS.md A5. Sweeps and design "
+    "inverter and the cutting load with SUNDIALS (ARKODE or CVODES) and reports the figures of MODELS.md A5. Sweeps and design "
     "optimisations (NLopt) run many cases in parallel, each case on its own, so that a table does not depend on "
     "the number of threads.";
 
@@ -77,7 +77,7 @@ static const cd_cli_command commands[] = {
         {"bench CASE.ini [--repeat N]",
          "bench CASE.ini --baseline BIN [--baseline-dir DIR] [--baseline-only] [--out DIR/NAME] [--repeat N]"},
         "Times the case on one thread with its own settings and with alternatives (the linear solver, the "
-        "Jacobian, the BDF order, the tolerances; machine A also the switching inverter with each output filter, "
+        "Jacobian, the integrator and BDF's order, the tolerances; machine A also the switching inverter with each output filter, "
         "machine B the mean mesh stiffness and the drive without its hydraulic motor), each with its worst error "
         "in the A5 figures against a reference run at tight tolerance, and its cost per simulated second and per "
         "step. With --baseline it times another build on the same case in the same run and prints the ratios. "
